@@ -1,0 +1,55 @@
+// One conversion per IDL type between showme's C++ domain types and the idlc-generated C structs.
+// to_c fills a zeroed C struct with memory that dds_sample_free(..., DDS_FREE_CONTENTS) releases;
+// from_c throws InvalidInputError for what no sane writer sends (an enum value out of range).
+#pragma once
+
+#include "showme/core/element_poses.hpp"
+#include "showme/core/error.hpp"
+#include "showme/core/execution.hpp"
+#include "showme/core/planning.hpp"
+#include "showme/core/pose.hpp"
+#include "showme/core/scene_graph.hpp"
+#include "showme/core/segmentation.hpp"
+#include "showme/core/task_plan.hpp"
+#include "showme/core/trajectory.hpp"
+
+#include "showme_execution.h"
+#include "showme_perception.h"
+#include "showme_planning.h"
+#include "showme_scene_graph.h"
+#include "showme_segmentation.h"
+#include "showme_task_plan.h"
+
+namespace showme::dds {
+
+#define SHOWME_DDS_CONVERSION(Domain, CType)       \
+  void to_c(const Domain& value, CType& out);      \
+  void from_c(const CType& value, Domain& out)
+
+SHOWME_DDS_CONVERSION(Pose, showme_v1_Pose);
+SHOWME_DDS_CONVERSION(ElementPose, showme_v1_ElementPose);
+SHOWME_DDS_CONVERSION(FramePoses, showme_v1_ElementPoses);
+SHOWME_DDS_CONVERSION(SceneNode, showme_v1_SceneNode);
+SHOWME_DDS_CONVERSION(HoEdge, showme_v1_HoEdge);
+SHOWME_DDS_CONVERSION(OoEdge, showme_v1_OoEdge);
+SHOWME_DDS_CONVERSION(SceneGraph, showme_v1_SceneGraph);
+SHOWME_DDS_CONVERSION(InteractionUnit, showme_v1_InteractionUnit);
+SHOWME_DDS_CONVERSION(Primitive, showme_v1_Primitive);
+SHOWME_DDS_CONVERSION(Activity, showme_v1_Activity);
+SHOWME_DDS_CONVERSION(Segmentation, showme_v1_Segmentation);
+SHOWME_DDS_CONVERSION(ActivityPlan, showme_v1_ActivityPlan);
+SHOWME_DDS_CONVERSION(TaskPlan, showme_v1_TaskPlan);
+SHOWME_DDS_CONVERSION(JointTrajectoryPoint, showme_v1_JointTrajectoryPoint);
+SHOWME_DDS_CONVERSION(JointTrajectory, showme_v1_JointTrajectory);
+SHOWME_DDS_CONVERSION(TrajectoryCommand, showme_v1_TrajectoryCommand);
+SHOWME_DDS_CONVERSION(TrajectoryResult, showme_v1_TrajectoryResult);
+SHOWME_DDS_CONVERSION(JointState, showme_v1_JointState);
+SHOWME_DDS_CONVERSION(GripperCommand, showme_v1_GripperCommand);
+SHOWME_DDS_CONVERSION(SceneObject, showme_v1_SceneObject);
+SHOWME_DDS_CONVERSION(PlanRequest, showme_v1_PlanRequest);
+SHOWME_DDS_CONVERSION(PlanReply, showme_v1_PlanReply);
+SHOWME_DDS_CONVERSION(NodeStatus, showme_v1_NodeStatus);
+
+#undef SHOWME_DDS_CONVERSION
+
+}  // namespace showme::dds

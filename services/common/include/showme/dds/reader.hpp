@@ -1,0 +1,97 @@
+// A typed reader of one topic: takes the generated C samples (loaned, no copy of the buffers)
+// and returns showme's C++ domain types. A sample that does not convert is dropped and counted.
+#pragma once
+
+#include <array>
+#include <atomic>
+#include <chrono>
+#include <cstdint>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <spdlog/spdlog.h>
+
+#include "showme/dds/entity.hpp"
+#include "showme/dds/error.hpp"
+#include "showme/dds/participant.hpp"
+#include "showme/dds/qos.hpp"
+#include "showme/dds/topic_traits.hpp"
+#include "showme/dds/waitset.hpp"
+#include "showme/dds/writer.hpp"
+
+namespace showme::dds {
+
+template <class T>
+class Reader {
+ public:
+  using Traits = TopicTraits<T>;
+
+  Reader(const Participant& participant, std::string_view topic_name, QosProfile profile)
+      : topic_name_(topic_name),
+        topic_(detail::create_topic(participant, Traits::descriptor(), topic_name)),
+        reader_(dds_create_reader(participant.handle(), topic_.handle(), Qos(profile).get(), nullptr),
+                "create reader for " + topic_name_),
+        read_condition_(dds_create_readcondition(reader_.handle(), DDS_ANY_STATE), "create read condition"),
+        waitset_(participant) {
+    waitset_.attach(read_condition_.handle());
+  }
+
+  // Every sample received so far (up to kBatch per call), oldest first.
+  [[nodiscard]] std::vector<T> take() {
+    std::vector<T> values;
+    std::array<void*, kBatch> samples{};
+    std::array<dds_sample_info_t, kBatch> infos{};
+    const dds_return_t count =
+        check(dds_take(reader_.handle(), samples.data(), infos.data(), kBatch, kBatch), "take from " + topic_name_);
+    for (dds_return_t i = 0; i < count; ++i) {
+      if (!infos[static_cast<std::size_t>(i)].valid_data) continue;
+      try {
+        T value;
+        from_c(*static_cast<const typename Traits::CType*>(samples[static_cast<std::size_t>(i)]), value);
+        values.push_back(std::move(value));
+      } catch (const Error& error) {
+        ++dropped_;
+        spdlog::warn("dropped a sample on {}: {}", topic_name_, error.what());
+      }
+    }
+    if (count > 0) dds_return_loan(reader_.handle(), samples.data(), count);
+    return values;
+  }
+
+  // Blocks until at least one sample is available or the timeout passes.
+  [[nodiscard]] bool wait_for_data(std::chrono::nanoseconds timeout) { return waitset_.wait(timeout); }
+
+  // Takes samples until `count` arrived or the timeout passes; returns what arrived.
+  [[nodiscard]] std::vector<T> take_at_least(std::size_t count, std::chrono::milliseconds timeout) {
+    const auto deadline = std::chrono::steady_clock::now() + timeout;
+    std::vector<T> values;
+    while (values.size() < count) {
+      for (auto& value : take()) values.push_back(std::move(value));
+      const auto now = std::chrono::steady_clock::now();
+      if (values.size() >= count || now >= deadline) break;
+      (void)wait_for_data(deadline - now);
+    }
+    return values;
+  }
+
+  [[nodiscard]] std::uint32_t matched_writers() const { return detail::subscription_matched_count(reader_.handle()); }
+
+  [[nodiscard]] bool wait_for_writers(std::uint32_t at_least, std::chrono::milliseconds timeout) const {
+    return detail::wait_until_count([this] { return matched_writers(); }, at_least, timeout);
+  }
+
+  [[nodiscard]] std::uint64_t dropped_samples() const noexcept { return dropped_.load(); }
+  [[nodiscard]] dds_entity_t handle() const noexcept { return reader_.handle(); }
+
+ private:
+  static constexpr std::size_t kBatch = 64;
+  std::string topic_name_;
+  Entity topic_;
+  Entity reader_;
+  Entity read_condition_;
+  WaitSet waitset_;
+  std::atomic<std::uint64_t> dropped_{0};
+};
+
+}  // namespace showme::dds

@@ -1,0 +1,210 @@
+// The service side of DDS request/reply: a pool of workers runs the handler on requests from any
+// number of clients, and each reply goes to the client that asked (its header names the request).
+// A handler that throws InvalidInputError answers REMOTE_EX_INVALID_ARGUMENT; any other
+// exception REMOTE_EX_UNKNOWN_EXCEPTION. The service itself keeps running.
+#pragma once
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <condition_variable>
+#include <deque>
+#include <functional>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include <spdlog/spdlog.h>
+
+#include "showme/dds/detail/owned_sample.hpp"
+#include "showme/dds/detail/rpc_support.hpp"
+#include "showme/dds/qos.hpp"
+#include "showme/dds/topic_names.hpp"
+#include "showme/dds/waitset.hpp"
+#include "showme/dds/writer.hpp"
+
+namespace showme::dds {
+
+struct ReplierOptions {
+  std::string service_name;  // empty: the service's default name
+  std::size_t workers{4};
+  std::chrono::milliseconds reply_match_timeout{2000};
+};
+
+template <class Service>
+class Replier {
+ public:
+  using Request = typename Service::Request;
+  using Reply = typename Service::Reply;
+  using Handler = std::function<Reply(const Request&)>;
+
+  Replier(const Participant& participant, Handler handler, ReplierOptions options = {})
+      : options_(with_defaults(std::move(options))),
+        handler_(std::move(handler)),
+        request_topic_(detail::create_topic(participant, Service::request_descriptor(),
+                                            topics::service_request(options_.service_name))),
+        request_reader_(dds_create_reader(participant.handle(), request_topic_.handle(),
+                                          Qos(QosProfile::kCommand).get(), nullptr),
+                        "create request reader of " + options_.service_name),
+        reply_topic_(detail::create_topic(participant, Service::reply_descriptor(),
+                                          topics::service_reply(options_.service_name))),
+        reply_writer_(dds_create_writer(participant.handle(), reply_topic_.handle(),
+                                        Qos(QosProfile::kCommand).get(), nullptr),
+                      "create reply writer of " + options_.service_name),
+        read_condition_(dds_create_readcondition(request_reader_.handle(), DDS_ANY_STATE), "create read condition"),
+        waitset_(participant) {
+    waitset_.attach(read_condition_.handle());
+    for (std::size_t i = 0; i < options_.workers; ++i) workers_.emplace_back([this] { work(); });
+    receiver_ = std::thread([this] { receive_loop(); });
+  }
+
+  ~Replier() {
+    {
+      std::lock_guard lock(mutex_);
+      stopping_ = true;
+    }
+    jobs_ready_.notify_all();
+    try {
+      waitset_.wake();
+    } catch (const Error& error) {
+      spdlog::error("replier of '{}': cannot stop its receiver: {}", options_.service_name, error.what());
+    }
+    if (receiver_.joinable()) receiver_.join();
+    for (auto& worker : workers_) worker.join();
+  }
+
+  Replier(const Replier&) = delete;
+  Replier& operator=(const Replier&) = delete;
+
+  [[nodiscard]] std::uint64_t served() const noexcept { return served_.load(); }
+  [[nodiscard]] const std::string& service_name() const noexcept { return options_.service_name; }
+
+ private:
+  struct Job {
+    detail::Guid client{};
+    std::int64_t sequence{0};
+    std::optional<Request> request;  // empty when the sample did not convert
+    std::string problem;
+  };
+
+  static ReplierOptions with_defaults(ReplierOptions options) {
+    if (options.service_name.empty()) options.service_name = std::string(Service::kDefaultName);
+    options.workers = std::max<std::size_t>(options.workers, 1);
+    return options;
+  }
+
+  void receive_loop() {
+    while (true) {
+      try {
+        (void)waitset_.wait(std::chrono::seconds(1));
+        if (waitset_.woken()) return;
+        take_requests();
+      } catch (const Error& error) {
+        spdlog::error("replier of '{}': {}", options_.service_name, error.what());
+      }
+    }
+  }
+
+  void take_requests() {
+    constexpr std::size_t kBatch = 32;
+    std::array<void*, kBatch> samples{};
+    std::array<dds_sample_info_t, kBatch> infos{};
+    const dds_return_t count = check(dds_take(request_reader_.handle(), samples.data(), infos.data(), kBatch, kBatch),
+                                     "take requests of " + options_.service_name);
+    std::vector<Job> jobs;
+    for (dds_return_t i = 0; i < count; ++i) {
+      if (!infos[static_cast<std::size_t>(i)].valid_data) continue;
+      const auto& message = *static_cast<const typename Service::RequestMessage*>(samples[static_cast<std::size_t>(i)]);
+      Job job;
+      std::copy(std::begin(message.header.request_id.writer_guid.value),
+                std::end(message.header.request_id.writer_guid.value), job.client.begin());
+      job.sequence = message.header.request_id.sequence_number;
+      try {
+        Request request;
+        from_c(message.body, request);
+        job.request = std::move(request);
+      } catch (const Error& error) {
+        job.problem = error.what();
+      }
+      jobs.push_back(std::move(job));
+    }
+    if (count > 0) dds_return_loan(request_reader_.handle(), samples.data(), count);
+    if (jobs.empty()) return;
+    {
+      std::lock_guard lock(mutex_);
+      for (auto& job : jobs) jobs_.push_back(std::move(job));
+    }
+    jobs_ready_.notify_all();
+  }
+
+  void work() {
+    while (true) {
+      Job job;
+      {
+        std::unique_lock lock(mutex_);
+        jobs_ready_.wait(lock, [this] { return stopping_ || !jobs_.empty(); });
+        if (stopping_) return;
+        job = std::move(jobs_.front());
+        jobs_.pop_front();
+      }
+      try {
+        answer(job);
+      } catch (const Error& error) {
+        spdlog::error("replier of '{}': cannot answer request {} of {}: {}", options_.service_name, job.sequence,
+                      detail::to_string(job.client), error.what());
+      }
+    }
+  }
+
+  void answer(const Job& job) {
+    Reply reply{};
+    auto remote_ex = showme_v1_REMOTE_EX_OK;
+    if (!job.request) {
+      remote_ex = showme_v1_REMOTE_EX_INVALID_ARGUMENT;
+      spdlog::warn("replier of '{}': invalid request from {}: {}", options_.service_name,
+                   detail::to_string(job.client), job.problem);
+    } else {
+      try {
+        reply = handler_(*job.request);
+      } catch (const InvalidInputError& error) {
+        remote_ex = showme_v1_REMOTE_EX_INVALID_ARGUMENT;
+        spdlog::warn("replier of '{}': invalid request: {}", options_.service_name, error.what());
+      } catch (const std::exception& error) {
+        remote_ex = showme_v1_REMOTE_EX_UNKNOWN_EXCEPTION;
+        spdlog::error("replier of '{}': handler failed: {}", options_.service_name, error.what());
+      }
+    }
+    if (!detail::wait_for_client_reader(reply_writer_.handle(), job.client, options_.reply_match_timeout)) {
+      spdlog::warn("replier of '{}': client {} has no reply reader; reply to request {} dropped",
+                   options_.service_name, detail::to_string(job.client), job.sequence);
+      return;
+    }
+    detail::OwnedSample<typename Service::ReplyMessage> message(Service::reply_descriptor());
+    std::copy(job.client.begin(), job.client.end(), std::begin(message.get().header.related_request_id.writer_guid.value));
+    message.get().header.related_request_id.sequence_number = job.sequence;
+    message.get().header.remote_ex = remote_ex;
+    to_c(reply, message.get().body);
+    ++served_;
+    check(dds_write(reply_writer_.handle(), &message.get()), "write reply of " + options_.service_name);
+  }
+
+  ReplierOptions options_;
+  Handler handler_;
+  Entity request_topic_;
+  Entity request_reader_;
+  Entity reply_topic_;
+  Entity reply_writer_;
+  Entity read_condition_;
+  WaitSet waitset_;
+  std::mutex mutex_;
+  std::condition_variable jobs_ready_;
+  std::deque<Job> jobs_;
+  bool stopping_{false};
+  std::atomic<std::uint64_t> served_{0};
+  std::vector<std::thread> workers_;
+  std::thread receiver_;
+};
+
+}  // namespace showme::dds

@@ -1,0 +1,167 @@
+// The client side of a DDS request/reply service (DDS-RPC basic mapping): call() sends one
+// request and returns the reply to that request, or throws TimeoutError when no service matched
+// or no reply came before the deadline. Safe to call from several threads at once.
+#pragma once
+
+#include <chrono>
+#include <cstring>
+#include <future>
+#include <mutex>
+#include <string>
+#include <thread>
+#include <unordered_map>
+
+#include <fmt/format.h>
+#include <spdlog/spdlog.h>
+
+#include "showme/dds/detail/c_sequence.hpp"
+#include "showme/dds/detail/owned_sample.hpp"
+#include "showme/dds/detail/rpc_support.hpp"
+#include "showme/dds/qos.hpp"
+#include "showme/dds/topic_names.hpp"
+#include "showme/dds/waitset.hpp"
+#include "showme/dds/writer.hpp"
+
+namespace showme::dds {
+
+template <class Service>
+class Requester {
+ public:
+  using Request = typename Service::Request;
+  using Reply = typename Service::Reply;
+
+  explicit Requester(const Participant& participant, std::string service_name = std::string(Service::kDefaultName))
+      : service_name_(std::move(service_name)),
+        request_topic_(detail::create_topic(participant, Service::request_descriptor(),
+                                            topics::service_request(service_name_))),
+        request_writer_(dds_create_writer(participant.handle(), request_topic_.handle(),
+                                          Qos(QosProfile::kCommand).get(), nullptr),
+                        "create request writer of " + service_name_),
+        guid_(detail::entity_guid(request_writer_.handle())),
+        reply_topic_(detail::create_reply_topic(participant, Service::reply_descriptor(),
+                                                topics::service_reply(service_name_), &guid_)),
+        reply_reader_(dds_create_reader(participant.handle(), reply_topic_.handle(),
+                                        Qos(QosProfile::kCommand).get(), nullptr),
+                      "create reply reader of " + service_name_),
+        read_condition_(dds_create_readcondition(reply_reader_.handle(), DDS_ANY_STATE), "create read condition"),
+        waitset_(participant) {
+    waitset_.attach(read_condition_.handle());
+    receiver_ = std::thread([this] { receive_loop(); });
+  }
+
+  ~Requester() {
+    try {
+      waitset_.wake();
+    } catch (const Error& error) {
+      spdlog::error("requester of '{}': cannot stop its receiver: {}", service_name_, error.what());
+    }
+    if (receiver_.joinable()) receiver_.join();
+  }
+
+  Requester(const Requester&) = delete;
+  Requester& operator=(const Requester&) = delete;
+
+  // True once a service is matched both ways (it reads our requests, we read its replies).
+  [[nodiscard]] bool wait_for_service(std::chrono::milliseconds timeout) const {
+    return detail::wait_until_count(
+        [this] {
+          return std::min(detail::publication_matched_count(request_writer_.handle()),
+                          detail::subscription_matched_count(reply_reader_.handle()));
+        },
+        1, timeout);
+  }
+
+  [[nodiscard]] Reply call(const Request& request, std::chrono::milliseconds timeout) {
+    const auto deadline = std::chrono::steady_clock::now() + timeout;
+    if (!wait_for_service(timeout)) {
+      throw TimeoutError(fmt::format("no '{}' service matched within {} ms", service_name_, timeout.count()));
+    }
+    std::future<Reply> reply;
+    std::int64_t sequence = 0;
+    {
+      std::lock_guard lock(mutex_);
+      sequence = next_sequence_++;
+      reply = pending_[sequence].get_future();
+    }
+    try {
+      detail::OwnedSample<typename Service::RequestMessage> message(Service::request_descriptor());
+      detail::write_request_header(message.get().header, guid_, sequence, service_name_);
+      to_c(request, message.get().body);
+      check(dds_write(request_writer_.handle(), &message.get()), "write request to " + service_name_);
+    } catch (...) {
+      forget(sequence);
+      throw;
+    }
+    if (reply.wait_until(deadline) != std::future_status::ready) {
+      forget(sequence);
+      throw TimeoutError(fmt::format("no reply from the '{}' service within {} ms", service_name_, timeout.count()));
+    }
+    return reply.get();
+  }
+
+ private:
+  void forget(std::int64_t sequence) {
+    std::lock_guard lock(mutex_);
+    pending_.erase(sequence);
+  }
+
+  void receive_loop() {
+    while (true) {
+      try {
+        (void)waitset_.wait(std::chrono::seconds(1));
+        if (waitset_.woken()) return;
+        take_replies();
+      } catch (const Error& error) {
+        spdlog::error("requester of '{}': {}", service_name_, error.what());
+      }
+    }
+  }
+
+  void take_replies() {
+    constexpr std::size_t kBatch = 32;
+    std::array<void*, kBatch> samples{};
+    std::array<dds_sample_info_t, kBatch> infos{};
+    const dds_return_t count = check(dds_take(reply_reader_.handle(), samples.data(), infos.data(), kBatch, kBatch),
+                                     "take replies of " + service_name_);
+    for (dds_return_t i = 0; i < count; ++i) {
+      if (!infos[static_cast<std::size_t>(i)].valid_data) continue;
+      deliver(*static_cast<const typename Service::ReplyMessage*>(samples[static_cast<std::size_t>(i)]));
+    }
+    if (count > 0) dds_return_loan(reply_reader_.handle(), samples.data(), count);
+  }
+
+  void deliver(const typename Service::ReplyMessage& message) {
+    std::lock_guard lock(mutex_);
+    const auto found = pending_.find(message.header.related_request_id.sequence_number);
+    if (found == pending_.end()) return;  // its call timed out already
+    auto& promise = found->second;
+    if (message.header.remote_ex != showme_v1_REMOTE_EX_OK) {
+      promise.set_exception(std::make_exception_ptr(RemoteError(fmt::format(
+          "the '{}' service answered {}", service_name_, detail::remote_exception_name(message.header.remote_ex)))));
+    } else {
+      try {
+        Reply value;
+        from_c(message.body, value);
+        promise.set_value(std::move(value));
+      } catch (const Error&) {
+        promise.set_exception(std::current_exception());
+      }
+    }
+    pending_.erase(found);
+  }
+
+  std::string service_name_;
+  Entity request_topic_;
+  Entity request_writer_;
+  detail::Guid guid_;
+  Entity reply_topic_;
+  Entity reply_reader_;
+  Entity read_condition_;
+  WaitSet waitset_;
+  std::mutex mutex_;
+  std::unordered_map<std::int64_t, std::promise<Reply>> pending_;
+  std::int64_t next_sequence_{1};
+  std::thread receiver_;
+};
+
+}  // namespace showme::dds

@@ -1,0 +1,15 @@
+// The subcommands of the `showme` command, each registered on the CLI11 app by one function.
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+#include <functional>
+
+namespace showme::cli {
+
+// A subcommand's work, run after parsing; returns the process exit status.
+using Action = std::function<int()>;
+
+void add_dds_check_command(CLI::App& app, Action& action);
+
+}  // namespace showme::cli

@@ -1,0 +1,42 @@
+// The `showme` command: every library of the project in one process, no service needed.
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+#include <spdlog/spdlog.h>
+
+#include <cstdlib>
+#include <exception>
+
+#include "commands.hpp"
+#include "showme/core/error.hpp"
+#include "showme/core/version.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"showme: robot programs from one RGB video of a manual task"};
+  app.set_version_flag("--version", fmt::format("showme {}", showme::version()));
+  app.require_subcommand(0, 1);
+  bool verbose = false;
+  app.add_flag("-v,--verbose", verbose, "Log debug messages");
+
+  showme::cli::Action action;
+  showme::cli::add_dds_check_command(app, action);
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& error) {
+    return app.exit(error);
+  }
+  spdlog::set_level(verbose ? spdlog::level::debug : spdlog::level::info);
+  if (!action) {
+    fmt::print("{}", app.help());
+    return EXIT_SUCCESS;
+  }
+  try {
+    return action();
+  } catch (const showme::Error& error) {
+    fmt::print(stderr, "showme: {}\n", error.what());
+    return EXIT_FAILURE;
+  } catch (const std::exception& error) {
+    fmt::print(stderr, "showme: internal error: {}\n", error.what());
+    return 3;
+  }
+}
