@@ -1,7 +1,11 @@
-# showme_core: the plain C++ domain types every component shares, and showme::Error.
+# showme_core: the plain C++ domain types every component shares, their interchange formats
+# (pose stream CSV, scene YAML), and showme::Error.
 configure_file(src/version.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/version.cpp @ONLY)
 showme_add_library(showme_core
   SOURCES
     src/pose.cpp
+    src/pose_stream.cpp
+    src/scene_description.cpp
     ${CMAKE_CURRENT_BINARY_DIR}/version.cpp
-  PUBLIC_DEPENDS Eigen3::Eigen)
+  PUBLIC_DEPENDS Eigen3::Eigen
+  PRIVATE_DEPENDS fmt::fmt yaml-cpp)

@@ -13,23 +13,20 @@
 namespace showme::testing {
 namespace {
 
-constexpr dds_domainid_t kDomain = 120;
-
+// CTest runs tests in parallel, so each test has a domain of its own (130 + its index below):
+// two echo peers on one domain would answer every sample twice.
 class RoundTripTest : public DdsProcessTest {
  protected:
-  void SetUp() override {
-    DdsProcessTest::SetUp();
-    participant_.emplace(kDomain);
-    ASSERT_TRUE(start_peer({"echo", std::to_string(kDomain)}).wait_for_line("ready", kPeerStartTimeout));
-  }
-
   void TearDown() override {
     participant_.reset();
     DdsProcessTest::TearDown();
   }
 
   template <class T>
-  void expect_round_trip(const T& sent) {
+  void expect_round_trip(int test_index, const T& sent) {
+    const auto domain = static_cast<dds_domainid_t>(130 + test_index);
+    participant_.emplace(domain);
+    ASSERT_TRUE(start_peer({"echo", std::to_string(domain)}).wait_for_line("ready", kPeerStartTimeout));
     const std::string name = echo_topic<T>();
     dds::Writer<T> writer(*participant_, name + "/in", dds::QosProfile::kCommand);
     dds::Reader<T> reader(*participant_, name + "/out", dds::QosProfile::kCommand);
@@ -44,23 +41,23 @@ class RoundTripTest : public DdsProcessTest {
   std::optional<dds::Participant> participant_;
 };
 
-TEST_F(RoundTripTest, FramePoses) { expect_round_trip(sample_frame_poses()); }
-TEST_F(RoundTripTest, SceneGraphWithUnityAndOoEdge) { expect_round_trip(sample_scene_graph()); }
+TEST_F(RoundTripTest, FramePoses) { expect_round_trip(0, sample_frame_poses()); }
+TEST_F(RoundTripTest, SceneGraphWithUnityAndOoEdge) { expect_round_trip(1, sample_scene_graph()); }
 TEST_F(RoundTripTest, SceneGraphWithoutOoEdge) {
   auto graph = sample_scene_graph();
   graph.oo.reset();
   graph.topology = Topology::kA;
-  expect_round_trip(graph);
+  expect_round_trip(2, graph);
 }
-TEST_F(RoundTripTest, Segmentation) { expect_round_trip(sample_segmentation()); }
-TEST_F(RoundTripTest, TaskPlan) { expect_round_trip(sample_task_plan()); }
-TEST_F(RoundTripTest, TrajectoryCommand) { expect_round_trip(sample_trajectory_command()); }
-TEST_F(RoundTripTest, TrajectoryResult) { expect_round_trip(sample_trajectory_result()); }
-TEST_F(RoundTripTest, JointState) { expect_round_trip(sample_joint_state()); }
-TEST_F(RoundTripTest, GripperCommand) { expect_round_trip(sample_gripper_command()); }
-TEST_F(RoundTripTest, NodeStatus) { expect_round_trip(sample_node_status()); }
-TEST_F(RoundTripTest, PlanRequest) { expect_round_trip(sample_plan_request()); }
-TEST_F(RoundTripTest, PlanReply) { expect_round_trip(sample_plan_reply()); }
+TEST_F(RoundTripTest, Segmentation) { expect_round_trip(3, sample_segmentation()); }
+TEST_F(RoundTripTest, TaskPlan) { expect_round_trip(4, sample_task_plan()); }
+TEST_F(RoundTripTest, TrajectoryCommand) { expect_round_trip(5, sample_trajectory_command()); }
+TEST_F(RoundTripTest, TrajectoryResult) { expect_round_trip(6, sample_trajectory_result()); }
+TEST_F(RoundTripTest, JointState) { expect_round_trip(7, sample_joint_state()); }
+TEST_F(RoundTripTest, GripperCommand) { expect_round_trip(8, sample_gripper_command()); }
+TEST_F(RoundTripTest, NodeStatus) { expect_round_trip(9, sample_node_status()); }
+TEST_F(RoundTripTest, PlanRequest) { expect_round_trip(10, sample_plan_request()); }
+TEST_F(RoundTripTest, PlanReply) { expect_round_trip(11, sample_plan_reply()); }
 
 }  // namespace
 }  // namespace showme::testing

@@ -1,0 +1,112 @@
+#include "showme/core/scene_description.hpp"
+
+#include <fmt/format.h>
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include "showme/core/error.hpp"
+
+namespace showme {
+namespace {
+
+class SceneParser {
+ public:
+  explicit SceneParser(const std::string& source) : source_(source) {}
+
+  [[noreturn]] void fail(const YAML::Node& node, const std::string& problem) const {
+    throw InvalidInputError(fmt::format("{}:{}: {}", source_, node.Mark().line + 1, problem));
+  }
+
+  std::string name(const YAML::Node& node, const char* what) {
+    if (!node.IsScalar() || node.Scalar().empty()) fail(node, fmt::format("{} name must be a non-empty string", what));
+    std::string value = node.Scalar();
+    if (!names_.insert(value).second) fail(node, fmt::format("name '{}' is used twice", value));
+    return value;
+  }
+
+  std::array<double, 3> size(const YAML::Node& node, const std::string& object) const {
+    if (!node.IsSequence() || node.size() != 3) fail(node, fmt::format("object '{}': size must be [dx, dy, dz]", object));
+    std::array<double, 3> size{};
+    for (std::size_t i = 0; i < 3; ++i) {
+      try {
+        size[i] = node[i].as<double>();
+      } catch (const YAML::Exception&) {
+        fail(node[i], fmt::format("object '{}': size entry '{}' is not a number", object, node[i].Scalar()));
+      }
+      if (!std::isfinite(size[i]) || size[i] <= 0.0) {
+        fail(node[i], fmt::format("object '{}': size entries must be positive metres", object));
+      }
+    }
+    return size;
+  }
+
+ private:
+  const std::string& source_;
+  std::set<std::string> names_;
+};
+
+}  // namespace
+
+std::vector<std::string> SceneDescription::object_names() const {
+  std::vector<std::string> names;
+  for (const auto& object : objects) names.push_back(object.name);
+  return names;
+}
+
+bool SceneDescription::is_hand(const std::string& name) const {
+  return std::find(hands.begin(), hands.end(), name) != hands.end();
+}
+
+bool SceneDescription::is_object(const std::string& name) const {
+  return std::any_of(objects.begin(), objects.end(), [&](const auto& object) { return object.name == name; });
+}
+
+SceneDescription parse_scene_description(const std::string& yaml_text, const std::string& source_name) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(yaml_text);
+  } catch (const YAML::ParserException& error) {
+    throw InvalidInputError(fmt::format("{}:{}: {}", source_name, error.mark.line + 1, error.msg));
+  }
+  SceneParser parser(source_name);
+  if (!root.IsMap()) throw InvalidInputError(fmt::format("{}:1: the scene file must be a mapping with 'hands' and 'objects'", source_name));
+  SceneDescription scene;
+  const YAML::Node hands = root["hands"];
+  if (!hands || !hands.IsSequence() || hands.size() == 0) {
+    throw InvalidInputError(fmt::format("{}:{}: the scene lists no hands ('hands: [name, ...]')", source_name,
+                                        hands ? hands.Mark().line + 1 : 1));
+  }
+  for (const auto& hand : hands) scene.hands.push_back(parser.name(hand, "hand"));
+  const YAML::Node objects = root["objects"];
+  if (objects && !objects.IsSequence()) parser.fail(objects, "'objects' must be a list");
+  if (objects) {
+    for (const auto& entry : objects) {
+      ObjectDescription object;
+      if (entry.IsScalar()) {
+        object.name = parser.name(entry, "object");
+      } else if (entry.IsMap()) {
+        object.name = parser.name(entry["name"], "object");
+        if (entry["size"]) object.size = parser.size(entry["size"], object.name);
+      } else {
+        parser.fail(entry, "an object must be a name or {name: ..., size: [dx, dy, dz]}");
+      }
+      scene.objects.push_back(std::move(object));
+    }
+  }
+  return scene;
+}
+
+SceneDescription read_scene_description(const std::filesystem::path& path) {
+  std::ifstream input(path);
+  if (!input) throw InvalidInputError(fmt::format("{}: cannot open the scene file", path.string()));
+  std::stringstream text;
+  text << input.rdbuf();
+  return parse_scene_description(text.str(), path.string());
+}
+
+}  // namespace showme

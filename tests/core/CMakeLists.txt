@@ -1,0 +1,6 @@
+foreach(_unit pose_stream scene_description)
+  add_executable(test_core_${_unit} test_${_unit}.cpp)
+  target_link_libraries(test_core_${_unit} PRIVATE showme::showme_core GTest::gtest_main)
+  showme_target_defaults(test_core_${_unit})
+  gtest_discover_tests(test_core_${_unit})
+endforeach()
