@@ -11,5 +11,6 @@ namespace showme::cli {
 using Action = std::function<int()>;
 
 void add_dds_check_command(CLI::App& app, Action& action);
+void add_analyze_command(CLI::App& app, Action& action);
 
 }  // namespace showme::cli

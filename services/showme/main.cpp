@@ -18,6 +18,7 @@ int main(int argc, char** argv) {
   app.add_flag("-v,--verbose", verbose, "Log debug messages");
 
   showme::cli::Action action;
+  showme::cli::add_analyze_command(app, action);
   showme::cli::add_dds_check_command(app, action);
 
   try {

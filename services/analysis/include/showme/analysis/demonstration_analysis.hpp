@@ -1,0 +1,33 @@
+// The whole analysis of one demonstration in one call: pose stream and scene in, the SPEC §3
+// signals, the scene graph of every frame, the segmentation and the Behavior Tree out.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "showme/analysis/analysis_parameters.hpp"
+#include "showme/core/pose_stream.hpp"
+#include "showme/core/scene_description.hpp"
+#include "showme/core/scene_graph.hpp"
+#include "showme/core/segmentation.hpp"
+#include "showme/core/task_plan.hpp"
+#include "showme/infotheory/signal_computer.hpp"
+
+namespace showme::analysis {
+
+struct AnalysisResult {
+  SceneDescription scene;
+  AnalysisParameters parameters;
+  std::vector<std::string> ignored_elements;          // in the pose stream, not in the scene
+  std::vector<infotheory::SignalRow> signals;         // signals.csv
+  std::vector<SceneGraph> scene_graphs;               // frames with a graph, by frame then hand
+  Segmentation segmentation;
+  TaskPlan task_plan;
+};
+
+// `source_name` names the pose stream in messages. Throws InvalidInputError for bad input.
+[[nodiscard]] AnalysisResult analyze_demonstration(const PoseStream& poses, const std::string& source_name,
+                                                   const SceneDescription& scene, const AnalysisParameters& parameters);
+
+}  // namespace showme::analysis

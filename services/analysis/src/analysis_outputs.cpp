@@ -1,0 +1,179 @@
+#include "showme/analysis/analysis_outputs.hpp"
+
+#include <fmt/format.h>
+#include <unistd.h>
+
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <system_error>
+
+#include "showme/core/error.hpp"
+#include "showme/core/version.hpp"
+
+namespace showme::analysis {
+
+nlohmann::ordered_json to_json(const Pose& pose) {
+  return {{"position", {pose.position.x(), pose.position.y(), pose.position.z()}},
+          {"orientation", {pose.orientation.x(), pose.orientation.y(), pose.orientation.z(), pose.orientation.w()}}};
+}
+
+namespace {
+
+const char* name_of(Topology topology) {
+  switch (topology) {
+    case Topology::kA: return "A";
+    case Topology::kB: return "B";
+    case Topology::kC: return "C";
+    case Topology::kD: return "D";
+  }
+  return "?";
+}
+
+const char* name_of(NodeKind kind) {
+  switch (kind) {
+    case NodeKind::kHand: return "hand";
+    case NodeKind::kObject: return "object";
+    case NodeKind::kUnity: return "unity";
+  }
+  return "?";
+}
+
+const char* name_of(HoType type) { return type == HoType::kManipulation ? "manipulation" : "contact-only"; }
+
+nlohmann::ordered_json name_of(OoType type) {
+  switch (type) {
+    case OoType::kNone: return nullptr;
+    case OoType::kSignificant: return "significant";
+    case OoType::kTemporary: return "temporary";
+  }
+  return nullptr;
+}
+
+const char* name_of(PrimitiveType type) {
+  switch (type) {
+    case PrimitiveType::kMoveTo: return "move_to";
+    case PrimitiveType::kGrasp: return "grasp";
+    case PrimitiveType::kRelease: return "release";
+    case PrimitiveType::kMovePattern: return "move_pattern";
+    case PrimitiveType::kMoveAway: return "move_away";
+  }
+  return "?";
+}
+
+nlohmann::ordered_json unit_json(const InteractionUnit& unit) {
+  return {{"start_frame", unit.start_frame},
+          {"end_frame", unit.end_frame},
+          {"kind", unit.kind == UnitKind::kHOO ? "HOO" : "HO"},
+          {"object", unit.object},
+          {"unity", unit.unity},
+          {"background", unit.background ? nlohmann::ordered_json(*unit.background) : nlohmann::ordered_json(nullptr)},
+          {"oo", name_of(unit.oo)},
+          {"complexity", unit.complexity}};
+}
+
+// SPEC §2's primitive shapes: move_to carries `target` (and `object` when it places the held
+// object), grasp/release/move_away carry `object`, move_pattern both.
+nlohmann::ordered_json primitive_json(const Primitive& primitive) {
+  nlohmann::ordered_json json{{"type", name_of(primitive.type)}};
+  if (!primitive.object.empty()) json["object"] = primitive.object;
+  if (!primitive.target.empty()) json["target"] = primitive.target;
+  if (primitive.relative_pose) json["relative_pose"] = to_json(*primitive.relative_pose);
+  if (!primitive.pattern.empty()) {
+    auto& pattern = json["pattern"] = nlohmann::ordered_json::array();
+    for (const auto& pose : primitive.pattern) pattern.push_back(to_json(pose));
+  }
+  return json;
+}
+
+void write_file(const std::filesystem::path& path, const std::string& contents) {
+  std::ofstream output(path, std::ios::binary);
+  output << contents;
+  output.flush();
+  if (!output) throw Error(fmt::format("{}: cannot write", path.string()));
+}
+
+}  // namespace
+
+nlohmann::ordered_json to_json(const SceneGraph& graph) {
+  nlohmann::ordered_json nodes = nlohmann::ordered_json::array();
+  for (const auto& node : graph.nodes) {
+    nlohmann::ordered_json json{{"name", node.name}, {"kind", name_of(node.kind)}, {"pose", to_json(node.pose)}};
+    if (node.kind == NodeKind::kUnity) json["members"] = node.members;
+    nodes.push_back(std::move(json));
+  }
+  nlohmann::ordered_json oo = nullptr;
+  if (graph.oo) oo = {{"source", graph.oo->source}, {"target", graph.oo->target}, {"type", name_of(graph.oo->type)}};
+  return {{"frame", graph.frame},
+          {"time_s", graph.time_s},
+          {"hand", graph.hand},
+          {"topology", name_of(graph.topology)},
+          {"nodes", nodes},
+          {"ho", {{"hand", graph.ho.hand}, {"target", graph.ho.target}, {"type", name_of(graph.ho.type)}, {"mi", graph.ho.mi}}},
+          {"oo", oo}};
+}
+
+nlohmann::ordered_json to_json(const Segmentation& segmentation) {
+  nlohmann::ordered_json activities = nlohmann::ordered_json::array();
+  for (const auto& activity : segmentation.activities) {
+    nlohmann::ordered_json units = nlohmann::ordered_json::array();
+    for (const auto& unit : activity.units) units.push_back(unit_json(unit));
+    nlohmann::ordered_json primitives = nlohmann::ordered_json::array();
+    for (const auto& primitive : activity.primitives) primitives.push_back(primitive_json(primitive));
+    activities.push_back({{"start_frame", activity.start_frame},
+                          {"end_frame", activity.end_frame},
+                          {"hand", activity.hand},
+                          {"object", activity.object},
+                          {"units", units},
+                          {"primitives", primitives}});
+  }
+  return {{"fps", segmentation.fps}, {"frames", segmentation.frames}, {"activities", activities}};
+}
+
+std::string signals_csv(const AnalysisResult& result) {
+  std::string text = fmt::format("# showme {} signals (SPEC §3)\n# hands: {}\n# objects: {}\n# parameters: {}\n",
+                                 version(), fmt::join(result.scene.hands, ","),
+                                 fmt::join(result.scene.object_names(), ","), to_json(result.parameters).dump());
+  text += "frame,a,b,d_avg,mi,h_d\n";
+  for (const auto& row : result.signals) {
+    text += fmt::format("{},{},{},{:.17g},{:.17g},{:.17g}\n", row.frame, row.a, row.b, row.average_distance,
+                        row.mutual_information_bits, row.distance_entropy_bits);
+  }
+  return text;
+}
+
+void write_analysis_outputs(const AnalysisResult& result, const std::filesystem::path& directory) {
+  namespace fs = std::filesystem;
+  const fs::path target = fs::absolute(directory);
+  const fs::path staging = target.parent_path() / fmt::format(".{}.partial-{}", target.filename().string(), getpid());
+  std::error_code ignored;
+  fs::remove_all(staging, ignored);
+  try {
+    fs::create_directories(staging);
+    nlohmann::ordered_json segmentation = to_json(result.segmentation);
+    segmentation["showme_version"] = std::string(version());
+    segmentation["parameters"] = to_json(result.parameters);
+    if (!result.ignored_elements.empty()) segmentation["ignored_elements"] = result.ignored_elements;
+    write_file(staging / "segmentation.json", segmentation.dump(2) + "\n");
+    write_file(staging / "task.xml", result.task_plan.behavior_tree_xml);
+    std::string lines;
+    for (const auto& graph : result.scene_graphs) lines += to_json(graph).dump() + "\n";
+    write_file(staging / "scene_graphs.jsonl", lines);
+    write_file(staging / "signals.csv", signals_csv(result));
+    const bool existed = fs::exists(target);
+    if (!existed) {
+      fs::rename(staging, target);
+      return;
+    }
+    if (!fs::is_directory(target)) throw Error(fmt::format("{}: exists and is not a directory", target.string()));
+    for (const auto& entry : fs::directory_iterator(staging)) fs::rename(entry.path(), target / entry.path().filename());
+    fs::remove(staging);
+  } catch (const fs::filesystem_error& error) {
+    fs::remove_all(staging, ignored);
+    throw Error(fmt::format("{}: cannot write the outputs: {}", target.string(), error.code().message()));
+  } catch (...) {
+    fs::remove_all(staging, ignored);
+    throw;
+  }
+}
+
+}  // namespace showme::analysis

@@ -1,0 +1,131 @@
+#include "showme/analysis/analysis_parameters.hpp"
+
+#include <fmt/format.h>
+#include <yaml-cpp/yaml.h>
+
+#include <fstream>
+#include <functional>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "showme/core/error.hpp"
+
+namespace showme::analysis {
+namespace {
+
+using Setter = std::function<void(AnalysisParameters&, const YAML::Node&)>;
+
+template <class Group, class Value>
+Setter member(Group AnalysisParameters::*group, Value Group::*field) {
+  return [group, field](AnalysisParameters& parameters, const YAML::Node& node) { parameters.*group.*field = node.as<Value>(); };
+}
+
+infotheory::Axis axis_of(const std::string& name) {
+  if (name == "x") return infotheory::Axis::kX;
+  if (name == "y") return infotheory::Axis::kY;
+  if (name == "z") return infotheory::Axis::kZ;
+  throw InvalidInputError(fmt::format("axis '{}' is not x, y or z", name));
+}
+
+const std::map<std::string, Setter>& setters() {
+  using P = AnalysisParameters;
+  using I = infotheory::InformationParameters;
+  using S = scene::SceneGraphParameters;
+  using G = segmentation::SegmentationParameters;
+  static const std::map<std::string, Setter> kSetters{
+      {"quantum", member(&P::information, &I::quantum)},
+      {"window_size", member(&P::information, &I::window_size)},
+      {"window_before", member(&P::information, &I::window_before)},
+      {"max_gap", member(&P::information, &I::max_gap)},
+      {"trend_length", member(&P::information, &I::trend_length)},
+      {"axes",
+       [](P& parameters, const YAML::Node& node) {
+         parameters.information.axes.clear();
+         for (const auto& axis : node) parameters.information.axes.push_back(axis_of(axis.as<std::string>()));
+       }},
+      {"epsilon_mi_bits", member(&P::scene_graph, &S::epsilon_mi_bits)},
+      {"hand_object_distance", member(&P::scene_graph, &S::hand_object_distance)},
+      {"object_object_distance", member(&P::scene_graph, &S::object_object_distance)},
+      {"same_direction_degrees", member(&P::scene_graph, &S::same_direction_degrees)},
+      {"minimum_displacement", member(&P::scene_graph, &S::minimum_displacement)},
+      {"frame_rate_hz",
+       [](P& parameters, const YAML::Node& node) {
+         parameters.scene_graph.frame_rate_hz = node.as<double>();
+         parameters.segmentation.frame_rate_hz = parameters.scene_graph.frame_rate_hz;
+       }},
+      {"complexity_tolerance_bits", member(&P::segmentation, &G::complexity_tolerance_bits)},
+      {"pattern_stride", member(&P::segmentation, &G::pattern_stride)},
+      {"strict_elements", [](P& parameters, const YAML::Node& node) { parameters.strict_elements = node.as<bool>(); }},
+  };
+  return kSetters;
+}
+
+}  // namespace
+
+void AnalysisParameters::validate() const {
+  information.validate();
+  scene_graph.validate();
+  segmentation.validate();
+}
+
+AnalysisParameters parse_analysis_parameters(const std::string& yaml_text, const std::string& source_name,
+                                             AnalysisParameters defaults) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(yaml_text);
+  } catch (const YAML::ParserException& error) {
+    throw InvalidInputError(fmt::format("{}:{}: {}", source_name, error.mark.line + 1, error.msg));
+  }
+  if (root.IsNull()) return defaults;
+  if (!root.IsMap()) throw InvalidInputError(fmt::format("{}:1: parameters must be a mapping of name: value", source_name));
+  for (const auto& entry : root) {
+    const auto name = entry.first.as<std::string>();
+    const auto line = entry.first.Mark().line + 1;
+    const auto setter = setters().find(name);
+    if (setter == setters().end()) {
+      throw InvalidInputError(fmt::format("{}:{}: unknown parameter '{}'", source_name, line, name));
+    }
+    try {
+      setter->second(defaults, entry.second);
+      defaults.validate();
+    } catch (const YAML::Exception&) {
+      throw InvalidInputError(fmt::format("{}:{}: parameter '{}' has an unusable value", source_name, line, name));
+    } catch (const InvalidInputError& error) {
+      throw InvalidInputError(fmt::format("{}:{}: {}", source_name, line, error.what()));
+    }
+  }
+  return defaults;
+}
+
+AnalysisParameters read_analysis_parameters(const std::filesystem::path& path) {
+  std::ifstream input(path);
+  if (!input) throw InvalidInputError(fmt::format("{}: cannot open the parameter file", path.string()));
+  std::stringstream text;
+  text << input.rdbuf();
+  return parse_analysis_parameters(text.str(), path.string());
+}
+
+nlohmann::ordered_json to_json(const AnalysisParameters& parameters) {
+  nlohmann::ordered_json axes = nlohmann::ordered_json::array();
+  for (const auto axis : parameters.information.axes) axes.push_back(std::string(1, "xyz"[static_cast<int>(axis)]));
+  return {
+      {"quantum", parameters.information.quantum},
+      {"window_size", parameters.information.window_size},
+      {"window_before", parameters.information.window_before},
+      {"max_gap", parameters.information.max_gap},
+      {"trend_length", parameters.information.trend_length},
+      {"axes", axes},
+      {"epsilon_mi_bits", parameters.scene_graph.epsilon_mi_bits},
+      {"hand_object_distance", parameters.scene_graph.hand_object_distance},
+      {"object_object_distance", parameters.scene_graph.object_object_distance},
+      {"same_direction_degrees", parameters.scene_graph.same_direction_degrees},
+      {"minimum_displacement", parameters.scene_graph.minimum_displacement},
+      {"frame_rate_hz", parameters.scene_graph.frame_rate_hz},
+      {"complexity_tolerance_bits", parameters.segmentation.complexity_tolerance_bits},
+      {"pattern_stride", parameters.segmentation.pattern_stride},
+      {"strict_elements", parameters.strict_elements},
+  };
+}
+
+}  // namespace showme::analysis

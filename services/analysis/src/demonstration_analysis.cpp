@@ -1,0 +1,91 @@
+#include "showme/analysis/demonstration_analysis.hpp"
+
+#include <fmt/format.h>
+#include <spdlog/spdlog.h>
+
+#include <map>
+#include <set>
+
+#include "showme/bt/activity_tree.hpp"
+#include "showme/bt/behavior_tree_xml.hpp"
+#include "showme/core/error.hpp"
+#include "showme/infotheory/gap_filler.hpp"
+#include "showme/scene/interaction_signals.hpp"
+#include "showme/scene/scene_graph_builder.hpp"
+#include "showme/segmentation/task_segmenter.hpp"
+
+namespace showme::analysis {
+namespace {
+
+std::vector<infotheory::NamedTrack> tracks_of(const std::vector<std::string>& names,
+                                              const std::map<std::string, infotheory::Track>& detections,
+                                              int max_gap) {
+  std::vector<infotheory::NamedTrack> tracks;
+  for (const auto& name : names) tracks.push_back({name, infotheory::fill_gaps(detections.at(name), max_gap)});
+  return tracks;
+}
+
+}  // namespace
+
+AnalysisResult analyze_demonstration(const PoseStream& poses, const std::string& source_name,
+                                     const SceneDescription& scene, const AnalysisParameters& parameters) {
+  parameters.validate();
+  AnalysisResult result;
+  result.scene = scene;
+  result.parameters = parameters;
+
+  const auto frames = static_cast<std::size_t>(poses.frame_count());
+  std::map<std::string, infotheory::Track> detections;
+  for (const auto& hand : scene.hands) detections[hand].resize(frames);
+  for (const auto& object : scene.objects) detections[object.name].resize(frames);
+  std::set<std::string> ignored;
+  for (const auto& sample : poses.samples) {
+    const auto track = detections.find(sample.element);
+    if (track == detections.end()) {
+      if (ignored.insert(sample.element).second) {
+        if (parameters.strict_elements) {
+          throw InvalidInputError(fmt::format("{}: element '{}' (frame {}) is not in the scene file", source_name,
+                                              sample.element, sample.frame));
+        }
+        spdlog::warn("{}: element '{}' is not in the scene file; its rows are ignored", source_name, sample.element);
+      }
+      continue;
+    }
+    track->second[static_cast<std::size_t>(sample.frame)] = infotheory::Pose{sample.pose.position, sample.pose.orientation};
+  }
+  result.ignored_elements.assign(ignored.begin(), ignored.end());
+
+  const scene::InteractionSignals signals(tracks_of(scene.hands, detections, parameters.information.max_gap),
+                                          tracks_of(scene.object_names(), detections, parameters.information.max_gap),
+                                          parameters.information);
+  result.signals = signals.rows();
+
+  std::vector<segmentation::HandGraphs> hands;
+  for (std::size_t hand = 0; hand < scene.hands.size(); ++hand) {
+    hands.push_back({scene.hands[hand], scene::build_scene_graphs(signals, hand, parameters.scene_graph)});
+  }
+  for (std::size_t frame = 0; frame < frames; ++frame) {
+    for (const auto& hand : hands) {
+      if (hand.graphs[frame]) result.scene_graphs.push_back(*hand.graphs[frame]);
+    }
+  }
+  result.segmentation = segmentation::segment_demonstration(
+      hands,
+      [&signals](const std::string& element, std::uint64_t frame) {
+        return signals.pose_of(element, static_cast<infotheory::Frame>(frame));
+      },
+      parameters.segmentation);
+  result.segmentation.frames = frames;
+
+  if (result.segmentation.activities.empty()) {
+    throw InvalidInputError(fmt::format("{}: no hand manipulates any object of the scene in {} frames: nothing to program",
+                                        source_name, frames));
+  }
+  for (const auto& activity : result.segmentation.activities) {
+    result.task_plan.activities.push_back({activity.hand, activity.object, activity.primitives});
+  }
+  result.task_plan.behavior_tree_xml = bt::to_xml(bt::build_behavior_tree(result.task_plan.activities));
+  return result;
+}
+
+}  // namespace showme::analysis

@@ -1,0 +1,18 @@
+// The thresholds of the SPEC §4 interaction decisions, with the SPEC's defaults.
+#pragma once
+
+namespace showme::scene {
+
+struct SceneGraphParameters {
+  double epsilon_mi_bits{0.05};           // MI above this: the two elements share information
+  double hand_object_distance{0.15};      // d_ho, metres
+  double object_object_distance{0.20};    // d_oo, metres
+  double same_direction_degrees{30.0};    // dynamic OO: displacements within this angle
+  double minimum_displacement{0.01};      // "moving": displacement longer than this (= q)
+  double frame_rate_hz{30.0};             // sample rate of the pose stream (SPEC §3)
+
+  // Throws showme::InvalidInputError naming the first unusable parameter.
+  void validate() const;
+};
+
+}  // namespace showme::scene

@@ -1,0 +1,57 @@
+// `showme analyze`: a pose stream and its scene file in, the outputs of SPEC §2 out.
+#include <fmt/format.h>
+#include <spdlog/spdlog.h>
+
+#include <chrono>
+#include <cstdlib>
+#include <filesystem>
+#include <memory>
+#include <string>
+
+#include "commands.hpp"
+#include "showme/analysis/analysis_outputs.hpp"
+#include "showme/analysis/demonstration_analysis.hpp"
+
+namespace showme::cli {
+namespace {
+
+struct AnalyzeOptions {
+  std::string poses;
+  std::string scene;
+  std::string out;
+  std::string config;
+  bool strict{false};
+};
+
+int run_analyze(const AnalyzeOptions& options) {
+  const auto start = std::chrono::steady_clock::now();
+  auto parameters = options.config.empty() ? analysis::AnalysisParameters{} : analysis::read_analysis_parameters(options.config);
+  parameters.strict_elements = parameters.strict_elements || options.strict;
+  const auto scene = read_scene_description(options.scene);
+  const auto poses = read_pose_stream(std::filesystem::path(options.poses));
+  spdlog::info("{}: {} rows, {} frames; {} hands, {} objects", options.poses, poses.samples.size(), poses.frame_count(),
+               scene.hands.size(), scene.objects.size());
+  const auto result = analysis::analyze_demonstration(poses, options.poses, scene, parameters);
+  analysis::write_analysis_outputs(result, options.out);
+  const auto elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  fmt::print("{} activities, {} scene graphs; outputs in {} ({:.2f} s)\n", result.segmentation.activities.size(),
+             result.scene_graphs.size(), options.out, elapsed);
+  return EXIT_SUCCESS;
+}
+
+}  // namespace
+
+void add_analyze_command(CLI::App& app, Action& action) {
+  auto options = std::make_shared<AnalyzeOptions>();
+  CLI::App* command = app.add_subcommand("analyze", "Segment a demonstration and write its Behavior Tree (SPEC §2)");
+  command->add_option("--poses", options->poses, "Pose stream CSV (frame,time_s,element,x,y,z,qx,qy,qz,qw)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  command->add_option("--scene", options->scene, "Scene YAML (hands, objects)")->required()->check(CLI::ExistingFile);
+  command->add_option("--out", options->out, "Output directory")->required();
+  command->add_option("--config", options->config, "YAML file overriding analysis parameters")->check(CLI::ExistingFile);
+  command->add_flag("--strict", options->strict, "Treat pose-stream elements missing from the scene as an error");
+  command->callback([&action, options] { action = [options] { return run_analyze(*options); }; });
+}
+
+}  // namespace showme::cli
