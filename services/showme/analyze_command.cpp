@@ -1,5 +1,6 @@
 // `showme analyze`: a pose stream and its scene file in, the outputs of SPEC §2 out.
 #include <fmt/format.h>
+#include <unistd.h>
 #include <spdlog/spdlog.h>
 
 #include <chrono>
@@ -29,9 +30,24 @@ int run_analyze(const AnalyzeOptions& options) {
   parameters.strict_elements = parameters.strict_elements || options.strict;
   const auto scene = read_scene_description(options.scene);
   const auto poses = read_pose_stream(std::filesystem::path(options.poses));
-  spdlog::info("{}: {} rows, {} frames; {} hands, {} objects", options.poses, poses.samples.size(), poses.frame_count(),
+  spdlog::debug("{}: {} rows, {} frames; {} hands, {} objects", options.poses, poses.samples.size(), poses.frame_count(),
                scene.hands.size(), scene.objects.size());
-  const auto result = analysis::analyze_demonstration(poses, options.poses, scene, parameters);
+  // A progress line only where a person watches a long run: never into a log or a test's pipe.
+  constexpr std::int64_t kLongDemonstrationFrames = 9000;
+  const bool show_progress = isatty(STDERR_FILENO) != 0 && poses.frame_count() >= kLongDemonstrationFrames;
+  const auto clear_progress = [show_progress] {
+    if (show_progress) fmt::print(stderr, "\r{:60}\r", "");
+  };
+  analysis::AnalysisResult result;
+  try {
+    result = analysis::analyze_demonstration(poses, options.poses, scene, parameters, [&](std::string_view stage) {
+      if (show_progress) fmt::print(stderr, "\ranalyzing {} frames: {:<16}", poses.frame_count(), stage);
+    });
+  } catch (...) {
+    clear_progress();
+    throw;
+  }
+  clear_progress();
   analysis::write_analysis_outputs(result, options.out);
   const auto elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   fmt::print("{} activities, {} scene graphs; outputs in {} ({:.2f} s)\n", result.segmentation.activities.size(),

@@ -1,6 +1,7 @@
 // The `showme` command: every library of the project in one process, no service needed.
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
+#include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
 
 #include <cstdlib>
@@ -17,8 +18,12 @@ int main(int argc, char** argv) {
   bool verbose = false;
   app.add_flag("-v,--verbose", verbose, "Log debug messages");
 
+  // One line per problem: CLI11's own failure message adds a "Run with --help" line.
+  app.failure_message([](const CLI::App*, const CLI::Error& error) { return fmt::format("showme: {}\n", error.what()); });
+
   showme::cli::Action action;
   showme::cli::add_analyze_command(app, action);
+  showme::cli::add_bench_command(app, action);
   showme::cli::add_dds_check_command(app, action);
 
   try {
@@ -26,6 +31,8 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& error) {
     return app.exit(error);
   }
+  // Logs go to stderr, so that stdout carries only what a command prints as its result.
+  spdlog::set_default_logger(spdlog::stderr_color_mt("showme"));
   spdlog::set_level(verbose ? spdlog::level::debug : spdlog::level::info);
   if (!action) {
     fmt::print("{}", app.help());

@@ -43,7 +43,7 @@ TEST(PoseStream, WriteThenReadGivesTheSameNumbers) {
 }
 
 TEST(PoseStream, BadInputNamesFileLineAndProblem) {
-  EXPECT_EQ(error_of(""), "poses.csv:0: empty pose stream (no header line)");
+  EXPECT_EQ(error_of(""), "poses.csv: empty pose stream (no header line)");
   EXPECT_EQ(error_of(kHeader), "poses.csv:1: pose stream has no rows");
   EXPECT_EQ(error_of("frame,time_s,element,x,y,z,qx,qy,qz\n"), "poses.csv:1: header: missing column 'qw'");
   EXPECT_EQ(error_of(std::string(kHeader) + "0,0,hand,0.1,0.2,0.3,0,0,1\n"),

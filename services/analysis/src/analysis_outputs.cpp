@@ -3,6 +3,8 @@
 #include <fmt/format.h>
 #include <unistd.h>
 
+#include <algorithm>
+#include <array>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <system_error>
@@ -85,6 +87,16 @@ nlohmann::ordered_json primitive_json(const Primitive& primitive) {
   return json;
 }
 
+constexpr std::array<std::string_view, 4> kOutputFiles{"segmentation.json", "task.xml", "scene_graphs.jsonl", "signals.csv"};
+
+bool holds_only_outputs(const std::filesystem::path& directory) {
+  for (const auto& entry : std::filesystem::directory_iterator(directory)) {
+    const auto name = entry.path().filename().string();
+    if (std::find(kOutputFiles.begin(), kOutputFiles.end(), name) == kOutputFiles.end()) return false;
+  }
+  return true;
+}
+
 void write_file(const std::filesystem::path& path, const std::string& contents) {
   std::ofstream output(path, std::ios::binary);
   output << contents;
@@ -159,14 +171,27 @@ void write_analysis_outputs(const AnalysisResult& result, const std::filesystem:
     for (const auto& graph : result.scene_graphs) lines += to_json(graph).dump() + "\n";
     write_file(staging / "scene_graphs.jsonl", lines);
     write_file(staging / "signals.csv", signals_csv(result));
-    const bool existed = fs::exists(target);
-    if (!existed) {
-      fs::rename(staging, target);
+    if (fs::exists(target) && !fs::is_directory(target)) {
+      throw Error(fmt::format("{}: exists and is not a directory", target.string()));
+    }
+    // Earlier outputs step aside whole and come back if the new ones cannot take their place: a
+    // reader sees the old set or the new one, never a mix. A directory that also holds files of
+    // the user's keeps them: then each output is renamed in on its own.
+    const bool replacing = fs::exists(target);
+    if (replacing && !holds_only_outputs(target)) {
+      for (const auto& entry : fs::directory_iterator(staging)) fs::rename(entry.path(), target / entry.path().filename());
+      fs::remove(staging);
       return;
     }
-    if (!fs::is_directory(target)) throw Error(fmt::format("{}: exists and is not a directory", target.string()));
-    for (const auto& entry : fs::directory_iterator(staging)) fs::rename(entry.path(), target / entry.path().filename());
-    fs::remove(staging);
+    const fs::path previous = target.parent_path() / fmt::format(".{}.previous-{}", target.filename().string(), getpid());
+    if (replacing) fs::rename(target, previous);
+    try {
+      fs::rename(staging, target);
+    } catch (...) {
+      if (replacing) fs::rename(previous, target);
+      throw;
+    }
+    if (replacing) fs::remove_all(previous, ignored);
   } catch (const fs::filesystem_error& error) {
     fs::remove_all(staging, ignored);
     throw Error(fmt::format("{}: cannot write the outputs: {}", target.string(), error.code().message()));

@@ -28,7 +28,11 @@ std::vector<infotheory::NamedTrack> tracks_of(const std::vector<std::string>& na
 }  // namespace
 
 AnalysisResult analyze_demonstration(const PoseStream& poses, const std::string& source_name,
-                                     const SceneDescription& scene, const AnalysisParameters& parameters) {
+                                     const SceneDescription& scene, const AnalysisParameters& parameters,
+                                     const ProgressCallback& progress) {
+  const auto report = [&progress](std::string_view stage) {
+    if (progress) progress(stage);
+  };
   parameters.validate();
   AnalysisResult result;
   result.scene = scene;
@@ -44,8 +48,8 @@ AnalysisResult analyze_demonstration(const PoseStream& poses, const std::string&
     if (track == detections.end()) {
       if (ignored.insert(sample.element).second) {
         if (parameters.strict_elements) {
-          throw InvalidInputError(fmt::format("{}: element '{}' (frame {}) is not in the scene file", source_name,
-                                              sample.element, sample.frame));
+          throw InvalidInputError(fmt::format("{}:{}: element '{}' (frame {}) is not in the scene file", source_name,
+                                              sample.source_line, sample.element, sample.frame));
         }
         spdlog::warn("{}: element '{}' is not in the scene file; its rows are ignored", source_name, sample.element);
       }
@@ -55,11 +59,13 @@ AnalysisResult analyze_demonstration(const PoseStream& poses, const std::string&
   }
   result.ignored_elements.assign(ignored.begin(), ignored.end());
 
+  report("measures");
   const scene::InteractionSignals signals(tracks_of(scene.hands, detections, parameters.information.max_gap),
                                           tracks_of(scene.object_names(), detections, parameters.information.max_gap),
                                           parameters.information);
   result.signals = signals.rows();
 
+  report("scene graphs");
   std::vector<segmentation::HandGraphs> hands;
   for (std::size_t hand = 0; hand < scene.hands.size(); ++hand) {
     hands.push_back({scene.hands[hand], scene::build_scene_graphs(signals, hand, parameters.scene_graph)});
@@ -69,6 +75,7 @@ AnalysisResult analyze_demonstration(const PoseStream& poses, const std::string&
       if (hand.graphs[frame]) result.scene_graphs.push_back(*hand.graphs[frame]);
     }
   }
+  report("segmentation");
   result.segmentation = segmentation::segment_demonstration(
       hands,
       [&signals](const std::string& element, std::uint64_t frame) {
@@ -81,6 +88,7 @@ AnalysisResult analyze_demonstration(const PoseStream& poses, const std::string&
     throw InvalidInputError(fmt::format("{}: no hand manipulates any object of the scene in {} frames: nothing to program",
                                         source_name, frames));
   }
+  report("behavior tree");
   for (const auto& activity : result.segmentation.activities) {
     result.task_plan.activities.push_back({activity.hand, activity.object, activity.primitives});
   }

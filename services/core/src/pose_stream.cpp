@@ -98,6 +98,7 @@ PoseStream read_pose_stream(std::istream& input, const std::string& source_name)
       reader.fail(fmt::format("{} fields, expected {} (frame,time_s,element,x,y,z,qx,qy,qz,qw)", fields.size(), kColumns.size()));
     }
     PoseSample sample;
+    sample.source_line = line_number;
     sample.frame = reader.integer(fields[0], "frame");
     if (sample.frame < 0) reader.fail(fmt::format("frame {} is negative", sample.frame));
     sample.time_s = reader.number(fields[1], "time_s");
@@ -123,7 +124,7 @@ PoseStream read_pose_stream(std::istream& input, const std::string& source_name)
     stream.samples.push_back(std::move(sample));
   }
   if (input.bad()) throw InvalidInputError(fmt::format("{}: read error", source_name));
-  if (!header_seen) throw InvalidInputError(fmt::format("{}:{}: empty pose stream (no header line)", source_name, line_number));
+  if (!header_seen) throw InvalidInputError(fmt::format("{}: empty pose stream (no header line)", source_name));
   if (stream.samples.empty()) throw InvalidInputError(fmt::format("{}:{}: pose stream has no rows", source_name, line_number));
   return stream;
 }

@@ -120,6 +120,9 @@ class SceneGraphBuilder {
       }
       next.unity.push_back(candidate.object);
     }
+    // Scene order after the held object, so the unity's name does not depend on the order in
+    // which its members joined.
+    std::sort(next.unity.begin() + 1, next.unity.end());
   }
 
   // Distance of a background candidate to the held object or unity: its nearest member.

@@ -16,8 +16,8 @@ namespace showme::analysis {
 [[nodiscard]] nlohmann::ordered_json to_json(const Segmentation& segmentation);
 [[nodiscard]] std::string signals_csv(const AnalysisResult& result);
 
-// Writes every output into a temporary directory beside `directory`, then moves each file into
-// `directory` (created when missing) with an atomic rename. On failure nothing of it is left.
+// Writes every output into a staging directory beside `directory`, then renames it into place
+// (an existing `directory` is replaced whole). On failure `directory` is left as it was.
 void write_analysis_outputs(const AnalysisResult& result, const std::filesystem::path& directory);
 
 }  // namespace showme::analysis

@@ -2,8 +2,10 @@
 // signals, the scene graph of every frame, the segmentation and the Behavior Tree out.
 #pragma once
 
+#include <functional>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "showme/analysis/analysis_parameters.hpp"
@@ -26,8 +28,13 @@ struct AnalysisResult {
   TaskPlan task_plan;
 };
 
+// Called as each stage of the analysis starts ("measures", "scene graphs", "segmentation",
+// "behavior tree"), for a progress line on long demonstrations.
+using ProgressCallback = std::function<void(std::string_view stage)>;
+
 // `source_name` names the pose stream in messages. Throws InvalidInputError for bad input.
 [[nodiscard]] AnalysisResult analyze_demonstration(const PoseStream& poses, const std::string& source_name,
-                                                   const SceneDescription& scene, const AnalysisParameters& parameters);
+                                                   const SceneDescription& scene, const AnalysisParameters& parameters,
+                                                   const ProgressCallback& progress = {});
 
 }  // namespace showme::analysis

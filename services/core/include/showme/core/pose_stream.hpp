@@ -18,7 +18,12 @@ struct PoseSample {
   double time_s{0.0};
   std::string element;
   Pose pose;
-  friend bool operator==(const PoseSample&, const PoseSample&) = default;
+  std::size_t source_line{0};  // line of the file it was read from (0: not read from a file)
+
+  // Equal samples hold the same data, wherever they were read from.
+  friend bool operator==(const PoseSample& a, const PoseSample& b) {
+    return a.frame == b.frame && a.time_s == b.time_s && a.element == b.element && a.pose == b.pose;
+  }
 };
 
 // Samples in file order: frames never decrease, an element appears at most once per frame.

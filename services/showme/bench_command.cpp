@@ -1,0 +1,583 @@
+// `showme bench analysis`: frames per second of the SPEC §3 signals of every pair, computed
+// incrementally (SignalComputer fed frame by frame, as the live analysis does) and recomputed
+// from scratch (compute_signals_direct), timed in the same run on the same synthetic
+// demonstration, so that the ratio means something on whatever machine runs it.
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdint>
+#include <cstdlib>
+#include <fstream>
+#include <limits>
+#include <memory>
+#include <numbers>
+#include <optional>
+#include <random>
+#include <span>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "commands.hpp"
+#include "showme/core/error.hpp"
+#include "showme/infotheory/gap_filler.hpp"
+#include "showme/infotheory/information_parameters.hpp"
+#include "showme/infotheory/signal_computer.hpp"
+#include "showme/infotheory/track.hpp"
+
+namespace showme::cli {
+namespace {
+
+namespace it = showme::infotheory;
+
+constexpr double kFrameRate = 30.0;
+constexpr double kTolerance = 1e-9;
+// The acceptance goals for 1 hand and 10 objects.
+constexpr double kGoalFramesPerSecond = 20'000.0;
+constexpr double kGoalRatio = 20.0;
+
+// Benchmark-only failure: the two computations disagree, so no figure of this run is worth
+// anything.
+class BenchmarkMismatchError : public Error {
+ public:
+  using Error::Error;
+};
+
+struct BenchAnalysisOptions {
+  int frames{9000};  // 5 min at 30 Hz
+  int objects{10};
+  int hands{1};
+  std::uint64_t seed{1};
+  int repeat{3};
+  // 0: the whole stream. The direct recomputation costs the same per frame anywhere in the
+  // stream, so a prefix still measures its rate, for streams where the whole would take long.
+  int direct_frames{0};
+  std::string json;
+};
+
+// ---------------------------------------------------------------------------------------------
+// Synthetic demonstration: hands that reach for objects, carry them across a 1 m x 1 m table
+// and wander in between; detections carry noise and drop out now and then.
+
+constexpr double kTableSize = 1.0;       // m, x and y in [0, kTableSize]
+constexpr double kTableHeight = 0.03;    // m, object centres at rest
+constexpr double kHandAboveObject = 0.04;
+constexpr double kCarryLift = 0.08;      // m, peak height gained while carrying
+constexpr double kHandSpeed = 0.35;      // m/s, mean speed of a reach or carry
+constexpr double kMinObjectSpacing = 0.08;
+constexpr double kObjectNoise = 0.001;   // m, detector noise (one sigma, per axis)
+constexpr double kHandNoise = 0.003;
+constexpr double kShortGapRate = 0.003;  // per element and frame: a 1-6 frame dropout starts
+constexpr int kShortGapMax = 6;          // at most max_gap, so gap filling closes it
+constexpr double kLongGapRate = 0.0002;  // occlusions long enough to make the element absent
+constexpr int kLongGapMin = 15;
+constexpr int kLongGapMax = 40;
+
+struct Motion {
+  Eigen::Vector3d from{Eigen::Vector3d::Zero()};
+  Eigen::Vector3d to{Eigen::Vector3d::Zero()};
+  int start = 0;
+  int duration = 1;
+  double lift = 0.0;
+
+  [[nodiscard]] Eigen::Vector3d at(int frame) const {
+    const double t = std::clamp(static_cast<double>(frame - start) / duration, 0.0, 1.0);
+    // Minimum-jerk profile: how people move a hand between two points.
+    const double s = t * t * t * (10.0 - 15.0 * t + 6.0 * t * t);
+    Eigen::Vector3d position = from + (to - from) * s;
+    position.z() += lift * std::sin(std::numbers::pi * t);
+    return position;
+  }
+};
+
+enum class HandPhase : std::uint8_t { kIdle, kReach, kGrasp, kCarry, kRelease };
+
+struct HandState {
+  HandPhase phase = HandPhase::kIdle;
+  Eigen::Vector3d position{Eigen::Vector3d::Zero()};
+  Eigen::Vector3d drift{Eigen::Vector3d::Zero()};
+  Motion motion;
+  int phase_end = 0;
+  std::optional<std::size_t> object;
+  Eigen::Vector3d grip_offset{Eigen::Vector3d::Zero()};  // object minus hand while held
+};
+
+struct SyntheticDemonstration {
+  std::vector<it::NamedTrack> hands;    // gap filled
+  std::vector<it::NamedTrack> objects;  // gap filled
+  std::size_t detections_missing = 0;   // before gap filling
+  std::size_t frames_absent = 0;        // after gap filling
+};
+
+class DemonstrationGenerator {
+ public:
+  DemonstrationGenerator(int hands, int objects, std::uint64_t seed)
+      : random_(seed),
+        hands_(static_cast<std::size_t>(hands)),
+        objects_(static_cast<std::size_t>(objects), Eigen::Vector3d::Zero()),
+        claimed_(objects_.size(), false) {
+    for (std::size_t o = 0; o < objects_.size(); ++o) {
+      objects_[o] = free_place(o);
+    }
+    for (std::size_t h = 0; h < hands_.size(); ++h) {
+      hands_[h].position = {kTableSize * static_cast<double>(h + 1) / static_cast<double>(hands_.size() + 1), 0.05, 0.15};
+      hands_[h].phase_end = uniform_int(0, 30);
+    }
+  }
+
+  [[nodiscard]] SyntheticDemonstration generate(int frames, const it::InformationParameters& parameters) {
+    std::vector<it::Track> hand_detections(hands_.size(), it::Track(static_cast<std::size_t>(frames)));
+    std::vector<it::Track> object_detections(objects_.size(), it::Track(static_cast<std::size_t>(frames)));
+    std::vector<int> hand_gap(hands_.size(), 0);
+    std::vector<int> object_gap(objects_.size(), 0);
+    SyntheticDemonstration demonstration;
+    for (int frame = 0; frame < frames; ++frame) {
+      step(frame);
+      const auto index = static_cast<std::size_t>(frame);
+      for (std::size_t h = 0; h < hands_.size(); ++h) {
+        if (detected(hand_gap[h])) {
+          hand_detections[h][index] = detection(hands_[h].position, kHandNoise);
+        }
+      }
+      for (std::size_t o = 0; o < objects_.size(); ++o) {
+        if (detected(object_gap[o])) {
+          object_detections[o][index] = detection(objects_[o], kObjectNoise);
+        }
+      }
+    }
+    const auto fill = [&demonstration, &parameters](std::vector<it::Track>& detections, const char* prefix) {
+      std::vector<it::NamedTrack> tracks;
+      for (std::size_t i = 0; i < detections.size(); ++i) {
+        for (const auto& pose : detections[i]) {
+          demonstration.detections_missing += pose ? 0 : 1;
+        }
+        it::NamedTrack track{fmt::format("{}{}", prefix, i + 1), it::fill_gaps(detections[i], parameters.max_gap)};
+        for (const auto& pose : track.track) {
+          demonstration.frames_absent += pose ? 0 : 1;
+        }
+        tracks.push_back(std::move(track));
+      }
+      return tracks;
+    };
+    demonstration.hands = fill(hand_detections, "hand");
+    demonstration.objects = fill(object_detections, "object");
+    return demonstration;
+  }
+
+ private:
+  void step(int frame) {
+    for (HandState& hand : hands_) {
+      if (frame >= hand.phase_end) {
+        advance_phase(hand, frame);
+      }
+      switch (hand.phase) {
+        case HandPhase::kReach:
+        case HandPhase::kCarry:
+          hand.position = hand.motion.at(frame);
+          break;
+        case HandPhase::kIdle:
+          wander(hand);
+          break;
+        case HandPhase::kGrasp:
+        case HandPhase::kRelease:
+          break;
+      }
+      if (hand.object && (hand.phase == HandPhase::kGrasp || hand.phase == HandPhase::kCarry)) {
+        objects_[*hand.object] = hand.position + hand.grip_offset;
+      }
+    }
+  }
+
+  void advance_phase(HandState& hand, int frame) {
+    switch (hand.phase) {
+      case HandPhase::kIdle: {
+        const auto object = pick_free_object();
+        if (!object) {
+          hand.phase_end = frame + uniform_int(15, 60);
+          return;
+        }
+        claimed_[*object] = true;
+        hand.object = object;
+        hand.phase = HandPhase::kReach;
+        start_motion(hand, frame, objects_[*object] + Eigen::Vector3d(0.0, 0.0, kHandAboveObject), 0.0);
+        return;
+      }
+      case HandPhase::kReach:
+        hand.phase = HandPhase::kGrasp;
+        hand.grip_offset = objects_[*hand.object] - hand.position;
+        hand.phase_end = frame + uniform_int(8, 15);
+        return;
+      case HandPhase::kGrasp: {
+        hand.phase = HandPhase::kCarry;
+        const Eigen::Vector3d target = free_place(*hand.object);
+        start_motion(hand, frame, target - hand.grip_offset, kCarryLift);
+        return;
+      }
+      case HandPhase::kCarry:
+        hand.phase = HandPhase::kRelease;
+        hand.phase_end = frame + uniform_int(8, 15);
+        return;
+      case HandPhase::kRelease:
+        claimed_[*hand.object] = false;
+        hand.object.reset();
+        hand.phase = HandPhase::kIdle;
+        hand.drift.setZero();
+        hand.phase_end = frame + uniform_int(15, 90);
+        return;
+    }
+  }
+
+  void start_motion(HandState& hand, int frame, const Eigen::Vector3d& to, double lift) {
+    const double distance = (to - hand.position).norm();
+    const int duration = std::max(15, static_cast<int>(std::lround(distance / kHandSpeed * kFrameRate)));
+    hand.motion = Motion{hand.position, to, frame, duration, lift};
+    hand.phase_end = frame + duration;
+  }
+
+  // A damped random walk, clamped to the table: a hand hovering while the person thinks.
+  void wander(HandState& hand) {
+    std::normal_distribution<double> push(0.0, 0.0015);
+    for (Eigen::Index axis = 0; axis < 3; ++axis) {
+      hand.drift[axis] = 0.9 * hand.drift[axis] + push(random_);
+    }
+    hand.position += hand.drift;
+    hand.position.x() = std::clamp(hand.position.x(), 0.0, kTableSize);
+    hand.position.y() = std::clamp(hand.position.y(), 0.0, kTableSize);
+    hand.position.z() = std::clamp(hand.position.z(), kTableHeight + kHandAboveObject, 0.3);
+  }
+
+  [[nodiscard]] std::optional<std::size_t> pick_free_object() {
+    std::vector<std::size_t> free;
+    for (std::size_t o = 0; o < objects_.size(); ++o) {
+      if (!claimed_[o]) {
+        free.push_back(o);
+      }
+    }
+    if (free.empty()) {
+      return std::nullopt;
+    }
+    return free[static_cast<std::size_t>(uniform_int(0, static_cast<int>(free.size()) - 1))];
+  }
+
+  // A resting place away from the other objects (the mover itself excluded); gives up on
+  // spacing after a while rather than loop forever on a crowded table.
+  [[nodiscard]] Eigen::Vector3d free_place(std::size_t mover) {
+    std::uniform_real_distribution<double> coordinate(0.05, kTableSize - 0.05);
+    Eigen::Vector3d place;
+    for (int attempt = 0; attempt < 100; ++attempt) {
+      place = {coordinate(random_), coordinate(random_), kTableHeight};
+      bool spaced = true;
+      for (std::size_t o = 0; o < objects_.size() && spaced; ++o) {
+        const bool placed = objects_[o].z() > 0.0;
+        spaced = o == mover || !placed || (objects_[o] - place).head<2>().norm() >= kMinObjectSpacing;
+      }
+      if (spaced) {
+        break;
+      }
+    }
+    return place;
+  }
+
+  // Counts down a running dropout, or starts a new one; true when this frame is detected.
+  [[nodiscard]] bool detected(int& gap_left) {
+    if (gap_left > 0) {
+      --gap_left;
+      return false;
+    }
+    std::uniform_real_distribution<double> chance(0.0, 1.0);
+    const double draw = chance(random_);
+    if (draw < kLongGapRate) {
+      gap_left = uniform_int(kLongGapMin, kLongGapMax) - 1;
+      return false;
+    }
+    if (draw < kLongGapRate + kShortGapRate) {
+      gap_left = uniform_int(1, kShortGapMax) - 1;
+      return false;
+    }
+    return true;
+  }
+
+  [[nodiscard]] it::Pose detection(const Eigen::Vector3d& position, double noise) {
+    std::normal_distribution<double> error(0.0, noise);
+    it::Pose pose;
+    pose.position = position + Eigen::Vector3d(error(random_), error(random_), error(random_));
+    return pose;
+  }
+
+  [[nodiscard]] int uniform_int(int low, int high) { return std::uniform_int_distribution<int>(low, high)(random_); }
+
+  std::mt19937_64 random_;
+  std::vector<HandState> hands_;
+  std::vector<Eigen::Vector3d> objects_;  // true positions; z == 0 until placed
+  std::vector<bool> claimed_;
+};
+
+// ---------------------------------------------------------------------------------------------
+// The two computations under test.
+
+// Positions of every element per frame, laid out as SignalComputer::push wants them, so that the
+// timed loop does nothing but push and collect.
+struct FramePositions {
+  std::size_t hands = 0;
+  std::size_t objects = 0;
+  std::size_t frames = 0;
+  std::vector<std::optional<Eigen::Vector3d>> positions;  // frames x (hands + objects)
+
+  [[nodiscard]] std::span<const std::optional<Eigen::Vector3d>> hands_at(std::size_t frame) const {
+    return {positions.data() + frame * (hands + objects), hands};
+  }
+  [[nodiscard]] std::span<const std::optional<Eigen::Vector3d>> objects_at(std::size_t frame) const {
+    return {positions.data() + frame * (hands + objects) + hands, objects};
+  }
+};
+
+[[nodiscard]] FramePositions frame_positions(const SyntheticDemonstration& demonstration, std::size_t frames) {
+  FramePositions result{demonstration.hands.size(), demonstration.objects.size(), frames, {}};
+  result.positions.reserve(frames * (result.hands + result.objects));
+  for (std::size_t frame = 0; frame < frames; ++frame) {
+    for (const auto* tracks : {&demonstration.hands, &demonstration.objects}) {
+      for (const it::NamedTrack& track : *tracks) {
+        const auto& pose = track.track[frame];
+        result.positions.push_back(pose ? std::optional<Eigen::Vector3d>(pose->position) : std::nullopt);
+      }
+    }
+  }
+  return result;
+}
+
+[[nodiscard]] std::vector<std::string> names_of(const std::vector<it::NamedTrack>& tracks) {
+  std::vector<std::string> names;
+  for (const it::NamedTrack& track : tracks) {
+    names.push_back(track.name);
+  }
+  return names;
+}
+
+// Fills rows, whose capacity is kept from the last run: first-touch page faults of a fresh
+// 50 MB buffer are the benchmark's cost, not the computation's.
+void run_incremental(const SyntheticDemonstration& demonstration, const FramePositions& positions,
+                     const it::InformationParameters& parameters, std::vector<it::SignalRow>& rows) {
+  it::SignalComputer computer(names_of(demonstration.hands), names_of(demonstration.objects), parameters);
+  rows.clear();
+  rows.reserve(positions.frames * computer.pairs().size());
+  const auto collect = [&rows, &computer] {
+    for (it::SignalRow& row : computer.take_ready()) {
+      rows.push_back(std::move(row));
+    }
+  };
+  for (std::size_t frame = 0; frame < positions.frames; ++frame) {
+    computer.push(positions.hands_at(frame), positions.objects_at(frame));
+    collect();
+  }
+  computer.finish();
+  collect();
+}
+
+[[nodiscard]] std::vector<it::NamedTrack> prefix_of(const std::vector<it::NamedTrack>& tracks, std::size_t frames) {
+  std::vector<it::NamedTrack> prefix;
+  for (const it::NamedTrack& track : tracks) {
+    const auto end = track.track.begin() + static_cast<std::ptrdiff_t>(std::min(frames, track.track.size()));
+    prefix.push_back(it::NamedTrack{track.name, it::Track(track.track.begin(), end)});
+  }
+  return prefix;
+}
+
+// Largest absolute difference of the measures; throws unless the rows are the same rows and
+// every measure agrees within kTolerance.
+double check_same_rows(const std::vector<it::SignalRow>& incremental, const std::vector<it::SignalRow>& direct) {
+  if (incremental.size() != direct.size()) {
+    throw BenchmarkMismatchError(fmt::format("bench analysis: incremental computation gave {} rows, direct {}",
+                                             incremental.size(), direct.size()));
+  }
+  double largest = 0.0;
+  for (std::size_t i = 0; i < direct.size(); ++i) {
+    const it::SignalRow& x = incremental[i];
+    const it::SignalRow& y = direct[i];
+    if (x.frame != y.frame || x.a != y.a || x.b != y.b) {
+      throw BenchmarkMismatchError(fmt::format("bench analysis: row {} is frame {} {}-{} incrementally but frame {} {}-{} directly",
+                                               i, x.frame, x.a, x.b, y.frame, y.a, y.b));
+    }
+    const double differences[] = {std::abs(x.average_distance - y.average_distance),
+                                  std::abs(x.mutual_information_bits - y.mutual_information_bits),
+                                  std::abs(x.distance_entropy_bits - y.distance_entropy_bits)};
+    const double difference = *std::max_element(std::begin(differences), std::end(differences));
+    // Written so that a NaN on either side fails too.
+    if (!(difference <= kTolerance)) {
+      throw BenchmarkMismatchError(fmt::format(
+          "bench analysis: frame {} {}-{} differs by {:.3g} (> {:.0e}): d_avg {} / {}, MI {} / {}, h_d {} / {}", x.frame,
+          x.a, x.b, difference, kTolerance, x.average_distance, y.average_distance, x.mutual_information_bits,
+          y.mutual_information_bits, x.distance_entropy_bits, y.distance_entropy_bits));
+    }
+    largest = std::max(largest, difference);
+  }
+  return largest;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Timing and report.
+
+template <typename Work>
+[[nodiscard]] double seconds_of(Work&& work) {
+  const auto start = std::chrono::steady_clock::now();
+  work();
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+struct Rate {
+  std::size_t frames = 0;
+  double best_seconds = std::numeric_limits<double>::infinity();
+
+  [[nodiscard]] double frames_per_second() const { return static_cast<double>(frames) / best_seconds; }
+  [[nodiscard]] double ns_per_frame_pair(std::size_t pairs) const {
+    return best_seconds * 1e9 / (static_cast<double>(frames) * static_cast<double>(pairs));
+  }
+  [[nodiscard]] nlohmann::json to_json(std::size_t pairs) const {
+    return {{"frames", frames},
+            {"best_seconds", best_seconds},
+            {"frames_per_second", frames_per_second()},
+            {"ns_per_frame_pair", ns_per_frame_pair(pairs)}};
+  }
+};
+
+[[nodiscard]] std::string cpu_model() {
+  std::ifstream cpuinfo("/proc/cpuinfo");
+  std::string line;
+  while (std::getline(cpuinfo, line)) {
+    if (line.starts_with("model name")) {
+      const auto colon = line.find(':');
+      return colon == std::string::npos ? line : line.substr(line.find_first_not_of(" \t", colon + 1));
+    }
+  }
+  return "unknown";
+}
+
+void validate(const BenchAnalysisOptions& options) {
+  if (options.objects < 1 || (options.hands < 1 && options.objects < 2)) {
+    throw InvalidInputError(fmt::format("bench analysis: {} hands and {} objects make no pair", options.hands,
+                                        options.objects));
+  }
+}
+
+int run_bench_analysis(const BenchAnalysisOptions& options) {
+  validate(options);
+  const it::InformationParameters parameters;
+  const auto frames = static_cast<std::size_t>(options.frames);
+  const std::size_t direct_frames =
+      options.direct_frames > 0 ? std::min(frames, static_cast<std::size_t>(options.direct_frames)) : frames;
+  const bool on_prefix = direct_frames < frames;
+
+  DemonstrationGenerator generator(options.hands, options.objects, options.seed);
+  const SyntheticDemonstration demonstration = generator.generate(options.frames, parameters);
+  const FramePositions positions = frame_positions(demonstration, frames);
+  const FramePositions prefix_positions = frame_positions(demonstration, direct_frames);
+  const std::vector<it::NamedTrack> direct_hands = prefix_of(demonstration.hands, direct_frames);
+  const std::vector<it::NamedTrack> direct_objects = prefix_of(demonstration.objects, direct_frames);
+  const std::size_t pairs = it::signal_pairs(names_of(demonstration.hands), names_of(demonstration.objects)).size();
+
+  fmt::print("showme bench analysis: {} hand(s), {} objects, {} pairs; {} frames ({:.0f} s at {:.0f} Hz), seed {}\n",
+             options.hands, options.objects, pairs, frames, static_cast<double>(frames) / kFrameRate, kFrameRate,
+             options.seed);
+  fmt::print("  synthetic stream: {} detections missing, {} element-frames still absent after gap filling\n",
+             demonstration.detections_missing, demonstration.frames_absent);
+  fmt::print("  one thread, std::chrono::steady_clock, best of {} repeats; CPU: {}\n", options.repeat, cpu_model());
+
+  Rate incremental{frames};
+  Rate direct{direct_frames};
+  std::vector<it::SignalRow> incremental_rows;
+  std::vector<it::SignalRow> direct_rows;
+  for (int repeat = 0; repeat < options.repeat; ++repeat) {
+    incremental.best_seconds = std::min(
+        incremental.best_seconds,
+        seconds_of([&] { run_incremental(demonstration, positions, parameters, incremental_rows); }));
+    direct.best_seconds = std::min(direct.best_seconds, seconds_of([&] {
+                                     direct_rows = it::compute_signals_direct(direct_hands, direct_objects, parameters);
+                                   }));
+  }
+  const std::size_t incremental_row_count = incremental_rows.size();
+  // A prefix has its own ends (windows past its last frame do not exist), so it is compared
+  // with the incremental computation of the same prefix.
+  if (on_prefix) {
+    run_incremental(demonstration, prefix_positions, parameters, incremental_rows);
+  }
+  const double largest_difference = check_same_rows(incremental_rows, direct_rows);
+
+  const double ratio = incremental.frames_per_second() / direct.frames_per_second();
+  const bool rate_met = incremental.frames_per_second() >= kGoalFramesPerSecond;
+  const bool ratio_met = ratio >= kGoalRatio;
+  fmt::print("  incremental (SignalComputer, frame by frame): {:>10.0f} frames/s  {:>8.1f} ns/frame/pair  ({:.3f} s, "
+             "{} frames, {} rows)\n",
+             incremental.frames_per_second(), incremental.ns_per_frame_pair(pairs), incremental.best_seconds, frames,
+             incremental_row_count);
+  fmt::print("  direct (compute_signals_direct):              {:>10.0f} frames/s  {:>8.1f} ns/frame/pair  ({:.3f} s, "
+             "{} frames{})\n",
+             direct.frames_per_second(), direct.ns_per_frame_pair(pairs), direct.best_seconds, direct_frames,
+             on_prefix ? ", a prefix of the stream" : "");
+  fmt::print("  ratio incremental/direct: {:.1f}x\n", ratio);
+  fmt::print("  rows agree: {} rows{}, largest difference {:.3g} (tolerance {:.0e})\n", direct_rows.size(),
+             on_prefix ? fmt::format(" of the first {} frames", direct_frames) : "", largest_difference, kTolerance);
+  fmt::print("  goal >= {:.0f} frames/s: {}; goal >= {:.0f}x direct: {}\n", kGoalFramesPerSecond,
+             rate_met ? "met" : "NOT met", kGoalRatio, ratio_met ? "met" : "NOT met");
+
+  if (!options.json.empty()) {
+    const nlohmann::json report = {
+        {"benchmark", "analysis"},
+        {"hands", options.hands},
+        {"objects", options.objects},
+        {"pairs", pairs},
+        {"frames", frames},
+        {"seed", options.seed},
+        {"repeats", options.repeat},
+        {"cpu", cpu_model()},
+        {"incremental", incremental.to_json(pairs)},
+        {"direct", direct.to_json(pairs)},
+        {"direct_on_prefix", on_prefix},
+        {"ratio", ratio},
+        {"rows_compared", direct_rows.size()},
+        {"largest_difference", largest_difference},
+        {"goal_frames_per_second", kGoalFramesPerSecond},
+        {"goal_ratio", kGoalRatio},
+        {"goal_frames_per_second_met", rate_met},
+        {"goal_ratio_met", ratio_met},
+    };
+    std::ofstream out(options.json);
+    out << report.dump(2) << '\n';
+    if (!out) {
+      throw InvalidInputError(fmt::format("bench analysis: cannot write {}", options.json));
+    }
+  }
+  return EXIT_SUCCESS;
+}
+
+}  // namespace
+
+void add_bench_command(CLI::App& app, Action& action) {
+  CLI::App* bench = app.add_subcommand("bench", "Benchmarks that compare against a baseline measured in the same run");
+  bench->require_subcommand(1);
+
+  auto options = std::make_shared<BenchAnalysisOptions>();
+  CLI::App* analysis =
+      bench->add_subcommand("analysis", "Frames/s of the incremental SPEC §3 signals of all pairs vs. recomputation");
+  analysis->add_option("--frames", options->frames, "Frames of the synthetic stream at 30 Hz")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  analysis->add_option("--objects", options->objects, "Objects on the table")
+      ->check(CLI::Range(0, 1000))
+      ->capture_default_str();
+  analysis->add_option("--hands", options->hands, "Hands")->check(CLI::Range(0, 100))->capture_default_str();
+  analysis->add_option("--seed", options->seed, "Seed of the synthetic stream")->capture_default_str();
+  analysis->add_option("--repeat", options->repeat, "Repeats; the best time of each computation counts")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  analysis->add_option("--direct-frames", options->direct_frames,
+                       "Frames the direct recomputation runs on, a prefix of the stream (0: all)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  analysis->add_option("--json", options->json, "Also write the figures to this JSON file");
+  analysis->callback([&action, options] { action = [options] { return run_bench_analysis(*options); }; });
+}
+
+}  // namespace showme::cli

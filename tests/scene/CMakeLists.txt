@@ -1,0 +1,4 @@
+add_executable(test_scene_scene_graph_builder test_scene_graph_builder.cpp)
+target_link_libraries(test_scene_scene_graph_builder PRIVATE showme::showme_scene showme_test_support fmt::fmt GTest::gtest_main)
+showme_target_defaults(test_scene_scene_graph_builder)
+gtest_discover_tests(test_scene_scene_graph_builder)

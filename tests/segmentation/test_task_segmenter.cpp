@@ -1,0 +1,133 @@
+// SPEC §5 on the paper's worked examples, scripted: each test asserts the full primitive list of
+// every activity, in order.
+#include <gtest/gtest.h>
+
+#include <fmt/format.h>
+
+#include "scripted_demonstration.hpp"
+#include "showme/analysis/demonstration_analysis.hpp"
+
+namespace showme::testing {
+namespace {
+
+using Primitives = std::vector<std::string>;
+
+std::string describe(const Primitive& primitive) {
+  switch (primitive.type) {
+    case PrimitiveType::kMoveTo:
+      return primitive.object.empty() ? fmt::format("move_to({})", primitive.target)
+                                      : fmt::format("move_to({}, {})", primitive.object, primitive.target);
+    case PrimitiveType::kGrasp: return fmt::format("grasp({})", primitive.object);
+    case PrimitiveType::kRelease: return fmt::format("release({})", primitive.object);
+    case PrimitiveType::kMovePattern: return fmt::format("move_pattern({}, {})", primitive.object, primitive.target);
+    case PrimitiveType::kMoveAway: return fmt::format("move_away({})", primitive.object);
+  }
+  return "?";
+}
+
+std::vector<Primitives> primitives_of(const Segmentation& segmentation) {
+  std::vector<Primitives> activities;
+  for (const auto& activity : segmentation.activities) {
+    Primitives primitives;
+    for (const auto& primitive : activity.primitives) primitives.push_back(describe(primitive));
+    activities.push_back(primitives);
+  }
+  return activities;
+}
+
+std::string printed(const Segmentation& segmentation) {
+  std::string text;
+  for (const auto& activity : segmentation.activities) {
+    text += fmt::format("activity {}-{} {} {}:\n", activity.start_frame, activity.end_frame, activity.hand, activity.object);
+    for (const auto& unit : activity.units) {
+      text += fmt::format("  unit {}-{} {} {} bg={} complexity={}\n", unit.start_frame, unit.end_frame,
+                          unit.kind == UnitKind::kHOO ? "HOO" : "HO", unit.object, unit.background.value_or("-"), unit.complexity);
+    }
+    for (const auto& primitive : activity.primitives) text += "  " + describe(primitive) + "\n";
+  }
+  return text;
+}
+
+Segmentation segment(const ScriptedDemonstration& script, const SceneDescription& scene) {
+  return analysis::analyze_demonstration(script.pose_stream(), "scripted", scene, analysis::AnalysisParameters{}).segmentation;
+}
+
+TEST(TaskSegmenter, TwoCupsPutOnATrayAreTwoActivities) {
+  ScriptedDemonstration script;
+  script.place("hand", 0.0, -0.5, 0.08).place("tray", 0.0, 0.0).place("cup_1", -0.45, 0.0).place("cup_2", 0.45, 0.0);
+  script.wait(30).move_to({"hand"}, "hand", -0.45, 0.0, 40).wait(15);
+  script.move_to({"hand", "cup_1"}, "cup_1", -0.07, 0.0, 60).wait(40);
+  script.move({"hand"}, 0.0, -0.4, 40).wait(20).move_to({"hand"}, "hand", 0.45, 0.0, 50).wait(15);
+  script.move_to({"hand", "cup_2"}, "cup_2", 0.07, 0.0, 60).wait(40);
+  script.move({"hand"}, 0.0, -0.4, 40).wait(30);
+  const auto segmentation = segment(script, scene_of({"hand"}, {"tray", "cup_1", "cup_2"}));
+  EXPECT_EQ(primitives_of(segmentation),
+            (std::vector<Primitives>{{"move_to(cup_1)", "grasp(cup_1)", "move_to(cup_1, tray)", "release(cup_1)"},
+                                     {"move_to(cup_2)", "grasp(cup_2)", "move_to(cup_2, tray)", "release(cup_2)"}}))
+      << printed(segmentation);
+}
+
+TEST(TaskSegmenter, WeighAndBoxIsTwoActivitiesOfOneObjectAndThePassedObjectIsFilteredOut) {
+  // The profile lies beside a drill it is carried away from (a temporary OO), goes onto the scale,
+  // is let go, then is taken from the scale into the box beside the profiles already there.
+  ScriptedDemonstration script;
+  script.place("hand", 0.0, -0.5, 0.08).place("profile", 0.0, 0.0).place("drill", 0.1, 0.0);
+  script.place("scale", -0.45, 0.2).place("box", 0.45, 0.3).place("profile_b1", 0.55, 0.42).place("profile_b2", 0.55, 0.18);
+  script.wait(30).move_to({"hand"}, "hand", 0.0, 0.0, 40).wait(15);
+  script.move_to({"hand", "profile"}, "profile", -0.45, 0.22, 60).wait(40);
+  script.move({"hand"}, 0.0, -0.35, 30).wait(30).move({"hand"}, 0.0, 0.35, 30).wait(15);
+  script.move_to({"hand", "profile"}, "profile", 0.42, 0.3, 75).wait(40);
+  script.move({"hand"}, 0.0, -0.5, 40).wait(30);
+  const auto result = analysis::analyze_demonstration(
+      script.pose_stream(), "scripted", scene_of({"hand"}, {"profile", "drill", "scale", "box", "profile_b1", "profile_b2"}),
+      analysis::AnalysisParameters{});
+  const auto& segmentation = result.segmentation;
+  // The drill and then the scale were temporary OOs in the graphs, and are gone from the plan.
+  for (const char* passed : {"drill", "scale"}) {
+    EXPECT_TRUE(std::any_of(result.scene_graphs.begin(), result.scene_graphs.end(), [&](const SceneGraph& graph) {
+      return graph.oo && graph.oo->target == passed && graph.oo->type == OoType::kTemporary;
+    })) << passed;
+  }
+  EXPECT_EQ(primitives_of(segmentation),
+            (std::vector<Primitives>{{"move_to(profile)", "grasp(profile)", "move_to(profile, scale)", "release(profile)"},
+                                     {"move_to(profile)", "grasp(profile)", "move_to(profile, box)", "release(profile)"}}))
+      << printed(segmentation);
+}
+
+TEST(TaskSegmenter, CashierScansABottleAndBagsIt) {
+  ScriptedDemonstration script;
+  script.place("hand", 0.0, -0.5, 0.08).place("bottle", 0.4, 0.0).place("scanner", 0.0, 0.2).place("bag", -0.5, 0.1);
+  script.wait(30).move_to({"hand"}, "hand", 0.4, 0.0, 40).wait(15);
+  script.move_to({"hand", "bottle"}, "bottle", 0.08, 0.2, 50);
+  script.strokes({"hand", "bottle"}, -0.16, 0.0, 3, 15);
+  script.move_to({"hand", "bottle"}, "bottle", -0.5, 0.12, 60).wait(40);
+  script.move({"hand"}, 0.0, -0.5, 40).wait(30);
+  const auto segmentation = segment(script, scene_of({"hand"}, {"bottle", "scanner", "bag"}));
+  EXPECT_EQ(primitives_of(segmentation),
+            (std::vector<Primitives>{{"move_to(bottle)", "grasp(bottle)", "move_to(bottle, scanner)",
+                                      "move_pattern(bottle, scanner)", "move_to(bottle, bag)", "release(bottle)"}}))
+      << printed(segmentation);
+}
+
+TEST(TaskSegmenter, WipingASurfaceBackAndForthIsComplex) {
+  ScriptedDemonstration script;
+  script.place("hand", 0.0, -0.5, 0.08).place("sponge", 0.4, -0.1).place("cooker", 0.0, 0.2);
+  script.wait(30).move_to({"hand"}, "hand", 0.4, -0.1, 40).wait(15);
+  script.move_to({"hand", "sponge"}, "sponge", 0.05, 0.2, 50);
+  script.strokes({"hand", "sponge"}, -0.1, 0.0, 4, 12).strokes({"hand", "sponge"}, 0.0, 0.06, 2, 10);
+  script.move_to({"hand", "sponge"}, "sponge", 0.5, -0.3, 60).wait(40);
+  script.move({"hand"}, 0.0, -0.3, 40).wait(30);
+  const auto segmentation = segment(script, scene_of({"hand"}, {"sponge", "cooker"}));
+  ASSERT_EQ(segmentation.activities.size(), 1u) << printed(segmentation);
+  const auto& units = segmentation.activities.front().units;
+  const auto wiping = std::find_if(units.begin(), units.end(), [](const InteractionUnit& unit) { return unit.kind == UnitKind::kHOO; });
+  ASSERT_NE(wiping, units.end()) << printed(segmentation);
+  EXPECT_TRUE(wiping->complexity) << printed(segmentation);
+  EXPECT_EQ(primitives_of(segmentation),
+            (std::vector<Primitives>{{"move_to(sponge)", "grasp(sponge)", "move_to(sponge, cooker)",
+                                      "move_pattern(sponge, cooker)", "move_away(sponge)", "release(sponge)"}}))
+      << printed(segmentation);
+}
+
+}  // namespace
+}  // namespace showme::testing
