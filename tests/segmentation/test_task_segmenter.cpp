@@ -6,6 +6,8 @@
 
 #include "scripted_demonstration.hpp"
 #include "showme/analysis/demonstration_analysis.hpp"
+#include "showme/bt/activity_tree.hpp"
+#include "showme/bt/behavior_tree_xml.hpp"
 
 namespace showme::testing {
 namespace {
@@ -102,11 +104,16 @@ TEST(TaskSegmenter, CashierScansABottleAndBagsIt) {
   script.strokes({"hand", "bottle"}, -0.16, 0.0, 3, 15);
   script.move_to({"hand", "bottle"}, "bottle", -0.5, 0.12, 60).wait(40);
   script.move({"hand"}, 0.0, -0.5, 40).wait(30);
-  const auto segmentation = segment(script, scene_of({"hand"}, {"bottle", "scanner", "bag"}));
+  const auto result = analysis::analyze_demonstration(script.pose_stream(), "scripted",
+                                                      scene_of({"hand"}, {"bottle", "scanner", "bag"}), analysis::AnalysisParameters{});
+  const auto& segmentation = result.segmentation;
   EXPECT_EQ(primitives_of(segmentation),
             (std::vector<Primitives>{{"move_to(bottle)", "grasp(bottle)", "move_to(bottle, scanner)",
                                       "move_pattern(bottle, scanner)", "move_to(bottle, bag)", "release(bottle)"}}))
       << printed(segmentation);
+  // task.xml reads back, through the loader, to exactly the plan's primitives and poses.
+  const auto tree = bt::load_behavior_tree(result.task_plan.behavior_tree_xml, "task.xml");
+  EXPECT_EQ(bt::activities_of(tree), result.task_plan.activities);
 }
 
 TEST(TaskSegmenter, WipingASurfaceBackAndForthIsComplex) {

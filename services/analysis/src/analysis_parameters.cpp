@@ -3,13 +3,12 @@
 #include <fmt/format.h>
 #include <yaml-cpp/yaml.h>
 
-#include <fstream>
 #include <functional>
 #include <map>
 #include <nlohmann/json.hpp>
-#include <sstream>
 
 #include "showme/core/error.hpp"
+#include "showme/core/text_file.hpp"
 
 namespace showme::analysis {
 namespace {
@@ -99,11 +98,7 @@ AnalysisParameters parse_analysis_parameters(const std::string& yaml_text, const
 }
 
 AnalysisParameters read_analysis_parameters(const std::filesystem::path& path) {
-  std::ifstream input(path);
-  if (!input) throw InvalidInputError(fmt::format("{}: cannot open the parameter file", path.string()));
-  std::stringstream text;
-  text << input.rdbuf();
-  return parse_analysis_parameters(text.str(), path.string());
+  return parse_analysis_parameters(read_text_file(path, "parameter file"), path.string());
 }
 
 nlohmann::ordered_json to_json(const AnalysisParameters& parameters) {

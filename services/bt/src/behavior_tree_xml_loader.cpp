@@ -3,10 +3,8 @@
 
 #include <algorithm>
 #include <array>
-#include <fstream>
 #include <functional>
 #include <map>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -14,6 +12,7 @@
 #include "showme/bt/detail/control_nodes.hpp"
 #include "showme/bt/detail/xml_vocabulary.hpp"
 #include "showme/core/error.hpp"
+#include "showme/core/text_file.hpp"
 
 namespace showme::bt {
 namespace {
@@ -315,16 +314,7 @@ BehaviorTree load_behavior_tree(std::string_view xml, std::string_view source_na
 
 BehaviorTree load_behavior_tree_file(const std::filesystem::path& path,
                                      const NodeRegistry& registry) {
-  std::ifstream file(path, std::ios::binary);
-  if (!file) {
-    throw InvalidInputError(fmt::format("{}: cannot open the file", path.string()));
-  }
-  std::ostringstream text;
-  text << file.rdbuf();
-  if (file.bad()) {
-    throw InvalidInputError(fmt::format("{}: cannot read the file", path.string()));
-  }
-  return load_behavior_tree(text.str(), path.string(), registry);
+  return load_behavior_tree(read_text_file(path, "Behavior Tree file"), path.string(), registry);
 }
 
 }  // namespace showme::bt

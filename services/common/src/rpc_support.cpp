@@ -1,6 +1,7 @@
 #include "showme/dds/detail/rpc_support.hpp"
 
 #include <fmt/format.h>
+#include <spdlog/spdlog.h>
 
 #include <algorithm>
 #include <cstring>
@@ -94,6 +95,18 @@ std::string remote_exception_name(showme_v1_RemoteExceptionCode code) {
     case showme_v1_REMOTE_EX_UNKNOWN_EXCEPTION: return "REMOTE_EX_UNKNOWN_EXCEPTION (the handler failed)";
   }
   return fmt::format("remote exception {}", static_cast<int>(code));
+}
+
+void receive_until_woken(WaitSet& waitset, const std::string& owner, const std::function<void()>& take) {
+  while (true) {
+    try {
+      (void)waitset.wait(std::chrono::seconds(1));
+      if (waitset.woken()) return;
+      take();
+    } catch (const Error& error) {
+      spdlog::error("{}: {}", owner, error.what());
+    }
+  }
 }
 
 }  // namespace showme::dds::detail

@@ -5,11 +5,10 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <set>
-#include <sstream>
 
 #include "showme/core/error.hpp"
+#include "showme/core/text_file.hpp"
 
 namespace showme {
 namespace {
@@ -102,11 +101,7 @@ SceneDescription parse_scene_description(const std::string& yaml_text, const std
 }
 
 SceneDescription read_scene_description(const std::filesystem::path& path) {
-  std::ifstream input(path);
-  if (!input) throw InvalidInputError(fmt::format("{}: cannot open the scene file", path.string()));
-  std::stringstream text;
-  text << input.rdbuf();
-  return parse_scene_description(text.str(), path.string());
+  return parse_scene_description(read_text_file(path, "scene file"), path.string());
 }
 
 }  // namespace showme

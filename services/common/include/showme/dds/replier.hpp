@@ -96,15 +96,7 @@ class Replier {
   }
 
   void receive_loop() {
-    while (true) {
-      try {
-        (void)waitset_.wait(std::chrono::seconds(1));
-        if (waitset_.woken()) return;
-        take_requests();
-      } catch (const Error& error) {
-        spdlog::error("replier of '{}': {}", options_.service_name, error.what());
-      }
-    }
+    detail::receive_until_woken(waitset_, "replier of '" + options_.service_name + "'", [this] { take_requests(); });
   }
 
   void take_requests() {

@@ -106,15 +106,7 @@ class Requester {
   }
 
   void receive_loop() {
-    while (true) {
-      try {
-        (void)waitset_.wait(std::chrono::seconds(1));
-        if (waitset_.woken()) return;
-        take_replies();
-      } catch (const Error& error) {
-        spdlog::error("requester of '{}': {}", service_name_, error.what());
-      }
-    }
+    detail::receive_until_woken(waitset_, "requester of '" + service_name_ + "'", [this] { take_replies(); });
   }
 
   void take_replies() {

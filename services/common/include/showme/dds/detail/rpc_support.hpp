@@ -7,10 +7,12 @@
 #include <array>
 #include <chrono>
 #include <cstdint>
+#include <functional>
 #include <string>
 
 #include "showme/dds/entity.hpp"
 #include "showme/dds/participant.hpp"
+#include "showme/dds/waitset.hpp"
 #include "showme_rpc.h"
 
 namespace showme::dds::detail {
@@ -34,5 +36,9 @@ void write_request_header(showme_v1_RequestHeader& header, const Guid& client, s
 [[nodiscard]] bool wait_for_client_reader(dds_entity_t writer, const Guid& client, std::chrono::milliseconds timeout);
 
 [[nodiscard]] std::string remote_exception_name(showme_v1_RemoteExceptionCode code);
+
+// The receiving thread of a requester or replier: runs `take` whenever the waitset triggers,
+// until it is woken. An error is logged naming `owner`, and the thread goes on.
+void receive_until_woken(WaitSet& waitset, const std::string& owner, const std::function<void()>& take);
 
 }  // namespace showme::dds::detail

@@ -1,0 +1,21 @@
+#include "showme/core/text_file.hpp"
+
+#include <fmt/format.h>
+
+#include <fstream>
+#include <sstream>
+
+#include "showme/core/error.hpp"
+
+namespace showme {
+
+std::string read_text_file(const std::filesystem::path& path, std::string_view what) {
+  std::ifstream input(path, std::ios::binary);
+  if (!input) throw InvalidInputError(fmt::format("{}: cannot open the {}", path.string(), what));
+  std::stringstream text;
+  text << input.rdbuf();
+  if (input.bad()) throw InvalidInputError(fmt::format("{}: cannot read the {}", path.string(), what));
+  return text.str();
+}
+
+}  // namespace showme
