@@ -4,6 +4,7 @@ showme_add_library(showme_infotheory
   SOURCES
     src/co_information.cpp
     src/element_measures.cpp
+    src/element_window.cpp
     src/entropy.cpp
     src/gap_filler.cpp
     src/information_parameters.cpp

@@ -364,11 +364,7 @@ void run_incremental(const SyntheticDemonstration& demonstration, const FramePos
   it::SignalComputer computer(names_of(demonstration.hands), names_of(demonstration.objects), parameters);
   rows.clear();
   rows.reserve(positions.frames * computer.pairs().size());
-  const auto collect = [&rows, &computer] {
-    for (it::SignalRow& row : computer.take_ready()) {
-      rows.push_back(std::move(row));
-    }
-  };
+  const auto collect = [&rows, &computer] { computer.take_ready(rows); };
   for (std::size_t frame = 0; frame < positions.frames; ++frame) {
     computer.push(positions.hands_at(frame), positions.objects_at(frame));
     collect();

@@ -1,103 +1,83 @@
 #include "showme/infotheory/pair_window.hpp"
 
-#include <string>
-
-#include "showme/core/error.hpp"
 #include "showme/infotheory/element_measures.hpp"
 
 namespace showme::infotheory {
 
-PairWindow::PairWindow(const InformationParameters& parameters)
+JointWindow::JointWindow(const InformationParameters& parameters)
     : parameters_((parameters.validate(), parameters)),
       slots_(static_cast<std::size_t>(parameters.window_size)),
       axis_entropies_(parameters.axes.size()) {}
 
-void PairWindow::push(const std::optional<Eigen::Vector3d>& a,
-                      const std::optional<Eigen::Vector3d>& b) {
+void JointWindow::push(const ElementSample& a, const ElementSample& b) {
   Slot slot;
-  if (a && b) {
-    if (!a->allFinite() || !b->allFinite()) {
-      throw InvalidInputError("pair window: non-finite position at frame " +
-                              std::to_string(frames_pushed_));
-    }
+  if (a.present && b.present) {
     slot.present = true;
-    for (std::size_t i = 0; i < parameters_.axes.size(); ++i) {
-      const auto axis = static_cast<Eigen::Index>(parameters_.axes[i]);
-      slot.a_bins[i] = quantize((*a)[axis], parameters_.quantum);
-      slot.b_bins[i] = quantize((*b)[axis], parameters_.quantum);
-    }
-    slot.distance = axis_distance(*a, *b, parameters_.axes);
+    slot.a_bins = a.bins;
+    slot.b_bins = b.bins;
+    slot.distance = axis_distance(a.position, b.position, parameters_.axes);
   }
-
   const auto size = static_cast<std::int64_t>(slots_.size());
   Slot& place = slots_[static_cast<std::size_t>(frames_pushed_ % size)];
   if (frames_pushed_ >= size) {
-    leave(place);
+    if (place.present) {
+      for (std::size_t i = 0; i < axis_entropies_.size(); ++i) axis_entropies_[i].remove(place.a_bins[i], place.b_bins[i]);
+    } else {
+      --missing_in_window_;
+    }
   }
   place = slot;
-  enter(place);
+  if (slot.present) {
+    for (std::size_t i = 0; i < axis_entropies_.size(); ++i) axis_entropies_[i].add(slot.a_bins[i], slot.b_bins[i]);
+  } else {
+    ++missing_in_window_;
+  }
   ++frames_pushed_;
 }
 
-void PairWindow::enter(const Slot& slot) {
-  if (!slot.present) {
-    ++missing_in_window_;
-    return;
-  }
-  for (std::size_t i = 0; i < axis_entropies_.size(); ++i) {
-    axis_entropies_[i].a.add(slot.a_bins[i]);
-    axis_entropies_[i].b.add(slot.b_bins[i]);
-    axis_entropies_[i].joint.add(slot.a_bins[i], slot.b_bins[i]);
-  }
-}
-
-void PairWindow::leave(const Slot& slot) {
-  if (!slot.present) {
-    --missing_in_window_;
-    return;
-  }
-  for (std::size_t i = 0; i < axis_entropies_.size(); ++i) {
-    axis_entropies_[i].a.remove(slot.a_bins[i]);
-    axis_entropies_[i].b.remove(slot.b_bins[i]);
-    axis_entropies_[i].joint.remove(slot.a_bins[i], slot.b_bins[i]);
-  }
-}
-
-void PairWindow::clear() {
-  for (Slot& slot : slots_) {
-    slot = Slot{};
-  }
-  for (AxisEntropies& entropies : axis_entropies_) {
-    entropies.a.clear();
-    entropies.b.clear();
-    entropies.joint.clear();
-  }
+void JointWindow::clear() {
+  for (Slot& slot : slots_) slot = Slot{};
+  for (SlidingJointEntropy& entropy : axis_entropies_) entropy.clear();
   frames_pushed_ = 0;
   missing_in_window_ = 0;
 }
 
-bool PairWindow::complete() const {
+bool JointWindow::complete() const {
   return frames_pushed_ >= static_cast<std::int64_t>(slots_.size()) && missing_in_window_ == 0;
 }
 
-std::optional<WindowMeasures> PairWindow::measures() const {
-  if (!complete()) {
-    return std::nullopt;
-  }
+std::optional<WindowMeasures> JointWindow::measures(const ElementWindow& a, const ElementWindow& b) const {
+  if (!complete()) return std::nullopt;
   WindowMeasures measures;
-  for (const AxisEntropies& entropies : axis_entropies_) {
-    measures.mutual_information_bits +=
-        entropies.a.entropy_bits() + entropies.b.entropy_bits() - entropies.joint.entropy_bits();
-  }
+  double joint = 0.0;
+  for (const SlidingJointEntropy& entropy : axis_entropies_) joint += entropy.entropy_bits();
+  // Both elements exist in every frame of a complete joint window, so their own windows hold
+  // exactly these frames and their entropies are the marginals of this pair.
+  measures.mutual_information_bits = a.entropy_sum_bits() + b.entropy_sum_bits() - joint;
   // Summed afresh, oldest frame first, rather than kept as a running sum: a running sum drifts
-  // by ulps, and an ulp across a bin edge would change h_d. Forty additions are cheap.
-  const auto size = static_cast<std::int64_t>(slots_.size());
+  // by ulps, and an ulp across a bin edge would change h_d (measured: a compensated running sum
+  // is no faster here). The oldest frame sits where the next push will go; walking the ring from
+  // there in two runs keeps the order without a division.
+  const auto oldest = static_cast<std::size_t>(frames_pushed_ % static_cast<std::int64_t>(slots_.size()));
   double sum = 0.0;
-  for (std::int64_t frame = frames_pushed_ - size; frame < frames_pushed_; ++frame) {
-    sum += slots_[static_cast<std::size_t>(frame % size)].distance;
-  }
-  measures.average_distance = sum / static_cast<double>(size);
+  for (std::size_t i = oldest; i < slots_.size(); ++i) sum += slots_[i].distance;
+  for (std::size_t i = 0; i < oldest; ++i) sum += slots_[i].distance;
+  measures.average_distance = sum / static_cast<double>(slots_.size());
   return measures;
+}
+
+PairWindow::PairWindow(const InformationParameters& parameters) : a_(parameters), b_(parameters), joint_(parameters) {}
+
+void PairWindow::push(const std::optional<Eigen::Vector3d>& a, const std::optional<Eigen::Vector3d>& b) {
+  a_.push(a);
+  b_.push(b);
+  joint_.push(a_.latest(), b_.latest());
+}
+
+void PairWindow::clear() {
+  a_.clear();
+  b_.clear();
+  joint_.clear();
 }
 
 }  // namespace showme::infotheory

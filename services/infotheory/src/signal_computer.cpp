@@ -79,10 +79,10 @@ SignalComputer::SignalComputer(std::vector<std::string> hands, std::vector<std::
       }
     }
   }
-  streams_.reserve(pairs_.size());
-  for (std::size_t i = 0; i < pairs_.size(); ++i) {
-    streams_.emplace_back(parameters);
-  }
+  hand_windows_.assign(hand_count_, ElementWindow(parameters));
+  object_windows_.assign(object_count_, ElementWindow(parameters));
+  joint_windows_.assign(pairs_.size(), JointWindow(parameters));
+  streams_.assign(pairs_.size(), DistanceEntropyStream(parameters));
 }
 
 void SignalComputer::push(std::span<const std::optional<Eigen::Vector3d>> hand_positions,
@@ -94,33 +94,44 @@ void SignalComputer::push(std::span<const std::optional<Eigen::Vector3d>> hand_p
                             std::to_string(hand_count_) + " and " +
                             std::to_string(object_count_));
   }
+  for (std::size_t h = 0; h < hand_count_; ++h) hand_windows_[h].push(hand_positions[h]);
+  for (std::size_t o = 0; o < object_count_; ++o) object_windows_[o].push(object_positions[o]);
   for (std::size_t i = 0; i < pairs_.size(); ++i) {
     const ElementPair& pair = pairs_[i];
-    const auto& a = pair.kind == PairKind::kHO ? hand_positions[pair.a_index]
-                                               : object_positions[pair.a_index];
-    streams_[i].push(a, object_positions[pair.b_index]);
+    const ElementWindow& a = pair.kind == PairKind::kHO ? hand_windows_[pair.a_index] : object_windows_[pair.a_index];
+    const ElementWindow& b = object_windows_[pair.b_index];
+    joint_windows_[i].push(a.latest(), b.latest());
+    streams_[i].push(joint_windows_[i].measures(a, b));
   }
   ++next_frame_;
 }
 
 void SignalComputer::finish() {
-  for (PairSignalStream& stream : streams_) {
+  for (DistanceEntropyStream& stream : streams_) {
     stream.finish();
   }
 }
 
 std::vector<SignalRow> SignalComputer::take_ready() {
   std::vector<SignalRow> rows;
+  take_ready(rows);
+  return rows;
+}
+
+void SignalComputer::take_ready(std::vector<SignalRow>& rows) {
+  const std::size_t first = rows.size();
   for (std::size_t i = 0; i < streams_.size(); ++i) {
-    for (const PairSignal& signal : streams_[i].take_ready()) {
+    for (const PairSignal& signal : streams_[i].ready()) {
       rows.push_back(SignalRow{signal.frame, pairs_[i].a, pairs_[i].b, signal.average_distance,
                                signal.mutual_information_bits, signal.distance_entropy_bits});
     }
+    streams_[i].clear_ready();
   }
-  // Each pair's rows are already in frame order, so a stable sort keeps pairs() order per frame.
-  std::stable_sort(rows.begin(), rows.end(),
-                   [](const SignalRow& x, const SignalRow& y) { return x.frame < y.frame; });
-  return rows;
+  // Each pair's rows are already in frame order, so a stable sort keeps pairs() order per frame;
+  // while streaming, every pair yields the same single frame and there is nothing to sort.
+  const auto by_frame = [](const SignalRow& x, const SignalRow& y) { return x.frame < y.frame; };
+  const auto begin = rows.begin() + static_cast<std::ptrdiff_t>(first);
+  if (!std::is_sorted(begin, rows.end(), by_frame)) std::stable_sort(begin, rows.end(), by_frame);
 }
 
 std::optional<WindowMeasures> SignalComputer::latest_window(std::size_t pair_index) const {
@@ -139,10 +150,7 @@ std::vector<SignalRow> compute_signals(std::span<const NamedTrack> hands,
   std::vector<std::optional<Eigen::Vector3d>> hand_positions(hands.size());
   std::vector<std::optional<Eigen::Vector3d>> object_positions(objects.size());
   std::vector<SignalRow> rows;
-  const auto collect = [&rows, &computer] {
-    std::vector<SignalRow> ready = computer.take_ready();
-    std::move(ready.begin(), ready.end(), std::back_inserter(rows));
-  };
+  const auto collect = [&rows, &computer] { computer.take_ready(rows); };
   for (std::size_t frame = 0; frame < frames; ++frame) {
     for (std::size_t h = 0; h < hands.size(); ++h) {
       hand_positions[h] = position_at(hands[h].track, frame);

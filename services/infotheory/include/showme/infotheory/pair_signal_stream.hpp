@@ -5,12 +5,14 @@
 #include <cstdint>
 #include <deque>
 #include <optional>
+#include <span>
 #include <vector>
 
 #include <Eigen/Core>
 
 #include "showme/infotheory/information_parameters.hpp"
 #include "showme/infotheory/pair_window.hpp"
+#include "showme/infotheory/quantization.hpp"
 #include "showme/infotheory/sliding_entropy.hpp"
 
 namespace showme::infotheory {
@@ -22,17 +24,20 @@ struct PairSignal {
   double distance_entropy_bits = 0.0;    // h_d_ab(frame)
 };
 
-// Latency: d_avg and MI of frame k are known when frame k + window_after() arrives (see
-// latest_window()); h_d(k) needs d_avg up to frame k + window_after(), whose own window ends
-// at frame k + 2 * window_after(), so complete rows come out that much later, or at finish().
-class PairSignalStream {
+// From each frame's window measures to complete rows: h_d is the entropy of the d_avg values of
+// a window of frames. Latency: d_avg and MI of frame k are known when frame k + window_after()
+// arrives (see latest_window()); h_d(k) needs d_avg up to frame k + window_after(), whose own
+// window ends at frame k + 2 * window_after(), so complete rows come out that much later, or at
+// finish().
+class DistanceEntropyStream {
  public:
   // Throws showme::InvalidInputError for invalid parameters.
-  explicit PairSignalStream(const InformationParameters& parameters);
+  explicit DistanceEntropyStream(const InformationParameters& parameters);
 
-  // Adds frame next_frame(); nullopt = element missing after gap filling. Throws
-  // showme::InvalidInputError for a NaN coordinate or a push after finish().
-  void push(const std::optional<Eigen::Vector3d>& a, const std::optional<Eigen::Vector3d>& b);
+  // Frame next_frame() has arrived; `measures` are those of the window that closed with it
+  // (nullopt when it is not complete, or no window has closed yet). Throws
+  // showme::InvalidInputError after finish().
+  void push(const std::optional<WindowMeasures>& measures);
   // End of the stream: windows reaching past the last frame do not exist.
   void finish();
 
@@ -42,6 +47,10 @@ class PairSignalStream {
 
   // Rows that became final since the last call, oldest first.
   [[nodiscard]] std::vector<PairSignal> take_ready();
+  // The same rows without handing over the buffer: read ready(), then clear_ready(), so that a
+  // caller draining every frame reuses one allocation.
+  [[nodiscard]] std::span<const PairSignal> ready() const { return ready_; }
+  void clear_ready() { ready_.clear(); }
 
   [[nodiscard]] Frame next_frame() const { return next_frame_; }
 
@@ -50,15 +59,41 @@ class PairSignalStream {
   void advance_distance_window(Frame centre);
 
   InformationParameters parameters_;
-  PairWindow window_;
   Frame next_frame_ = 0;
   bool finished_ = false;
   std::optional<WindowMeasures> latest_window_;
+  struct Decided {
+    std::optional<WindowMeasures> measures;
+    Bin distance_bin = 0;  // of measures->average_distance, kept for when it leaves the h_d window
+  };
   // Decided measures of frames first_decided_frame_ ... (kept as long as an h_d window needs them)
-  std::deque<std::optional<WindowMeasures>> decided_;
+  std::deque<Decided> decided_;
   Frame first_decided_frame_ = 0;
   SlidingEntropy distance_entropy_;
   std::vector<PairSignal> ready_;
+};
+
+// One pair on its own: its windows and its rows.
+class PairSignalStream {
+ public:
+  // Throws showme::InvalidInputError for invalid parameters.
+  explicit PairSignalStream(const InformationParameters& parameters);
+
+  // Adds frame next_frame(); nullopt = element missing after gap filling. Throws
+  // showme::InvalidInputError for a NaN coordinate or a push after finish().
+  void push(const std::optional<Eigen::Vector3d>& a, const std::optional<Eigen::Vector3d>& b);
+  void finish() { signals_.finish(); }
+
+  [[nodiscard]] std::optional<Frame> latest_window_frame() const { return signals_.latest_window_frame(); }
+  [[nodiscard]] std::optional<WindowMeasures> latest_window() const { return signals_.latest_window(); }
+  [[nodiscard]] std::vector<PairSignal> take_ready() { return signals_.take_ready(); }
+  [[nodiscard]] std::span<const PairSignal> ready() const { return signals_.ready(); }
+  void clear_ready() { signals_.clear_ready(); }
+  [[nodiscard]] Frame next_frame() const { return signals_.next_frame(); }
+
+ private:
+  PairWindow window_;
+  DistanceEntropyStream signals_;
 };
 
 }  // namespace showme::infotheory

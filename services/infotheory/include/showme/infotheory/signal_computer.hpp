@@ -62,6 +62,8 @@ class SignalComputer {
 
   // Rows that became final since the last call, ordered by frame, then in pairs() order.
   [[nodiscard]] std::vector<SignalRow> take_ready();
+  // The same rows appended to `rows`, so that a caller draining every frame allocates nothing.
+  void take_ready(std::vector<SignalRow>& rows);
   // d_avg and MI of the frame whose window closed with the last push, per pair.
   [[nodiscard]] std::optional<WindowMeasures> latest_window(std::size_t pair_index) const;
   [[nodiscard]] std::optional<Frame> latest_window_frame() const;
@@ -71,7 +73,12 @@ class SignalComputer {
 
  private:
   std::vector<ElementPair> pairs_;
-  std::vector<PairSignalStream> streams_;
+  // Each element's window is shared by all its pairs: its coordinates are quantized and its
+  // entropies updated once per frame, not once per pair.
+  std::vector<ElementWindow> hand_windows_;
+  std::vector<ElementWindow> object_windows_;
+  std::vector<JointWindow> joint_windows_;
+  std::vector<DistanceEntropyStream> streams_;
   std::size_t hand_count_;
   std::size_t object_count_;
   Frame next_frame_ = 0;
