@@ -29,10 +29,11 @@ struct Log2Tables {
   }
 };
 
-inline const Log2Tables& log2_tables() {
-  static const Log2Tables tables;
-  return tables;
-}
+// Namespace scope rather than a function-local static: it is read on every histogram update,
+// and a function-local static costs a guard check each time.
+inline const Log2Tables kLog2Tables{};
+
+inline const Log2Tables& log2_tables() { return kLog2Tables; }
 
 // c log2 c, with 0 log2 0 = 0.
 [[nodiscard]] inline double count_log2_count(std::int64_t count) {
