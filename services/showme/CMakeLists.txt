@@ -4,4 +4,6 @@ showme_add_executable(showme
     analyze_command.cpp
     bench_command.cpp
     dds_check_command.cpp
-  DEPENDS showme::showme_analysis showme::showme_dds CLI11::CLI11)
+    generate_command.cpp
+    eval_command.cpp
+  DEPENDS showme::showme_analysis showme::showme_dataset showme::showme_dds showme::showme_evaluation showme::showme_video_synthesis CLI11::CLI11)

@@ -13,5 +13,7 @@ using Action = std::function<int()>;
 void add_dds_check_command(CLI::App& app, Action& action);
 void add_analyze_command(CLI::App& app, Action& action);
 void add_bench_command(CLI::App& app, Action& action);
+void add_generate_command(CLI::App& app, Action& action);
+void add_eval_command(CLI::App& app, Action& action);
 
 }  // namespace showme::cli

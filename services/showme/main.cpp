@@ -24,6 +24,8 @@ int main(int argc, char** argv) {
   showme::cli::Action action;
   showme::cli::add_analyze_command(app, action);
   showme::cli::add_bench_command(app, action);
+  showme::cli::add_generate_command(app, action);
+  showme::cli::add_eval_command(app, action);
   showme::cli::add_dds_check_command(app, action);
 
   try {

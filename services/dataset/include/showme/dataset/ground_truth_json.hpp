@@ -1,0 +1,23 @@
+// The segmentation.json schema of SPEC §2 in both directions: ground_truth.json is written in it,
+// and showme analyze's segmentation.json and a ground truth read back the same way.
+#pragma once
+
+#include <filesystem>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "showme/core/segmentation.hpp"
+
+namespace showme::dataset {
+
+// fps, frames, activities[start_frame, end_frame, hand, object, units, primitives], and
+// "demonstration" when the segmentation names one.
+[[nodiscard]] nlohmann::ordered_json ground_truth_json(const Segmentation& segmentation);
+
+// Reads ground_truth.json or segmentation.json; unknown keys are ignored. Throws
+// InvalidInputError "<path>: <problem>" for a file that is not JSON or misses a required field.
+[[nodiscard]] Segmentation read_segmentation_json(const std::filesystem::path& path);
+[[nodiscard]] Segmentation parse_segmentation_json(const std::string& text, const std::string& source_name);
+
+}  // namespace showme::dataset

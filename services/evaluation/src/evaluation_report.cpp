@@ -1,0 +1,245 @@
+#include "showme/evaluation/evaluation_report.hpp"
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <map>
+#include <regex>
+
+namespace showme::evaluation {
+namespace {
+
+constexpr std::array kClasses{InteractionClass::kIdle, InteractionClass::kHO, InteractionClass::kHOO};
+
+std::string percent(const MethodSummary& summary) {
+  return summary.demonstrations == 0 ? "-" : fmt::format("{:.1f}%", 100.0 * summary.success_rate());
+}
+
+std::string boundary(const MethodSummary& summary) {
+  const auto median = summary.boundary_error_median();
+  const auto p95 = summary.boundary_error_p95();
+  return median ? fmt::format("{:.0f} / {:.0f}", *median, *p95) : "-";
+}
+
+std::string level_title(const NoiseLevelSummary& level) {
+  return fmt::format("noise sigma = {:.3f} m, dropouts {:.1f}% ({} demonstrations)", level.noise_sigma_m,
+                     100.0 * level.dropout_rate, level.demonstrations.size());
+}
+
+std::vector<const GroupSummary*> rows_of(const NoiseLevelSummary& level) {
+  std::vector<const GroupSummary*> rows;
+  for (const auto& group : level.tasks) rows.push_back(&group);
+  for (const auto& group : level.contexts) rows.push_back(&group);
+  for (const auto& group : level.extra) rows.push_back(&group);
+  rows.push_back(&level.overall);
+  return rows;
+}
+
+std::vector<std::string> header_of(const EvaluationReport& report) {
+  std::vector<std::string> header{"group", "n"};
+  for (const auto method : report.methods) header.push_back(fmt::format("{} success", to_string(method)));
+  for (const auto method : report.methods) header.push_back(fmt::format("{} boundary med / p95", to_string(method)));
+  return header;
+}
+
+std::vector<std::string> row_of(const EvaluationReport& report, const GroupSummary& group) {
+  const auto& any = report.methods.empty() ? group.showme : group.of(report.methods.front());
+  std::vector<std::string> row{group.name, fmt::format("{}", any.demonstrations)};
+  for (const auto method : report.methods) row.push_back(percent(group.of(method)));
+  for (const auto method : report.methods) row.push_back(boundary(group.of(method)));
+  return row;
+}
+
+}  // namespace
+
+std::string text_tables(const EvaluationReport& report) {
+  std::string text;
+  for (const auto& level : report.levels) {
+    std::vector<std::vector<std::string>> table{header_of(report)};
+    for (const auto* group : rows_of(level)) table.push_back(row_of(report, *group));
+    std::vector<std::size_t> widths(table.front().size(), 0);
+    for (const auto& row : table) {
+      for (std::size_t i = 0; i < row.size(); ++i) widths[i] = std::max(widths[i], row[i].size());
+    }
+    text += fmt::format("{}: {}\n", report.benchmark, level_title(level));
+    for (std::size_t r = 0; r < table.size(); ++r) {
+      std::string line;
+      for (std::size_t i = 0; i < table[r].size(); ++i) {
+        line += i == 0 ? fmt::format("  {:<{}}", table[r][i], widths[i]) : fmt::format("  {:>{}}", table[r][i], widths[i]);
+      }
+      text += line + "\n";
+    }
+    text += "\n";
+  }
+  return text;
+}
+
+std::string markdown_tables(const EvaluationReport& report) {
+  std::string text;
+  for (const auto& level : report.levels) {
+    text += fmt::format("#### {}\n\n", level_title(level));
+    const auto header = header_of(report);
+    text += "|";
+    for (const auto& cell : header) text += " " + cell + " |";
+    text += "\n|";
+    for (std::size_t i = 0; i < header.size(); ++i) text += i == 0 ? "---|" : "---:|";
+    text += "\n";
+    for (const auto* group : rows_of(level)) {
+      const auto row = row_of(report, *group);
+      const bool emphasized = group == &level.overall || (!level.extra.empty() && group == &level.extra.front());
+      text += "|";
+      for (const auto& cell : row) text += emphasized ? " **" + cell + "** |" : " " + cell + " |";
+      text += "\n";
+    }
+    text += "\n";
+  }
+  return text;
+}
+
+std::string text_confusion(const ConfusionTable& table) {
+  std::string text = fmt::format("  {:<14}", "truth \\ found");
+  for (const auto found : kClasses) text += fmt::format("  {:>16}", to_string(found));
+  text += "\n";
+  for (const auto truth : kClasses) {
+    text += fmt::format("  {:<14}", to_string(truth));
+    for (const auto found : kClasses) {
+      text += fmt::format("  {:>8} ({:>5.1f}%)", table.count(truth, found), 100.0 * table.row_fraction(truth, found));
+    }
+    text += "\n";
+  }
+  text += fmt::format("  frame accuracy {:.1f}% of {} frames\n", 100.0 * table.accuracy(), table.total());
+  return text;
+}
+
+std::string markdown_confusion(const ConfusionTable& table) {
+  std::string text = "| truth \\ found |";
+  for (const auto found : kClasses) text += fmt::format(" {} |", to_string(found));
+  text += "\n|---|---:|---:|---:|\n";
+  for (const auto truth : kClasses) {
+    text += fmt::format("| {} |", to_string(truth));
+    for (const auto found : kClasses) {
+      text += fmt::format(" {} ({:.1f}%) |", table.count(truth, found), 100.0 * table.row_fraction(truth, found));
+    }
+    text += "\n";
+  }
+  text += fmt::format("\nFrame accuracy {:.1f}% of {} frames.\n", 100.0 * table.accuracy(), table.total());
+  return text;
+}
+
+std::string explanations(const EvaluationReport& report) {
+  std::string text;
+  for (const auto& level : report.levels) {
+    for (const auto& outcome : level.demonstrations) {
+      for (const auto method : report.methods) {
+        const auto& result = outcome.of(method);
+        if (!result || result->comparison.success) continue;
+        text += fmt::format("sigma {:.3f} m, dropouts {:.1f}%: {} [{}]: {}\n", level.noise_sigma_m, 100.0 * level.dropout_rate,
+                            outcome.labels.id, to_string(method), result->comparison.first_difference);
+      }
+    }
+  }
+  return text;
+}
+
+std::vector<FailureReason> failure_reasons(const NoiseLevelSummary& level, Method method) {
+  static const std::vector<std::pair<std::regex, std::string>> kGeneralizations{
+      {std::regex(R"(demonstration not generated: .*)"), "demonstration not generated"},
+      {std::regex(R"(analysis failed: .*nothing to program.*)"), "analysis failed: nothing to program"},
+      {std::regex(R"(activity \d+ \([^)]*\))"), "activity"},
+      {std::regex(R"(\(extra activity .*)"), "(extra activity)"},
+      {std::regex(R"(\(missing activity .*)"), "(missing activity)"},
+      {std::regex(R"(expected \d+, got \d+)"), "expected n, got m"},
+      {std::regex(R"(primitive \d+)"), "primitive"},
+      {std::regex(R"(move_to\([^,()]+, [^()]+\))"), "move_to(o, bg)"},
+      {std::regex(R"(move_pattern\([^()]+\))"), "move_pattern(o, bg)"},
+      {std::regex(R"(move_to\([^,()]+\))"), "move_to(o)"},
+      {std::regex(R"((grasp|release|move_away)\([^()]+\))"), "$1(o)"},
+      {std::regex(R"(held object \S+, got \S+ \(.*\))"), "held object o, got another"},
+      {std::regex(R"(\d+(\.\d+)?)"), "#"},
+  };
+  std::map<std::string, std::size_t> counts;
+  for (const auto& outcome : level.demonstrations) {
+    const auto& result = outcome.of(method);
+    if (!result || result->comparison.success) continue;
+    std::string reason = result->comparison.first_difference;
+    for (const auto& [pattern, replacement] : kGeneralizations) reason = std::regex_replace(reason, pattern, replacement);
+    // The same action on both sides once names are dropped: what differed was a name.
+    static const std::regex kSameShape(R"(expected ([a-z_]+\([^()]*\)), got \1$)");
+    reason = std::regex_replace(reason, kSameShape, "expected $1, got $1 with another name");
+    ++counts[reason];
+  }
+  std::vector<FailureReason> reasons;
+  for (const auto& [reason, count] : counts) reasons.push_back({reason, count});
+  std::stable_sort(reasons.begin(), reasons.end(),
+                   [](const FailureReason& a, const FailureReason& b) { return a.count > b.count; });
+  return reasons;
+}
+
+namespace {
+
+nlohmann::ordered_json to_json(const ConfusionTable& table) {
+  nlohmann::ordered_json rows = nlohmann::ordered_json::object();
+  for (const auto truth : kClasses) {
+    nlohmann::ordered_json row = nlohmann::ordered_json::object();
+    for (const auto found : kClasses) row[std::string(to_string(found))] = table.count(truth, found);
+    rows[std::string(to_string(truth))] = row;
+  }
+  return rows;
+}
+
+nlohmann::ordered_json to_json(const MethodSummary& summary) {
+  nlohmann::ordered_json json{{"demonstrations", summary.demonstrations},
+                              {"successes", summary.successes},
+                              {"success_rate", summary.success_rate()}};
+  const auto median = summary.boundary_error_median();
+  json["boundary_error_median_frames"] = median ? nlohmann::ordered_json(*median) : nlohmann::ordered_json();
+  const auto p95 = summary.boundary_error_p95();
+  json["boundary_error_p95_frames"] = p95 ? nlohmann::ordered_json(*p95) : nlohmann::ordered_json();
+  json["confusion"] = to_json(summary.confusion);
+  return json;
+}
+
+nlohmann::ordered_json to_json(const EvaluationReport& report, const GroupSummary& group) {
+  nlohmann::ordered_json json{{"name", group.name}};
+  for (const auto method : report.methods) json[to_string(method)] = to_json(group.of(method));
+  return json;
+}
+
+}  // namespace
+
+nlohmann::ordered_json to_json(const EvaluationReport& report) {
+  nlohmann::ordered_json json{{"benchmark", report.benchmark}};
+  json["methods"] = nlohmann::ordered_json::array();
+  for (const auto method : report.methods) json["methods"].push_back(to_string(method));
+  json["levels"] = nlohmann::ordered_json::array();
+  for (const auto& level : report.levels) {
+    nlohmann::ordered_json entry{{"noise_sigma_m", level.noise_sigma_m}, {"dropout_rate", level.dropout_rate}};
+    const auto groups = [&](const std::vector<GroupSummary>& list) {
+      nlohmann::ordered_json array = nlohmann::ordered_json::array();
+      for (const auto& group : list) array.push_back(to_json(report, group));
+      return array;
+    };
+    entry["tasks"] = groups(level.tasks);
+    entry["contexts"] = groups(level.contexts);
+    entry["subsets"] = groups(level.extra);
+    entry["overall"] = to_json(report, level.overall);
+    nlohmann::ordered_json demonstrations = nlohmann::ordered_json::array();
+    for (const auto& outcome : level.demonstrations) {
+      nlohmann::ordered_json item{{"id", outcome.labels.id}, {"task", outcome.labels.task}, {"context", outcome.labels.context}};
+      for (const auto method : report.methods) {
+        const auto& result = outcome.of(method);
+        if (!result) continue;
+        item[to_string(method)] = {{"success", result->comparison.success},
+                                   {"first_difference", result->comparison.first_difference},
+                                   {"boundary_errors_frames", result->comparison.boundary_errors_frames}};
+      }
+      demonstrations.push_back(item);
+    }
+    entry["demonstrations"] = demonstrations;
+    json["levels"].push_back(entry);
+  }
+  return json;
+}
+
+}  // namespace showme::evaluation

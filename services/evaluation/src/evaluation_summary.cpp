@@ -1,0 +1,67 @@
+#include "showme/evaluation/evaluation_summary.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+namespace showme::evaluation {
+namespace {
+
+void add_outcome(GroupSummary& group, const DemonstrationOutcome& outcome) {
+  if (outcome.showme) group.showme.add(*outcome.showme);
+  if (outcome.velocity) group.velocity.add(*outcome.velocity);
+}
+
+}  // namespace
+
+void MethodSummary::add(const MethodOutcome& outcome) {
+  ++demonstrations;
+  successes += outcome.comparison.success ? 1 : 0;
+  boundary_errors_frames.insert(boundary_errors_frames.end(), outcome.comparison.boundary_errors_frames.begin(),
+                                outcome.comparison.boundary_errors_frames.end());
+  confusion.merge(outcome.confusion);
+}
+
+double MethodSummary::success_rate() const {
+  return demonstrations == 0 ? 0.0 : static_cast<double>(successes) / static_cast<double>(demonstrations);
+}
+
+std::optional<double> MethodSummary::boundary_error_median() const { return percentile(boundary_errors_frames, 50.0); }
+std::optional<double> MethodSummary::boundary_error_p95() const { return percentile(boundary_errors_frames, 95.0); }
+
+std::optional<double> percentile(std::vector<std::uint64_t> values, double p) {
+  if (values.empty()) return std::nullopt;
+  std::sort(values.begin(), values.end());
+  const auto rank = static_cast<std::size_t>(std::ceil(p / 100.0 * static_cast<double>(values.size())));
+  return static_cast<double>(values[std::clamp<std::size_t>(rank, 1, values.size()) - 1]);
+}
+
+NoiseLevelSummary summarize(double noise_sigma_m, double dropout_rate, std::vector<DemonstrationOutcome> demonstrations) {
+  NoiseLevelSummary summary;
+  summary.noise_sigma_m = noise_sigma_m;
+  summary.dropout_rate = dropout_rate;
+  summary.overall.name = "overall";
+  std::map<std::pair<int, std::string>, GroupSummary> tasks;
+  GroupSummary paper_tasks{"tasks 3-5", {}, {}};
+  for (const auto& outcome : demonstrations) {
+    const auto& labels = outcome.labels;
+    auto& task = tasks[{labels.task_order, labels.task}];
+    task.name = labels.task;
+    add_outcome(task, outcome);
+    auto context = std::find_if(summary.contexts.begin(), summary.contexts.end(),
+                                [&](const GroupSummary& group) { return group.name == labels.context; });
+    if (context == summary.contexts.end()) {
+      summary.contexts.push_back({labels.context, {}, {}});
+      context = summary.contexts.end() - 1;
+    }
+    add_outcome(*context, outcome);
+    if (labels.task_number >= 3 && labels.task_number <= 5) add_outcome(paper_tasks, outcome);
+    add_outcome(summary.overall, outcome);
+  }
+  for (auto& [key, group] : tasks) summary.tasks.push_back(std::move(group));
+  if (paper_tasks.showme.demonstrations + paper_tasks.velocity.demonstrations > 0) summary.extra.push_back(paper_tasks);
+  summary.demonstrations = std::move(demonstrations);
+  return summary;
+}
+
+}  // namespace showme::evaluation

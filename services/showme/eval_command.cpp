@@ -1,0 +1,187 @@
+// `showme eval`: showme's segmentation and the velocity baseline judged against the ground truth
+// of a benchmark of generated demonstrations, at several noise levels; `--tune-velocity` runs the
+// one-off grid search that chose the baseline's thresholds (on the tuning set only).
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "commands.hpp"
+#include "showme/analysis/analysis_parameters.hpp"
+#include "showme/core/error.hpp"
+#include "showme/dataset/benchmark_definition.hpp"
+#include "showme/evaluation/benchmark_evaluation.hpp"
+#include "showme/evaluation/evaluation_report.hpp"
+
+namespace showme::cli {
+namespace {
+
+struct EvalOptions {
+  std::string benchmark;
+  std::vector<double> noise_levels_m{0.0, 0.01, 0.03, 0.05};
+  double dropout_rate{0.0};
+  std::string method{"both"};
+  std::string config;
+  bool explain{false};
+  std::string json;
+  std::string markdown;
+  int threads{2};
+  bool tune_velocity{false};
+};
+
+// Written beside the target and renamed into place: a file appears complete or not at all.
+void write_file(const std::filesystem::path& path, const std::string& contents) {
+  const auto staging = std::filesystem::path(path.string() + ".partial");
+  {
+    std::ofstream output(staging, std::ios::binary | std::ios::trunc);
+    output << contents;
+    if (!output) throw Error(fmt::format("{}: cannot write", path.string()));
+  }
+  std::error_code error;
+  std::filesystem::rename(staging, path, error);
+  if (error) throw Error(fmt::format("{}: cannot write: {}", path.string(), error.message()));
+}
+
+std::string markdown_of(const evaluation::EvaluationReport& report) {
+  std::string text = evaluation::markdown_tables(report);
+  for (const auto& level : report.levels) {
+    for (const auto method : report.methods) {
+      text += fmt::format("#### Confusion of interaction classes, {}, noise sigma = {:.3f} m, dropouts {:.1f}%\n\n",
+                          evaluation::to_string(method), level.noise_sigma_m, 100.0 * level.dropout_rate);
+      text += evaluation::markdown_confusion(level.overall.of(method).confusion) + "\n";
+      const auto reasons = evaluation::failure_reasons(level, method);
+      if (reasons.empty()) continue;
+      text += "Failure reasons (first difference, names dropped):\n\n";
+      for (std::size_t i = 0; i < reasons.size() && i < 8; ++i) {
+        text += fmt::format("- {} x {}\n", reasons[i].count, reasons[i].reason);
+      }
+      text += "\n";
+    }
+  }
+  return text;
+}
+
+// A progress line only where a person watches: never into a log or a test's pipe.
+class ProgressLine {
+ public:
+  ProgressLine() : shown_(isatty(STDERR_FILENO) != 0) {}
+  ProgressLine(const ProgressLine&) = delete;
+  ProgressLine& operator=(const ProgressLine&) = delete;
+  ~ProgressLine() { clear(); }
+  void show(const std::string& text) const {
+    if (shown_) fmt::print(stderr, "\r{:<70}", text);
+  }
+  void clear() const {
+    if (shown_) fmt::print(stderr, "\r{:70}\r", "");
+  }
+
+ private:
+  bool shown_;
+};
+
+int run_tuning(const EvalOptions& options, const dataset::BenchmarkDefinition& definition) {
+  const ProgressLine progress;
+  const evaluation::VelocityTuningGrid grid;
+  const auto results = evaluation::tune_velocity_parameters(
+      definition, options.noise_levels_m, options.dropout_rate, grid, options.threads,
+      [&](std::size_t done, std::size_t total) { progress.show(fmt::format("grid point {}/{}", done, total)); });
+  progress.clear();
+  fmt::print("velocity baseline tuned on {} ({} demonstrations x {} noise levels, dropouts {:.1f}%), {} grid points:\n",
+             definition.name, definition.demonstrations.size(), options.noise_levels_m.size(), 100.0 * options.dropout_rate,
+             results.size());
+  fmt::print("  {:>6} {:>8} {:>8} {:>10}  {:>7}  per noise level\n", "half_w", "v_move", "v_rel", "complexity", "mean");
+  nlohmann::ordered_json json = nlohmann::ordered_json::array();
+  for (std::size_t i = 0; i < results.size(); ++i) {
+    const auto& point = results[i];
+    std::string rates;
+    for (const auto rate : point.success_rates) rates += fmt::format(" {:5.1f}%", 100.0 * rate);
+    if (i < 15) {
+      fmt::print("  {:>6} {:>8.3f} {:>8.3f} {:>10.3f}  {:>6.1f}% {}\n", point.parameters.smoothing_half_window,
+                 point.parameters.moving_speed, point.parameters.relative_speed, point.parameters.complexity_tolerance,
+                 100.0 * point.mean_success_rate, rates);
+    }
+    json.push_back({{"smoothing_half_window", point.parameters.smoothing_half_window},
+                    {"moving_speed", point.parameters.moving_speed},
+                    {"relative_speed", point.parameters.relative_speed},
+                    {"complexity_tolerance", point.parameters.complexity_tolerance},
+                    {"success_rates", point.success_rates},
+                    {"mean_success_rate", point.mean_success_rate}});
+  }
+  if (!options.json.empty()) write_file(options.json, json.dump(2) + "\n");
+  return EXIT_SUCCESS;
+}
+
+int run_eval(const EvalOptions& options) {
+  const auto start = std::chrono::steady_clock::now();
+  const auto definition = dataset::read_benchmark_definition(options.benchmark);
+  if (options.tune_velocity) return run_tuning(options, definition);
+
+  evaluation::BenchmarkOptions benchmark;
+  benchmark.noise_levels_m = options.noise_levels_m;
+  benchmark.dropout_rate = options.dropout_rate;
+  benchmark.threads = options.threads;
+  if (!options.config.empty()) benchmark.settings.analysis = analysis::read_analysis_parameters(options.config);
+  benchmark.settings.run_showme = options.method != "velocity";
+  benchmark.settings.run_velocity = options.method != "showme";
+
+  evaluation::EvaluationReport report;
+  {
+    const ProgressLine progress;
+    report = evaluation::evaluate_benchmark(definition, benchmark, [&](std::size_t level, std::size_t done, std::size_t total) {
+      progress.show(fmt::format("noise {:.3f} m: {}/{} demonstrations", benchmark.noise_levels_m[level], done, total));
+    });
+  }
+  fmt::print("{}", evaluation::text_tables(report));
+  for (const auto& level : report.levels) {
+    for (const auto method : report.methods) {
+      fmt::print("confusion of interaction classes (frames), {}, noise sigma = {:.3f} m:\n{}\n", evaluation::to_string(method),
+                 level.noise_sigma_m, evaluation::text_confusion(level.overall.of(method).confusion));
+    }
+  }
+  if (options.explain) fmt::print("failed demonstrations (first departure from the ground truth):\n{}", evaluation::explanations(report));
+  if (!options.json.empty()) write_file(options.json, evaluation::to_json(report).dump(2) + "\n");
+  if (!options.markdown.empty()) write_file(options.markdown, markdown_of(report));
+  const auto elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  fmt::print("{} demonstrations x {} noise levels in {:.1f} s on {} threads\n", definition.demonstrations.size(),
+             report.levels.size(), elapsed, options.threads);
+  return EXIT_SUCCESS;
+}
+
+}  // namespace
+
+void add_eval_command(CLI::App& app, Action& action) {
+  auto options = std::make_shared<EvalOptions>();
+  CLI::App* command =
+      app.add_subcommand("eval", "Judge showme and the velocity baseline against a benchmark's ground truth");
+  command->add_option("--benchmark", options->benchmark, "Benchmark definition YAML (e.g. examples/benchmark/paper_250.yaml)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  command->add_option("--noise", options->noise_levels_m, "Noise levels sigma in metres, comma-separated")
+      ->delimiter(',')
+      ->check(CLI::Range(0.0, 1.0))
+      ->capture_default_str();
+  command->add_option("--dropout", options->dropout_rate, "Fraction of pose rows dropped, at every noise level")
+      ->check(CLI::Range(0.0, 0.99))
+      ->capture_default_str();
+  command->add_option("--method", options->method, "Which methods to run")
+      ->check(CLI::IsMember({"showme", "velocity", "both"}))
+      ->capture_default_str();
+  command->add_option("--config", options->config, "YAML file overriding showme's analysis parameters")
+      ->check(CLI::ExistingFile);
+  command->add_flag("--explain", options->explain, "For each failed demonstration, print where it departs from the ground truth");
+  command->add_option("--json", options->json, "Also write every figure and outcome to this JSON file");
+  command->add_option("--markdown", options->markdown, "Also write the tables as Markdown (for docs/results.md)");
+  command->add_option("--threads", options->threads, "Worker threads")->check(CLI::Range(1, 64))->capture_default_str();
+  command->add_flag("--tune-velocity", options->tune_velocity,
+                    "Grid-search the velocity baseline's thresholds on this (tuning) benchmark instead");
+  command->callback([&action, options] { action = [options] { return run_eval(*options); }; });
+}
+
+}  // namespace showme::cli

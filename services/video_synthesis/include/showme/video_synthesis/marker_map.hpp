@@ -1,0 +1,92 @@
+// Which ArUco marker sits where: each marker's id, the element it is stuck on, its side and its
+// pose on that element, plus an optional reference marker fixed on the table. The renderer draws
+// from this map and writes it beside the video; perception reads the same file back.
+#pragma once
+
+#include <array>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "showme/core/pose.hpp"
+#include "showme/core/scene_description.hpp"
+
+namespace showme::video_synthesis {
+
+// Marker frame as cv::aruco uses it (estimatePoseSingleMarkers, SOLVEPNP_IPPE_SQUARE): origin at
+// the centre of the black square, x towards the right edge of the marker image, y towards its top
+// edge, z out of the printed face. Corners in detection order: (-s/2, s/2), (s/2, s/2),
+// (s/2, -s/2), (-s/2, -s/2). `side` is the black square's edge; the white quiet zone around it is
+// extra paper.
+struct MarkerPlacement {
+  int id{0};
+  std::string element;
+  double side{0.05};          // metres
+  Pose element_from_marker;   // T_element_marker
+  friend bool operator==(const MarkerPlacement&, const MarkerPlacement&) = default;
+};
+
+// A marker glued to the table: its pose in the table frame defines that frame for perception.
+struct TableReference {
+  int id{0};
+  double side{0.08};
+  Pose table_from_marker;  // T_table_marker
+  friend bool operator==(const TableReference&, const TableReference&) = default;
+};
+
+struct MarkerMap {
+  std::string dictionary{"DICT_4X4_50"};  // a cv::aruco::PREDEFINED_DICTIONARY_NAME without "cv::aruco::"
+  std::vector<MarkerPlacement> markers;   // several per element are allowed
+  std::optional<TableReference> table_reference;
+
+  [[nodiscard]] std::vector<MarkerPlacement> markers_of(const std::string& element) const;
+  // Throws InvalidInputError for an unknown dictionary, an id used twice or outside the
+  // dictionary, an empty element name or a side that is not a positive length.
+  void validate() const;
+  friend bool operator==(const MarkerMap&, const MarkerMap&) = default;
+};
+
+// Conventions of the default map and of the renderer, in one place:
+// - a hand's frame has its origin at the centre of the marker on the back of the hand, x along
+//   the fingers, z out of the back of the hand: its one marker has identity T_element_marker;
+// - an object's frame has its origin at the centre of its box's bottom face (on the table when it
+//   rests there), axes along the box edges, z up; its markers lie on the top face;
+// - an object without a size is drawn as a kDefaultObjectSize box.
+inline constexpr double kHandMarkerSide = 0.05;
+inline constexpr double kMinObjectMarkerSide = 0.04;
+inline constexpr double kMaxObjectMarkerSide = 0.06;
+inline constexpr double kTwoMarkerObjectLength = 0.18;  // a top face this long gets two markers
+inline constexpr std::array<double, 3> kDefaultObjectSize{0.08, 0.08, 0.05};
+inline constexpr int kTableReferenceId = 49;  // the last id of DICT_4X4_50, clear of element ids
+inline constexpr double kTableReferenceSide = 0.08;
+
+[[nodiscard]] std::array<double, 3> box_size(const ObjectDescription& object);
+
+// Hands get ids 0, 1, ... in scene order, then objects in scene order; one 5 cm marker on the back
+// of each hand; one marker of 4–6 cm (the largest that leaves a margin on the top face) at the
+// centre of each object's top face, or two along the long axis of a face kTwoMarkerObjectLength
+// long or longer; the table reference at the table's back-left corner (x = -0.6, y = 0.3),
+// inside the default camera's view. Throws InvalidInputError when the dictionary runs out of ids.
+[[nodiscard]] MarkerMap default_marker_map(const SceneDescription& scene);
+
+// YAML, numbers in shortest round-trip form:
+//   dictionary: DICT_4X4_50
+//   table_reference: {id: 49, side: 0.08, table_from_marker: {position: [x, y, z], orientation: [qx, qy, qz, qw]}}
+//   markers:
+//     - {id: 0, element: hand, side: 0.05, element_from_marker: {position: [x, y, z], orientation: [qx, qy, qz, qw]}}
+// table_reference is left out when there is none. Throws VideoWriteError naming the file when it
+// cannot be written.
+void write_marker_map(const MarkerMap& map, const std::filesystem::path& path);
+
+// Throws InvalidInputError "<file>:<line>: <problem>" for anything write_marker_map would not
+// write or MarkerMap::validate refuses. Orientations are normalized.
+[[nodiscard]] MarkerMap parse_marker_map(const std::string& yaml_text, const std::string& source_name);
+[[nodiscard]] MarkerMap read_marker_map(const std::filesystem::path& path);
+
+// The cv::aruco::PREDEFINED_DICTIONARY_NAME value of a dictionary name ("DICT_4X4_50", ...), and
+// the number of markers it holds. Throw InvalidInputError for an unknown name.
+[[nodiscard]] int aruco_dictionary_id(const std::string& name);
+[[nodiscard]] int aruco_dictionary_size(const std::string& name);
+
+}  // namespace showme::video_synthesis

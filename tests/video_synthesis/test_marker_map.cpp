@@ -1,0 +1,128 @@
+// The marker map the renderer draws from and perception reads: the default layout of markers on
+// hands, objects and table, and the YAML file round trip.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <string>
+#include <unistd.h>
+
+#include "showme/core/error.hpp"
+#include "showme/video_synthesis/marker_map.hpp"
+
+namespace showme::video_synthesis {
+namespace {
+
+SceneDescription kitchen() {
+  SceneDescription scene;
+  scene.hands = {"left_hand", "right_hand"};
+  scene.objects = {{"cup", std::array<double, 3>{0.08, 0.08, 0.10}},
+                   {"tray", std::array<double, 3>{0.30, 0.20, 0.02}},
+                   {"spoon", std::nullopt}};
+  return scene;
+}
+
+TEST(MarkerMap, DefaultGivesHandsTheFirstIdsAndPutsObjectMarkersOnTopFaces) {
+  const MarkerMap map = default_marker_map(kitchen());
+  EXPECT_EQ(map.dictionary, "DICT_4X4_50");
+  ASSERT_EQ(map.markers.size(), 6u);  // two hands, cup, two on the tray, spoon
+  EXPECT_EQ(map.markers[0].id, 0);
+  EXPECT_EQ(map.markers[0].element, "left_hand");
+  EXPECT_EQ(map.markers[1].element, "right_hand");
+  EXPECT_DOUBLE_EQ(map.markers[1].side, 0.05);
+  EXPECT_TRUE(map.markers[1].element_from_marker.position.isZero());
+
+  const auto cup = map.markers_of("cup");
+  ASSERT_EQ(cup.size(), 1u);
+  EXPECT_TRUE(cup[0].element_from_marker.position.isApprox(Eigen::Vector3d(0.0, 0.0, 0.10)));
+  EXPECT_GE(cup[0].side, 0.04);
+  EXPECT_LE(cup[0].side, 0.06);
+
+  const auto tray = map.markers_of("tray");
+  ASSERT_EQ(tray.size(), 2u);
+  EXPECT_NEAR(tray[0].element_from_marker.position.x(), -0.075, 1e-12);
+  EXPECT_NEAR(tray[1].element_from_marker.position.x(), 0.075, 1e-12);
+  EXPECT_NEAR(tray[0].element_from_marker.position.z(), 0.02, 1e-12);
+
+  const auto spoon = map.markers_of("spoon");
+  ASSERT_EQ(spoon.size(), 1u);
+  EXPECT_NEAR(spoon[0].element_from_marker.position.z(), kDefaultObjectSize[2], 1e-12);
+
+  ASSERT_TRUE(map.table_reference.has_value());
+  EXPECT_EQ(map.table_reference->id, 49);
+  std::set<int> ids;
+  for (const auto& marker : map.markers) ids.insert(marker.id);
+  EXPECT_EQ(ids.size(), map.markers.size());
+  EXPECT_FALSE(ids.contains(map.table_reference->id));
+  EXPECT_NO_THROW(map.validate());
+}
+
+TEST(MarkerMap, WrittenFileReadsBackToTheSameMap) {
+  const auto dir = std::filesystem::temp_directory_path() / ("showme_vs_markers_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  MarkerMap map = default_marker_map(kitchen());
+  map.markers[2].element_from_marker.orientation =
+      Eigen::Quaterniond(Eigen::AngleAxisd(0.3, Eigen::Vector3d(1.0, 2.0, 3.0).normalized()));
+  map.markers.push_back({7, "odd name: with colon", 0.045, Pose{}});
+  write_marker_map(map, dir / "markers.yaml");
+  const MarkerMap read = read_marker_map(dir / "markers.yaml");
+  EXPECT_EQ(read.dictionary, map.dictionary);
+  ASSERT_EQ(read.markers.size(), map.markers.size());
+  for (std::size_t i = 0; i < map.markers.size(); ++i) {
+    EXPECT_EQ(read.markers[i].id, map.markers[i].id);
+    EXPECT_EQ(read.markers[i].element, map.markers[i].element);
+    EXPECT_EQ(read.markers[i].side, map.markers[i].side);
+    EXPECT_EQ(read.markers[i].element_from_marker.position, map.markers[i].element_from_marker.position);
+    EXPECT_NEAR(read.markers[i].element_from_marker.orientation.angularDistance(map.markers[i].element_from_marker.orientation), 0.0,
+                1e-12);
+  }
+  ASSERT_TRUE(read.table_reference.has_value());
+  EXPECT_EQ(*read.table_reference, *map.table_reference);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(MarkerMap, DocumentedLayoutParses) {
+  const MarkerMap map = parse_marker_map(
+      "dictionary: DICT_4X4_50\n"
+      "markers: [{id: 0, element: hand, side: 0.05, element_from_marker: {position: [0, 0, 0], orientation: [0, 0, 0, 1]}}]\n",
+      "inline");
+  ASSERT_EQ(map.markers.size(), 1u);
+  EXPECT_EQ(map.markers[0].element, "hand");
+  EXPECT_FALSE(map.table_reference.has_value());
+}
+
+TEST(MarkerMap, BadFilesNameTheLineAndProblem) {
+  const auto refused = [](const std::string& text) {
+    try {
+      (void)parse_marker_map(text, "m.yaml");
+    } catch (const InvalidInputError& error) {
+      return std::string(error.what());
+    }
+    return std::string("accepted");
+  };
+  EXPECT_NE(refused("dictionary: DICT_9X9\nmarkers: []\n").find("m.yaml:1: unknown ArUco dictionary"), std::string::npos);
+  EXPECT_NE(refused("dictionary: DICT_4X4_50\nmarkers:\n  - {id: 0, element: a, side: 0.05}\n").find("m.yaml:3: missing 'element_from_marker'"),
+            std::string::npos);
+  const std::string pose = "element_from_marker: {position: [0, 0, 0], orientation: [0, 0, 0, 1]}";
+  EXPECT_NE(refused("dictionary: DICT_4X4_50\nmarkers:\n  - {id: 3, element: a, side: 0.05, " + pose + "}\n  - {id: 3, element: b, side: 0.05, " +
+                    pose + "}\n")
+                .find("used twice"),
+            std::string::npos);
+  EXPECT_NE(refused("dictionary: DICT_4X4_50\nmarkers:\n  - {id: 50, element: a, side: 0.05, " + pose + "}\n").find("outside"),
+            std::string::npos);
+  EXPECT_NE(refused("dictionary: DICT_4X4_50\nmarkers:\n  - {id: 1, element: a, side: 0.05, element_from_marker: {position: [0, 0, 0], "
+                    "orientation: [0, 0, 0, 2]}}\n")
+                .find("unit quaternion"),
+            std::string::npos);
+}
+
+TEST(MarkerMap, TooManyElementsForTheDictionaryIsAClearError) {
+  SceneDescription scene;
+  scene.hands = {"hand"};
+  for (int i = 0; i < 60; ++i) scene.objects.push_back({"object_" + std::to_string(i), std::nullopt});
+  EXPECT_THROW((void)default_marker_map(scene), InvalidInputError);
+}
+
+}  // namespace
+}  // namespace showme::video_synthesis
