@@ -22,12 +22,14 @@ struct AnalyzeOptions {
   std::string out;
   std::string config;
   bool strict{false};
+  std::string mode;
 };
 
 int run_analyze(const AnalyzeOptions& options) {
   const auto start = std::chrono::steady_clock::now();
   auto parameters = options.config.empty() ? analysis::AnalysisParameters{} : analysis::read_analysis_parameters(options.config);
   parameters.strict_elements = parameters.strict_elements || options.strict;
+  if (!options.mode.empty()) parameters.mode = analysis::mode_from_name(options.mode);
   const auto scene = read_scene_description(options.scene);
   const auto poses = read_pose_stream(std::filesystem::path(options.poses));
   spdlog::debug("{}: {} rows, {} frames; {} hands, {} objects", options.poses, poses.samples.size(), poses.frame_count(),
@@ -66,6 +68,8 @@ void add_analyze_command(CLI::App& app, Action& action) {
   command->add_option("--scene", options->scene, "Scene YAML (hands, objects)")->required()->check(CLI::ExistingFile);
   command->add_option("--out", options->out, "Output directory")->required();
   command->add_option("--config", options->config, "YAML file overriding analysis parameters")->check(CLI::ExistingFile);
+  command->add_option("--mode", options->mode, "Interaction detection: paper (SPEC §3-§4 as the paper) or robust")
+      ->check(CLI::IsMember({"paper", "robust"}));
   command->add_flag("--strict", options->strict, "Treat pose-stream elements missing from the scene as an error");
   command->callback([&action, options] { action = [options] { return run_analyze(*options); }; });
 }

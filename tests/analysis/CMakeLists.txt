@@ -18,3 +18,8 @@ target_compile_definitions(test_analysis_analyze_command PRIVATE
 add_dependencies(test_analysis_analyze_command showme)
 showme_target_defaults(test_analysis_analyze_command)
 gtest_discover_tests(test_analysis_analyze_command)
+
+add_executable(test_analysis_noise_adaptation test_noise_adaptation.cpp)
+target_link_libraries(test_analysis_noise_adaptation PRIVATE showme::showme_analysis GTest::gtest_main)
+showme_target_defaults(test_analysis_noise_adaptation)
+gtest_discover_tests(test_analysis_noise_adaptation)

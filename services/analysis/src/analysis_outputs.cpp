@@ -165,6 +165,13 @@ void write_analysis_outputs(const AnalysisResult& result, const std::filesystem:
     segmentation["showme_version"] = std::string(version());
     segmentation["parameters"] = to_json(result.parameters);
     if (!result.ignored_elements.empty()) segmentation["ignored_elements"] = result.ignored_elements;
+    if (const auto& noise = result.noise_adaptation) {
+      segmentation["noise_adaptation"] = {{"jitter_m", noise->jitter_m},
+                                          {"smoothing_half_width", noise->smoothing_half_width},
+                                          {"residual_jitter_m", noise->residual_jitter_m},
+                                          {"quantum_m", noise->quantum_m},
+                                          {"speed_span_frames", noise->speed_span_frames}};
+    }
     write_file(staging / "segmentation.json", segmentation.dump(2) + "\n");
     write_file(staging / "task.xml", result.task_plan.behavior_tree_xml);
     std::string lines;

@@ -20,6 +20,18 @@ Setter member(Group AnalysisParameters::*group, Value Group::*field) {
   return [group, field](AnalysisParameters& parameters, const YAML::Node& node) { parameters.*group.*field = node.as<Value>(); };
 }
 
+}  // namespace
+
+DetectionMode mode_from_name(const std::string& name) {
+  if (name == "paper") return DetectionMode::kPaper;
+  if (name == "robust") return DetectionMode::kRobust;
+  throw InvalidInputError(fmt::format("mode '{}' is not paper or robust", name));
+}
+
+std::string_view mode_name(DetectionMode mode) { return mode == DetectionMode::kRobust ? "robust" : "paper"; }
+
+namespace {
+
 infotheory::Axis axis_of(const std::string& name) {
   if (name == "x") return infotheory::Axis::kX;
   if (name == "y") return infotheory::Axis::kY;
@@ -32,6 +44,7 @@ const std::map<std::string, Setter>& setters() {
   using I = infotheory::InformationParameters;
   using S = scene::SceneGraphParameters;
   using G = segmentation::SegmentationParameters;
+  using R = RobustParameters;
   static const std::map<std::string, Setter> kSetters{
       {"quantum", member(&P::information, &I::quantum)},
       {"window_size", member(&P::information, &I::window_size)},
@@ -56,6 +69,12 @@ const std::map<std::string, Setter>& setters() {
       {"complexity_tolerance_bits", member(&P::segmentation, &G::complexity_tolerance_bits)},
       {"pattern_stride", member(&P::segmentation, &G::pattern_stride)},
       {"strict_elements", [](P& parameters, const YAML::Node& node) { parameters.strict_elements = node.as<bool>(); }},
+      {"mode", [](P& parameters, const YAML::Node& node) { parameters.mode = mode_from_name(node.as<std::string>()); }},
+      {"quantum_per_jitter", member(&P::robust, &R::quantum_per_jitter)},
+      {"max_smoothing_half_width", member(&P::robust, &R::max_smoothing_half_width)},
+      {"settle_speed_m_s", member(&P::robust, &R::settle_speed_m_s)},
+      {"minimum_unit_frames", member(&P::robust, &R::minimum_unit_frames)},
+      {"minimum_motion_m", member(&P::robust, &R::minimum_motion_m)},
   };
   return kSetters;
 }
@@ -64,6 +83,10 @@ const std::map<std::string, Setter>& setters() {
 
 void AnalysisParameters::validate() const {
   information.validate();
+  if (!(robust.quantum_per_jitter > 0.0) || robust.max_smoothing_half_width < 0 || !(robust.settle_speed_m_s >= 0.0) ||
+      robust.minimum_unit_frames < 0) {
+    throw InvalidInputError("robust parameters must be positive (quantum_per_jitter) or >= 0 (the others)");
+  }
   scene_graph.validate();
   segmentation.validate();
 }
@@ -120,6 +143,12 @@ nlohmann::ordered_json to_json(const AnalysisParameters& parameters) {
       {"complexity_tolerance_bits", parameters.segmentation.complexity_tolerance_bits},
       {"pattern_stride", parameters.segmentation.pattern_stride},
       {"strict_elements", parameters.strict_elements},
+      {"mode", std::string(mode_name(parameters.mode))},
+      {"quantum_per_jitter", parameters.robust.quantum_per_jitter},
+      {"max_smoothing_half_width", parameters.robust.max_smoothing_half_width},
+      {"settle_speed_m_s", parameters.robust.settle_speed_m_s},
+      {"minimum_unit_frames", parameters.robust.minimum_unit_frames},
+      {"minimum_motion_m", parameters.robust.minimum_motion_m},
   };
 }
 

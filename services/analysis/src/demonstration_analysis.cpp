@@ -60,15 +60,45 @@ AnalysisResult analyze_demonstration(const PoseStream& poses, const std::string&
   result.ignored_elements.assign(ignored.begin(), ignored.end());
 
   report("measures");
-  const scene::InteractionSignals signals(tracks_of(scene.hands, detections, parameters.information.max_gap),
-                                          tracks_of(scene.object_names(), detections, parameters.information.max_gap),
-                                          parameters.information);
+  auto hand_tracks = tracks_of(scene.hands, detections, parameters.information.max_gap);
+  auto object_tracks = tracks_of(scene.object_names(), detections, parameters.information.max_gap);
+  const scene::InteractionSignals signals(hand_tracks, object_tracks, parameters.information);
   result.signals = signals.rows();
+
+  // The decisions look at the SPEC's signals (paper mode) or at signals of tracks adapted to
+  // their jitter (robust mode); signals.csv is the SPEC's either way.
+  std::optional<scene::InteractionSignals> adapted;
+  auto segmentation_parameters = parameters.segmentation;
+  auto scene_graph_parameters = parameters.scene_graph;
+  scene::ObjectSizes object_sizes;
+  for (const auto& object : scene.objects) object_sizes.push_back(object.size);
+  if (parameters.mode == DetectionMode::kRobust) {
+    std::vector<double> jitters;
+    for (const auto* tracks : {&hand_tracks, &object_tracks}) {
+      for (const auto& track : *tracks) jitters.push_back(estimate_jitter(track.track));
+    }
+    const auto adaptation = adapt_to_noise(jitters, parameters.information.quantum, parameters.robust);
+    for (auto* tracks : {&hand_tracks, &object_tracks}) {
+      for (auto& track : *tracks) track.track = smooth_track(track.track, adaptation.smoothing_half_width);
+    }
+    auto information = parameters.information;
+    information.quantum = adaptation.quantum_m;
+    information.estimator = infotheory::EntropyEstimator::kMillerMadow;
+    adapted.emplace(std::move(hand_tracks), std::move(object_tracks), information);
+    scene_graph_parameters.prefer_object_under_hand = true;
+    scene_graph_parameters.minimum_motion_m = parameters.robust.minimum_motion_m + 4.0 * adaptation.residual_jitter_m;
+    segmentation_parameters.require_settling = true;
+    segmentation_parameters.settle_speed_m_s = parameters.robust.settle_speed_m_s;
+    segmentation_parameters.speed_span_frames = adaptation.speed_span_frames;
+    segmentation_parameters.minimum_unit_frames = parameters.robust.minimum_unit_frames;
+    result.noise_adaptation = adaptation;
+  }
+  const scene::InteractionSignals& deciding = adapted ? *adapted : signals;
 
   report("scene graphs");
   std::vector<segmentation::HandGraphs> hands;
   for (std::size_t hand = 0; hand < scene.hands.size(); ++hand) {
-    hands.push_back({scene.hands[hand], scene::build_scene_graphs(signals, hand, parameters.scene_graph)});
+    hands.push_back({scene.hands[hand], scene::build_scene_graphs(deciding, hand, scene_graph_parameters, object_sizes)});
   }
   for (std::size_t frame = 0; frame < frames; ++frame) {
     for (const auto& hand : hands) {
@@ -78,10 +108,10 @@ AnalysisResult analyze_demonstration(const PoseStream& poses, const std::string&
   report("segmentation");
   result.segmentation = segmentation::segment_demonstration(
       hands,
-      [&signals](const std::string& element, std::uint64_t frame) {
-        return signals.pose_of(element, static_cast<infotheory::Frame>(frame));
+      [&deciding](const std::string& element, std::uint64_t frame) {
+        return deciding.pose_of(element, static_cast<infotheory::Frame>(frame));
       },
-      parameters.segmentation);
+      segmentation_parameters);
   result.segmentation.frames = frames;
 
   if (result.segmentation.activities.empty()) {

@@ -56,7 +56,7 @@ bool ElementWindow::complete() const {
 
 double ElementWindow::entropy_sum_bits() const {
   double sum = 0.0;
-  for (const SlidingEntropy& entropy : axis_entropies_) sum += entropy.entropy_bits();
+  for (const SlidingEntropy& entropy : axis_entropies_) sum += entropy.entropy_bits(parameters_.estimator);
   return sum;
 }
 

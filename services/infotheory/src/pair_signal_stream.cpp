@@ -64,7 +64,7 @@ void DistanceEntropyStream::advance_distance_window(Frame centre) {
   const auto& own = decided_[static_cast<std::size_t>(centre - first_decided_frame_)].measures;
   if (own) {
     ready_.push_back(PairSignal{centre, own->average_distance, own->mutual_information_bits,
-                                distance_entropy_.entropy_bits()});
+                                distance_entropy_.entropy_bits(parameters_.estimator)});
   }
 }
 

@@ -50,7 +50,7 @@ std::optional<WindowMeasures> JointWindow::measures(const ElementWindow& a, cons
   if (!complete()) return std::nullopt;
   WindowMeasures measures;
   double joint = 0.0;
-  for (const SlidingJointEntropy& entropy : axis_entropies_) joint += entropy.entropy_bits();
+  for (const SlidingJointEntropy& entropy : axis_entropies_) joint += entropy.entropy_bits(parameters_.estimator);
   // Both elements exist in every frame of a complete joint window, so their own windows hold
   // exactly these frames and their entropies are the marginals of this pair.
   measures.mutual_information_bits = a.entropy_sum_bits() + b.entropy_sum_bits() - joint;

@@ -170,6 +170,9 @@ std::vector<SignalRow> compute_signals_direct(std::span<const NamedTrack> hands,
                                               std::span<const NamedTrack> objects,
                                               const InformationParameters& parameters) {
   parameters.validate();
+  if (parameters.estimator != EntropyEstimator::kPlugIn) {
+    throw InvalidInputError("signals: the direct recomputation is the plug-in reference (SPEC §3) only");
+  }
   const auto frames = static_cast<Frame>(frame_count(hands, objects));
   const Frame before = parameters.window_before;
   const Frame after = parameters.window_after();

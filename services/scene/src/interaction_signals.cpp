@@ -101,6 +101,23 @@ std::optional<Eigen::Vector3d> InteractionSignals::object_displacement(std::size
   return displacement;
 }
 
+std::optional<double> InteractionSignals::object_motion_extent(std::size_t object, Frame frame) const {
+  const auto first = object_pose(object, frame - parameters_.window_before);
+  if (!first) return std::nullopt;
+  double extent = 0.0;
+  for (Frame j = frame - parameters_.window_before; j <= frame + parameters_.window_after(); ++j) {
+    const auto pose = object_pose(object, j);
+    if (!pose) return std::nullopt;
+    Eigen::Vector3d offset = Eigen::Vector3d::Zero();
+    for (const auto axis : parameters_.axes) {
+      const auto i = static_cast<int>(axis);
+      offset[i] = pose->position[i] - first->position[i];
+    }
+    extent = std::max(extent, offset.norm());
+  }
+  return extent;
+}
+
 std::optional<double> InteractionSignals::co_information(std::span<const std::size_t> objects, Frame frame) const {
   std::vector<std::vector<Eigen::Vector3d>> windows(objects.size());
   for (std::size_t i = 0; i < objects.size(); ++i) {

@@ -33,8 +33,9 @@ void sort_by_distance(std::vector<Candidate>& candidates) {
 
 class SceneGraphBuilder {
  public:
-  SceneGraphBuilder(const InteractionSignals& signals, std::size_t hand, const SceneGraphParameters& parameters)
-      : signals_(signals), hand_(hand), parameters_(parameters) {}
+  SceneGraphBuilder(const InteractionSignals& signals, std::size_t hand, const SceneGraphParameters& parameters,
+                    const ObjectSizes& object_sizes)
+      : signals_(signals), hand_(hand), parameters_(parameters), object_sizes_(object_sizes) {}
 
   std::optional<SceneGraph> build(Frame frame) {
     HandState next;
@@ -49,6 +50,43 @@ class SceneGraphBuilder {
   }
 
  private:
+  bool under_hand(std::size_t object, Frame frame) const {
+    if (object >= object_sizes_.size() || !object_sizes_[object]) return false;
+    const auto hand = signals_.hand_pose(hand_, frame);
+    const auto pose = signals_.object_pose(object, frame);
+    if (!hand || !pose) return false;
+    const Eigen::Vector3d local = pose->orientation.conjugate() * (hand->position - pose->position);
+    const auto& size = *object_sizes_[object];
+    return std::abs(local.x()) <= 0.5 * size[0] + parameters_.footprint_margin &&
+           std::abs(local.y()) <= 0.5 * size[1] + parameters_.footprint_margin;
+  }
+
+  [[nodiscard]] double footprint_area(std::size_t object) const {
+    const auto& size = object_sizes_[object];
+    return size ? (*size)[0] * (*size)[1] : 0.0;
+  }
+
+  // SPEC: MI above epsilon. Robust mode: and the object moves at all.
+  [[nodiscard]] bool manipulated(std::size_t object, const PairMeasures& measures, Frame frame) const {
+    if (measures.mutual_information_bits <= parameters_.epsilon_mi_bits) return false;
+    if (parameters_.minimum_motion_m <= 0.0) return true;
+    const auto extent = signals_.object_motion_extent(object, frame);
+    return extent && *extent > parameters_.minimum_motion_m;
+  }
+
+  // Robust mode: the largest manipulated object under the hand goes before nearer ones that move
+  // with it.
+  void put_object_under_hand_first(std::vector<Candidate>& candidates, Frame frame) const {
+    auto chosen = candidates.end();
+    for (auto candidate = candidates.begin(); candidate != candidates.end(); ++candidate) {
+      if (candidate->distance >= parameters_.hand_object_distance) break;
+      const auto& measures = *signals_.hand_object(hand_, candidate->object, frame);
+      if (!manipulated(candidate->object, measures, frame) || !under_hand(candidate->object, frame)) continue;
+      if (chosen == candidates.end() || footprint_area(candidate->object) > footprint_area(chosen->object)) chosen = candidate;
+    }
+    if (chosen != candidates.end()) std::rotate(candidates.begin(), chosen, chosen + 1);
+  }
+
   // SPEC §4.1: the nearest object within d_ho that is manipulated, or still held after a
   // manipulation (contact-only). A unity carried at k-1 continues while the HO is with any member.
   bool find_hand_object(Frame frame, HandState& next) {
@@ -59,12 +97,13 @@ class SceneGraphBuilder {
       }
     }
     sort_by_distance(candidates);
+    if (parameters_.prefer_object_under_hand && !state_.held) put_object_under_hand_first(candidates, frame);
     for (const auto& candidate : candidates) {
       if (candidate.distance >= parameters_.hand_object_distance) break;
       const auto& measures = *signals_.hand_object(hand_, candidate.object, frame);
       const bool held_before = state_.held && contains(state_.unity, candidate.object);
       std::optional<HoType> type;
-      if (measures.mutual_information_bits > parameters_.epsilon_mi_bits) {
+      if (manipulated(candidate.object, measures, frame)) {
         type = HoType::kManipulation;
       } else if (held_before &&
                  (state_.ho_type == HoType::kContactOnly ||
@@ -120,9 +159,24 @@ class SceneGraphBuilder {
       }
       next.unity.push_back(candidate.object);
     }
+    const bool grew = next.unity.size() > (state_.held == next.held ? state_.unity.size() : 1);
+    if (grew && parameters_.prefer_object_under_hand) hold_largest_member_under_hand(next, frame);
     // Scene order after the held object, so the unity's name does not depend on the order in
     // which its members joined.
     std::sort(next.unity.begin() + 1, next.unity.end());
+  }
+
+  // Robust mode: when a unity forms, the hand holds its largest member under the hand (the tray,
+  // not a cup on it whose MI crossed epsilon a frame earlier).
+  void hold_largest_member_under_hand(HandState& next, Frame frame) const {
+    auto chosen = next.unity.end();
+    for (auto member = next.unity.begin(); member != next.unity.end(); ++member) {
+      if (!under_hand(*member, frame)) continue;
+      if (chosen == next.unity.end() || footprint_area(*member) > footprint_area(*chosen)) chosen = member;
+    }
+    if (chosen == next.unity.end() || chosen == next.unity.begin()) return;
+    std::iter_swap(next.unity.begin(), chosen);
+    next.held = next.unity.front();
   }
 
   // Distance of a background candidate to the held object or unity: its nearest member.
@@ -139,19 +193,10 @@ class SceneGraphBuilder {
     return best;
   }
 
-  // SPEC §4.3: the nearest remaining object within d_oo. A significant OO stays significant (and
-  // stays the OO) until its distance reaches d_oo.
+  // SPEC §4.3: the nearest remaining object within d_oo; a significant OO stays significant as
+  // long as it is the OO, i.e. until its distance reaches d_oo or another object is nearer.
   void find_background(Frame frame, HandState& next) const {
     std::size_t member = 0;
-    if (state_.background && state_.oo_type == OoType::kSignificant && state_.held == next.held &&
-        !contains(next.unity, *state_.background)) {
-      const auto kept = distance_to_unity(next, *state_.background, frame, member);
-      if (kept && kept->distance < parameters_.object_object_distance) {
-        next.background = state_.background;
-        next.oo_type = OoType::kSignificant;
-        return;
-      }
-    }
     std::vector<Candidate> candidates;
     std::vector<std::size_t> nearest_members;
     for (std::size_t object = 0; object < signals_.object_count(); ++object) {
@@ -219,6 +264,7 @@ class SceneGraphBuilder {
   const InteractionSignals& signals_;
   std::size_t hand_;
   const SceneGraphParameters& parameters_;
+  const ObjectSizes& object_sizes_;
   HandState state_;
   std::size_t ho_object_{0};  // the object whose HO qualified at the current frame
 };
@@ -226,9 +272,10 @@ class SceneGraphBuilder {
 }  // namespace
 
 std::vector<std::optional<SceneGraph>> build_scene_graphs(const InteractionSignals& signals, std::size_t hand,
-                                                          const SceneGraphParameters& parameters) {
+                                                          const SceneGraphParameters& parameters,
+                                                          const ObjectSizes& object_sizes) {
   parameters.validate();
-  SceneGraphBuilder builder(signals, hand, parameters);
+  SceneGraphBuilder builder(signals, hand, parameters, object_sizes);
   std::vector<std::optional<SceneGraph>> graphs;
   graphs.reserve(static_cast<std::size_t>(signals.frame_count()));
   for (Frame frame = 0; frame < signals.frame_count(); ++frame) graphs.push_back(builder.build(frame));

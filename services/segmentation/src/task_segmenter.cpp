@@ -48,14 +48,45 @@ std::vector<UnitDraft> cut_units(const HandGraphs& hand) {
   return units;
 }
 
+// Speed of `element` at `frame` over the table plane, from its poses `span` frames either side.
+std::optional<double> speed_of(const PoseLookup& pose_of, const std::string& element, std::uint64_t frame, int span,
+                               double frame_rate_hz) {
+  if (frame < static_cast<std::uint64_t>(span)) return std::nullopt;
+  const auto before = pose_of(element, frame - static_cast<std::uint64_t>(span));
+  const auto after = pose_of(element, frame + static_cast<std::uint64_t>(span));
+  if (!before || !after) return std::nullopt;
+  return (after->position - before->position).head<2>().norm() * frame_rate_hz / (2.0 * span);
+}
+
+// Robust mode: the held object came (nearly) to rest somewhere in the unit.
+bool settles(const UnitDraft& unit, const PoseLookup& pose_of, const SegmentationParameters& parameters) {
+  const std::string& object = held_object_of(unit.first());
+  for (std::uint64_t frame = unit.start_frame; frame <= unit.end_frame; ++frame) {
+    const auto speed = speed_of(pose_of, object, frame, parameters.speed_span_frames, parameters.frame_rate_hz);
+    if (speed && *speed < parameters.settle_speed_m_s) return true;
+  }
+  return false;
+}
+
 // An HOO unit whose OO was temporary in every frame is an HO unit (SPEC §5 filtering); then
-// neighbours that have become similar merge.
-std::vector<UnitDraft> filter_units(std::vector<UnitDraft> units) {
+// neighbours that have become similar merge. The robust mode also lets pass an HOO unit in
+// which the held object never settles, and drops flickers shorter than minimum_unit_frames.
+std::vector<UnitDraft> filter_units(std::vector<UnitDraft> units, const PoseLookup& pose_of,
+                                    const SegmentationParameters& parameters) {
+  for (std::size_t i = 0; i < units.size(); ++i) {
+    auto& unit = units[i];
+    if (unit.idle() || parameters.minimum_unit_frames == 0) continue;
+    const bool isolated = (i == 0 || units[i - 1].idle()) && (i + 1 == units.size() || units[i + 1].idle());
+    if (isolated && unit.end_frame - unit.start_frame + 1 < static_cast<std::uint64_t>(parameters.minimum_unit_frames)) {
+      unit.graphs.clear();
+    }
+  }
   for (auto& unit : units) {
     if (unit.idle() || !has_background(unit.first())) continue;
     const bool temporary = std::all_of(unit.graphs.begin(), unit.graphs.end(),
                                        [](const SceneGraph& graph) { return graph.oo && graph.oo->type == OoType::kTemporary; });
-    if (!temporary) continue;
+    const bool passing = parameters.require_settling && !settles(unit, pose_of, parameters);
+    if (!temporary && !passing) continue;
     for (auto& graph : unit.graphs) {
       graph.topology = graph.topology == Topology::kC ? Topology::kA : Topology::kB;
       graph.nodes.pop_back();
@@ -203,10 +234,11 @@ std::vector<Activity> activities_of(const std::string& hand, const std::vector<U
 
 }  // namespace
 
-std::vector<InteractionUnit> interaction_units(const HandGraphs& hand, const SegmentationParameters& parameters) {
+std::vector<InteractionUnit> interaction_units(const HandGraphs& hand, const PoseLookup& pose_of,
+                                               const SegmentationParameters& parameters) {
   parameters.validate();
   std::vector<InteractionUnit> units;
-  for (const auto& draft : filter_units(cut_units(hand))) units.push_back(describe(draft, parameters));
+  for (const auto& draft : filter_units(cut_units(hand), pose_of, parameters)) units.push_back(describe(draft, parameters));
   return units;
 }
 
@@ -217,7 +249,7 @@ Segmentation segment_demonstration(const std::vector<HandGraphs>& hands, const P
   segmentation.fps = parameters.frame_rate_hz;
   for (const auto& hand : hands) {
     segmentation.frames = std::max<std::uint64_t>(segmentation.frames, hand.graphs.size());
-    for (auto& activity : activities_of(hand.hand, filter_units(cut_units(hand)), pose_of, parameters)) {
+    for (auto& activity : activities_of(hand.hand, filter_units(cut_units(hand), pose_of, parameters), pose_of, parameters)) {
       segmentation.activities.push_back(std::move(activity));
     }
   }

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "showme/analysis/analysis_parameters.hpp"
+#include "showme/analysis/noise_adaptation.hpp"
 #include "showme/core/pose_stream.hpp"
 #include "showme/core/scene_description.hpp"
 #include "showme/core/scene_graph.hpp"
@@ -22,7 +23,8 @@ struct AnalysisResult {
   SceneDescription scene;
   AnalysisParameters parameters;
   std::vector<std::string> ignored_elements;          // in the pose stream, not in the scene
-  std::vector<infotheory::SignalRow> signals;         // signals.csv
+  std::vector<infotheory::SignalRow> signals;         // signals.csv: SPEC §3, whatever the mode
+  std::optional<NoiseAdaptation> noise_adaptation;    // robust mode: what it estimated and chose
   std::vector<SceneGraph> scene_graphs;               // frames with a graph, by frame then hand
   Segmentation segmentation;
   TaskPlan task_plan;

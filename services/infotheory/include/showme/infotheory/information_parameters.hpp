@@ -12,6 +12,11 @@ using Frame = std::int64_t;
 
 enum class Axis : std::uint8_t { kX = 0, kY = 1, kZ = 2 };
 
+// kPlugIn is SPEC §3's maximum-likelihood estimate; kMillerMadow adds (K - 1) / (2 N ln 2) for K
+// occupied bins of N samples, removing most of the plug-in's downward bias, which otherwise makes
+// two independent jittering signals look like they share information (the robust mode).
+enum class EntropyEstimator : std::uint8_t { kPlugIn, kMillerMadow };
+
 inline constexpr double kDefaultQuantum = 0.01;
 inline constexpr int kDefaultWindowSize = 40;
 inline constexpr int kDefaultWindowBefore = 20;
@@ -30,6 +35,7 @@ struct InformationParameters {
   std::vector<Axis> axes{Axis::kX, Axis::kY};
   // A trend looks at the last trend_length values, i.e. trend_length - 1 differences.
   int trend_length = kDefaultTrendLength;
+  EntropyEstimator estimator = EntropyEstimator::kPlugIn;
 
   [[nodiscard]] int window_after() const { return window_size - window_before - 1; }
 

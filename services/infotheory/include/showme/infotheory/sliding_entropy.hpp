@@ -7,6 +7,7 @@
 #include <functional>
 
 #include "showme/infotheory/detail/sliding_histogram.hpp"
+#include "showme/infotheory/information_parameters.hpp"
 #include "showme/infotheory/quantization.hpp"
 
 namespace showme::infotheory {
@@ -20,6 +21,9 @@ class SlidingEntropy {
   void clear() { histogram_.clear(); }
 
   [[nodiscard]] double entropy_bits() const { return histogram_.entropy_bits(); }
+  [[nodiscard]] double entropy_bits(EntropyEstimator estimator) const {
+    return estimator == EntropyEstimator::kMillerMadow ? histogram_.miller_madow_entropy_bits() : histogram_.entropy_bits();
+  }
   [[nodiscard]] std::int64_t size() const { return histogram_.total(); }
   [[nodiscard]] std::int64_t count(Bin bin) const { return histogram_.count(bin); }
 
@@ -48,6 +52,9 @@ struct BinPairHash {
 class SlidingJointEntropy {
  public:
   void add(Bin first, Bin second) { histogram_.add(BinPair{first, second}); }
+  [[nodiscard]] double entropy_bits(EntropyEstimator estimator) const {
+    return estimator == EntropyEstimator::kMillerMadow ? histogram_.miller_madow_entropy_bits() : histogram_.entropy_bits();
+  }
   // Throws showme::InvalidInputError when that pair has no sample in the window.
   void remove(Bin first, Bin second);
   void clear() { histogram_.clear(); }

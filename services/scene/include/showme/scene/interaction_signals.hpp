@@ -45,6 +45,9 @@ class InteractionSignals {
 
   // p(k + window_after) - p(k) over the axes A, when both positions exist.
   [[nodiscard]] std::optional<Eigen::Vector3d> object_displacement(std::size_t object, Frame frame) const;
+  // Largest distance (axes A) of the object's positions over the window of `frame` from their
+  // first one: how far it moved, if it did.
+  [[nodiscard]] std::optional<double> object_motion_extent(std::size_t object, Frame frame) const;
   // Co-information of the objects' positions over the window of `frame`, when it is complete.
   [[nodiscard]] std::optional<double> co_information(std::span<const std::size_t> objects, Frame frame) const;
 

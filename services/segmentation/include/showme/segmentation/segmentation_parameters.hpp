@@ -11,6 +11,17 @@ struct SegmentationParameters {
   // Every how many frames a move_pattern keeps a pose of the demonstrated path (1 = all).
   int pattern_stride{3};
 
+  // Robust mode (off in the paper's mode). An HOO unit is significant only if the held object
+  // slows below settle_speed_m_s somewhere in it — placed, pressed, or turning back in a stroke —
+  // so an object carried past another at any steady pace stays a passing OO. Speeds are taken
+  // over +-speed_span_frames.
+  bool require_settling{false};
+  double settle_speed_m_s{0.05};
+  int speed_span_frames{5};
+  // Robust mode: an interaction unit shorter than this between two idle periods is a flicker of
+  // the measures at the edge of a threshold, not an activity (0 keeps every unit).
+  int minimum_unit_frames{0};
+
   // Throws showme::InvalidInputError naming the first unusable parameter.
   void validate() const;
 };

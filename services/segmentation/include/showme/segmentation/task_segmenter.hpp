@@ -24,7 +24,7 @@ struct HandGraphs {
 };
 
 // The interaction units of one hand, after filtering, idle units included.
-[[nodiscard]] std::vector<InteractionUnit> interaction_units(const HandGraphs& hand,
+[[nodiscard]] std::vector<InteractionUnit> interaction_units(const HandGraphs& hand, const PoseLookup& pose_of,
                                                              const SegmentationParameters& parameters);
 
 // Activities of every hand, ordered by start frame, each with its units and primitives.

@@ -118,6 +118,15 @@ class SlidingHistogram {
     return entropy > 0.0 ? entropy : 0.0;
   }
 
+  // The plug-in entropy plus Miller and Madow's bias correction (K - 1) / (2 N ln 2).
+  [[nodiscard]] double miller_madow_entropy_bits() const {
+    if (total_ == 0) {
+      return 0.0;
+    }
+    constexpr double kTwoLn2 = 2.0 * 0.69314718055994530942;
+    return entropy_bits() + static_cast<double>(distinct_ - 1) / (kTwoLn2 * static_cast<double>(total_));
+  }
+
   [[nodiscard]] std::int64_t total() const { return total_; }
   [[nodiscard]] std::size_t distinct() const { return distinct_; }
   [[nodiscard]] std::int64_t count(const Key& key) const {
