@@ -73,13 +73,31 @@ bool settles(const UnitDraft& unit, const PoseLookup& pose_of, const Segmentatio
 // which the held object never settles, and drops flickers shorter than minimum_unit_frames.
 std::vector<UnitDraft> filter_units(std::vector<UnitDraft> units, const PoseLookup& pose_of,
                                     const SegmentationParameters& parameters) {
-  for (std::size_t i = 0; i < units.size(); ++i) {
-    auto& unit = units[i];
-    if (unit.idle() || parameters.minimum_unit_frames == 0) continue;
-    const bool isolated = (i == 0 || units[i - 1].idle()) && (i + 1 == units.size() || units[i + 1].idle());
-    if (isolated && unit.end_frame - unit.start_frame + 1 < static_cast<std::uint64_t>(parameters.minimum_unit_frames)) {
-      unit.graphs.clear();
+  const auto short_unit = [&parameters](const UnitDraft& unit) {
+    return unit.end_frame - unit.start_frame + 1 < static_cast<std::uint64_t>(parameters.minimum_unit_frames);
+  };
+  if (parameters.minimum_unit_frames > 0) {
+    for (std::size_t i = 0; i < units.size(); ++i) {
+      auto& unit = units[i];
+      if (unit.idle() || !short_unit(unit)) continue;
+      const bool isolated = (i == 0 || units[i - 1].idle()) && (i + 1 == units.size() || units[i + 1].idle());
+      if (isolated) unit.graphs.clear();
     }
+    // A short idle gap inside the handling of one object (a frame where the measures dipped under
+    // a threshold) does not end the activity: the unit before it spans it.
+    std::vector<UnitDraft> bridged;
+    for (std::size_t i = 0; i < units.size(); ++i) {
+      // (The unit before is bridged.back(): units[i - 1] has been moved from.)
+      const bool gap = units[i].idle() && short_unit(units[i]) && !bridged.empty() && i + 1 < units.size() &&
+                       !bridged.back().idle() && !units[i + 1].idle() &&
+                       held_object_of(bridged.back().first()) == held_object_of(units[i + 1].first());
+      if (gap) {
+        bridged.back().end_frame = units[i].end_frame;
+        continue;
+      }
+      bridged.push_back(std::move(units[i]));
+    }
+    units = std::move(bridged);
   }
   for (auto& unit : units) {
     if (unit.idle() || !has_background(unit.first())) continue;
