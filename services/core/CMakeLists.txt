@@ -6,6 +6,7 @@ showme_add_library(showme_core
     src/pose.cpp
     src/pose_stream.cpp
     src/scene_description.cpp
+    src/segmentation.cpp
     src/text_file.cpp
     ${CMAKE_CURRENT_BINARY_DIR}/version.cpp
   PUBLIC_DEPENDS Eigen3::Eigen

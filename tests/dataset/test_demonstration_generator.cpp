@@ -22,24 +22,11 @@ namespace {
 
 using Tracks = std::map<std::string, std::vector<Eigen::Vector3d>>;
 
-std::string describe(const Primitive& primitive) {
-  switch (primitive.type) {
-    case PrimitiveType::kMoveTo:
-      return primitive.object.empty() ? fmt::format("move_to({})", primitive.target)
-                                      : fmt::format("move_to({}, {})", primitive.object, primitive.target);
-    case PrimitiveType::kGrasp: return fmt::format("grasp({})", primitive.object);
-    case PrimitiveType::kRelease: return fmt::format("release({})", primitive.object);
-    case PrimitiveType::kMovePattern: return fmt::format("move_pattern({}, {})", primitive.object, primitive.target);
-    case PrimitiveType::kMoveAway: return fmt::format("move_away({})", primitive.object);
-  }
-  return "?";
-}
-
 std::vector<std::vector<std::string>> primitives_of(const Demonstration& demonstration) {
   std::vector<std::vector<std::string>> activities;
   for (const auto& activity : demonstration.ground_truth.activities) {
     std::vector<std::string> primitives;
-    for (const auto& primitive : activity.primitives) primitives.push_back(describe(primitive));
+    for (const auto& primitive : activity.primitives) primitives.push_back(primitive_notation(primitive));
     activities.push_back(primitives);
   }
   return activities;

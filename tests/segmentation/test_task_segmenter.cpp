@@ -14,24 +14,11 @@ namespace {
 
 using Primitives = std::vector<std::string>;
 
-std::string describe(const Primitive& primitive) {
-  switch (primitive.type) {
-    case PrimitiveType::kMoveTo:
-      return primitive.object.empty() ? fmt::format("move_to({})", primitive.target)
-                                      : fmt::format("move_to({}, {})", primitive.object, primitive.target);
-    case PrimitiveType::kGrasp: return fmt::format("grasp({})", primitive.object);
-    case PrimitiveType::kRelease: return fmt::format("release({})", primitive.object);
-    case PrimitiveType::kMovePattern: return fmt::format("move_pattern({}, {})", primitive.object, primitive.target);
-    case PrimitiveType::kMoveAway: return fmt::format("move_away({})", primitive.object);
-  }
-  return "?";
-}
-
 std::vector<Primitives> primitives_of(const Segmentation& segmentation) {
   std::vector<Primitives> activities;
   for (const auto& activity : segmentation.activities) {
     Primitives primitives;
-    for (const auto& primitive : activity.primitives) primitives.push_back(describe(primitive));
+    for (const auto& primitive : activity.primitives) primitives.push_back(primitive_notation(primitive));
     activities.push_back(primitives);
   }
   return activities;
@@ -45,7 +32,7 @@ std::string printed(const Segmentation& segmentation) {
       text += fmt::format("  unit {}-{} {} {} bg={} complexity={}\n", unit.start_frame, unit.end_frame,
                           unit.kind == UnitKind::kHOO ? "HOO" : "HO", unit.object, unit.background.value_or("-"), unit.complexity);
     }
-    for (const auto& primitive : activity.primitives) text += "  " + describe(primitive) + "\n";
+    for (const auto& primitive : activity.primitives) text += "  " + primitive_notation(primitive) + "\n";
   }
   return text;
 }

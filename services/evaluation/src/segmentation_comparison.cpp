@@ -56,18 +56,7 @@ std::string activity_difference(std::size_t index, const Activity& expected, con
 
 }  // namespace
 
-std::string describe_primitive(const Primitive& primitive) {
-  switch (primitive.type) {
-    case PrimitiveType::kMoveTo:
-      return primitive.object.empty() ? fmt::format("move_to({})", primitive.target)
-                                      : fmt::format("move_to({}, {})", primitive.object, primitive.target);
-    case PrimitiveType::kGrasp: return fmt::format("grasp({})", primitive.object);
-    case PrimitiveType::kRelease: return fmt::format("release({})", primitive.object);
-    case PrimitiveType::kMovePattern: return fmt::format("move_pattern({}, {})", primitive.object, primitive.target);
-    case PrimitiveType::kMoveAway: return fmt::format("move_away({})", primitive.object);
-  }
-  return "unknown primitive";
-}
+std::string describe_primitive(const Primitive& primitive) { return primitive_notation(primitive); }
 
 bool same_action(const Primitive& a, const Primitive& b) {
   return a.type == b.type && a.object == b.object && a.target == b.target;

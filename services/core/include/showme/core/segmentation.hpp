@@ -40,6 +40,10 @@ struct Primitive {
   friend bool operator==(const Primitive&, const Primitive&) = default;
 };
 
+// SPEC §5's notation: move_to(o), move_to(o, bg), grasp(o), release(o), move_pattern(o, bg),
+// move_away(o) — for messages, explanations and tests.
+[[nodiscard]] std::string primitive_notation(const Primitive& primitive);
+
 struct Activity {
   std::uint64_t start_frame{0};
   std::uint64_t end_frame{0};
