@@ -23,3 +23,8 @@ add_executable(test_analysis_noise_adaptation test_noise_adaptation.cpp)
 target_link_libraries(test_analysis_noise_adaptation PRIVATE showme::showme_analysis GTest::gtest_main)
 showme_target_defaults(test_analysis_noise_adaptation)
 gtest_discover_tests(test_analysis_noise_adaptation)
+
+add_executable(test_analysis_robust_detection test_robust_detection.cpp)
+target_link_libraries(test_analysis_robust_detection PRIVATE showme::showme_analysis GTest::gtest_main)
+showme_target_defaults(test_analysis_robust_detection)
+gtest_discover_tests(test_analysis_robust_detection)

@@ -27,9 +27,9 @@ std::vector<infotheory::NamedTrack> tracks_of(const std::vector<std::string>& na
 
 }  // namespace
 
-AnalysisResult analyze_demonstration(const PoseStream& poses, const std::string& source_name,
-                                     const SceneDescription& scene, const AnalysisParameters& parameters,
-                                     const ProgressCallback& progress) {
+AnalysisResult detect_interactions(const PoseStream& poses, const std::string& source_name,
+                                   const SceneDescription& scene, const AnalysisParameters& parameters,
+                                   const ProgressCallback& progress) {
   const auto report = [&progress](std::string_view stage) {
     if (progress) progress(stage);
   };
@@ -113,12 +113,18 @@ AnalysisResult analyze_demonstration(const PoseStream& poses, const std::string&
       },
       segmentation_parameters);
   result.segmentation.frames = frames;
+  return result;
+}
 
+AnalysisResult analyze_demonstration(const PoseStream& poses, const std::string& source_name,
+                                     const SceneDescription& scene, const AnalysisParameters& parameters,
+                                     const ProgressCallback& progress) {
+  AnalysisResult result = detect_interactions(poses, source_name, scene, parameters, progress);
   if (result.segmentation.activities.empty()) {
     throw InvalidInputError(fmt::format("{}: no hand manipulates any object of the scene in {} frames: nothing to program",
-                                        source_name, frames));
+                                        source_name, result.segmentation.frames));
   }
-  report("behavior tree");
+  if (progress) progress("behavior tree");
   for (const auto& activity : result.segmentation.activities) {
     result.task_plan.activities.push_back({activity.hand, activity.object, activity.primitives});
   }

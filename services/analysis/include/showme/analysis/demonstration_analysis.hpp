@@ -34,7 +34,14 @@ struct AnalysisResult {
 // "behavior tree"), for a progress line on long demonstrations.
 using ProgressCallback = std::function<void(std::string_view stage)>;
 
-// `source_name` names the pose stream in messages. Throws InvalidInputError for bad input.
+// Everything but the task plan: signals, scene graphs and segmentation (which may hold no
+// activity). Throws InvalidInputError for bad input.
+[[nodiscard]] AnalysisResult detect_interactions(const PoseStream& poses, const std::string& source_name,
+                                                 const SceneDescription& scene, const AnalysisParameters& parameters,
+                                                 const ProgressCallback& progress = {});
+
+// `source_name` names the pose stream in messages. Throws InvalidInputError for bad input, and
+// for a demonstration in which no hand manipulates anything (there is nothing to program).
 [[nodiscard]] AnalysisResult analyze_demonstration(const PoseStream& poses, const std::string& source_name,
                                                    const SceneDescription& scene, const AnalysisParameters& parameters,
                                                    const ProgressCallback& progress = {});
