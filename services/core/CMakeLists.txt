@@ -7,7 +7,8 @@ showme_add_library(showme_core
     src/pose_stream.cpp
     src/scene_description.cpp
     src/segmentation.cpp
+    src/segmentation_json.cpp
     src/text_file.cpp
     ${CMAKE_CURRENT_BINARY_DIR}/version.cpp
-  PUBLIC_DEPENDS Eigen3::Eigen
+  PUBLIC_DEPENDS Eigen3::Eigen nlohmann_json::nlohmann_json
   PRIVATE_DEPENDS fmt::fmt yaml-cpp)

@@ -5,7 +5,6 @@ showme_add_library(showme_dataset
     src/benchmark_definition.cpp
     src/demonstration_generator.cpp
     src/demonstration_writer.cpp
-    src/ground_truth_json.cpp
     src/motion_script.cpp
     src/sensor_noise.cpp
     src/subject_habits.cpp

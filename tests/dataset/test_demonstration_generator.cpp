@@ -15,7 +15,7 @@
 #include "showme/core/error.hpp"
 #include "showme/dataset/demonstration_generator.hpp"
 #include "showme/dataset/demonstration_writer.hpp"
-#include "showme/dataset/ground_truth_json.hpp"
+#include "showme/core/segmentation_json.hpp"
 
 namespace showme::dataset {
 namespace {

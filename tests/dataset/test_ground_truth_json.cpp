@@ -10,7 +10,7 @@
 #include "showme/core/error.hpp"
 #include "showme/dataset/demonstration_generator.hpp"
 #include "showme/dataset/demonstration_writer.hpp"
-#include "showme/dataset/ground_truth_json.hpp"
+#include "showme/core/segmentation_json.hpp"
 
 namespace showme::dataset {
 namespace {
@@ -47,7 +47,7 @@ TEST(GroundTruthJson, WrittenDemonstrationReadsBackUnchanged) {
 
 TEST(GroundTruthJson, HasTheSegmentationSchema) {
   const auto demonstration = generate_demonstration({Task::kMoveCup, 1, 1, 5});
-  const auto json = ground_truth_json(demonstration.ground_truth);
+  const auto json = segmentation_json(demonstration.ground_truth);
   EXPECT_EQ(json.at("fps").get<double>(), 30.0);
   EXPECT_EQ(json.at("frames").get<std::uint64_t>(), demonstration.ground_truth.frames);
   const auto& activity = json.at("activities").at(0);

@@ -10,14 +10,10 @@
 #include <system_error>
 
 #include "showme/core/error.hpp"
+#include "showme/core/segmentation_json.hpp"
 #include "showme/core/version.hpp"
 
 namespace showme::analysis {
-
-nlohmann::ordered_json to_json(const Pose& pose) {
-  return {{"position", {pose.position.x(), pose.position.y(), pose.position.z()}},
-          {"orientation", {pose.orientation.x(), pose.orientation.y(), pose.orientation.z(), pose.orientation.w()}}};
-}
 
 namespace {
 
@@ -51,42 +47,6 @@ nlohmann::ordered_json name_of(OoType type) {
   return nullptr;
 }
 
-const char* name_of(PrimitiveType type) {
-  switch (type) {
-    case PrimitiveType::kMoveTo: return "move_to";
-    case PrimitiveType::kGrasp: return "grasp";
-    case PrimitiveType::kRelease: return "release";
-    case PrimitiveType::kMovePattern: return "move_pattern";
-    case PrimitiveType::kMoveAway: return "move_away";
-  }
-  return "?";
-}
-
-nlohmann::ordered_json unit_json(const InteractionUnit& unit) {
-  return {{"start_frame", unit.start_frame},
-          {"end_frame", unit.end_frame},
-          {"kind", unit.kind == UnitKind::kHOO ? "HOO" : "HO"},
-          {"object", unit.object},
-          {"unity", unit.unity},
-          {"background", unit.background ? nlohmann::ordered_json(*unit.background) : nlohmann::ordered_json(nullptr)},
-          {"oo", name_of(unit.oo)},
-          {"complexity", unit.complexity}};
-}
-
-// SPEC §2's primitive shapes: move_to carries `target` (and `object` when it places the held
-// object), grasp/release/move_away carry `object`, move_pattern both.
-nlohmann::ordered_json primitive_json(const Primitive& primitive) {
-  nlohmann::ordered_json json{{"type", name_of(primitive.type)}};
-  if (!primitive.object.empty()) json["object"] = primitive.object;
-  if (!primitive.target.empty()) json["target"] = primitive.target;
-  if (primitive.relative_pose) json["relative_pose"] = to_json(*primitive.relative_pose);
-  if (!primitive.pattern.empty()) {
-    auto& pattern = json["pattern"] = nlohmann::ordered_json::array();
-    for (const auto& pose : primitive.pattern) pattern.push_back(to_json(pose));
-  }
-  return json;
-}
-
 constexpr std::array<std::string_view, 4> kOutputFiles{"segmentation.json", "task.xml", "scene_graphs.jsonl", "signals.csv"};
 
 bool holds_only_outputs(const std::filesystem::path& directory) {
@@ -109,7 +69,7 @@ void write_file(const std::filesystem::path& path, const std::string& contents) 
 nlohmann::ordered_json to_json(const SceneGraph& graph) {
   nlohmann::ordered_json nodes = nlohmann::ordered_json::array();
   for (const auto& node : graph.nodes) {
-    nlohmann::ordered_json json{{"name", node.name}, {"kind", name_of(node.kind)}, {"pose", to_json(node.pose)}};
+    nlohmann::ordered_json json{{"name", node.name}, {"kind", name_of(node.kind)}, {"pose", pose_json(node.pose)}};
     if (node.kind == NodeKind::kUnity) json["members"] = node.members;
     nodes.push_back(std::move(json));
   }
@@ -122,23 +82,6 @@ nlohmann::ordered_json to_json(const SceneGraph& graph) {
           {"nodes", nodes},
           {"ho", {{"hand", graph.ho.hand}, {"target", graph.ho.target}, {"type", name_of(graph.ho.type)}, {"mi", graph.ho.mi}}},
           {"oo", oo}};
-}
-
-nlohmann::ordered_json to_json(const Segmentation& segmentation) {
-  nlohmann::ordered_json activities = nlohmann::ordered_json::array();
-  for (const auto& activity : segmentation.activities) {
-    nlohmann::ordered_json units = nlohmann::ordered_json::array();
-    for (const auto& unit : activity.units) units.push_back(unit_json(unit));
-    nlohmann::ordered_json primitives = nlohmann::ordered_json::array();
-    for (const auto& primitive : activity.primitives) primitives.push_back(primitive_json(primitive));
-    activities.push_back({{"start_frame", activity.start_frame},
-                          {"end_frame", activity.end_frame},
-                          {"hand", activity.hand},
-                          {"object", activity.object},
-                          {"units", units},
-                          {"primitives", primitives}});
-  }
-  return {{"fps", segmentation.fps}, {"frames", segmentation.frames}, {"activities", activities}};
 }
 
 std::string signals_csv(const AnalysisResult& result) {
@@ -161,7 +104,7 @@ void write_analysis_outputs(const AnalysisResult& result, const std::filesystem:
   fs::remove_all(staging, ignored);
   try {
     fs::create_directories(staging);
-    nlohmann::ordered_json segmentation = to_json(result.segmentation);
+    nlohmann::ordered_json segmentation = segmentation_json(result.segmentation);
     segmentation["showme_version"] = std::string(version());
     segmentation["parameters"] = to_json(result.parameters);
     if (!result.ignored_elements.empty()) segmentation["ignored_elements"] = result.ignored_elements;

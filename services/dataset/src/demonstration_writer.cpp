@@ -8,7 +8,7 @@
 #include <system_error>
 
 #include "showme/core/error.hpp"
-#include "showme/dataset/ground_truth_json.hpp"
+#include "showme/core/segmentation_json.hpp"
 
 namespace showme::dataset {
 namespace {
@@ -72,7 +72,7 @@ void write_demonstration(const Demonstration& demonstration, const std::filesyst
   write_pose_stream(poses, demonstration.poses);
   write_file(directory / "poses.csv", poses.str());
   write_file(directory / "scene.yaml", scene_yaml(demonstration));
-  write_file(directory / "ground_truth.json", ground_truth_json(demonstration.ground_truth).dump(2) + "\n");
+  write_file(directory / "ground_truth.json", segmentation_json(demonstration.ground_truth).dump(2) + "\n");
 }
 
 }  // namespace showme::dataset

@@ -11,9 +11,7 @@
 
 namespace showme::analysis {
 
-[[nodiscard]] nlohmann::ordered_json to_json(const Pose& pose);
 [[nodiscard]] nlohmann::ordered_json to_json(const SceneGraph& graph);
-[[nodiscard]] nlohmann::ordered_json to_json(const Segmentation& segmentation);
 [[nodiscard]] std::string signals_csv(const AnalysisResult& result);
 
 // Writes every output into a staging directory beside `directory`, then renames it into place

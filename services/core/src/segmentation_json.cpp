@@ -1,4 +1,4 @@
-#include "showme/dataset/ground_truth_json.hpp"
+#include "showme/core/segmentation_json.hpp"
 
 #include <fmt/format.h>
 
@@ -9,7 +9,7 @@
 #include "showme/core/error.hpp"
 #include "showme/core/text_file.hpp"
 
-namespace showme::dataset {
+namespace showme {
 namespace {
 
 using Json = nlohmann::ordered_json;
@@ -29,10 +29,6 @@ std::string_view name_of(PrimitiveType type) {
   return "?";
 }
 
-Json pose_json(const Pose& pose) {
-  return {{"position", {pose.position.x(), pose.position.y(), pose.position.z()}},
-          {"orientation", {pose.orientation.x(), pose.orientation.y(), pose.orientation.z(), pose.orientation.w()}}};
-}
 
 Json oo_json(OoType type) {
   switch (type) {
@@ -153,7 +149,12 @@ class Reader {
 
 }  // namespace
 
-nlohmann::ordered_json ground_truth_json(const Segmentation& segmentation) {
+nlohmann::ordered_json pose_json(const Pose& pose) {
+  return {{"position", {pose.position.x(), pose.position.y(), pose.position.z()}},
+          {"orientation", {pose.orientation.x(), pose.orientation.y(), pose.orientation.z(), pose.orientation.w()}}};
+}
+
+nlohmann::ordered_json segmentation_json(const Segmentation& segmentation) {
   Json activities = Json::array();
   for (const auto& activity : segmentation.activities) {
     Json units = Json::array();
@@ -235,4 +236,4 @@ Segmentation read_segmentation_json(const std::filesystem::path& path) {
   return parse_segmentation_json(read_text_file(path, "segmentation file"), path.string());
 }
 
-}  // namespace showme::dataset
+}  // namespace showme

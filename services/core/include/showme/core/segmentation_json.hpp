@@ -1,5 +1,5 @@
-// The segmentation.json schema of SPEC §2 in both directions: ground_truth.json is written in it,
-// and showme analyze's segmentation.json and a ground truth read back the same way.
+// The segmentation.json schema of SPEC §2 in both directions: showme analyze's segmentation.json
+// and a generated ground_truth.json are written by it and read back the same way.
 #pragma once
 
 #include <filesystem>
@@ -9,15 +9,18 @@
 
 #include "showme/core/segmentation.hpp"
 
-namespace showme::dataset {
+namespace showme {
 
 // fps, frames, activities[start_frame, end_frame, hand, object, units, primitives], and
 // "demonstration" when the segmentation names one.
-[[nodiscard]] nlohmann::ordered_json ground_truth_json(const Segmentation& segmentation);
+[[nodiscard]] nlohmann::ordered_json segmentation_json(const Segmentation& segmentation);
+
+// {"position": [x, y, z], "orientation": [qx, qy, qz, qw]}, as every showme JSON output writes a pose.
+[[nodiscard]] nlohmann::ordered_json pose_json(const Pose& pose);
 
 // Reads ground_truth.json or segmentation.json; unknown keys are ignored. Throws
 // InvalidInputError "<path>: <problem>" for a file that is not JSON or misses a required field.
 [[nodiscard]] Segmentation read_segmentation_json(const std::filesystem::path& path);
 [[nodiscard]] Segmentation parse_segmentation_json(const std::string& text, const std::string& source_name);
 
-}  // namespace showme::dataset
+}  // namespace showme
