@@ -44,7 +44,12 @@ std::function<void()> echo_of(showme::dds::Participant& participant, std::vector
   keep.push_back(reader);
   keep.push_back(writer);
   return [reader, writer] {
-    for (const auto& value : reader->take()) writer->write(value);
+    for (const auto& value : reader->take()) {
+      // Discovery is not symmetric in time: the test may already see this writer while the writer
+      // does not yet see the test's reader, and a volatile sample written then is lost.
+      (void)writer->wait_for_readers(1, std::chrono::seconds(10));
+      writer->write(value);
+    }
   };
 }
 
