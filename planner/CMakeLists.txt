@@ -8,11 +8,14 @@ find_package(fcl REQUIRED)
 showme_add_library(showme_planner
   SOURCES
     src/allowed_collisions.cpp
+    src/cartesian_path.cpp
     src/collision_world.cpp
     src/inverse_kinematics.cpp
     src/motion_bench_maker.cpp
     src/motion_planner.cpp
     src/planning_context.cpp
+    src/primitive_planner.cpp
+    src/request_support.cpp
     src/robot_model.cpp
     src/time_parameterization.cpp
     src/trajectory_timing.cpp

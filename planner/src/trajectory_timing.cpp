@@ -1,5 +1,6 @@
 #include "showme/planner/trajectory_timing.hpp"
 
+#include "showme/core/error.hpp"
 #include "showme/planner/time_parameterization.hpp"
 
 namespace showme::planner {
@@ -31,6 +32,29 @@ TimedPath time_path(const RobotModel& model, const std::vector<Eigen::VectorXd>&
     if (timed.collision_free) break;
   }
   return timed;
+}
+
+TimedPath time_segments(const RobotModel& model, const std::vector<PathSegment>& segments, double velocity_scaling,
+                        double acceleration_scaling, double check_step_rad) {
+  if (segments.empty()) throw InvalidInputError("time_segments: no segments");
+  TimedPath joined;
+  joined.trajectory.joint_names = model.joint_names();
+  for (const auto& segment : segments) {
+    if (segment.path.empty()) throw InvalidInputError("time_segments: an empty segment");
+    TimedPath timed = time_path(model, segment.path, segment.valid, velocity_scaling, acceleration_scaling, check_step_rad);
+    const double offset = joined.duration_s;
+    auto& points = timed.trajectory.points;
+    // The first sample of a later segment is the last of the one before, both at rest.
+    const std::size_t first = joined.trajectory.points.empty() ? 0 : 1;
+    for (std::size_t i = first; i < points.size(); ++i) {
+      points[i].time_from_start += offset;
+      joined.trajectory.points.push_back(std::move(points[i]));
+    }
+    joined.duration_s += timed.duration_s;
+    joined.blended = joined.blended && timed.blended;
+    joined.collision_free = joined.collision_free && timed.collision_free;
+  }
+  return joined;
 }
 
 }  // namespace showme::planner

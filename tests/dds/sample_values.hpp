@@ -122,7 +122,7 @@ inline PlanRequest sample_plan_request() {
 
 inline PlanReply sample_plan_reply() {
   return {.status = PlanStatus::kGoalInCollision, .message = "goal: link7 touches shelf", .trajectory = sample_trajectory(),
-          .planning_time_s = 0.012, .simplification_time_s = 0.003, .parameterization_time_s = 0.0007};
+          .gripper_width = 0.034, .planning_time_s = 0.012, .simplification_time_s = 0.003, .parameterization_time_s = 0.0007};
 }
 
 }  // namespace showme::testing

@@ -2,7 +2,8 @@
 foreach(_unit
     robot_model
     inverse_kinematics
-    time_parameterization)
+    time_parameterization
+    cartesian_path)
   add_executable(test_planner_${_unit} test_${_unit}.cpp)
   target_link_libraries(test_planner_${_unit} PRIVATE showme::showme_planner GTest::gtest_main)
   showme_target_defaults(test_planner_${_unit})
@@ -22,6 +23,12 @@ foreach(_unit collision_world motion_bench_maker)
   showme_target_defaults(test_planner_${_unit})
   gtest_discover_tests(test_planner_${_unit} PROPERTIES TIMEOUT 300)
 endforeach()
+
+# Primitive planning: pick and place on random tabletop layouts (planner issue, acceptance 4).
+add_executable(test_planner_primitive_planner test_primitive_planner.cpp)
+target_link_libraries(test_planner_primitive_planner PRIVATE showme::showme_planner GTest::gtest_main)
+showme_target_defaults(test_planner_primitive_planner)
+gtest_discover_tests(test_planner_primitive_planner PROPERTIES TIMEOUT 600)
 
 # The planner service across processes: real DDS on a private domain over loopback.
 add_executable(test_planner_service test_planner_service.cpp)

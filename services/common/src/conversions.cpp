@@ -382,6 +382,7 @@ void to_c(const PlanReply& value, showme_v1_PlanReply& out) {
   out.status = enum_to_c<showme_v1_PlanStatus>(value.status);
   out.message = copy_string(value.message);
   to_c(value.trajectory, out.trajectory);
+  out.gripper_width = value.gripper_width;
   out.planning_time_s = value.planning_time_s;
   out.simplification_time_s = value.simplification_time_s;
   out.parameterization_time_s = value.parameterization_time_s;
@@ -391,6 +392,7 @@ void from_c(const showme_v1_PlanReply& value, PlanReply& out) {
   out.status = enum_from_c<PlanStatus>(value.status, 7, "PlanStatus");
   out.message = read_string(value.message);
   from_c(value.trajectory, out.trajectory);
+  out.gripper_width = value.gripper_width;
   out.planning_time_s = value.planning_time_s;
   out.simplification_time_s = value.simplification_time_s;
   out.parameterization_time_s = value.parameterization_time_s;

@@ -29,4 +29,20 @@ struct TimedPath {
                                   const StateValidity& valid, double velocity_scaling = 1.0,
                                   double acceleration_scaling = 1.0, double check_step_rad = 0.005);
 
+// One part of a path with the validity it was planned under (its allowed contacts, its gripper
+// width).
+struct PathSegment {
+  std::vector<Eigen::VectorXd> path;
+  StateValidity valid;
+};
+
+// Each segment timed by time_path on its own, at rest where one ends and the next begins, and the
+// samples joined into one trajectory: no blend joins two segments, so a straight Cartesian segment
+// is not cut short at its ends by the corner into the next. Each segment must start where the one
+// before ends. blended and collision_free hold for every segment. Throws InvalidInputError for no
+// segments or an empty one.
+[[nodiscard]] TimedPath time_segments(const RobotModel& model, const std::vector<PathSegment>& segments,
+                                      double velocity_scaling = 1.0, double acceleration_scaling = 1.0,
+                                      double check_step_rad = 0.005);
+
 }  // namespace showme::planner

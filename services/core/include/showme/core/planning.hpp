@@ -57,6 +57,10 @@ struct PlanReply {
   PlanStatus status{PlanStatus::kPlanningFailed};
   std::string message;
   JointTrajectory trajectory;
+  // The finger opening (m) the gripper is to move to before the trajectory starts, and keep while
+  // it runs: the trajectory was checked with the fingers there. The start width for joint and
+  // pose goals; a primitive's own (open for a grasp approach, the object's width for grasp(o)).
+  double gripper_width{0.08};
   double planning_time_s{0.0};
   double simplification_time_s{0.0};
   double parameterization_time_s{0.0};

@@ -1,0 +1,31 @@
+// SPEC §5's primitives (move_to a grasp or a placement, grasp, release, move_away, move_pattern)
+// planned as one trajectory each: grasp and place poses from the scene's objects, joint-space
+// motions between them, straight Cartesian approaches and retreats, all timed for the controller.
+#pragma once
+
+#include <Eigen/Core>
+
+#include "showme/core/planning.hpp"
+#include "showme/planner/robot_model.hpp"
+
+namespace showme::planner {
+
+// Distance (m) of the pre-grasp, pre-place and retreat from the grasp or place pose.
+inline constexpr double kApproachDistance = 0.10;
+// How far (m) below an object's top the tip grasps it, at most half the object's height.
+inline constexpr double kGraspDepth = 0.02;
+// What a top grasp leaves between the open fingers (0.08 m) and the object, m.
+inline constexpr double kFingerMargin = 0.01;
+
+// The Panda's ready pose (0, -pi/4, 0, -3pi/4, 0, pi/2, pi/4), where move_away ends.
+[[nodiscard]] Eigen::VectorXd ready_positions();
+
+// Plans request.goal_primitive (docs/planner.md, "Primitives", says what each one plans). The
+// request's scene holds the objects by name, attached_object the held one in the tip frame.
+// Never throws: kInvalidRequest for an unknown object name, a NaN or non-unit quaternion in
+// relative_pose or pattern, a placement without a held object; kNoIkSolution, kStartInCollision,
+// kGoalInCollision, kTimeout, kPlanningFailed with a message naming the object and the segment.
+// The reply's gripper_width is what the gripper moves to before the trajectory runs.
+[[nodiscard]] PlanReply plan_primitive(const RobotModel& model, const PlanRequest& request);
+
+}  // namespace showme::planner

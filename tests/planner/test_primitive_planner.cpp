@@ -1,0 +1,451 @@
+// Primitive planning on the project's Panda (planner issue, acceptance 4): on 50 random tabletop
+// layouts of 3-6 boxes, a pick (move_to(o), grasp(o)) and a place next to another box
+// (move_to(o, bg) with a relative pose, release(o), move_away(o)), each primitive one plan_request
+// from the previous reply's last state. The object's final pose is the asked one within 1 mm and
+// 0.5 degrees; every trajectory passes an independent dense collision re-check and the limits;
+// descents and retreats stay on their lines at 1 kHz. Then the refusals: out of reach, nothing
+// held, unknown names, NaNs, an object too wide for the fingers; and a move_pattern.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <iostream>
+#include <numbers>
+#include <random>
+
+#include "panda_states.hpp"
+#include "showme/planner/collision_world.hpp"
+#include "showme/planner/planning_context.hpp"
+#include "showme/planner/primitive_planner.hpp"
+
+namespace showme::planner {
+namespace {
+
+using std::numbers::pi;
+using testing::ready;
+
+const RobotModel& panda() {
+  static const RobotModel model = RobotModel::panda();
+  return model;
+}
+
+const std::vector<std::string> kHandLinks{"panda_hand", "panda_leftfinger", "panda_rightfinger"};
+
+Eigen::Quaterniond yaw(double angle) { return Eigen::Quaterniond(Eigen::AngleAxisd(angle, Eigen::Vector3d::UnitZ())); }
+
+// The table's top is the base's z = 0; boxes stand on it in front of the robot.
+SceneObject table() { return {"table", ShapeType::kBox, {0.8, 1.1, 0.04}, Pose{Eigen::Vector3d(0.5, 0.0, -0.02), Eigen::Quaterniond::Identity()}}; }
+
+double footprint_radius(const SceneObject& box) { return 0.5 * std::hypot(box.dimensions[0], box.dimensions[1]); }
+
+// Boxes 3-7 cm wide, 4-12 cm tall at x 0.3-0.7 m, y -0.35-0.35 m, any yaw; their footprints'
+// circles at least kGap apart, room for the hand (0.21 m long) between them.
+constexpr double kGap = 0.05;
+
+std::vector<SceneObject> layout(std::mt19937_64& rng) {
+  std::uniform_int_distribution<int> count(3, 6);
+  std::uniform_real_distribution<double> width(0.03, 0.07);
+  std::uniform_real_distribution<double> height(0.04, 0.12);
+  std::uniform_real_distribution<double> x(0.3, 0.7);
+  std::uniform_real_distribution<double> y(-0.35, 0.35);
+  std::uniform_real_distribution<double> angle(-pi, pi);
+  const int n = count(rng);
+  for (;;) {
+    std::vector<SceneObject> boxes;
+    for (int tries = 0; tries < 2000 && static_cast<int>(boxes.size()) < n; ++tries) {
+      const double h = height(rng);
+      SceneObject box{"box" + std::to_string(boxes.size()), ShapeType::kBox, {width(rng), width(rng), h},
+                      Pose{Eigen::Vector3d(x(rng), y(rng), 0.5 * h), yaw(angle(rng))}};
+      const bool clear = std::all_of(boxes.begin(), boxes.end(), [&](const SceneObject& other) {
+        return (other.pose.position - box.pose.position).head<2>().norm() >= footprint_radius(other) + footprint_radius(box) + kGap;
+      });
+      if (clear) boxes.push_back(box);
+    }
+    if (static_cast<int>(boxes.size()) == n) return boxes;
+  }
+}
+
+Eigen::VectorXd last_state(const PlanReply& reply) {
+  const auto& positions = reply.trajectory.points.back().positions;
+  return Eigen::Map<const Eigen::VectorXd>(positions.data(), static_cast<Eigen::Index>(positions.size()));
+}
+
+Eigen::VectorXd state_of(const JointTrajectoryPoint& point) {
+  return Eigen::Map<const Eigen::VectorXd>(point.positions.data(), static_cast<Eigen::Index>(point.positions.size()));
+}
+
+Eigen::VectorXd start_of(const PlanRequest& request) {
+  return Eigen::Map<const Eigen::VectorXd>(request.start_positions.data(), static_cast<Eigen::Index>(request.start_positions.size()));
+}
+
+PlanRequest primitive_request(const Primitive& primitive, const Eigen::VectorXd& start, double width,
+                              std::vector<SceneObject> scene, std::optional<SceneObject> attached = std::nullopt) {
+  PlanRequest request;
+  request.goal_kind = GoalKind::kPrimitive;
+  request.goal_primitive = primitive;
+  request.start_positions.assign(start.data(), start.data() + start.size());
+  request.start_gripper_width = width;
+  request.scene = std::move(scene);
+  request.attached_object = std::move(attached);
+  request.time_limit_s = 5.0;
+  return request;
+}
+
+// The contacts a primitive allows, for the independent re-check.
+struct Allowed {
+  std::vector<std::string> hand_contacts;
+  std::vector<std::string> attached_contacts;
+};
+
+struct Check {
+  std::size_t collisions{0};
+  std::size_t limit_violations{0};
+  std::string first_problem;
+};
+
+// Every 1 kHz sample and the motion between them at joint steps of at most 0.005 rad against a
+// fresh world with the primitive's allowed contacts; velocities and accelerations within limits.
+Check recheck(const PlanReply& reply, const PlanRequest& request, const Allowed& allowed) {
+  CollisionWorld world(panda());
+  world.set_objects(request.scene);
+  for (const auto& object : request.scene) world.allow("panda_link0", object.name);
+  for (const auto& object : allowed.hand_contacts) {
+    for (const auto& link : kHandLinks) world.allow(link, object);
+  }
+  if (request.attached_object) {
+    world.attach(*request.attached_object);
+    for (const auto& object : allowed.attached_contacts) world.allow_attached_contact(object);
+  }
+  Check check;
+  const auto note = [&check](std::string what) {
+    if (check.first_problem.empty()) check.first_problem = std::move(what);
+  };
+  const auto& points = reply.trajectory.points;
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const Eigen::VectorXd q = state_of(points[i]);
+    const Eigen::VectorXd from = i == 0 ? q : state_of(points[i - 1]);
+    const auto steps = std::max<long>(1, static_cast<long>(std::ceil((q - from).cwiseAbs().maxCoeff() / 0.005)));
+    for (long k = 1; k <= steps; ++k) {
+      const Eigen::VectorXd between = from + (q - from) * (static_cast<double>(k) / static_cast<double>(steps));
+      if (!panda().within_limits(between, 1e-9)) {
+        ++check.collisions;
+        note("outside the joint limits");
+      } else if (const auto pair = world.first_collision(between, reply.gripper_width)) {
+        ++check.collisions;
+        note(pair->first + " with " + pair->second);
+      }
+    }
+    for (std::size_t j = 0; j < 7; ++j) {
+      const auto& limits = panda().limits()[j];
+      if (std::abs(points[i].velocities[j]) > limits.velocity * (1 + 1e-6) + 1e-9 ||
+          std::abs(points[i].accelerations[j]) > limits.acceleration * (1 + 1e-6) + 1e-6) {
+        ++check.limit_violations;
+        note("joint " + std::to_string(j + 1) + " beyond its limits");
+      }
+    }
+  }
+  return check;
+}
+
+double distance_to_segment(const Eigen::Vector3d& p, const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+  const Eigen::Vector3d ab = b - a;
+  const double t = std::clamp((p - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0);
+  return (a + t * ab - p).norm();
+}
+
+// The worst distance (m) from the line a-b of the samples after the last one at a (the straight
+// part of a primitive's trajectory); negative when no sample is at a.
+double worst_off_line(const PlanReply& reply, const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+  const auto& points = reply.trajectory.points;
+  std::optional<std::size_t> at_a;
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    if ((panda().tip_pose(state_of(points[i])).translation() - a).norm() < 1e-5) at_a = i;
+  }
+  if (!at_a) return -1.0;
+  double worst = 0.0;
+  for (std::size_t i = *at_a; i < points.size(); ++i) {
+    worst = std::max(worst, distance_to_segment(panda().tip_pose(state_of(points[i])).translation(), a, b));
+  }
+  return worst;
+}
+
+// A relative pose of o in bg's frame 0.12 m beside bg on the table, a random yaw about z, on the
+// side where the hand's long axis (across the fingers) runs parallel to bg and clear of the other
+// boxes; nullopt when no such pose is found.
+std::optional<Pose> place_beside(const SceneObject& object, const SceneObject& background, const SceneObject& attached,
+                                 const std::vector<SceneObject>& others, std::mt19937_64& rng) {
+  // The object turned by at most 90 degrees from where it was picked, as a hand turns it: the
+  // Panda's last joint cannot turn the hand by any angle at every place.
+  std::uniform_real_distribution<double> angle(-pi / 2, pi / 2);
+  for (int attempt = 0; attempt < 200; ++attempt) {
+    const Eigen::Quaterniond world_rotation = yaw(angle(rng)) * object.pose.orientation;
+    const Eigen::Quaterniond relative_rotation = background.pose.orientation.conjugate() * world_rotation;
+    // The hand at the place: the object's pose times the inverse of its pose in the tip frame.
+    const Eigen::Vector3d fingers = (world_rotation * attached.pose.orientation.conjugate()) * Eigen::Vector3d::UnitY();
+    const Eigen::Vector3d across = Eigen::Vector3d::UnitZ().cross(fingers).normalized();
+    for (const double side : {1.0, -1.0}) {
+      const Eigen::Vector3d centre = background.pose.position + side * 0.12 * across;
+      const bool on_table = centre.x() > 0.28 && centre.x() < 0.75 && std::abs(centre.y()) < 0.42;
+      // The hand's footprint at the place (0.21 m along the fingers, 0.06 m across) clear too.
+      const bool clear = std::all_of(others.begin(), others.end(), [&](const SceneObject& other) {
+        const Eigen::Vector3d offset = other.pose.position - centre;
+        const double r = footprint_radius(other);
+        const bool beside_hand = std::abs(offset.dot(fingers)) > 0.105 + r + 0.01 || std::abs(offset.dot(across)) > 0.03 + r + 0.01;
+        return offset.head<2>().norm() >= r + footprint_radius(object) + kGap && beside_hand;
+      });
+      if (!on_table || !clear) continue;
+      Pose relative;
+      const Eigen::Vector3d world_offset(centre.x() - background.pose.position.x(), centre.y() - background.pose.position.y(),
+                                         0.5 * (object.dimensions[2] - background.dimensions[2]));
+      relative.position = background.pose.orientation.conjugate() * world_offset;
+      relative.orientation = relative_rotation;
+      return relative;
+    }
+  }
+  return std::nullopt;
+}
+
+TEST(PrimitivePlanner, PickAndPlaceOnRandomLayoutsReachesTheRelativePose) {
+  std::mt19937_64 rng(20240611);
+  constexpr int kLayouts = 50;
+  double worst_position = 0.0;
+  double worst_angle = 0.0;
+  double worst_line = 0.0;
+  std::size_t trajectories = 0;
+  std::size_t samples = 0;
+  int completed = 0;
+  int without_place = 0;
+  for (int l = 0; completed < kLayouts && l < 2 * kLayouts; ++l) {
+    SCOPED_TRACE("layout " + std::to_string(l));
+    const std::vector<SceneObject> boxes = layout(rng);
+    std::uniform_int_distribution<std::size_t> pick(0, boxes.size() - 1);
+    const std::size_t o = pick(rng);
+    const SceneObject& object = boxes[o];
+    std::vector<SceneObject> scene{table()};
+    scene.insert(scene.end(), boxes.begin(), boxes.end());
+    std::vector<SceneObject> without_o{table()};
+    for (const auto& box : boxes) {
+      if (box.name != object.name) without_o.push_back(box);
+    }
+
+    const auto checked = [&](const PlanReply& reply, const PlanRequest& request, const Allowed& allowed, const char* what) {
+      EXPECT_EQ(reply.status, PlanStatus::kSuccess) << what << ": " << reply.message;
+      if (reply.status != PlanStatus::kSuccess) return false;
+      EXPECT_LT((state_of(reply.trajectory.points.front()) - start_of(request)).norm(), 1e-9) << what;
+      const Check check = recheck(reply, request, allowed);
+      EXPECT_EQ(check.collisions, 0u) << what << ": " << check.first_problem;
+      EXPECT_EQ(check.limit_violations, 0u) << what << ": " << check.first_problem;
+      ++trajectories;
+      samples += reply.trajectory.points.size();
+      return true;
+    };
+
+    // Pick.
+    const PlanRequest approach = primitive_request({PrimitiveType::kMoveTo, "", object.name, std::nullopt, {}}, ready(), 0.08, scene);
+    const PlanReply approached = plan_request(panda(), approach);
+    if (!checked(approached, approach, {{object.name}, {}}, "move_to(o)")) continue;
+    EXPECT_DOUBLE_EQ(approached.gripper_width, 0.08);
+    const Eigen::Isometry3d grasp_tip = panda().tip_pose(last_state(approached));
+    EXPECT_GT((-grasp_tip.linear().col(2)).z(), 1.0 - 1e-6) << "the hand points down";
+    const double descent_off = worst_off_line(approached, grasp_tip.translation() + Eigen::Vector3d(0, 0, kApproachDistance),
+                                              grasp_tip.translation());
+    EXPECT_GE(descent_off, 0.0) << "no sample at the pre-grasp";
+    EXPECT_LT(descent_off, 0.001);
+    worst_line = std::max(worst_line, descent_off);
+
+    const PlanRequest close = primitive_request({PrimitiveType::kGrasp, object.name, "", std::nullopt, {}}, last_state(approached),
+                                                approached.gripper_width, scene);
+    const PlanReply closed = plan_request(panda(), close);
+    if (!checked(closed, close, {{object.name}, {}}, "grasp(o)")) continue;
+    EXPECT_GE(closed.gripper_width, std::min(object.dimensions[0], object.dimensions[1]) - 1e-9);
+    EXPECT_LE(closed.gripper_width, 0.08 - kFingerMargin + 1e-9);
+
+    SceneObject attached = object;
+    attached.pose = Pose::from_isometry(panda().tip_pose(last_state(closed)).inverse() * object.pose.to_isometry());
+
+    // Place, beside the first of the other boxes (in random order) that has room beside it.
+    std::vector<std::size_t> order;
+    for (std::size_t i = 0; i < boxes.size(); ++i) {
+      if (i != o) order.push_back(i);
+    }
+    std::shuffle(order.begin(), order.end(), rng);
+    std::optional<Pose> relative;
+    std::size_t bg = order.front();
+    for (const std::size_t candidate : order) {
+      std::vector<SceneObject> others;
+      for (std::size_t i = 0; i < boxes.size(); ++i) {
+        if (i != o && i != candidate) others.push_back(boxes[i]);
+      }
+      relative = place_beside(object, boxes[candidate], attached, others, rng);
+      bg = candidate;
+      if (relative) break;
+    }
+    if (!relative) {
+      ++without_place;  // a layout too crowded to place anything: drawn again
+      continue;
+    }
+    const SceneObject& background = boxes[bg];
+    const PlanRequest transfer = primitive_request({PrimitiveType::kMoveTo, object.name, background.name, relative, {}},
+                                                   last_state(closed), closed.gripper_width, without_o, attached);
+    const PlanReply placed = plan_request(panda(), transfer);
+    if (!checked(placed, transfer, {{}, {background.name, "table"}}, "move_to(o, bg)")) continue;
+    const Eigen::Isometry3d reached = panda().tip_pose(last_state(placed)) * attached.pose.to_isometry();
+    const Eigen::Isometry3d asked = background.pose.to_isometry() * relative->to_isometry();
+    const double position_error = (reached.translation() - asked.translation()).norm();
+    const double angle_error = Eigen::Quaterniond(reached.linear()).angularDistance(Eigen::Quaterniond(asked.linear()));
+    EXPECT_LT(position_error, 0.001);
+    EXPECT_LT(angle_error, 0.5 * pi / 180.0);
+    worst_position = std::max(worst_position, position_error);
+    worst_angle = std::max(worst_angle, angle_error);
+    const Eigen::Isometry3d place_tip = panda().tip_pose(last_state(placed));
+    const double place_off = worst_off_line(placed, place_tip.translation() + Eigen::Vector3d(0, 0, kApproachDistance),
+                                            place_tip.translation());
+    EXPECT_GE(place_off, 0.0) << "no sample at the pre-place";
+    EXPECT_LT(place_off, 0.001);
+    worst_line = std::max(worst_line, place_off);
+
+    // Release where it was put, then away.
+    std::vector<SceneObject> after = without_o;
+    SceneObject put = object;
+    put.pose = Pose::from_isometry(reached);
+    after.push_back(put);
+    const PlanRequest open = primitive_request({PrimitiveType::kRelease, object.name, "", std::nullopt, {}}, last_state(placed),
+                                               placed.gripper_width, after);
+    const PlanReply opened = plan_request(panda(), open);
+    if (!checked(opened, open, {{object.name}, {}}, "release(o)")) continue;
+    EXPECT_GT(opened.gripper_width, closed.gripper_width);
+    const Eigen::Vector3d retreat_end = panda().tip_pose(last_state(opened)).translation();
+    EXPECT_NEAR((retreat_end - place_tip.translation()).z(), kApproachDistance, 1e-6);
+    const double retreat_off = worst_off_line(opened, place_tip.translation(), retreat_end);
+    EXPECT_GE(retreat_off, 0.0);
+    EXPECT_LT(retreat_off, 0.001);
+    worst_line = std::max(worst_line, retreat_off);
+
+    const PlanRequest away = primitive_request({PrimitiveType::kMoveAway, object.name, "", std::nullopt, {}}, last_state(opened),
+                                               opened.gripper_width, after);
+    const PlanReply left = plan_request(panda(), away);
+    if (!checked(left, away, {{object.name}, {}}, "move_away(o)")) continue;
+    EXPECT_LT((last_state(left) - ready()).cwiseAbs().maxCoeff(), 1e-9);
+    ++completed;
+  }
+  EXPECT_EQ(completed, kLayouts);
+  EXPECT_EQ(trajectories, static_cast<std::size_t>(5 * kLayouts));
+  std::cout << kLayouts << " layouts (" << without_place << " more drawn had no room beside any box), " << trajectories << " trajectories, " << samples
+            << " samples re-checked; worst final object pose error " << worst_position * 1000 << " mm, "
+            << worst_angle * 180 / pi << " deg; worst distance from a descent or retreat line " << worst_line * 1000
+            << " mm\n";
+}
+
+// One box held above the table, grasped by planning its approach and grasp.
+struct Held {
+  std::vector<SceneObject> scene;  // the table and the other boxes
+  SceneObject attached;            // pose in the tip frame
+  Eigen::VectorXd state;
+  double width{0.0};
+};
+
+std::vector<SceneObject> two_boxes() {
+  return {table(), {"cup", ShapeType::kBox, {0.05, 0.04, 0.08}, Pose{Eigen::Vector3d(0.45, 0.15, 0.04), yaw(0.3)}},
+          {"tray", ShapeType::kBox, {0.06, 0.06, 0.05}, Pose{Eigen::Vector3d(0.5, -0.15, 0.025), yaw(-0.2)}}};
+}
+
+Held grasped_cup() {
+  const auto scene = two_boxes();
+  const PlanReply approached =
+      plan_request(panda(), primitive_request({PrimitiveType::kMoveTo, "", "cup", std::nullopt, {}}, ready(), 0.08, scene));
+  if (approached.status != PlanStatus::kSuccess) throw std::runtime_error("test set-up: " + approached.message);
+  const PlanReply closed = plan_request(
+      panda(), primitive_request({PrimitiveType::kGrasp, "cup", "", std::nullopt, {}}, last_state(approached), 0.08, scene));
+  if (closed.status != PlanStatus::kSuccess) throw std::runtime_error("test set-up: " + closed.message);
+  Held held;
+  held.state = last_state(closed);
+  held.width = closed.gripper_width;
+  held.attached = scene[1];
+  held.attached.pose = Pose::from_isometry(panda().tip_pose(held.state).inverse() * scene[1].pose.to_isometry());
+  held.scene = {scene[0], scene[2]};
+  return held;
+}
+
+TEST(PrimitivePlanner, UnreachablePlacementIsNoIkSolution) {
+  const Held held = grasped_cup();
+  const Pose far{Eigen::Vector3d(1.5, 0.0, 0.015), Eigen::Quaterniond::Identity()};
+  const PlanReply reply = plan_request(
+      panda(), primitive_request({PrimitiveType::kMoveTo, "cup", "tray", far, {}}, held.state, held.width, held.scene, held.attached));
+  EXPECT_EQ(reply.status, PlanStatus::kNoIkSolution) << reply.message;
+  EXPECT_NE(reply.message.find("cup"), std::string::npos) << reply.message;
+}
+
+TEST(PrimitivePlanner, PlaceWithoutHeldObjectIsInvalid) {
+  const Pose beside{Eigen::Vector3d(0.12, 0.0, 0.015), Eigen::Quaterniond::Identity()};
+  const PlanReply reply = plan_request(
+      panda(), primitive_request({PrimitiveType::kMoveTo, "cup", "tray", beside, {}}, ready(), 0.05, two_boxes()));
+  EXPECT_EQ(reply.status, PlanStatus::kInvalidRequest) << reply.message;
+  EXPECT_NE(reply.message.find("attached_object"), std::string::npos) << reply.message;
+}
+
+TEST(PrimitivePlanner, UnknownNamesAndNaNsAreInvalid) {
+  const auto scene = two_boxes();
+  const PlanReply unknown =
+      plan_request(panda(), primitive_request({PrimitiveType::kMoveTo, "", "saucer", std::nullopt, {}}, ready(), 0.08, scene));
+  EXPECT_EQ(unknown.status, PlanStatus::kInvalidRequest);
+  EXPECT_NE(unknown.message.find("'saucer'"), std::string::npos) << unknown.message;
+
+  const Held held = grasped_cup();
+  Pose nan_pose{Eigen::Vector3d(std::nan(""), 0.0, 0.0), Eigen::Quaterniond::Identity()};
+  const PlanReply nan_relative = plan_request(
+      panda(), primitive_request({PrimitiveType::kMoveTo, "cup", "tray", nan_pose, {}}, held.state, held.width, held.scene, held.attached));
+  EXPECT_EQ(nan_relative.status, PlanStatus::kInvalidRequest);
+  EXPECT_NE(nan_relative.message.find("relative_pose"), std::string::npos) << nan_relative.message;
+  const PlanReply nan_pattern = plan_request(
+      panda(), primitive_request({PrimitiveType::kMovePattern, "cup", "tray", std::nullopt, {Pose{}, nan_pose}}, held.state, held.width,
+                                 held.scene, held.attached));
+  EXPECT_EQ(nan_pattern.status, PlanStatus::kInvalidRequest);
+  EXPECT_NE(nan_pattern.message.find("pattern pose 1"), std::string::npos) << nan_pattern.message;
+}
+
+TEST(PrimitivePlanner, ObjectWiderThanTheFingersHasNoGrasp) {
+  std::vector<SceneObject> scene{table(), {"crate", ShapeType::kBox, {0.09, 0.12, 0.06}, Pose{Eigen::Vector3d(0.5, 0.0, 0.03), yaw(0.4)}}};
+  const PlanReply reply =
+      plan_request(panda(), primitive_request({PrimitiveType::kMoveTo, "", "crate", std::nullopt, {}}, ready(), 0.08, scene));
+  EXPECT_EQ(reply.status, PlanStatus::kNoIkSolution) << reply.message;
+  EXPECT_NE(reply.message.find("no top grasp"), std::string::npos) << reply.message;
+}
+
+TEST(PrimitivePlanner, GraspAwayFromTheObjectIsInvalid) {
+  const PlanReply reply =
+      plan_request(panda(), primitive_request({PrimitiveType::kGrasp, "cup", "", std::nullopt, {}}, ready(), 0.08, two_boxes()));
+  EXPECT_EQ(reply.status, PlanStatus::kInvalidRequest) << reply.message;
+}
+
+TEST(PrimitivePlanner, PatternOnTheTableFollowsTheStrokes) {
+  const Held held = grasped_cup();
+  // The cup's bottom on the table's top (the table's centre is 0.02 m below it), three strokes.
+  const double z = 0.02 + 0.04;
+  std::vector<Pose> pattern;
+  for (const auto& [x, y] : std::vector<std::pair<double, double>>{{-0.05, 0.0}, {0.05, 0.0}, {0.05, 0.08}, {-0.05, 0.08}}) {
+    pattern.push_back({Eigen::Vector3d(x, y, z), yaw(0.3)});
+  }
+  const PlanRequest request = primitive_request({PrimitiveType::kMovePattern, "cup", "table", std::nullopt, pattern}, held.state,
+                                                held.width, held.scene, held.attached);
+  const PlanReply reply = plan_request(panda(), request);
+  ASSERT_EQ(reply.status, PlanStatus::kSuccess) << reply.message;
+  const Check check = recheck(reply, request, {{}, {"table"}});
+  EXPECT_EQ(check.collisions, 0u) << check.first_problem;
+  EXPECT_EQ(check.limit_violations, 0u) << check.first_problem;
+  const Eigen::Isometry3d reached = panda().tip_pose(last_state(reply)) * held.attached.pose.to_isometry();
+  const Eigen::Isometry3d asked = table().pose.to_isometry() * pattern.back().to_isometry();
+  EXPECT_LT((reached.translation() - asked.translation()).norm(), 0.001);
+  EXPECT_LT(Eigen::Quaterniond(reached.linear()).angularDistance(Eigen::Quaterniond(asked.linear())), 0.5 * pi / 180.0);
+  // The strokes pass through every pattern pose.
+  for (const auto& pose : pattern) {
+    const Eigen::Vector3d point = (table().pose.to_isometry() * pose.to_isometry()).translation();
+    double nearest = 1.0;
+    for (const auto& sample : reply.trajectory.points) {
+      nearest = std::min(nearest, ((panda().tip_pose(state_of(sample)) * held.attached.pose.to_isometry()).translation() - point).norm());
+    }
+    EXPECT_LT(nearest, 0.002);
+  }
+}
+
+}  // namespace
+}  // namespace showme::planner
