@@ -26,36 +26,76 @@ namespace {
 
 using Kind = CollisionShape::Kind;
 
-// A collision object whose AABB is computed tightly from its shape instead of FCL's bounding
-// cube of the shape's bounding sphere (a long capsule's cube would overlap half the arm).
+// An axis-aligned box, tested inline: FCL's AABB overlap is an out-of-line call, and the broad
+// phase of one query runs a few hundred of them.
+struct Box {
+  Eigen::Vector3d lo{Eigen::Vector3d::Zero()};
+  Eigen::Vector3d hi{Eigen::Vector3d::Zero()};
+  [[nodiscard]] bool overlaps(const Box& other) const {
+    return (lo.array() <= other.hi.array()).all() && (other.lo.array() <= hi.array()).all();
+  }
+  // The distance between the boxes (0 when they overlap): a lower bound of the shapes' distance.
+  [[nodiscard]] double gap(const Box& other) const {
+    return (other.lo - hi).cwiseMax(lo - other.hi).cwiseMax(0.0).norm();
+  }
+  void grow(const Box& other) {
+    lo = lo.cwiseMin(other.lo);
+    hi = hi.cwiseMax(other.hi);
+  }
+};
+
+// The tight box of a shape at a pose, instead of FCL's bounding cube of the shape's bounding
+// sphere (a long capsule's cube would overlap half the arm).
+Box tight_box(const Eigen::Isometry3d& pose, Kind kind, const Eigen::Vector3d& size) {
+  const Eigen::Matrix3d& r = pose.linear();
+  Eigen::Vector3d half = Eigen::Vector3d::Zero();
+  switch (kind) {
+    case Kind::kBox:
+      half = r.cwiseAbs() * (0.5 * size);
+      break;
+    case Kind::kSphere:
+      half = Eigen::Vector3d::Constant(size[0]);
+      break;
+    case Kind::kCapsule:
+      half = r.col(2).cwiseAbs() * (0.5 * size[1]) + Eigen::Vector3d::Constant(size[0]);
+      break;
+    case Kind::kCylinder: {
+      const Eigen::Vector3d axis = r.col(2);
+      for (int i = 0; i < 3; ++i) {
+        half[i] = std::abs(axis[i]) * 0.5 * size[1] + size[0] * std::sqrt(std::max(0.0, 1.0 - axis[i] * axis[i]));
+      }
+      break;
+    }
+  }
+  const Eigen::Vector3d centre = pose.translation();
+  return {centre - half, centre + half};
+}
+
+// The largest distance of a point of the shape from its frame's origin.
+double bounding_radius(Kind kind, const Eigen::Vector3d& size) {
+  switch (kind) {
+    case Kind::kBox:
+      return 0.5 * size.norm();
+    case Kind::kSphere:
+      return size[0];
+    case Kind::kCapsule:
+      return size[0] + 0.5 * size[1];
+    case Kind::kCylinder:
+      return std::hypot(size[0], 0.5 * size[1]);
+  }
+  return 0.0;
+}
+
+// A collision object placed with the tight box as its AABB (what the dynamic AABB tree and the
+// narrow phase read).
 class BoundedObject : public fcl::CollisionObjectd {
  public:
   using fcl::CollisionObjectd::CollisionObjectd;
-  void place(const Eigen::Isometry3d& pose, Kind kind, const Eigen::Vector3d& size) {
+  void place(const Eigen::Isometry3d& pose, const Box& box) {
     setTransform(pose);
-    const Eigen::Matrix3d& r = pose.linear();
-    Eigen::Vector3d half = Eigen::Vector3d::Zero();
-    switch (kind) {
-      case Kind::kBox:
-        half = r.cwiseAbs() * (0.5 * size);
-        break;
-      case Kind::kSphere:
-        half = Eigen::Vector3d::Constant(size[0]);
-        break;
-      case Kind::kCapsule:
-        half = r.col(2).cwiseAbs() * (0.5 * size[1]) + Eigen::Vector3d::Constant(size[0]);
-        break;
-      case Kind::kCylinder: {
-        const Eigen::Vector3d axis = r.col(2);
-        for (int i = 0; i < 3; ++i) {
-          half[i] = std::abs(axis[i]) * 0.5 * size[1] + size[0] * std::sqrt(std::max(0.0, 1.0 - axis[i] * axis[i]));
-        }
-        break;
-      }
-    }
-    const Eigen::Vector3d centre = pose.translation();
-    aabb = fcl::AABBd(centre - half, centre + half);
+    aabb = fcl::AABBd(box.lo, box.hi);
   }
+  void place(const Eigen::Isometry3d& pose, Kind kind, const Eigen::Vector3d& size) { place(pose, tight_box(pose, kind, size)); }
 };
 
 std::shared_ptr<fcl::CollisionGeometryd> make_geometry(Kind kind, const Eigen::Vector3d& size) {
@@ -150,15 +190,34 @@ struct SceneEntry {
   SceneObject object;
   Kind kind{Kind::kBox};
   Eigen::Vector3d size{Eigen::Vector3d::Zero()};
+  Box box;
   std::unique_ptr<BoundedObject> fcl_object;
   std::vector<char> allowed_with;  // per body: every link, then the attached object
 };
 
-// The per-query FCL objects of the robot and the attached object, one set per concurrent caller.
+// The per-query state of the robot and the attached object, one set per concurrent caller. The
+// FCL objects are placed only when a pair reaches the narrow phase: most states of a plan are
+// settled by the boxes alone.
 struct Scratch {
   std::vector<std::unique_ptr<BoundedObject>> shapes;
   std::unique_ptr<BoundedObject> attached;
+  std::vector<Eigen::Isometry3d> poses;       // per link
+  std::vector<Eigen::Isometry3d> transforms;  // per body: every shape, then the attached object
+  std::vector<Box> boxes;                     // per body
+  std::vector<char> placed;                   // per body: its FCL object is at transforms[body]
+  std::vector<const SceneEntry*> candidates;  // scene objects near the robot
+  std::unique_ptr<BoundedObject> probe;       // the robot's box, for the scene's AABB tree
 };
+
+// Scenes up to this size are scanned box by box; the AABB tree pays off above it.
+constexpr std::size_t kTreeThreshold = 16;
+// Distances from FCL's GJK are trusted to this much (m): a clearance is reported this much smaller.
+constexpr double kDistanceTolerance = 1e-4;
+// Certified motions: clearances are measured up to this (m; farther pairs are not queried), a
+// step is at least this long in motion bound before bisection, and bisected at most this often.
+constexpr double kCertificateCap = 0.03;
+constexpr double kMinCertificateStep = 0.002;
+constexpr int kMaxBisections = 14;
 
 std::string fingerprint(const RobotModel& model) {
   std::ostringstream out;
@@ -208,6 +267,9 @@ struct CollisionWorld::Impl {
 
   std::vector<ShapePair> self_pairs;
   std::vector<std::size_t> attached_vs_shapes;  // robot shapes the attached object is checked against
+  std::vector<std::size_t> scene_order;         // bodies against the scene: attached object, then the shapes from the tip back
+  std::vector<double> shape_levers;             // per joint, bound over the shapes: see refresh()
+  std::vector<double> levers;                   // per joint, the shapes' and the attached object's
 
   mutable std::mutex pool_mutex;
   mutable std::vector<std::unique_ptr<Scratch>> pool;
@@ -224,7 +286,22 @@ struct CollisionWorld::Impl {
       }
     }
     find_tip();
+    scene_order.push_back(shapes.size());
+    for (std::size_t b = shapes.size(); b-- > 0;) scene_order.push_back(b);
+    const auto& reach = model.joint_reach();
+    shape_levers.assign(reach.size(), 0.0);
+    for (std::size_t j = 0; j < reach.size(); ++j) {
+      for (const auto& shape : shapes) {
+        if (reach[j][shape.link] < 0.0) continue;
+        shape_levers[j] = std::max(shape_levers[j], lever(reach[j][shape.link], shape.origin, shape.kind, shape.size));
+      }
+    }
     refresh();
+  }
+
+  // Bound of the distance from a joint's axis of a shape's points, its link's origin `reach` from the axis.
+  static double lever(double reach, const Eigen::Isometry3d& origin, Kind kind, const Eigen::Vector3d& size) {
+    return reach < 0.0 ? 0.0 : reach + origin.translation().norm() + bounding_radius(kind, size);
   }
 
   void find_tip() {
@@ -258,6 +335,14 @@ struct CollisionWorld::Impl {
         for (const auto a : shapes_of_link[i]) {
           for (const auto b : shapes_of_link[j]) self_pairs.push_back({a, b});
         }
+      }
+    }
+    levers = shape_levers;
+    if (attached) {
+      const auto& reach = model.joint_reach();
+      const std::size_t tip = *model.link_index(model.tip_link());
+      for (std::size_t j = 0; j < reach.size(); ++j) {
+        levers[j] = std::max(levers[j], lever(reach[j][tip], attached_origin, attached_kind, attached_size));
       }
     }
     attached_vs_shapes.clear();
@@ -302,7 +387,8 @@ struct CollisionWorld::Impl {
     entry->kind = shape_kind(checked.shape);
     entry->size = shape_size(checked);
     entry->fcl_object = std::make_unique<BoundedObject>(make_geometry(entry->kind, entry->size));
-    entry->fcl_object->place(checked.pose.to_isometry(), entry->kind, entry->size);
+    entry->box = tight_box(checked.pose.to_isometry(), entry->kind, entry->size);
+    entry->fcl_object->place(checked.pose.to_isometry(), entry->box);
     entry->fcl_object->setUserData(entry.get());
     entry->object = std::move(checked);
     return entry;
@@ -320,6 +406,12 @@ struct CollisionWorld::Impl {
     auto scratch = std::make_unique<Scratch>();
     for (const auto& shape : shapes) scratch->shapes.push_back(std::make_unique<BoundedObject>(shape.geometry));
     if (attached) scratch->attached = std::make_unique<BoundedObject>(attached_geometry);
+    const std::size_t bodies = shapes.size() + 1;
+    scratch->transforms.assign(bodies, Eigen::Isometry3d::Identity());
+    scratch->boxes.assign(bodies, Box{});
+    scratch->placed.assign(bodies, 0);
+    scratch->candidates.reserve(scene.size());
+    scratch->probe = std::make_unique<BoundedObject>(std::make_shared<fcl::Sphered>(1.0));
     return scratch;
   }
 
@@ -328,46 +420,73 @@ struct CollisionWorld::Impl {
     pool.push_back(std::move(scratch));
   }
 
+  [[nodiscard]] std::size_t body_count() const { return shapes.size() + (attached ? 1 : 0); }
+
+  // Poses and boxes of every body; the FCL objects wait for the narrow phase (fcl_body).
   void place(Scratch& scratch, const Eigen::VectorXd& q, double gripper_width) const {
     if (static_cast<std::size_t>(q.size()) != model.dof()) {
       throw InvalidInputError(fmt::format("collision query with {} joint positions for a {}-joint arm", q.size(), model.dof()));
     }
-    const auto poses = model.link_poses(q, gripper_width);
+    model.link_poses(q, gripper_width, scratch.poses);
     for (std::size_t s = 0; s < shapes.size(); ++s) {
-      scratch.shapes[s]->place(poses[shapes[s].link] * shapes[s].origin, shapes[s].kind, shapes[s].size);
+      scratch.transforms[s] = scratch.poses[shapes[s].link] * shapes[s].origin;
+      scratch.boxes[s] = tight_box(scratch.transforms[s], shapes[s].kind, shapes[s].size);
+      scratch.placed[s] = 0;
     }
     if (attached) {
-      const Eigen::Isometry3d tip = tip_link ? poses[*tip_link] : model.tip_pose(q);
-      scratch.attached->place(tip * attached_origin, attached_kind, attached_size);
+      const std::size_t a = shapes.size();
+      const Eigen::Isometry3d tip = tip_link ? scratch.poses[*tip_link] : model.tip_pose(q);
+      scratch.transforms[a] = tip * attached_origin;
+      scratch.boxes[a] = tight_box(scratch.transforms[a], attached_kind, attached_size);
+      scratch.placed[a] = 0;
     }
+  }
+
+  // Body b's FCL object at its pose (b == shapes.size(): the attached object).
+  const BoundedObject& fcl_body(Scratch& scratch, std::size_t b) const {
+    BoundedObject& object = b == shapes.size() ? *scratch.attached : *scratch.shapes[b];
+    if (scratch.placed[b] == 0) {
+      object.place(scratch.transforms[b], scratch.boxes[b]);
+      scratch.placed[b] = 1;
+    }
+    return object;
   }
 
   [[nodiscard]] CollidingPair shape_pair_names(const ShapePair& pair) const {
     return {link_names[shapes[pair.a].link], link_names[shapes[pair.b].link]};
   }
 
-  struct SceneQuery {
-    const fcl::CollisionObjectd* query{nullptr};
-    std::size_t body{0};
-    bool exhaustive{false};
-    const SceneEntry* hit{nullptr};
-    std::vector<const SceneEntry*>* hits{nullptr};
-  };
-
-  static bool scene_callback(fcl::CollisionObjectd* a, fcl::CollisionObjectd* b, void* data) {
-    auto& query = *static_cast<SceneQuery*>(data);
-    const fcl::CollisionObjectd* other = a == query.query ? b : a;
-    const auto* entry = static_cast<const SceneEntry*>(other->getUserData());
-    if (entry->allowed_with[query.body] != 0) return false;
-    if (!touching(*a, *b)) return false;
-    query.hit = entry;
-    if (query.hits != nullptr) query.hits->push_back(entry);
-    return !query.exhaustive;
+  [[nodiscard]] std::size_t body_owner(std::size_t b) const { return b == shapes.size() ? attached_body : shapes[b].link; }
+  [[nodiscard]] const std::string& body_name(std::size_t b) const {
+    return b == shapes.size() ? attached->name : link_names[shapes[b].link];
   }
 
-  // Collisions in the order self, attached vs arm, robot vs scene, attached vs scene. Stops at the
-  // first unless `all` is given.
-  std::optional<CollidingPair> collide(const Scratch& scratch, std::vector<CollidingPair>* all) const {
+  static bool gather_callback(fcl::CollisionObjectd* a, fcl::CollisionObjectd* b, void* data) {
+    auto& scratch = *static_cast<Scratch*>(data);
+    const fcl::CollisionObjectd* other = a == scratch.probe.get() ? b : a;
+    scratch.candidates.push_back(static_cast<const SceneEntry*>(other->getUserData()));
+    return false;
+  }
+
+  // The scene objects whose boxes come within `margin` of the robot's box (all of a small scene).
+  void gather_candidates(Scratch& scratch, double margin) const {
+    scratch.candidates.clear();
+    if (scene.size() <= kTreeThreshold) {
+      for (const auto& entry : scene) scratch.candidates.push_back(entry.get());
+      return;
+    }
+    Box all = scratch.boxes[0];
+    for (std::size_t b = 1; b < body_count(); ++b) all.grow(scratch.boxes[b]);
+    all.lo.array() -= margin;
+    all.hi.array() += margin;
+    scratch.probe->place(Eigen::Isometry3d::Identity(), all);
+    manager.collide(scratch.probe.get(), &scratch, &gather_callback);
+  }
+
+  // Collisions in the order self, attached vs arm, robot vs scene (the attached object and the
+  // links farthest along the chain first: they are the likeliest to touch). Stops at the first
+  // unless `all` is given.
+  std::optional<CollidingPair> collide(Scratch& scratch, std::vector<CollidingPair>* all) const {
     std::optional<CollidingPair> first;
     const auto found = [&](CollidingPair pair) {
       if (all != nullptr) all->push_back(pair);
@@ -375,54 +494,96 @@ struct CollisionWorld::Impl {
       return all == nullptr;
     };
     for (const auto& pair : self_pairs) {
-      const auto& a = *scratch.shapes[pair.a];
-      const auto& b = *scratch.shapes[pair.b];
-      if (!a.getAABB().overlap(b.getAABB())) continue;
-      if (touching(a, b) && found(shape_pair_names(pair))) return first;
+      if (!scratch.boxes[pair.a].overlaps(scratch.boxes[pair.b])) continue;
+      if (touching(fcl_body(scratch, pair.a), fcl_body(scratch, pair.b)) && found(shape_pair_names(pair))) return first;
     }
     if (attached) {
-      const auto& object = *scratch.attached;
+      const std::size_t a = shapes.size();
       for (const auto s : attached_vs_shapes) {
-        const auto& shape = *scratch.shapes[s];
-        if (!object.getAABB().overlap(shape.getAABB())) continue;
-        if (touching(object, shape) && found({attached->name, link_names[shapes[s].link]})) return first;
+        if (!scratch.boxes[a].overlaps(scratch.boxes[s])) continue;
+        if (touching(fcl_body(scratch, a), fcl_body(scratch, s)) && found({attached->name, link_names[shapes[s].link]})) return first;
       }
     }
     if (scene.empty()) return first;
-    std::vector<const SceneEntry*> hits;
-    const auto body_count = shapes.size() + (attached ? 1 : 0);
-    for (std::size_t s = 0; s < body_count; ++s) {
-      const bool is_attached = s == shapes.size();
-      BoundedObject* object = is_attached ? scratch.attached.get() : scratch.shapes[s].get();
-      SceneQuery query{object, is_attached ? attached_body : shapes[s].link, all != nullptr, nullptr, all ? &hits : nullptr};
-      hits.clear();
-      manager.collide(object, &query, &scene_callback);
-      if (query.hit == nullptr) continue;
-      const std::string& name = is_attached ? attached->name : link_names[shapes[s].link];
-      if (all == nullptr) return CollidingPair{name, query.hit->object.name};
-      for (const auto* entry : hits) found({name, entry->object.name});
+    gather_candidates(scratch, 0.0);
+    if (scratch.candidates.empty()) return first;
+    for (const std::size_t b : scene_order) {
+      if (b == shapes.size() && !attached) continue;
+      const std::size_t owner = body_owner(b);
+      for (const SceneEntry* entry : scratch.candidates) {
+        if (entry->allowed_with[owner] != 0 || !scratch.boxes[b].overlaps(entry->box)) continue;
+        if (!touching(fcl_body(scratch, b), *entry->fcl_object)) continue;
+        if (found({body_name(b), entry->object.name})) return first;
+      }
     }
     return first;
   }
 
-  double clearance(const Scratch& scratch) const {
+  double clearance(Scratch& scratch) const {
     double best = std::numeric_limits<double>::infinity();
     for (const auto& pair : self_pairs) {
-      best = std::min(best, signed_distance(*scratch.shapes[pair.a], *scratch.shapes[pair.b]));
+      best = std::min(best, signed_distance(fcl_body(scratch, pair.a), fcl_body(scratch, pair.b)));
     }
+    const std::size_t a = shapes.size();
     if (attached) {
-      for (const auto s : attached_vs_shapes) best = std::min(best, signed_distance(*scratch.attached, *scratch.shapes[s]));
+      for (const auto s : attached_vs_shapes) best = std::min(best, signed_distance(fcl_body(scratch, a), fcl_body(scratch, s)));
     }
     for (const auto& entry : scene) {
       for (std::size_t s = 0; s < shapes.size(); ++s) {
         if (entry->allowed_with[shapes[s].link] != 0) continue;
-        best = std::min(best, signed_distance(*scratch.shapes[s], *entry->fcl_object));
+        best = std::min(best, signed_distance(fcl_body(scratch, s), *entry->fcl_object));
       }
       if (attached && entry->allowed_with[attached_body] == 0) {
-        best = std::min(best, signed_distance(*scratch.attached, *entry->fcl_object));
+        best = std::min(best, signed_distance(fcl_body(scratch, a), *entry->fcl_object));
       }
     }
     return best;
+  }
+
+  // min(cap, the smallest distance of a checked pair) less kDistanceTolerance; 0 or less when a
+  // pair touches or comes within the tolerance. Only pairs whose boxes come within the running
+  // minimum reach FCL's distance query.
+  double clearance_within(Scratch& scratch, double cap) const {
+    double best = cap;
+    const auto consider = [&](std::size_t b, const fcl::CollisionObjectd& other, const Box& other_box) {
+      if (scratch.boxes[b].gap(other_box) >= best) return true;
+      fcl::DistanceRequestd request;
+      fcl::DistanceResultd result;
+      const double distance = fcl::distance(&fcl_body(scratch, b), &other, request, result);
+      best = std::min(best, distance);
+      return best > kDistanceTolerance;
+    };
+    for (const auto& pair : self_pairs) {
+      if (!consider(pair.a, fcl_body(scratch, pair.b), scratch.boxes[pair.b])) return best - kDistanceTolerance;
+    }
+    const std::size_t a = shapes.size();
+    if (attached) {
+      for (const auto s : attached_vs_shapes) {
+        if (!consider(a, fcl_body(scratch, s), scratch.boxes[s])) return best - kDistanceTolerance;
+      }
+    }
+    if (!scene.empty()) {
+      gather_candidates(scratch, cap);
+      for (const std::size_t b : scene_order) {
+        if (b == shapes.size() && !attached) continue;
+        const std::size_t owner = body_owner(b);
+        for (const SceneEntry* entry : scratch.candidates) {
+          if (entry->allowed_with[owner] != 0) continue;
+          if (!consider(b, *entry->fcl_object, entry->box)) return best - kDistanceTolerance;
+        }
+      }
+    }
+    return best - kDistanceTolerance;
+  }
+
+  // An upper bound of how far any point of any body moves, relative to the base or to any other
+  // link, between the configurations a and b (the levers weighted L1 norm of b - a).
+  [[nodiscard]] double motion_bound(const Eigen::VectorXd& a, const Eigen::VectorXd& b) const {
+    double bound = 0.0;
+    for (std::size_t j = 0; j < levers.size(); ++j) {
+      bound += levers[j] * std::abs(b[static_cast<Eigen::Index>(j)] - a[static_cast<Eigen::Index>(j)]);
+    }
+    return bound;
   }
 
   // Runs `body` with a scratch set taken from the pool and given back afterwards, even on throw.
@@ -435,6 +596,75 @@ struct CollisionWorld::Impl {
     } lease{*this, acquire()};
     place(*lease.scratch, q, gripper_width);
     return body(*lease.scratch);
+  }
+
+  // Whether balls around checked states cover the straight motion p -> x: a state y with
+  // motion_bound(p, y) < c_p is free, so the segment is when its bound is below c_p + c_x;
+  // otherwise its midpoint is checked and both halves tried. A contact closer than the distance
+  // tolerance cannot be proven free: the depth is bounded and the motion refused.
+  template <typename Clear>
+  bool covered(const Eigen::VectorXd& p, double cp, const Eigen::VectorXd& x, double cx, int depth, Clear& clear) const {
+    if (motion_bound(p, x) < cp + cx) return true;
+    if (depth >= kMaxBisections) return false;
+    const Eigen::VectorXd mid = 0.5 * (p + x);
+    const double cm = clear(mid);
+    if (cm <= 0.0) return false;
+    return covered(p, cp, mid, cm, depth + 1, clear) && covered(mid, cm, x, cx, depth + 1, clear);
+  }
+
+  // Every state along the waypoint path within the limits and free. The ball of the last checked
+  // state covers the waypoints after it as long as they stay inside (the ball of a norm is convex,
+  // so the segments between them too): densely sampled paths, such as a trajectory's 1 ms samples,
+  // cost a check only every few samples.
+  bool path_free(const std::vector<Eigen::VectorXd>& path, double gripper_width) const {
+    for (const auto& q : path) {
+      // The joint limits are a box: a segment between states within them stays within them.
+      if (static_cast<std::size_t>(q.size()) != model.dof() || !model.within_limits(q)) return false;
+    }
+    if (path.empty()) return true;
+    struct Lease {
+      const Impl& impl;
+      std::unique_ptr<Scratch> scratch;
+      ~Lease() { impl.release(std::move(scratch)); }
+    } lease{*this, acquire()};
+    Scratch& scratch = *lease.scratch;
+    auto clear = [&](const Eigen::VectorXd& q) {
+      place(scratch, q, gripper_width);
+      return clearance_within(scratch, kCertificateCap);
+    };
+    const Eigen::VectorXd* centre = &path.front();
+    double centre_clearance = clear(*centre);
+    if (centre_clearance <= 0.0) return false;
+    for (std::size_t i = 1; i < path.size(); ++i) {
+      const Eigen::VectorXd& to = path[i];
+      if (motion_bound(*centre, to) < centre_clearance) continue;
+      // The segment's start lies in the centre's ball: its clearance is at least what is left of it.
+      const Eigen::VectorXd& from = path[i - 1];
+      const double from_clearance = centre_clearance - motion_bound(*centre, from);
+      const double to_clearance = clear(to);
+      if (to_clearance <= 0.0 || !walk(from, from_clearance, to, to_clearance, clear)) return false;
+      centre = &to;
+      centre_clearance = to_clearance;
+    }
+    return true;
+  }
+
+  // The straight motion from p (clearance at least cp) to b (clearance cb) covered by balls:
+  // states checked along it where one as clear as the last would just cover the step (no closer
+  // than kMinCertificateStep, so that a tight spot is crossed by bisection rather than crawled).
+  template <typename Clear>
+  bool walk(Eigen::VectorXd p, double cp, const Eigen::VectorXd& b, double cb, Clear& clear) const {
+    while (true) {
+      const double left = motion_bound(p, b);
+      if (left < cp + cb) return true;
+      const double fraction = std::min(1.0, std::max(1.9 * cp, kMinCertificateStep) / left);
+      if (fraction >= 1.0) return covered(p, cp, b, cb, 0, clear);
+      const Eigen::VectorXd x = p + fraction * (b - p);
+      const double cx = clear(x);
+      if (cx <= 0.0 || !covered(p, cp, x, cx, 0, clear)) return false;
+      p = x;
+      cp = cx;
+    }
   }
 };
 
@@ -635,11 +865,11 @@ bool CollisionWorld::in_collision(const Eigen::VectorXd& q, double gripper_width
 }
 
 std::optional<CollidingPair> CollisionWorld::first_collision(const Eigen::VectorXd& q, double gripper_width) const {
-  return impl_->with_scratch(q, gripper_width, [&](const Scratch& scratch) { return impl_->collide(scratch, nullptr); });
+  return impl_->with_scratch(q, gripper_width, [&](Scratch& scratch) { return impl_->collide(scratch, nullptr); });
 }
 
 std::vector<CollidingPair> CollisionWorld::all_collisions(const Eigen::VectorXd& q, double gripper_width) const {
-  return impl_->with_scratch(q, gripper_width, [&](const Scratch& scratch) {
+  return impl_->with_scratch(q, gripper_width, [&](Scratch& scratch) {
     std::vector<CollidingPair> all;
     (void)impl_->collide(scratch, &all);
     // One entry per pair of bodies, however many of their shapes touch.
@@ -652,14 +882,38 @@ std::vector<CollidingPair> CollisionWorld::all_collisions(const Eigen::VectorXd&
 }
 
 double CollisionWorld::clearance(const Eigen::VectorXd& q, double gripper_width) const {
-  return impl_->with_scratch(q, gripper_width, [&](const Scratch& scratch) { return impl_->clearance(scratch); });
+  return impl_->with_scratch(q, gripper_width, [&](Scratch& scratch) { return impl_->clearance(scratch); });
+}
+
+double CollisionWorld::clearance_within(const Eigen::VectorXd& q, double cap, double gripper_width) const {
+  return impl_->with_scratch(q, gripper_width, [&](Scratch& scratch) { return impl_->clearance_within(scratch, cap); });
+}
+
+double CollisionWorld::motion_bound(const Eigen::VectorXd& a, const Eigen::VectorXd& b) const {
+  if (static_cast<std::size_t>(a.size()) != model().dof() || static_cast<std::size_t>(b.size()) != model().dof()) {
+    throw InvalidInputError(fmt::format("motion_bound: {} and {} joint positions for a {}-joint arm", a.size(), b.size(), model().dof()));
+  }
+  return impl_->motion_bound(a, b);
+}
+
+bool CollisionWorld::motion_free(const Eigen::VectorXd& a, const Eigen::VectorXd& b, double gripper_width) const {
+  return impl_->path_free({a, b}, gripper_width);
+}
+
+bool CollisionWorld::path_free(const std::vector<Eigen::VectorXd>& path, double gripper_width) const {
+  return impl_->path_free(path, gripper_width);
+}
+
+std::function<bool(const std::vector<Eigen::VectorXd>&)> CollisionWorld::path_validity_function(double gripper_width) const {
+  const Impl* impl = impl_.get();
+  return [impl, gripper_width](const std::vector<Eigen::VectorXd>& path) { return impl->path_free(path, gripper_width); };
 }
 
 std::function<bool(const Eigen::VectorXd&)> CollisionWorld::validity_function(double gripper_width) const {
   const Impl* impl = impl_.get();
   return [impl, gripper_width](const Eigen::VectorXd& q) {
     if (static_cast<std::size_t>(q.size()) != impl->model.dof() || !impl->model.within_limits(q)) return false;
-    return !impl->with_scratch(q, gripper_width, [&](const Scratch& scratch) { return impl->collide(scratch, nullptr); })
+    return !impl->with_scratch(q, gripper_width, [&](Scratch& scratch) { return impl->collide(scratch, nullptr); })
                 .has_value();
   };
 }

@@ -85,9 +85,25 @@ void quiet_ompl() {
 // the timed path (at most 2.6 mrad apart on the Panda) then lie within about a millimetre of
 // joint motion of a checked state.
 constexpr double kSecondPassFraction = 0.25;
+// Rounds of vertex reduction and shortcutting at most (each tries as many shortcuts as the path has states).
+constexpr int kSimplificationRounds = 4;
+
 
 double seconds_since(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+// A bounded effort: vertex reduction and shortcutting converge in a few rounds, and the rest of
+// the time limit is for the next request. OMPL's simplify() would also B-spline smooth the path,
+// which adds dozens of waypoints (corners the timing has to blend) for little length.
+void simplify(const ob::SpaceInformationPtr& si, og::PathGeometric& path, double budget_s) {
+  const auto started = std::chrono::steady_clock::now();
+  og::PathSimplifier simplifier(si);
+  for (int round = 0; round < kSimplificationRounds && seconds_since(started) < budget_s; ++round) {
+    const bool reduced = simplifier.reduceVertices(path);
+    const bool shortened = seconds_since(started) < budget_s && simplifier.shortcutPath(path);
+    if (!reduced && !shortened) break;
+  }
 }
 
 }  // namespace
@@ -111,7 +127,8 @@ std::vector<std::string> planner_names() {
 }
 
 MotionPlan plan_joint_motion(const std::vector<JointLimits>& limits, const StateValidity& valid,
-                             const Eigen::VectorXd& start, const Eigen::VectorXd& goal, const MotionPlanningOptions& options) {
+                             const Eigen::VectorXd& start, const Eigen::VectorXd& goal, const MotionPlanningOptions& options,
+                             const PathValidity& certified) {
   const std::size_t dof = limits.size();
   if (static_cast<std::size_t>(start.size()) != dof || static_cast<std::size_t>(goal.size()) != dof) {
     throw InvalidInputError(fmt::format("start has {} and goal {} joint positions, the arm has {} joints", start.size(),
@@ -124,8 +141,10 @@ MotionPlan plan_joint_motion(const std::vector<JointLimits>& limits, const State
     return plan;
   };
   if (!start.allFinite() || !goal.allFinite()) return refuse(MotionPlanStatus::kInvalidInput, "a joint position is not finite");
-  if (!(options.time_limit_s > 0.0) || !(options.check_step_rad > 0.0)) {
-    return refuse(MotionPlanStatus::kInvalidInput, "the time limit and the check step must be positive");
+  if (!(options.time_limit_s > 0.0) || !(options.check_step_rad > 0.0) || !(options.certified_check_step_rad > 0.0) ||
+      !(options.range_rad >= 0.0) || !(options.restart_after_s >= 0.0)) {
+    return refuse(MotionPlanStatus::kInvalidInput,
+                  "the time limit and the check steps must be positive, the range and the restart time not negative");
   }
   const auto found = planners().find(options.planner);
   if (found == planners().end()) {
@@ -146,7 +165,8 @@ MotionPlan plan_joint_motion(const std::vector<JointLimits>& limits, const State
   space->setBounds(bounds);
   // OMPL's resolution is a fraction of the space's extent (the L2 diagonal). An L2 step of
   // check_step_rad bounds every joint's step by it as well.
-  space->setLongestValidSegmentFraction(options.check_step_rad / space->getMaximumExtent());
+  const double step = certified && options.second_check ? options.certified_check_step_rad : options.check_step_rad;
+  space->setLongestValidSegmentFraction(step / space->getMaximumExtent());
   auto si = std::make_shared<ob::SpaceInformation>(space);
   si->setStateValidityChecker(std::make_shared<ValidityChecker>(si, valid, dof));
   si->setup();
@@ -161,6 +181,9 @@ MotionPlan plan_joint_motion(const std::vector<JointLimits>& limits, const State
   problem->setStartAndGoalStates(from, to);
   ob::PlannerPtr planner = found->second(si);
   planner->setProblemDefinition(problem);
+  if (options.range_rad > 0.0 && planner->params().hasParam("range")) {
+    planner->params().setParam("range", fmt::format("{}", options.range_rad));
+  }
   planner->setup();
 
   const auto started = std::chrono::steady_clock::now();
@@ -170,32 +193,50 @@ MotionPlan plan_joint_motion(const std::vector<JointLimits>& limits, const State
     for (std::size_t i = 0; i < path.getStateCount(); ++i) waypoints.push_back(to_vector(path.getState(i), dof));
     return waypoints;
   };
-  // OMPL checks a motion at its resolution; a second, independent pass at a quarter of the step refuses a
-  // path on which a thin collision hid between two checked states, and planning starts over.
+  // OMPL checks a motion at its resolution; a second, independent check of every segment refuses a
+  // path on which a collision hid between two checked states, and planning starts over.
+  const auto passes_second_check = [&](const og::PathGeometric& candidate) {
+    const auto waypoints = waypoints_of(candidate);
+    if (!options.second_check) return true;
+    if (certified) return certified(waypoints);
+    return !first_invalid_state(waypoints, valid, kSecondPassFraction * options.check_step_rad).has_value();
+  };
+  // A candidate is simplified first and the shorter path proven; only when that fails is the
+  // candidate itself checked (shortcuts are sampled at the planner's step, so they may graze).
   std::optional<og::PathGeometric> path;
-  if (si->checkMotion(from.get(), to.get())) path.emplace(si, from.get(), to.get());
+  double simplification_s = 0.0;
+  const auto accept = [&](og::PathGeometric candidate) {
+    if (options.simplify && candidate.getStateCount() > 2) {
+      const auto simplifying = std::chrono::steady_clock::now();
+      og::PathGeometric simplified(candidate);
+      simplify(si, simplified, std::clamp(left(), 0.005, options.simplification_time_s));
+      const bool passed = passes_second_check(simplified);
+      simplification_s += seconds_since(simplifying);
+      if (passed) {
+        path.emplace(std::move(simplified));
+        return;
+      }
+    }
+    if (passes_second_check(candidate)) path.emplace(std::move(candidate));
+  };
+  if (si->checkMotion(from.get(), to.get())) accept(og::PathGeometric(si, from.get(), to.get()));
+  // Restarts with doubling time slices: a tree that has grown into a dead end of a narrow passage
+  // is slower to finish than a fresh one (the planners' times are heavy-tailed).
+  double slice = options.restart_after_s;
   while (!path && left() > 0.0) {
     planner->clear();
     problem->clearSolutionPaths();
-    const ob::PlannerStatus solved = planner->solve(ob::timedPlannerTerminationCondition(left()));
-    if (solved != ob::PlannerStatus::EXACT_SOLUTION) break;
-    og::PathGeometric candidate(*problem->getSolutionPath()->as<og::PathGeometric>());
-    if (!first_invalid_state(waypoints_of(candidate), valid, kSecondPassFraction * options.check_step_rad)) path.emplace(std::move(candidate));
+    const double budget = slice > 0.0 ? std::min(slice, left()) : left();
+    slice *= 2.0;
+    const ob::PlannerStatus solved = planner->solve(ob::timedPlannerTerminationCondition(budget));
+    if (solved != ob::PlannerStatus::EXACT_SOLUTION) continue;
+    accept(*problem->getSolutionPath()->as<og::PathGeometric>());
   }
-  plan.planning_time_s = seconds_since(started);
+  plan.simplification_time_s = simplification_s;
+  plan.planning_time_s = seconds_since(started) - simplification_s;
   if (!path) {
     return refuse(MotionPlanStatus::kTimeout,
                   fmt::format("{} found no path within {} s", options.planner, options.time_limit_s));
-  }
-  if (options.simplify && path->getStateCount() > 2) {
-    const auto simplifying = std::chrono::steady_clock::now();
-    og::PathSimplifier simplifier(si);
-    og::PathGeometric simplified(*path);
-    // A bounded effort: shortcutting converges quickly, and the rest of the time limit is for
-    // the next request.
-    simplifier.simplify(simplified, std::clamp(left(), 0.005, options.simplification_time_s));
-    if (!first_invalid_state(waypoints_of(simplified), valid, kSecondPassFraction * options.check_step_rad)) path = std::move(simplified);
-    plan.simplification_time_s = seconds_since(simplifying);
   }
   for (std::size_t i = 0; i < path->getStateCount(); ++i) plan.path.push_back(to_vector(path->getState(i), dof));
   plan.status = MotionPlanStatus::kSolved;
@@ -209,8 +250,14 @@ std::optional<Eigen::VectorXd> first_invalid_state(const std::vector<Eigen::Vect
   for (std::size_t i = 1; i < path.size(); ++i) {
     const Eigen::VectorXd step = path[i] - path[i - 1];
     const auto count = std::max<long>(1, static_cast<long>(std::ceil(step.cwiseAbs().maxCoeff() / max_step_rad)));
+    // The interpolated states are kept inside the box the segment spans: rounding would otherwise
+    // put a state a few ulp beyond a joint limit that both waypoints respect.
+    const Eigen::VectorXd low = path[i - 1].cwiseMin(path[i]);
+    const Eigen::VectorXd high = path[i - 1].cwiseMax(path[i]);
     for (long k = 1; k <= count; ++k) {
-      const Eigen::VectorXd q = path[i - 1] + step * (static_cast<double>(k) / static_cast<double>(count));
+      const Eigen::VectorXd q =
+          k == count ? path[i]
+                     : Eigen::VectorXd((path[i - 1] + step * (static_cast<double>(k) / static_cast<double>(count))).cwiseMax(low).cwiseMin(high));
       if (!valid(q)) return q;
     }
   }

@@ -51,6 +51,7 @@ PlanReply plan_request(const RobotModel& model, const PlanRequest& request) {
     detail::populate_world(world, request.scene, request.attached_object, request.allowed_contacts);
     const double width = request.start_gripper_width;
     const StateValidity valid = world.validity_function(width);
+    const PathValidity certified = world.path_validity_function(width);
     const Eigen::VectorXd start = to_vector(request.start_positions);
     if (auto refusal = detail::start_refusal(world, start, width)) return *refusal;
 
@@ -74,15 +75,16 @@ PlanReply plan_request(const RobotModel& model, const PlanRequest& request) {
     }
 
     const double spent = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-    const auto motion = detail::joint_motion(model, valid, start, goal, request.planner, request.time_limit_s - spent);
+    const auto motion = detail::joint_motion(model, valid, start, goal, request.planner, request.time_limit_s - spent, certified);
     if (motion.status != PlanStatus::kSuccess) {
       return refused(motion.status == PlanStatus::kTimeout ? PlanStatus::kTimeout : PlanStatus::kPlanningFailed, motion.message);
     }
 
     const auto timing = std::chrono::steady_clock::now();
-    const TimedPath timed = time_path(model, motion.path, valid, request.velocity_scaling, request.acceleration_scaling);
+    const TimedPath timed =
+        time_path(model, motion.path, valid, request.velocity_scaling, request.acceleration_scaling, 0.005, certified);
     if (!timed.collision_free) {
-      return refused(PlanStatus::kPlanningFailed, "the timed path touches an obstacle between its checked states");
+      return refused(PlanStatus::kPlanningFailed, "the timed path could not be proven collision-free");
     }
     PlanReply reply;
     reply.trajectory = timed.trajectory;

@@ -100,11 +100,12 @@ GoalStates goal_states(const InverseKinematics& ik, const CollisionWorld& world,
 }
 
 JointMotion joint_motion(const RobotModel& model, const StateValidity& valid, const Eigen::VectorXd& start,
-                         const Eigen::VectorXd& goal, const std::string& planner, double time_limit_s) {
+                         const Eigen::VectorXd& goal, const std::string& planner, double time_limit_s,
+                         const PathValidity& certified) {
   MotionPlanningOptions options;
   options.planner = planner;
   options.time_limit_s = std::max(0.01, time_limit_s);
-  MotionPlan plan = plan_joint_motion(model.limits(), valid, start, goal, options);
+  MotionPlan plan = plan_joint_motion(model.limits(), valid, start, goal, options, certified);
   JointMotion motion;
   motion.planning_time_s = plan.planning_time_s;
   motion.simplification_time_s = plan.simplification_time_s;

@@ -60,8 +60,10 @@ struct JointMotion {
   double simplification_time_s{0.0};
 };
 
-// plan_joint_motion with the request's planner and the time given, its outcome as a PlanStatus.
+// plan_joint_motion with the request's planner and the time given (and the certificate, when
+// given, that proves the path), its outcome as a PlanStatus.
 [[nodiscard]] JointMotion joint_motion(const RobotModel& model, const StateValidity& valid, const Eigen::VectorXd& start,
-                                       const Eigen::VectorXd& goal, const std::string& planner, double time_limit_s);
+                                       const Eigen::VectorXd& goal, const std::string& planner, double time_limit_s,
+                                       const PathValidity& certified = {});
 
 }  // namespace showme::planner::detail

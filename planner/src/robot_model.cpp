@@ -194,6 +194,9 @@ struct RobotModel::Impl {
   std::vector<MovingJoint> moving;          // one per element of q
   Eigen::Isometry3d tip_offset{Eigen::Isometry3d::Identity()};  // last moving joint's child -> tip
   std::vector<Attachment> attachments;      // off the chain, parent before child
+  std::vector<std::vector<double>> reach;   // see joint_reach()
+
+  void compute_reach();
 
   // T_base_tip, and the world axis and origin of each moving joint when wanted.
   template <typename JointFrameSink>
@@ -214,6 +217,38 @@ struct RobotModel::Impl {
     }
   }
 };
+
+// The triangle inequality along the chain: a revolute joint's axis passes through its child
+// link's origin, and each later joint origin is a fixed offset away (a prismatic joint's
+// adds at most its travel), so the offsets' lengths summed bound the distance from the axis.
+void RobotModel::Impl::compute_reach() {
+  Impl& m = *this;
+  const auto travel = [](Motion motion, double lower, double upper) {
+    return motion == Motion::kPrismatic ? std::max(std::abs(lower), std::abs(upper)) : 0.0;
+  };
+  m.reach.assign(m.moving.size(), std::vector<double>(m.links.size(), -1.0));
+  for (std::size_t c = 0; c < m.chain.size(); ++c) {
+    const ChainJoint& joint = m.chain[c];
+    if (joint.q_index < 0) continue;
+    auto& moved = m.reach[static_cast<std::size_t>(joint.q_index)];
+    const bool prismatic = joint.motion == Motion::kPrismatic;
+    // A prismatic joint moves every point of its links by exactly its own motion: a lever of 1.
+    moved[joint.child] = prismatic ? 1.0 : 0.0;
+    for (std::size_t k = c + 1; k < m.chain.size(); ++k) {
+      const ChainJoint& next = m.chain[k];
+      const auto& limit = next.q_index >= 0 ? m.limits[static_cast<std::size_t>(next.q_index)] : JointLimits{};
+      moved[next.child] = prismatic ? 1.0
+                                    : moved[m.chain[k - 1].child] + next.origin.translation().norm() +
+                                          travel(next.motion, limit.lower, limit.upper);
+    }
+    for (const Attachment& attachment : m.attachments) {
+      if (moved[attachment.parent] < 0.0) continue;
+      moved[attachment.child] = prismatic ? 1.0
+                                          : moved[attachment.parent] + attachment.origin.translation().norm() +
+                                                travel(attachment.motion, attachment.lower, attachment.upper);
+    }
+  }
+}
 
 RobotModel::RobotModel(const std::filesystem::path& urdf, const std::string& base_link, const std::string& tip_link,
                        const std::filesystem::path& acceleration_limits_yaml)
@@ -329,6 +364,7 @@ RobotModel::RobotModel(const std::filesystem::path& urdf, const std::string& bas
       m.attachments.push_back(attachment);
     }
   }
+  m.compute_reach();
 
   // Accelerations and jerks.
   const std::string limits_file = acceleration_limits_yaml.string();
@@ -399,9 +435,18 @@ std::optional<std::size_t> RobotModel::link_index(const std::string& name) const
 }
 
 std::vector<Eigen::Isometry3d> RobotModel::link_poses(const Eigen::VectorXd& q, double gripper_width) const {
+  std::vector<Eigen::Isometry3d> poses;
+  link_poses(q, gripper_width, poses);
+  return poses;
+}
+
+const std::vector<std::vector<double>>& RobotModel::joint_reach() const { return impl_->reach; }
+
+void RobotModel::link_poses(const Eigen::VectorXd& q, double gripper_width, std::vector<Eigen::Isometry3d>& poses) const {
   const Impl& m = *impl_;
   m.check_size(q);
-  std::vector<Eigen::Isometry3d> poses(m.links.size(), Eigen::Isometry3d::Identity());
+  poses.resize(m.links.size(), Eigen::Isometry3d::Identity());
+  poses[0] = Eigen::Isometry3d::Identity();
   Eigen::Isometry3d frame = Eigen::Isometry3d::Identity();
   for (const ChainJoint& joint : m.chain) {
     frame = frame * joint.origin;
@@ -416,7 +461,6 @@ std::vector<Eigen::Isometry3d> RobotModel::link_poses(const Eigen::VectorXd& q, 
     apply_motion(pose, attachment.motion, attachment.axis, value);
     poses[attachment.child] = pose;
   }
-  return poses;
 }
 
 Eigen::Isometry3d RobotModel::tip_pose(const Eigen::VectorXd& q) const {

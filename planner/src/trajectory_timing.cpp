@@ -6,7 +6,8 @@
 namespace showme::planner {
 
 TimedPath time_path(const RobotModel& model, const std::vector<Eigen::VectorXd>& path, const StateValidity& valid,
-                    double velocity_scaling, double acceleration_scaling, double check_step_rad) {
+                    double velocity_scaling, double acceleration_scaling, double check_step_rad,
+                    const PathValidity& certified) {
   Eigen::VectorXd velocity(static_cast<Eigen::Index>(model.dof()));
   Eigen::VectorXd acceleration(static_cast<Eigen::Index>(model.dof()));
   for (std::size_t j = 0; j < model.dof(); ++j) {
@@ -28,7 +29,7 @@ TimedPath time_path(const RobotModel& model, const std::vector<Eigen::VectorXd>&
     for (const auto& point : timed.trajectory.points) {
       executed.push_back(Eigen::Map<const Eigen::VectorXd>(point.positions.data(), static_cast<Eigen::Index>(point.positions.size())));
     }
-    timed.collision_free = !first_invalid_state(executed, valid, check_step_rad).has_value();
+    timed.collision_free = certified ? certified(executed) : !first_invalid_state(executed, valid, check_step_rad).has_value();
     if (timed.collision_free) break;
   }
   return timed;

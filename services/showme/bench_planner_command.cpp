@@ -90,9 +90,10 @@ bool within_limits(const JointTrajectory& trajectory, const std::vector<pl::Join
   return true;
 }
 
-void run_method(const pl::RobotModel& model, const pl::StateValidity& valid, const pl::BenchmarkRequest& request,
-                const pl::MotionPlanningOptions& options, bool parameterize, MethodRun& run) {
-  const auto plan = pl::plan_joint_motion(model.limits(), valid, request.start, request.goal, options);
+void run_method(const pl::RobotModel& model, const pl::StateValidity& valid, const pl::PathValidity& certified,
+                const pl::BenchmarkRequest& request, const pl::MotionPlanningOptions& options, bool parameterize,
+                MethodRun& run) {
+  const auto plan = pl::plan_joint_motion(model.limits(), valid, request.start, request.goal, options, certified);
   if (plan.status != pl::MotionPlanStatus::kSolved) return;
   ++run.solved;
   run.planning_s.push_back(plan.planning_time_s);
@@ -102,7 +103,7 @@ void run_method(const pl::RobotModel& model, const pl::StateValidity& valid, con
   if (pl::first_invalid_state(plan.path, valid, kDenseStepRad)) ++run.dense_collisions;
   if (!parameterize) return;
   try {
-    const pl::TimedPath timed = pl::time_path(model, plan.path, valid, 1.0, 1.0, kDenseStepRad);
+    const pl::TimedPath timed = pl::time_path(model, plan.path, valid, 1.0, 1.0, kDenseStepRad, certified);
     if (!within_limits(timed.trajectory, model.limits())) ++run.limit_violations;
     // Every 1 ms sample (at most kDenseStepRad apart) against the full model, independently of
     // time_path's own check.
@@ -158,9 +159,13 @@ int run_bench_planner(const BenchPlannerOptions& options) {
   pl::MotionPlanningOptions project;
   project.planner = options.planner;
   project.time_limit_s = options.time_limit_s;
-  // Plain OMPL: its default motion resolution (1% of the space's extent), no simplification.
+  // Plain OMPL: its default motion resolution (1% of the space's extent) and range, one attempt,
+  // no second check, no simplification.
   pl::MotionPlanningOptions baseline = project;
   baseline.simplify = false;
+  baseline.range_rad = 0.0;
+  baseline.restart_after_s = 0.0;
+  baseline.second_check = false;
   {
     double extent_squared = 0.0;
     for (const auto& limit : model.limits()) extent_squared += std::pow(limit.upper - limit.lower, 2);
@@ -197,8 +202,8 @@ int run_bench_planner(const BenchPlannerOptions& options) {
         continue;
       }
       ++scenario.valid;
-      run_method(model, valid, problem.request, project, true, scenario.project);
-      run_method(model, valid, problem.request, baseline, false, scenario.baseline);
+      run_method(model, valid, world.path_validity_function(width), problem.request, project, true, scenario.project);
+      run_method(model, valid, {}, problem.request, baseline, false, scenario.baseline);
     }
     const auto& p = scenario.project;
     const auto& b = scenario.baseline;

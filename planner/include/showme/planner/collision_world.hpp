@@ -120,6 +120,30 @@ class CollisionWorld {
   // (minus a penetration depth) when some pair touches; +infinity when nothing is checked.
   [[nodiscard]] double clearance(const Eigen::VectorXd& q, double gripper_width = 0.08) const;
 
+  // A lower bound (m) of how far any body may move, relative to the scene or to another link,
+  // before a checked pair touches: the smallest distance of the checked pairs, at most `cap`
+  // (pairs farther apart are not measured), less 0.1 mm for FCL's distance tolerance. 0 or less
+  // when some pair touches or comes that close.
+  [[nodiscard]] double clearance_within(const Eigen::VectorXd& q, double cap, double gripper_width = 0.08) const;
+  // An upper bound (m) of how far any point of the arm or the attached object moves, relative to
+  // the base and to every link, between the configurations a and b: the sum over the joints of
+  // |b_j - a_j| times a bound of the distance from joint j's axis of every body it moves. So any
+  // state b with motion_bound(a, b) < clearance_within(a, ...) is collision-free, whatever the
+  // path to it.
+  [[nodiscard]] double motion_bound(const Eigen::VectorXd& a, const Eigen::VectorXd& b) const;
+  // True when every state of the straight joint-space motion from a to b is within the limits
+  // and collision-free: proven by covering the segment with such balls around checked states
+  // (bisecting where two neighbours' balls do not meet), not by sampling, so no contact hides
+  // between checked states. A contact within 0.1 mm (the distance tolerance) is refused.
+  [[nodiscard]] bool motion_free(const Eigen::VectorXd& a, const Eigen::VectorXd& b, double gripper_width = 0.08) const;
+  // motion_free for every segment of a waypoint path (a single state: that it is free; none: true).
+  // A densely sampled path (a trajectory's 1 ms samples) costs a check every few samples only.
+  [[nodiscard]] bool path_free(const std::vector<Eigen::VectorXd>& path, double gripper_width = 0.08) const;
+  // path_free as a function, for plan_joint_motion and time_path; it refers to this world, which
+  // must outlive it.
+  [[nodiscard]] std::function<bool(const std::vector<Eigen::VectorXd>&)> path_validity_function(
+      double gripper_width = 0.08) const;
+
   // within_limits(q) && !in_collision(q, gripper_width), for an OMPL StateValidityChecker. The
   // function refers to this world, which must outlive it; a q of the wrong size is invalid.
   [[nodiscard]] std::function<bool(const Eigen::VectorXd&)> validity_function(double gripper_width = 0.08) const;

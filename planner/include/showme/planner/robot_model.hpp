@@ -59,6 +59,13 @@ class RobotModel {
   // T_base_link of every link of links(), in that order, at joint positions q (size dof()); the
   // fingers' prismatic joints (not part of q) at half the gripper width each.
   [[nodiscard]] std::vector<Eigen::Isometry3d> link_poses(const Eigen::VectorXd& q, double gripper_width = 0.08) const;
+  // The same into `poses` (resized to links().size()), so a caller's inner loop does not allocate.
+  void link_poses(const Eigen::VectorXd& q, double gripper_width, std::vector<Eigen::Isometry3d>& poses) const;
+  // reach[j][l]: an upper bound, over every configuration and finger opening, of the distance
+  // between moving joint j's axis and the origin of link l when joint j moves link l; a negative
+  // value when it does not. With it a caller bounds how far any point of a link can move for a
+  // joint-space step (|dq_j| times the point's distance from axis j, summed over the joints).
+  [[nodiscard]] const std::vector<std::vector<double>>& joint_reach() const;
   // T_base_tip.
   [[nodiscard]] Eigen::Isometry3d tip_pose(const Eigen::VectorXd& q) const;
   // 6 x dof geometric Jacobian of the tip in the base frame, linear rows first.

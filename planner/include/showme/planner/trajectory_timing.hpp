@@ -23,11 +23,13 @@ struct TimedPath {
 // scaled. The 1 kHz samples are checked every check_step_rad against `valid`; when a blended
 // corner collides, the path is timed again stopping at every corner, which follows it exactly;
 // when a sample of that collides too (a thin contact between the path's checked states),
-// collision_free is false.
+// collision_free is false. With `certified` (CollisionWorld::path_validity_function) the
+// samples and the motions between them are proven free instead of checked every check_step_rad.
 // Throws InvalidInputError for an empty path or scalings outside (0, 1].
 [[nodiscard]] TimedPath time_path(const RobotModel& model, const std::vector<Eigen::VectorXd>& path,
                                   const StateValidity& valid, double velocity_scaling = 1.0,
-                                  double acceleration_scaling = 1.0, double check_step_rad = 0.005);
+                                  double acceleration_scaling = 1.0, double check_step_rad = 0.005,
+                                  const PathValidity& certified = {});
 
 // One part of a path with the validity it was planned under (its allowed contacts, its gripper
 // width).
