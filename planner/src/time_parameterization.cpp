@@ -476,10 +476,11 @@ class PhasePlane {
   }
 
   void splice(const std::vector<Node>& back, const Node& crossing, bool jump) {
-    if (!jump) {
-      while (!profile_.empty() && profile_.back().s >= crossing.s) {
-        profile_.pop_back();
-      }
+    // A jump meets the profile at its end, or (a backward piece that runs along the forward one,
+    // both on the velocity limit) where the piece starts inside it: the forward nodes after that
+    // go too, or the profile would step back in s and its time jump ahead.
+    while (!profile_.empty() && (profile_.back().s > crossing.s || (!jump && profile_.back().s >= crossing.s))) {
+      profile_.pop_back();
     }
     profile_.push_back(crossing);
     for (auto it = back.rbegin(); it != back.rend(); ++it) {
@@ -816,7 +817,15 @@ TrajectoryState TimeOptimalTrajectory::sample(double t) const {
   const double x = p.s_ddot[i];
   const double s = std::clamp(p.s[i] + p.s_dot[i] * dt + 0.5 * x * dt * dt, p.s[i], p.s[i + 1]);
   const double s_dot = std::max(0.0, p.s_dot[i] + x * dt);
-  const Segment& g = p.path.segment(p.seg[i]);
+  // The piece's segment, unless s has left it (a piece whose ends the integration joined across a
+  // segment boundary): then the segment s lies on. Clamping s into the piece's segment instead
+  // held the position at that segment's end and jumped at the next piece.
+  std::size_t k = p.seg[i];
+  if (const Segment& own = p.path.segment(k);
+      s < own.start - kPositionTolerance || s > own.start + own.length + kPositionTolerance) {
+    k = p.path.forward_index(s);
+  }
+  const Segment& g = p.path.segment(k);
   const double local = std::clamp(s - g.start, 0.0, g.length);
   Eigen::VectorXd d1(n);
   Eigen::VectorXd d2(n);

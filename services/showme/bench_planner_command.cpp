@@ -1,6 +1,7 @@
 // `showme bench planner`: MotionBenchMaker's Panda problems planned with the project's settings
-// (RRTConnect, motions checked every 0.01 rad, OMPL's simplification, time-optimal
-// parameterization at 1 kHz) next to plain OMPL defaults on the same model in the same run. Every
+// (RRTConnect, every returned path and timed trajectory proven free by the collision world's
+// certificate, bounded shortcutting, time-optimal parameterization at 1 kHz) next to plain OMPL
+// defaults on the same model in the same run. Every
 // returned path is re-checked by an independent dense pass (joint steps of at most 0.005 rad,
 // each state against the full model), every trajectory against the joint limits at 1 kHz.
 #include <fmt/format.h>
@@ -53,6 +54,8 @@ struct MethodRun {
   std::size_t executed_collisions{0};  // timed trajectories (blends included) found in collision
   std::size_t limit_violations{0};   // trajectories above a velocity or acceleration limit
   std::size_t not_parameterized{0};
+  std::size_t stopped_at_corners{0};  // timed trajectories whose blends collided: they follow the path exactly
+  std::size_t timed_not_proven{0};    // timed trajectories the certificate could not prove free
 };
 
 struct ScenarioRun {
@@ -105,6 +108,8 @@ void run_method(const pl::RobotModel& model, const pl::StateValidity& valid, con
   try {
     const pl::TimedPath timed = pl::time_path(model, plan.path, valid, 1.0, 1.0, kDenseStepRad, certified);
     if (!within_limits(timed.trajectory, model.limits())) ++run.limit_violations;
+    if (!timed.blended) ++run.stopped_at_corners;
+    if (!timed.collision_free) ++run.timed_not_proven;
     // Every 1 ms sample (at most kDenseStepRad apart) against the full model, independently of
     // time_path's own check.
     std::vector<Eigen::VectorXd> executed;
@@ -151,7 +156,9 @@ nlohmann::ordered_json to_json(const MethodRun& run, std::size_t valid) {
           {"dense_recheck_collisions", run.dense_collisions},
           {"executed_trajectory_collisions", run.executed_collisions},
           {"limit_violations", run.limit_violations},
-          {"not_parameterized", run.not_parameterized}};
+          {"not_parameterized", run.not_parameterized},
+          {"stopped_at_corners", run.stopped_at_corners},
+          {"timed_not_proven", run.timed_not_proven}};
 }
 
 int run_bench_planner(const BenchPlannerOptions& options) {
@@ -209,11 +216,12 @@ int run_bench_planner(const BenchPlannerOptions& options) {
     const auto& b = scenario.baseline;
     fmt::print("{}: {} problems, {} valid under the project's collision model\n", scenario.name, scenario.problems, scenario.valid);
     fmt::print("  showme   solved {}/{}  planning median {:.1f} ms p95 {:.1f} ms  simplification median {:.1f} ms p95 {:.1f} ms  "
-               "total median {:.1f} ms  path {:.2f} rad  dense re-check collisions {} (timed: {})  limit violations {}\n",
+               "total median {:.1f} ms p95 {:.1f} ms  path {:.2f} rad  dense re-check collisions {} (timed: {})  limit violations {}  "
+               "stopped at corners {}  timed not proven {}\n",
                p.solved, scenario.valid, 1e3 * percentile(p.planning_s, 50), 1e3 * percentile(p.planning_s, 95),
                1e3 * percentile(p.simplification_s, 50), 1e3 * percentile(p.simplification_s, 95),
-               1e3 * percentile(p.total_s, 50), percentile(p.length_rad, 50), p.dense_collisions, p.executed_collisions,
-               p.limit_violations);
+               1e3 * percentile(p.total_s, 50), 1e3 * percentile(p.total_s, 95), percentile(p.length_rad, 50), p.dense_collisions,
+               p.executed_collisions, p.limit_violations, p.stopped_at_corners, p.timed_not_proven);
     fmt::print("  baseline solved {}/{}  planning median {:.1f} ms p95 {:.1f} ms  path {:.2f} rad  dense re-check collisions {}\n",
                b.solved, scenario.valid, 1e3 * percentile(b.planning_s, 50), 1e3 * percentile(b.planning_s, 95),
                percentile(b.length_rad, 50), b.dense_collisions);
@@ -237,7 +245,7 @@ int run_bench_planner(const BenchPlannerOptions& options) {
   }
   bool clean = true;
   for (const auto& scenario : scenarios) clean = clean && scenario.project.dense_collisions == 0 && scenario.project.executed_collisions == 0 &&
-                                            scenario.project.limit_violations == 0;
+                                            scenario.project.limit_violations == 0 && scenario.project.timed_not_proven == 0;
   return clean ? EXIT_SUCCESS : EXIT_FAILURE;
 }
 
