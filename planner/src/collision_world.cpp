@@ -71,6 +71,47 @@ Box tight_box(const Eigen::Isometry3d& pose, Kind kind, const Eigen::Vector3d& s
   return {centre - half, centre + half};
 }
 
+// A lower bound, within 1e-7 m, of the distance between a capsule (radius, length along its z
+// axis) and a box (full sizes): FCL takes this pair through GJK, the certificate's costliest
+// query. The distance from the box of a point moving along the capsule's segment is convex and
+// (segment length)-Lipschitz in the segment parameter, so a golden-section search brackets its
+// minimum and the bracket's width bounds what the search may have missed.
+double capsule_box_distance(const Eigen::Isometry3d& capsule, double radius, double length, const Eigen::Isometry3d& box,
+                            const Eigen::Vector3d& size) {
+  const Eigen::Isometry3d to_box = box.inverse() * capsule;
+  const Eigen::Vector3d p0 = to_box * Eigen::Vector3d(0.0, 0.0, -0.5 * length);
+  const Eigen::Vector3d p1 = to_box * Eigen::Vector3d(0.0, 0.0, 0.5 * length);
+  const Eigen::Vector3d half = 0.5 * size;
+  const auto outside = [&](double t) {
+    const Eigen::Vector3d q = p0 + t * (p1 - p0);
+    return (q - q.cwiseMax(-half).cwiseMin(half)).norm();
+  };
+  constexpr double kRatio = 0.6180339887498949;
+  double a = 0.0;
+  double b = 1.0;
+  double x1 = b - kRatio * (b - a);
+  double x2 = a + kRatio * (b - a);
+  double f1 = outside(x1);
+  double f2 = outside(x2);
+  while ((b - a) * length > 1e-7) {
+    if (f1 <= f2) {
+      b = x2;
+      x2 = x1;
+      f2 = f1;
+      x1 = b - kRatio * (b - a);
+      f1 = outside(x1);
+    } else {
+      a = x1;
+      x1 = x2;
+      f1 = f2;
+      x2 = a + kRatio * (b - a);
+      f2 = outside(x2);
+    }
+  }
+  const double best = std::min({f1, f2, outside(0.0), outside(1.0)});
+  return best - (b - a) * length - radius;
+}
+
 // The largest distance of a point of the shape from its frame's origin.
 double bounding_radius(Kind kind, const Eigen::Vector3d& size) {
   switch (kind) {
@@ -190,6 +231,7 @@ struct SceneEntry {
   SceneObject object;
   Kind kind{Kind::kBox};
   Eigen::Vector3d size{Eigen::Vector3d::Zero()};
+  Eigen::Isometry3d pose{Eigen::Isometry3d::Identity()};
   Box box;
   std::unique_ptr<BoundedObject> fcl_object;
   std::vector<char> allowed_with;  // per body: every link, then the attached object
@@ -387,7 +429,8 @@ struct CollisionWorld::Impl {
     entry->kind = shape_kind(checked.shape);
     entry->size = shape_size(checked);
     entry->fcl_object = std::make_unique<BoundedObject>(make_geometry(entry->kind, entry->size));
-    entry->box = tight_box(checked.pose.to_isometry(), entry->kind, entry->size);
+    entry->pose = checked.pose.to_isometry();
+    entry->box = tight_box(entry->pose, entry->kind, entry->size);
     entry->fcl_object->place(checked.pose.to_isometry(), entry->box);
     entry->fcl_object->setUserData(entry.get());
     entry->object = std::move(checked);
@@ -545,11 +588,17 @@ struct CollisionWorld::Impl {
   // minimum reach FCL's distance query.
   double clearance_within(Scratch& scratch, double cap) const {
     double best = cap;
-    const auto consider = [&](std::size_t b, const fcl::CollisionObjectd& other, const Box& other_box) {
+    const auto consider = [&](std::size_t b, const fcl::CollisionObjectd& other, const Box& other_box,
+                              const SceneEntry* entry = nullptr) {
       if (scratch.boxes[b].gap(other_box) >= best) return true;
-      fcl::DistanceRequestd request;
-      fcl::DistanceResultd result;
-      const double distance = fcl::distance(&fcl_body(scratch, b), &other, request, result);
+      double distance = 0.0;
+      if (entry != nullptr && entry->kind == Kind::kBox && b < shapes.size() && shapes[b].kind == Kind::kCapsule) {
+        distance = capsule_box_distance(scratch.transforms[b], shapes[b].size[0], shapes[b].size[1], entry->pose, entry->size);
+      } else {
+        fcl::DistanceRequestd request;
+        fcl::DistanceResultd result;
+        distance = fcl::distance(&fcl_body(scratch, b), &other, request, result);
+      }
       best = std::min(best, distance);
       return best > kDistanceTolerance;
     };
@@ -569,7 +618,7 @@ struct CollisionWorld::Impl {
         const std::size_t owner = body_owner(b);
         for (const SceneEntry* entry : scratch.candidates) {
           if (entry->allowed_with[owner] != 0) continue;
-          if (!consider(b, *entry->fcl_object, entry->box)) return best - kDistanceTolerance;
+          if (!consider(b, *entry->fcl_object, entry->box, entry)) return best - kDistanceTolerance;
         }
       }
     }

@@ -36,6 +36,31 @@ std::vector<Eigen::Vector3d> probe_points(const CollisionShape& shape) {
   return points;
 }
 
+TEST(MotionCertificate, ClearanceWithinAgreesWithFclsDistancesAndNeverExceedsThem) {
+  if (!fs::is_directory(kProblems)) GTEST_SKIP() << kProblems << " not found";
+  std::mt19937_64 rng(3);
+  std::size_t compared = 0;
+  double worst_below = 0.0;
+  for (const char* scenario : {"box_panda", "table_pick_panda", "bookshelf_small_panda"}) {
+    const auto problems = read_benchmark_scenario(kProblems / scenario);
+    CollisionWorld world(panda());
+    world.set_objects(problems.front().scene.objects);
+    world.allow(problems.front().scene.allowed_collisions);
+    for (int trial = 0; trial < 3000; ++trial) {
+      const Eigen::VectorXd q = random_state(panda(), rng);
+      const double exact = world.clearance(q, 0.065);  // FCL over every checked pair
+      if (!(exact > 2e-4 && exact < 0.03)) continue;
+      const double bound = world.clearance_within(q, 0.05, 0.065);
+      ++compared;
+      // Never above FCL's distance less the tolerance; below it only by the search's 1e-7 m.
+      ASSERT_LE(bound, exact - 1e-4 + 1e-9) << scenario;
+      worst_below = std::max(worst_below, exact - 1e-4 - bound);
+    }
+  }
+  EXPECT_GT(compared, 100u);
+  EXPECT_LT(worst_below, 1e-5);
+}
+
 TEST(MotionCertificate, BoundCoversEveryShapePointRelativeToTheBaseAndEveryLink) {
   const CollisionWorld world(panda());
   std::mt19937_64 rng(7);
