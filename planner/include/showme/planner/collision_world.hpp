@@ -1,6 +1,7 @@
 // Collision checking for the planner with FCL: the arm's link shapes against each other, against
 // the scene's objects (broad phase over a dynamic AABB tree) and an object held in the hand. One
-// in_collision call per planner state, so the query path does no allocation beyond the FK.
+// in_collision call per planner state, so the query path does not allocate. Clearances and the
+// bound on how far the robot moves per joint step prove whole motions free (motion_free).
 #pragma once
 
 #include <Eigen/Core>

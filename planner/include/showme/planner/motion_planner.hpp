@@ -1,6 +1,8 @@
 // Collision-free joint-space motion with OMPL: any geometric planner by name (RRTConnect by
-// default), motions checked at a fixed joint step so no collision hides between checked states,
-// and OMPL's path simplification. It knows the robot only through its limits and a validity test.
+// default), motions sampled at a fixed joint step while planning and every returned path checked
+// again (proven free by a certificate when one is given, so no collision hides between checked
+// states), and bounded shortcutting. It knows the robot only through its limits, a validity test
+// and the certificate.
 #pragma once
 
 #include <Eigen/Core>
