@@ -1,7 +1,8 @@
 // The robust mode's bridging of objects the grasping hand hides: a carried object is carried
-// through the gap, a covered object that did not move stays put, a gap no hand explains stays a
-// gap, and the analysis of a demonstration whose held object is hidden all the way still finds
-// the activity.
+// through the gap, a covered object that did not move stays put (whatever the half-covered
+// sightings at the gap's edges say), one taken away and put back was carried, one hidden for good
+// stays where it was left, a gap no hand explains stays a gap, and the analysis of a
+// demonstration whose held object is hidden all the way still finds the activity.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -53,7 +54,7 @@ TEST(OcclusionBridging, ACarriedObjectMovesWithTheHandThroughTheGap) {
   const Carry carry = carried_and_hidden();
   std::vector<NamedTrack> objects{{"cup", carry.object}};
   const std::vector<NamedTrack> hands{{"hand", carry.hand}};
-  const auto bridges = bridge_hand_occlusions(objects, hands, 0.15, 0.01, 6);
+  const auto bridges = bridge_hand_occlusions(objects, hands, 0.15, 0.01, 6, 30.0);
   ASSERT_EQ(bridges.size(), 1u);
   EXPECT_EQ(bridges[0], (OcclusionBridge{"cup", "hand", 20, 79}));
   double worst = 0.0;
@@ -71,7 +72,7 @@ TEST(OcclusionBridging, ACoveredObjectThatDidNotMoveStaysPut) {
   Track still(100, at(0.3, 0.2, 0.05));
   for (std::size_t frame = 40; frame < 60; ++frame) still[frame].reset();
   std::vector<NamedTrack> objects{{"plate", still}};
-  const auto bridges = bridge_hand_occlusions(objects, {{"hand", carry.hand}}, 0.15, 0.01, 6);
+  const auto bridges = bridge_hand_occlusions(objects, {{"hand", carry.hand}}, 0.15, 0.01, 6, 30.0);
   ASSERT_EQ(bridges.size(), 1u);
   EXPECT_EQ(bridges[0], (OcclusionBridge{"plate", "", 40, 59}));
   for (std::size_t frame = 40; frame < 60; ++frame) {
@@ -86,19 +87,119 @@ TEST(OcclusionBridging, GapsNoHandExplainsStayGaps) {
   Track far_hand;
   for (std::size_t frame = 0; frame < 100; ++frame) far_hand.push_back(at(-0.6, 0.4, 0.12));
   std::vector<NamedTrack> objects{{"cup", carry.object}};
-  EXPECT_TRUE(bridge_hand_occlusions(objects, {{"hand", far_hand}}, 0.15, 0.01, 6).empty());
+  EXPECT_TRUE(bridge_hand_occlusions(objects, {{"hand", far_hand}}, 0.15, 0.01, 6, 30.0).empty());
   for (std::size_t frame = 20; frame < 80; ++frame) EXPECT_FALSE(objects[0].track[frame]) << frame;
 
   // The hand itself is lost for longer than kHandGapFrames inside the gap: nothing to carry with.
   Track lost_hand = carry.hand;
   for (std::size_t frame = 25; frame < 25 + kHandGapFrames + 5; ++frame) lost_hand[frame].reset();
-  EXPECT_TRUE(bridge_hand_occlusions(objects, {{"hand", lost_hand}}, 0.15, 0.01, 6).empty());
+  EXPECT_TRUE(bridge_hand_occlusions(objects, {{"hand", lost_hand}}, 0.15, 0.01, 6, 30.0).empty());
 
-  // A gap at the end of the track is not bridged: where it went is unknown.
+  // Carried out of sight for good by a hand that never slows to a put-down (it rises straight
+  // from the carry): where the object was left is unknown.
   Track ends_hidden = carry.truth;
   for (std::size_t frame = 60; frame < 100; ++frame) ends_hidden[frame].reset();
   std::vector<NamedTrack> tail{{"cup", ends_hidden}};
-  EXPECT_TRUE(bridge_hand_occlusions(tail, {{"hand", carry.hand}}, 0.15, 0.01, 6).empty());
+  EXPECT_TRUE(bridge_hand_occlusions(tail, {{"hand", carry.hand}}, 0.15, 0.01, 6, 30.0).empty());
+}
+
+TEST(OcclusionBridging, TheSightingsNextToAGapDoNotDecideWhereItLay) {
+  // The last sighting before the gap saw a half-covered marker and put the plate 3 cm off: the
+  // plate still counts as lying where it lay, and the gap is filled with where it really was.
+  const Carry carry = carried_and_hidden();
+  Track still(100, at(0.3, 0.2, 0.05));
+  for (std::size_t frame = 40; frame < 60; ++frame) still[frame].reset();
+  still[39] = at(0.33, 0.2, 0.04);
+  std::vector<NamedTrack> objects{{"plate", still}};
+  const auto bridges = bridge_hand_occlusions(objects, {{"hand", carry.hand}}, 0.15, 0.01, 6, 30.0);
+  ASSERT_EQ(bridges.size(), 1u);
+  EXPECT_EQ(bridges[0], (OcclusionBridge{"plate", "", 40, 59}));
+  for (std::size_t frame = 40; frame < 60; ++frame) {
+    EXPECT_LT((objects[0].track[frame]->position - Eigen::Vector3d(0.3, 0.2, 0.05)).norm(), 1e-12) << frame;
+  }
+}
+
+// 140 frames: the hand takes a profile from (0, 0) at frame 30, holds it at (0.5, 0) in frames
+// 60-80 and puts it back at (0, 0) by frame 110. The profile is hidden in frames 20-119.
+struct TakenAndReturned {
+  Track hand;
+  Track object;
+  Track truth;
+};
+
+TakenAndReturned taken_and_returned() {
+  TakenAndReturned demo;
+  for (int frame = 0; frame < 140; ++frame) {
+    const double out = std::clamp((frame - 30) / 30.0, 0.0, 1.0);
+    const double back = std::clamp((frame - 80) / 30.0, 0.0, 1.0);
+    const double x = 0.5 * (out - back);
+    const double approach = frame < 30 ? (30 - frame) * 0.01 : frame > 110 ? (frame - 110) * 0.01 : 0.0;
+    demo.hand.push_back(at(x, 0.0, 0.12 + approach));
+    demo.truth.push_back(at(x, 0.0, 0.05));
+    demo.object.push_back(frame >= 20 && frame < 120 ? std::nullopt : std::optional<Pose>(at(x, 0.0, 0.05)));
+  }
+  return demo;
+}
+
+TEST(OcclusionBridging, AnObjectTakenAwayAndPutBackWasCarried) {
+  // It reappears where it vanished, but while the hand was away nothing was there to hide it.
+  const TakenAndReturned demo = taken_and_returned();
+  std::vector<NamedTrack> objects{{"profile", demo.object}};
+  const auto bridges = bridge_hand_occlusions(objects, {{"hand", demo.hand}}, 0.15, 0.01, 6, 30.0);
+  ASSERT_EQ(bridges.size(), 1u);
+  EXPECT_EQ(bridges[0], (OcclusionBridge{"profile", "hand", 20, 119}));
+  for (std::size_t frame = 20; frame < 120; ++frame) {
+    EXPECT_LT((objects[0].track[frame]->position - demo.truth[frame]->position).norm(), 1e-9) << frame;
+  }
+
+  // An object lying on the spot while the hand is away (put on top of it) hides it as well: the
+  // profile lay covered there, as far as anyone can tell.
+  const Track cover(140, at(0.02, 0.0, 0.09));
+  std::vector<NamedTrack> covered{{"profile", demo.object}, {"lid", cover}};
+  const auto still = bridge_hand_occlusions(covered, {{"hand", demo.hand}}, 0.15, 0.01, 6, 30.0);
+  ASSERT_EQ(still.size(), 1u);
+  EXPECT_EQ(still[0], (OcclusionBridge{"profile", "", 20, 119}));
+}
+
+TEST(OcclusionBridging, AnObjectHiddenForGoodStaysWhereItWasLeft) {
+  // Lying still as it vanished (something put over it): where it lay, to the end.
+  const Carry carry = carried_and_hidden();
+  Track covered(100, at(0.3, 0.2, 0.05));
+  for (std::size_t frame = 50; frame < 100; ++frame) covered[frame].reset();
+  std::vector<NamedTrack> objects{{"scale", covered}};
+  auto bridges = bridge_hand_occlusions(objects, {{"hand", carry.hand}}, 0.15, 0.01, 6, 30.0);
+  ASSERT_EQ(bridges.size(), 1u);
+  EXPECT_EQ(bridges[0], (OcclusionBridge{"scale", "", 50, 99}));
+  EXPECT_LT((objects[0].track[99]->position - Eigen::Vector3d(0.3, 0.2, 0.05)).norm(), 1e-12);
+
+  // Carried into a box: it vanishes in the hand at frame 50, the hand stops over the box at frame
+  // 70 and rests there until frame 85 before it rises. The object is left where the hand stopped.
+  Track hand;
+  Track into_box;
+  for (int frame = 0; frame < 100; ++frame) {
+    const double t = std::clamp((frame - 30) / 40.0, 0.0, 1.0);
+    const double rise = frame > 85 ? (frame - 85) * 0.01 : 0.0;
+    hand.push_back(at(0.5 * t, 0.0, 0.12 + rise));
+    into_box.push_back(frame < 50 ? std::optional<Pose>(at(0.5 * t, 0.0, 0.05)) : std::nullopt);
+  }
+  std::vector<NamedTrack> boxed{{"profile", into_box}};
+  bridges = bridge_hand_occlusions(boxed, {{"hand", hand}}, 0.15, 0.01, 6, 30.0);
+  ASSERT_EQ(bridges.size(), 1u);
+  EXPECT_EQ(bridges[0], (OcclusionBridge{"profile", "hand", 50, 99}));
+  // The hand slows below 5 cm/s within a few frames of stopping at (0.5, 0).
+  EXPECT_LT((boxed[0].track[99]->position - Eigen::Vector3d(0.5, 0.0, 0.05)).norm(), 0.01);
+  EXPECT_LT((boxed[0].track[60]->position - Eigen::Vector3d(0.375, 0.0, 0.05)).norm(), 1e-9);
+
+  // Taken off a scale (below it, so no cover) into the box: hidden from the moment the hand is
+  // over it, never seen again. The hand went away with nothing left over the spot: carried.
+  Track taken;
+  for (int frame = 0; frame < 100; ++frame) taken.push_back(frame < 25 ? std::optional<Pose>(at(0.0, 0.0, 0.05)) : std::nullopt);
+  const Track scale(100, at(0.0, 0.0, 0.02));
+  std::vector<NamedTrack> weighed{{"profile", taken}, {"scale", scale}};
+  bridges = bridge_hand_occlusions(weighed, {{"hand", hand}}, 0.15, 0.01, 6, 30.0);
+  ASSERT_EQ(bridges.size(), 1u);
+  EXPECT_EQ(bridges[0], (OcclusionBridge{"profile", "hand", 25, 99}));
+  EXPECT_LT((weighed[0].track[99]->position - Eigen::Vector3d(0.5, 0.0, 0.05)).norm(), 0.01);
 }
 
 TEST(OcclusionBridging, RobustAnalysisFindsAnActivityWhoseHeldObjectWasHiddenThroughout) {

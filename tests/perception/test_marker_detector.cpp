@@ -163,6 +163,49 @@ TEST(MarkerDetector, BlurAndNoiseAddScatterButNoBias) {
   EXPECT_LT(std::abs(ours.mean_inward), 0.02);
 }
 
+TEST(MarkerDetector, AMarkerPartlyCoveredByAFingerIsDroppedOrRight) {
+  // A finger (a grey bar with a round tip, between ink and paper) reaching over a marker from
+  // its side, to depths from the quiet zone to deep into the black border. cv::aruco still
+  // decodes many of these, but the covered side's edge is wrong: a detection must either be
+  // dropped as unfitted or sit on the true corners. Some must be dropped, or nothing was tested.
+  const MarkerDetector detector("DICT_4X4_50");
+  std::mt19937_64 random(3);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  int dropped = 0;
+  int kept = 0;
+  double worst_kept = 0.0;
+  for (int trial = 0; trial < 40; ++trial) {
+    const double side = 40.0 + 40.0 * unit(random);
+    Synthetic marker = synthetic_marker(trial % 50, side, {240.0, 180.0}, 2.0 * std::numbers::pi * unit(random), 0.1 * unit(random));
+    // The finger comes from a random direction and ends between 0.7 and 0.4 sides from the
+    // centre: over the quiet zone (which ends 2/3 of a side out) and into the border.
+    const double direction = 2.0 * std::numbers::pi * unit(random);
+    const double reach = side * (0.7 - 0.3 * unit(random));
+    const cv::Point2d along(std::cos(direction), std::sin(direction));
+    const cv::Point2d tip = cv::Point2d(240.0, 180.0) + along * reach;
+    const cv::Point2d base = tip + along * 200.0;
+    const int width = static_cast<int>(std::lround(side * 0.35));
+    cv::line(marker.image, tip, base, cv::Scalar(150), width, cv::LINE_AA);
+    cv::circle(marker.image, tip, width / 2, cv::Scalar(150), cv::FILLED, cv::LINE_AA);
+    std::vector<MarkerDetection> unfitted;
+    const auto detections = detector.detect(marker.image, &unfitted);
+    if (detections.empty()) {
+      dropped += static_cast<int>(unfitted.size());
+      continue;
+    }
+    ASSERT_EQ(detections.size(), 1u);
+    ++kept;
+    for (std::size_t i = 0; i < 4; ++i) {
+
+      worst_kept = std::max(worst_kept, static_cast<double>(cv::norm(detections[0].corners[i] - marker.corners[i])));
+    }
+  }
+  std::cout << "finger over a marker: " << kept << " kept (worst corner " << worst_kept << " px), " << dropped
+            << " dropped as partly covered, of 40\n";
+  EXPECT_LT(worst_kept, 0.5);
+  EXPECT_GT(dropped, 0);
+}
+
 TEST(MarkerDetector, ReadsGreyAndBgrAlikeAndRefusesOtherImages) {
   const Synthetic marker = synthetic_marker(7, 60.0, {240.0, 180.0}, 0.3, 0.0);
   const MarkerDetector detector("DICT_4X4_50");

@@ -76,7 +76,12 @@ AnalysisResult detect_interactions(const PoseStream& poses, const std::string& s
     // Gaps up to max_gap are filled already; what is left and a hand explains is bridged.
     result.occlusion_bridges =
         bridge_hand_occlusions(object_tracks, hand_tracks, scene_graph_parameters.hand_object_distance,
-                               parameters.robust.minimum_motion_m, parameters.information.max_gap + 1);
+                               parameters.robust.minimum_motion_m, parameters.information.max_gap + 1,
+                               scene_graph_parameters.frame_rate_hz);
+    // A hand that loses its marker for a moment (turned over the object it grasps, blurred in a
+    // fast reach) still holds what it held: up to kHandGapFrames are interpolated for the
+    // decisions too, or one activity falls apart into two.
+    for (auto& hand : hand_tracks) hand.track = infotheory::fill_gaps(hand.track, kHandGapFrames);
     for (const auto& bridge : result.occlusion_bridges) {
       spdlog::debug("{}: {} hidden in frames {}-{}, {}", source_name, bridge.object, bridge.first_frame, bridge.last_frame,
                     bridge.hand.empty() ? std::string("still") : "carried by " + bridge.hand);

@@ -24,6 +24,13 @@ constexpr float kMaxCornerShift = 3.0F;   // pixels from the corners given
 constexpr int kLevelSamples = 2;          // samples at each end of a profile that give the levels
 constexpr float kOutlierPx = 0.5F;        // edge points farther than this from the first fit are left out of the second
 constexpr int kLensNodes = 5;             // points per side taken through the lens
+// A profile whose own ink or paper level is this fraction of the contrast away from the side's
+// crossed something else (a finger over the marker or its quiet zone, a shadow's edge).
+constexpr float kLevelTolerance = 0.15F;
+// A side with fewer consistent profiles, or fewer points on its fitted line, is partly covered:
+// its edge, and so the pose, would be off by centimetres (measured at occlusion boundaries).
+constexpr float kMinConsistentFraction = 0.85F;
+constexpr float kMinInlierFraction = 0.8F;
 
 // The k-th of kLensNodes evenly spread indices into `count` edge points, first and last included.
 std::size_t node_index(std::size_t count, int k) {
@@ -105,8 +112,21 @@ std::optional<std::vector<cv::Point2f>> edge_points(const cv::Mat& grey, cv::Poi
 
   std::vector<cv::Point2f> points;
   points.reserve(static_cast<std::size_t>(profiles));
+  const float tolerance = kLevelTolerance * contrast;
   for (int j = 0; j < profiles; ++j) {
     const float* v = values.data() + static_cast<std::ptrdiff_t>(j * samples);
+    float profile_ink = 0.0F;
+    float profile_paper = 0.0F;
+    for (int k = 0; k < kLevelSamples; ++k) {
+      profile_ink += v[k];
+      profile_paper += v[samples - 1 - k];
+    }
+    profile_ink /= kLevelSamples;
+    profile_paper /= kLevelSamples;
+    if (std::abs(profile_ink - static_cast<float>(ink)) > tolerance ||
+        std::abs(profile_paper - static_cast<float>(paper)) > tolerance) {
+      continue;
+    }
     // Area of the paper fraction over [-window, window] (trapezoids); a straight step at e has
     // area window - e, and blur moves no area across the step.
     float area = 0.0F;
@@ -117,12 +137,15 @@ std::optional<std::vector<cv::Point2f>> edge_points(const cv::Mat& grey, cv::Poi
     const float edge = static_cast<float>(half) * kSampleStep - area * kSampleStep;
     points.push_back(p0 + d * (margin + static_cast<float>(j) * kProfileSpacing) + n * edge);
   }
+  if (static_cast<float>(points.size()) < kMinConsistentFraction * static_cast<float>(profiles) || points.size() < 3) {
+    return std::nullopt;
+  }
   return points;
 }
 
 // Least squares, then again without the points far from the first line: a profile that crossed
-// a speck or a shadow's edge does not bend the side.
-Line fit(const std::vector<cv::Point2f>& points) {
+// a speck or a shadow's edge does not bend the side. Nothing when too few points are on the line.
+std::optional<Line> fit(const std::vector<cv::Point2f>& points) {
   cv::Vec4f first;
   cv::fitLine(points, first, cv::DIST_L2, 0.0, 0.01, 0.01);
   const cv::Point2f direction(first[0], first[1]);
@@ -132,10 +155,13 @@ Line fit(const std::vector<cv::Point2f>& points) {
   for (const auto& p : points) {
     if (std::abs((p - origin).cross(direction)) <= kOutlierPx) inliers.push_back(p);
   }
-  if (inliers.size() < 3 || inliers.size() == points.size()) return {origin, direction};
+  if (inliers.size() < 3 || static_cast<float>(inliers.size()) < kMinInlierFraction * static_cast<float>(points.size())) {
+    return std::nullopt;
+  }
+  if (inliers.size() == points.size()) return Line{origin, direction};
   cv::Vec4f second;
   cv::fitLine(inliers, second, cv::DIST_L2, 0.0, 0.01, 0.01);
-  return {{second[2], second[3]}, {second[0], second[1]}};
+  return Line{{second[2], second[3]}, {second[0], second[1]}};
 }
 
 // Distorted pixels to the pixels of the same camera without distortion, and back.
@@ -194,7 +220,11 @@ std::optional<std::array<cv::Point2f, 4>> refine_corners_on_edges(const cv::Mat&
       }
     }
     std::array<Line, 4> lines;
-    for (std::size_t i = 0; i < 4; ++i) lines[i] = fit(sides[i]);
+    for (std::size_t i = 0; i < 4; ++i) {
+      const auto line = fit(sides[i]);
+      if (!line) return std::nullopt;
+      lines[i] = *line;
+    }
     std::vector<cv::Point2f> found;
     for (std::size_t i = 0; i < 4; ++i) {
       const auto corner = intersect(lines[(i + 3) % 4], lines[i]);
