@@ -1,4 +1,5 @@
-// The robust mode's bridging of objects the grasping hand hides: a carried object is carried
+// The robust mode's bridging of objects the grasping hand hides (and its distrust of the
+// sightings at the edges of a gap): a carried object is carried
 // through the gap, a covered object that did not move stays put (whatever the half-covered
 // sightings at the gap's edges say), one taken away and put back was carried, one hidden for good
 // stays where it was left, a gap no hand explains stays a gap, and the analysis of a
@@ -101,6 +102,34 @@ TEST(OcclusionBridging, GapsNoHandExplainsStayGaps) {
   for (std::size_t frame = 60; frame < 100; ++frame) ends_hidden[frame].reset();
   std::vector<NamedTrack> tail{{"cup", ends_hidden}};
   EXPECT_TRUE(bridge_hand_occlusions(tail, {{"hand", carry.hand}}, 0.15, 0.01, 6, 30.0).empty());
+}
+
+TEST(OcclusionBridging, HalfCoveredSightingsAtTheEdgesOfAGapAreDropped) {
+  // A cup still at (0.3, 0.2), hidden in frames 40-44: the sightings right at the gap saw a
+  // half-covered marker (2.5 cm and 1.5 cm off, one of them two deep). A hand moving at 0.5 m/s
+  // with a gap of its own keeps every sighting: its straight-line continuation fits.
+  Track cup(100, at(0.3, 0.2, 0.05));
+  for (std::size_t frame = 40; frame < 45; ++frame) cup[frame].reset();
+  cup[39] = at(0.325, 0.2, 0.05);
+  cup[38] = at(0.315, 0.2, 0.05);
+  cup[45] = at(0.3, 0.215, 0.05);
+  EXPECT_EQ(drop_suspect_gap_edges(cup, 0.0005), 3u);
+  EXPECT_FALSE(cup[38]);
+  EXPECT_FALSE(cup[39]);
+  EXPECT_FALSE(cup[45]);
+  EXPECT_TRUE(cup[37]);
+  EXPECT_TRUE(cup[46]);
+
+  Track hand;
+  for (int frame = 0; frame < 100; ++frame) hand.push_back(at(0.5 * frame / 30.0, 0.0, 0.12));
+  for (std::size_t frame = 50; frame < 53; ++frame) hand[frame].reset();
+  EXPECT_EQ(drop_suspect_gap_edges(hand, 0.0005), 0u);
+
+  // Under 1 cm of jitter a 2.5 cm step is noise, not a half-covered marker.
+  Track noisy = Track(100, at(0.3, 0.2, 0.05));
+  for (std::size_t frame = 40; frame < 45; ++frame) noisy[frame].reset();
+  noisy[39] = at(0.325, 0.2, 0.05);
+  EXPECT_EQ(drop_suspect_gap_edges(noisy, 0.01), 0u);
 }
 
 TEST(OcclusionBridging, TheSightingsNextToAGapDoNotDecideWhereItLay) {

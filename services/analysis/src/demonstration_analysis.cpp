@@ -73,7 +73,14 @@ AnalysisResult detect_interactions(const PoseStream& poses, const std::string& s
   scene::ObjectSizes object_sizes;
   for (const auto& object : scene.objects) object_sizes.push_back(object.size);
   if (parameters.mode == DetectionMode::kRobust) {
-    // Gaps up to max_gap are filled already; what is left and a hand explains is bridged.
+    // The decisions see the tracks without the sightings of half-covered markers at the edges of
+    // gaps, then with gaps up to max_gap filled; what is left and a hand explains is bridged.
+    auto trusted = detections;
+    std::size_t suspect_edges = 0;
+    for (auto& [name, track] : trusted) suspect_edges += drop_suspect_gap_edges(track, estimate_jitter(track));
+    spdlog::debug("{}: {} sightings at the edges of gaps dropped as half covered", source_name, suspect_edges);
+    hand_tracks = tracks_of(scene.hands, trusted, parameters.information.max_gap);
+    object_tracks = tracks_of(scene.object_names(), trusted, parameters.information.max_gap);
     result.occlusion_bridges =
         bridge_hand_occlusions(object_tracks, hand_tracks, scene_graph_parameters.hand_object_distance,
                                parameters.robust.minimum_motion_m, parameters.information.max_gap + 1,

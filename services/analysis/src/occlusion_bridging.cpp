@@ -1,6 +1,7 @@
 #include "showme/analysis/occlusion_bridging.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 #include <optional>
 #include <utility>
@@ -233,6 +234,38 @@ std::optional<OcclusionBridge> bridge_carried_out_of_sight(infotheory::NamedTrac
 }
 
 }  // namespace
+
+std::size_t drop_suspect_gap_edges(infotheory::Track& track, double jitter_m) {
+  constexpr double kMinDeviation = 0.01;
+  const double limit = std::max(kMinDeviation, 4.0 * std::sqrt(6.0) * jitter_m);
+  const auto seen = [&track](std::ptrdiff_t frame) {
+    return frame >= 0 && frame < static_cast<std::ptrdiff_t>(track.size()) && track[static_cast<std::size_t>(frame)].has_value();
+  };
+  const auto position = [&track](std::ptrdiff_t frame) -> const Eigen::Vector3d& { return track[static_cast<std::size_t>(frame)]->position; };
+  // Edges of the gaps as they are now (a drop widens a gap; the inner sightings are judged next).
+  std::vector<std::pair<std::ptrdiff_t, std::ptrdiff_t>> edges;  // (edge frame, direction into the track)
+  for (std::ptrdiff_t frame = 0; frame < static_cast<std::ptrdiff_t>(track.size()); ++frame) {
+    if (!seen(frame)) continue;
+    if (frame > 0 && !seen(frame - 1)) edges.emplace_back(frame, 1);  // the first sighting after a gap
+    if (frame + 1 < static_cast<std::ptrdiff_t>(track.size()) && !seen(frame + 1)) edges.emplace_back(frame, -1);  // the last before one
+  }
+  std::size_t dropped = 0;
+  for (const auto& [edge, inward] : edges) {
+    // The line through the third and fourth sightings from the gap, continued to the edge (two
+    // steps) and to the one inside it (one step): both edge sightings may have seen the cover.
+    const std::ptrdiff_t near_reference = edge + 2 * inward;
+    const std::ptrdiff_t far_reference = edge + 3 * inward;
+    if (!seen(edge + inward) || !seen(near_reference) || !seen(far_reference)) continue;  // too short a run to judge
+    const Eigen::Vector3d step = position(near_reference) - position(far_reference);
+    for (std::ptrdiff_t steps = 2; steps >= 1; --steps) {
+      const std::ptrdiff_t frame = near_reference - steps * inward;
+      if ((position(frame) - (position(near_reference) + static_cast<double>(steps) * step)).norm() <= limit) break;
+      track[static_cast<std::size_t>(frame)].reset();
+      ++dropped;
+    }
+  }
+  return dropped;
+}
 
 std::vector<OcclusionBridge> bridge_hand_occlusions(std::vector<infotheory::NamedTrack>& objects,
                                                     const std::vector<infotheory::NamedTrack>& hands, double reach_m,

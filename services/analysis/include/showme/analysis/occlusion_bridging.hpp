@@ -18,6 +18,14 @@ namespace showme::analysis {
 // blurred in a fast reach, may lose its marker for a moment too.
 inline constexpr int kHandGapFrames = 30;
 
+// The sighting right before or after a gap is often of a half-covered marker, and a tracker's
+// pose of it can be centimetres off. Drops, at both edges of every gap (up to two sightings deep),
+// a sighting farther than max(1 cm, 4 sqrt(6) x jitter_m) from the straight-line continuation of
+// the third and fourth sightings from the gap, so that a still object does not seem to move as
+// it is covered.
+// Returns how many were dropped.
+std::size_t drop_suspect_gap_edges(infotheory::Track& track, double jitter_m);
+
 struct OcclusionBridge {
   std::string object;
   std::string hand;  // the hand that carried it; empty when it stayed put
