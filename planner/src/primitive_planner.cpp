@@ -460,12 +460,22 @@ class PrimitivePlanner {
     gripper_note_ = fmt::format("fingers open to {:.3f} m", width_);
   }
 
-  // move_away(o): a straight retreat along -hand z when the hand is still at o, then a joint motion
-  // to the ready pose.
+  // move_away(o): with a release pose (SPEC §5: the held object put down away from any other
+  // object, its pose in the base frame), a placement there, as move_to(o, bg) does. Without one,
+  // a straight retreat along -hand z when the hand is still at o, then a joint motion to the
+  // ready pose.
   void move_away() {
     const std::string& name = primitive_.object.empty() ? primitive_.target : primitive_.object;
     if (held_ && held_->name != name) {
       throw refusal(PlanStatus::kInvalidRequest, fmt::format("{}: the hand holds '{}', not '{}'", notation(), held_->name, name));
+    }
+    if (primitive_.relative_pose) {
+      if (!held_) {
+        throw refusal(PlanStatus::kInvalidRequest,
+                      fmt::format("{}: a release pose is given but the hand holds nothing to put there", notation()));
+      }
+      place_at(primitive_.relative_pose->to_isometry(), nullptr, fmt::format("put-down of '{}'", name));
+      return;
     }
     if (model_.dof() != 7) {
       throw refusal(PlanStatus::kInvalidRequest, fmt::format("{}: the ready pose is the Panda's, for 7 joints, not {}", notation(), model_.dof()));
@@ -525,19 +535,27 @@ class PrimitivePlanner {
       goal.translation() = target.pose.position +
                            (half_extent(target, kUp) + half_extent(oriented, kUp)) * kUp;
     }
-    lift_if_resting(name);
+    place_at(goal, &target, fmt::format("place of '{}' at '{}'", name, target.name));
+  }
+
+  // The held object to `goal` (base frame): a lift when it rests on something, a joint motion to
+  // 0.10 m above the goal and a straight descent, the object allowed to touch `target` (when
+  // given) and what it rests on there; inside anything else at the goal, kGoalInCollision.
+  void place_at(const Eigen::Isometry3d& goal, const SceneObject* target, const std::string& description) {
+    const SceneObject& object = *held_;
+    lift_if_resting(object.name);
     std::vector<std::string> contacts = resting_on(goal);
     for (const auto& inside : touched_by_held(shifted(goal, kContactTolerance * kUp))) {
-      if (inside != target.name) {
+      if (target == nullptr || inside != target->name) {
         throw refusal(PlanStatus::kGoalInCollision,
-                      fmt::format("{}: at its place pose '{}' would be inside '{}'", notation(), name, inside));
+                      fmt::format("{}: at its place pose '{}' would be inside '{}'", notation(), object.name, inside));
       }
     }
-    contacts.push_back(target.name);
+    if (target != nullptr) contacts.push_back(target->name);
     CollisionWorld& free = world({.held = true, .hand_contacts = {}, .held_contacts = {}});
     CollisionWorld& descent = world({.held = true, .hand_contacts = {}, .held_contacts = contacts});
     const Eigen::Isometry3d at = goal * object.pose.to_isometry().inverse();
-    add_approach({{shifted(at, kApproachDistance * kUp), at, fmt::format("place of '{}' at '{}'", name, target.name)}}, free, descent);
+    add_approach({{shifted(at, kApproachDistance * kUp), at, description}}, free, descent);
     gripper_note_ = fmt::format("fingers stay at {:.3f} m", width_);
   }
 

@@ -447,5 +447,32 @@ TEST(PrimitivePlanner, PatternOnTheTableFollowsTheStrokes) {
   }
 }
 
+TEST(PrimitivePlanner, MoveAwayWithAReleasePosePutsTheObjectDownThere) {
+  // SPEC §5: move_away(o) carries the release pose of an object put down away from any other.
+  const Held held = grasped_cup();
+  const Pose release_pose{Eigen::Vector3d(0.35, 0.3, 0.04), yaw(0.5)};  // on the table's top
+  const PlanRequest request = primitive_request({PrimitiveType::kMoveAway, "cup", "", release_pose, {}}, held.state, held.width,
+                                                held.scene, held.attached);
+  const PlanReply reply = plan_request(panda(), request);
+  ASSERT_EQ(reply.status, PlanStatus::kSuccess) << reply.message;
+  const Check check = recheck(reply, request, {{}, {"table"}});
+  EXPECT_EQ(check.collisions, 0u) << check.first_problem;
+  EXPECT_EQ(check.limit_violations, 0u) << check.first_problem;
+  const Eigen::Isometry3d reached = panda().tip_pose(last_state(reply)) * held.attached.pose.to_isometry();
+  EXPECT_LT((reached.translation() - release_pose.position).norm(), 0.001);
+  EXPECT_LT(Eigen::Quaterniond(reached.linear()).angularDistance(release_pose.orientation), 0.5 * pi / 180.0);
+
+  // A release pose inside the other box is refused as a goal in collision; one with nothing held
+  // is an invalid request.
+  const Pose inside_tray{Eigen::Vector3d(0.5, -0.15, 0.04), yaw(0.0)};
+  const PlanReply blocked = plan_request(panda(), primitive_request({PrimitiveType::kMoveAway, "cup", "", inside_tray, {}}, held.state,
+                                                                    held.width, held.scene, held.attached));
+  EXPECT_EQ(blocked.status, PlanStatus::kGoalInCollision) << blocked.message;
+  EXPECT_NE(blocked.message.find("tray"), std::string::npos) << blocked.message;
+  const PlanReply empty_hand =
+      plan_request(panda(), primitive_request({PrimitiveType::kMoveAway, "cup", "", release_pose, {}}, ready(), 0.08, two_boxes()));
+  EXPECT_EQ(empty_hand.status, PlanStatus::kInvalidRequest) << empty_hand.message;
+}
+
 }  // namespace
 }  // namespace showme::planner
