@@ -1,5 +1,5 @@
-// Joint states the planner tests share: the Panda's ready pose and uniform random states within
-// a model's limits.
+// What the planner tests share: the project's Panda loaded once, its ready pose and uniform random
+// states within a model's limits.
 #pragma once
 
 #include <Eigen/Core>
@@ -10,6 +10,12 @@
 #include "showme/planner/robot_model.hpp"
 
 namespace showme::planner::testing {
+
+// The project's Panda, parsed from its URDF once per test program.
+inline const RobotModel& panda() {
+  static const RobotModel model = RobotModel::panda();
+  return model;
+}
 
 // (0, -pi/4, 0, -3pi/4, 0, pi/2, pi/4): the start state of every MotionBenchMaker problem.
 inline Eigen::VectorXd ready() {

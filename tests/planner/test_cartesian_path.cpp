@@ -17,10 +17,7 @@ namespace {
 
 using testing::ready;
 
-const RobotModel& panda() {
-  static const RobotModel model = RobotModel::panda();
-  return model;
-}
+using testing::panda;
 
 const InverseKinematics& ik() {
   static const InverseKinematics solver(panda());

@@ -28,10 +28,7 @@ namespace {
 using std::numbers::pi;
 using testing::ready;
 
-const RobotModel& panda() {
-  static const RobotModel model = RobotModel::panda();
-  return model;
-}
+using testing::panda;
 
 // The elbow bent fully (joint 4 at -3) folds the forearm down along the upper arm; joint 6 at
 // 1.25 then turns the hand into the shoulder (link 1).

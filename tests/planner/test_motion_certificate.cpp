@@ -20,10 +20,7 @@ using testing::ready;
 
 const fs::path kProblems = fs::path(SHOWME_BENCHMARKS_DIR) / "motionbenchmaker-panda";
 
-const RobotModel& panda() {
-  static const RobotModel model = RobotModel::panda();
-  return model;
-}
+using testing::panda;
 
 // The corners of a shape's bounding cube in its own frame: points at most its bounding radius
 // from its origin, as the levers assume.

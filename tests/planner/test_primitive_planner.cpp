@@ -24,10 +24,7 @@ namespace {
 using std::numbers::pi;
 using testing::ready;
 
-const RobotModel& panda() {
-  static const RobotModel model = RobotModel::panda();
-  return model;
-}
+using testing::panda;
 
 const std::vector<std::string> kHandLinks{"panda_hand", "panda_leftfinger", "panda_rightfinger"};
 
