@@ -189,5 +189,31 @@ TEST(TaskSegmenter, StrokesWhileManipulatingStayComplexWhenComplexityIsJudgedOve
   EXPECT_EQ(graphs::segmented(hand, false), (std::vector<Primitives>{patterned}));
 }
 
+TEST(TaskSegmenter, AMomentOfAnotherHeldObjectBesideAUnitIsAFlicker) {
+  // The hand takes a tray with a cup on it: for three frames the cup, moving with it, is taken as
+  // the held object, then the tray for forty. One activity, the tray's.
+  segmentation::HandGraphs hand{"hand", {}};
+  hand.graphs.resize(10);
+  for (int i = 0; i < 43; ++i) {
+    auto graph = graphs::graph(hand.graphs.size(), false, HoType::kManipulation, 2.0);
+    if (i >= 3) {
+      graph->nodes[1].name = "tray";
+      graph->ho.target = "tray";
+    }
+    hand.graphs.push_back(graph);
+  }
+  hand.graphs.resize(hand.graphs.size() + 10);
+  segmentation::SegmentationParameters parameters;
+  parameters.minimum_unit_frames = 10;
+  const segmentation::PoseLookup still = [](const std::string&, std::uint64_t) { return std::optional<Pose>(Pose{}); };
+  const auto segmentation = segmentation::segment_demonstration({hand}, still, parameters);
+  ASSERT_EQ(segmentation.activities.size(), 1u) << printed(segmentation);
+  EXPECT_EQ(segmentation.activities[0].object, "tray");
+  EXPECT_EQ(segmentation.activities[0].start_frame, 13u);
+  // Without the flicker rule (the paper's mode) the cup's three frames are an activity of their own.
+  parameters.minimum_unit_frames = 0;
+  EXPECT_EQ(segmentation::segment_demonstration({hand}, still, parameters).activities.size(), 2u);
+}
+
 }  // namespace
 }  // namespace showme::testing

@@ -71,7 +71,8 @@ bool settles(const UnitDraft& unit, const PoseLookup& pose_of, const Segmentatio
 
 // An HOO unit whose OO was temporary in every frame is an HO unit (SPEC §5 filtering); then
 // neighbours that have become similar merge. The robust mode also lets pass an HOO unit in
-// which the held object never settles, and drops flickers shorter than minimum_unit_frames.
+// which the held object never settles, and drops flickers shorter than minimum_unit_frames
+// (between idle periods, or next to a unit of another held object).
 std::vector<UnitDraft> filter_units(std::vector<UnitDraft> units, const PoseLookup& pose_of,
                                     const SegmentationParameters& parameters) {
   const auto short_unit = [&parameters](const UnitDraft& unit) {
@@ -82,7 +83,13 @@ std::vector<UnitDraft> filter_units(std::vector<UnitDraft> units, const PoseLook
       auto& unit = units[i];
       if (unit.idle() || !short_unit(unit)) continue;
       const bool isolated = (i == 0 || units[i - 1].idle()) && (i + 1 == units.size() || units[i + 1].idle());
-      if (isolated) unit.graphs.clear();
+      // A moment of another held object next to a unit (two objects moving with the hand as it
+      // takes one, a tray and the cup on it) is a flicker of the choice, not a handling.
+      const auto other_object_beside = [&](std::size_t j) {
+        return !units[j].idle() && held_object_of(units[j].first()) != held_object_of(unit.first());
+      };
+      const bool switched = (i > 0 && other_object_beside(i - 1)) || (i + 1 < units.size() && other_object_beside(i + 1));
+      if (isolated || switched) unit.graphs.clear();
     }
     // A short idle gap inside the handling of one object (a frame where the measures dipped under
     // a threshold) does not end the activity: the unit before it spans it.
