@@ -17,7 +17,8 @@ inline constexpr double kGraspDepth = 0.02;
 // What a top grasp leaves between the open fingers (0.08 m) and the object, m.
 inline constexpr double kFingerMargin = 0.01;
 
-// The Panda's ready pose (0, -pi/4, 0, -3pi/4, 0, pi/2, pi/4), where move_away ends.
+// The Panda's ready pose (0, -pi/4, 0, -3pi/4, 0, pi/2, pi/4), where move_away ends when it
+// carries no release pose.
 [[nodiscard]] Eigen::VectorXd ready_positions();
 
 // Plans request.goal_primitive (docs/planner.md, "Primitives", says what each one plans). The
