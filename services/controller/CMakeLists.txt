@@ -1,0 +1,14 @@
+# showme_controller: the simulated Panda and Franka Hand the controller service runs at 1 kHz — the
+# trajectory checks, the arm and gripper stepped tick by tick, and the tabletop world of boxes.
+# No DDS here: the controller service wraps this library.
+showme_add_library(showme_controller
+  SOURCES
+    src/simulated_panda.cpp
+    src/simulated_world.cpp
+    src/trajectory_validator.cpp
+  PUBLIC_DEPENDS
+    showme::showme_core
+    showme::showme_planner
+    Eigen3::Eigen
+  PRIVATE_DEPENDS
+    fmt::fmt)

@@ -1,0 +1,135 @@
+// The simulated Panda and Franka Hand the controller service runs: checked trajectories followed at
+// 1 kHz, fingers that stop on what they close on, the SimulatedWorld carried along. The caller owns
+// the clock (step()), so tests and the service drive time alike.
+#pragma once
+
+#include <Eigen/Core>
+
+#include <cstdint>
+#include <deque>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "showme/controller/simulated_world.hpp"
+#include "showme/controller/trajectory_validator.hpp"
+#include "showme/core/trajectory.hpp"
+#include "showme/planner/robot_model.hpp"
+
+namespace showme::controller {
+
+// The controller's period: 1 kHz (SPEC §6).
+inline constexpr double kControlPeriod = 0.001;
+// The Franka Hand's widest opening (m).
+inline constexpr double kMaxGripperWidth = 0.08;
+// Fastest finger opening speed accepted (m/s): both fingers at their URDF limit of 0.2 m/s each.
+inline constexpr double kMaxGripperSpeed = 0.4;
+// A grasp succeeds when the fingers stop within this (m) of the commanded width (libfranka's default epsilon).
+inline constexpr double kGraspEpsilon = 0.005;
+
+struct ExecutionProgress {
+  std::uint64_t id{0};
+  double elapsed_s{0.0};
+  double duration_s{0.0};  // the last point's time_from_start
+};
+
+// What became of a gripper command (there is no gripper result topic: the executive watches the
+// width in the joint states; the library reports anyway, for tests and logs).
+struct GripperResult {
+  std::uint64_t id{0};
+  TrajectoryOutcome outcome{TrajectoryOutcome::kAccepted};
+  std::string message;
+  double width{0.0};                 // m, where the fingers are when the result is made
+  std::optional<std::string> held;   // the object between the fingers then, if any
+};
+
+struct SimulationOptions {
+  std::string robot{"panda"};
+  double gripper_width{kMaxGripperWidth};  // m, at the start
+  ValidationTolerances tolerances;
+};
+
+class SimulatedPanda {
+ public:
+  // Throws InvalidInputError for initial positions of the wrong size or outside the limits, or a
+  // gripper width outside [0, 0.08] m.
+  SimulatedPanda(planner::RobotModel model, const Eigen::VectorXd& initial_positions, SimulatedWorld world = {},
+                 SimulationOptions options = {});
+
+  // Takes a trajectory. A running one is aborted first ("pre-empted by trajectory <id>") and the
+  // arm halts where it is; the new one is then checked against that state. The result is
+  // kAccepted (it runs from the next step) or kRejected with the validator's message; the final
+  // kSucceeded / kAborted comes out of take_results().
+  [[nodiscard]] TrajectoryResult execute(const TrajectoryCommand& command);
+  // Aborts the running trajectory and gripper command (each reported with the reason); the arm
+  // halts at once where it is (the simulation has no braking distance) and the fingers stay.
+  void stop(const std::string& reason);
+
+  // Takes a gripper command, aborting a running one. kMove: the fingers move to `width` at
+  // `speed`; closing onto an object stops them there (kAborted, the object held). kGrasp: they
+  // close at `speed` until they meet an object between them, then hold it; kSucceeded when they
+  // stopped within kGraspEpsilon of `width`, kAborted otherwise (nothing met, or the wrong width).
+  // kRejected for a width outside [0, 0.08] m or a speed outside (0, 0.4] m/s.
+  [[nodiscard]] GripperResult move_gripper(const GripperCommand& command);
+
+  // Advances the simulation by `ticks` periods of 1 ms: the arm samples its trajectory at the
+  // tick's time (cubic Hermite between the samples, which are 1 ms apart for the planner's
+  // trajectories, so the ticks land on them), the held object follows the hand, then the fingers
+  // move and grip or release.
+  void step(std::size_t ticks = 1);
+
+  // Results of trajectories and gripper commands that finished, oldest first, removed as taken.
+  [[nodiscard]] std::vector<TrajectoryResult> take_results();
+  [[nodiscard]] std::vector<GripperResult> take_gripper_results();
+
+  [[nodiscard]] bool executing() const { return active_.has_value(); }
+  [[nodiscard]] bool gripper_moving() const { return gripper_.has_value(); }
+  [[nodiscard]] std::optional<ExecutionProgress> progress() const;
+
+  [[nodiscard]] const Eigen::VectorXd& positions() const { return q_; }
+  [[nodiscard]] const Eigen::VectorXd& velocities() const { return qdot_; }
+  [[nodiscard]] double gripper_width() const { return width_; }
+  // Simulated time (s) since construction: ticks times 1 ms.
+  [[nodiscard]] double time_s() const;
+  [[nodiscard]] std::uint64_t ticks() const { return tick_; }
+  // The state for the joint_states topic.
+  [[nodiscard]] JointState joint_state() const;
+  [[nodiscard]] Eigen::Isometry3d tip_pose() const;
+
+  [[nodiscard]] const SimulatedWorld& world() const { return world_; }
+  [[nodiscard]] const planner::RobotModel& model() const { return validator_.model(); }
+
+ private:
+  struct ActiveTrajectory {
+    std::uint64_t id{0};
+    JointTrajectory trajectory;
+    std::uint64_t start_tick{0};
+    std::size_t segment{0};  // the last index whose time is at or before the current tick
+  };
+  struct ActiveGripper {
+    GripperCommand command;
+    double target{0.0};
+  };
+
+  void step_arm();
+  void step_gripper();
+  void finish_gripper(TrajectoryOutcome outcome, std::string message);
+  void abort_trajectory(const std::string& reason);
+  void abort_gripper(const std::string& reason);
+
+  TrajectoryValidator validator_;
+  SimulatedWorld world_;
+  SimulationOptions options_;
+  Eigen::VectorXd q_;
+  Eigen::VectorXd qdot_;
+  double width_{kMaxGripperWidth};
+  std::uint64_t tick_{0};
+  std::optional<ActiveTrajectory> active_;
+  std::optional<ActiveGripper> gripper_;
+  // The width at which the fingers touch the held object (valid while the world holds one).
+  double contact_width_{0.0};
+  std::deque<TrajectoryResult> results_;
+  std::deque<GripperResult> gripper_results_;
+};
+
+}  // namespace showme::controller
