@@ -4,12 +4,12 @@
 
 #include <Eigen/Core>
 
-#include <numbers>
 #include <stdexcept>
 #include <vector>
 
 #include "showme/core/planning.hpp"
 #include "showme/planner/planning_context.hpp"
+#include "showme/planner/primitive_planner.hpp"
 #include "showme/planner/robot_model.hpp"
 #include "showme/planner/time_parameterization.hpp"
 
@@ -21,12 +21,7 @@ inline const planner::RobotModel& panda() {
 }
 
 // (0, -pi/4, 0, -3pi/4, 0, pi/2, pi/4).
-inline Eigen::VectorXd ready() {
-  constexpr double kPi = std::numbers::pi;
-  Eigen::VectorXd q(7);
-  q << 0.0, -kPi / 4, 0.0, -3 * kPi / 4, 0.0, kPi / 2, kPi / 4;
-  return q;
-}
+inline Eigen::VectorXd ready() { return planner::ready_positions(); }
 
 // A goal a long way from the ready pose in every joint, in free space.
 inline Eigen::VectorXd far_goal() {
