@@ -11,9 +11,9 @@
 #include <thread>
 
 #include "showme/core/error.hpp"
+#include "showme/core/program_command_line.hpp"
 #include "showme/core/program_main.hpp"
 #include "showme/core/shutdown_signal.hpp"
-#include "showme/core/version.hpp"
 #include "showme/dds/participant.hpp"
 #include "showme/dds/planning_service.hpp"
 #include "showme/dds/replier.hpp"
@@ -65,8 +65,6 @@ int run(const ServiceOptions& options) {
 
 int main(int argc, char** argv) {
   CLI::App app{"showme-planner: collision-free Panda trajectories over DDS request/reply"};
-  app.set_version_flag("--version", fmt::format("showme-planner {}", showme::version()));
-  app.failure_message([](const CLI::App*, const CLI::Error& error) { return fmt::format("showme-planner: {}\n", error.what()); });
   showme::ServiceOptions options;
   app.add_option("--domain", options.domain_id, "DDS domain id (default: SHOWME_DOMAIN_ID or 0)")->check(CLI::Range(0, 232));
   app.add_option("--service", options.service_name, "Service name (topics showme/v1/<name>/request, .../reply)")
@@ -77,11 +75,7 @@ int main(int argc, char** argv) {
   app.add_option("--tip-link", options.tip_link, "With --urdf: the chain's tip link")->needs(urdf)->capture_default_str();
   app.add_option("--limits", options.limits, "With --urdf: acceleration limits YAML")->needs(urdf)->check(CLI::ExistingFile);
   bool verbose = false;
-  app.add_flag("-v,--verbose", verbose, "Log debug messages");
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& error) {
-    return app.exit(error);
-  }
+  showme::add_program_options(app, "showme-planner", verbose);
+  CLI11_PARSE(app, argc, argv);
   return showme::run_program("showme-planner", verbose, [&options] { return showme::run(options); });
 }

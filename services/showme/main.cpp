@@ -5,18 +5,14 @@
 #include <cstdlib>
 
 #include "commands.hpp"
+#include "showme/core/program_command_line.hpp"
 #include "showme/core/program_main.hpp"
-#include "showme/core/version.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"showme: robot programs from one RGB video of a manual task"};
-  app.set_version_flag("--version", fmt::format("showme {}", showme::version()));
   app.require_subcommand(0, 1);
   bool verbose = false;
-  app.add_flag("-v,--verbose", verbose, "Log debug messages");
-
-  // One line per problem: CLI11's own failure message adds a "Run with --help" line.
-  app.failure_message([](const CLI::App*, const CLI::Error& error) { return fmt::format("showme: {}\n", error.what()); });
+  showme::add_program_options(app, "showme", verbose);
 
   showme::cli::Action action;
   showme::cli::add_analyze_command(app, action);
@@ -28,11 +24,7 @@ int main(int argc, char** argv) {
   showme::cli::add_markers_command(app, action);
   showme::cli::add_dds_check_command(app, action);
 
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& error) {
-    return app.exit(error);
-  }
+  CLI11_PARSE(app, argc, argv);
   if (!action) {
     fmt::print("{}", app.help());
     return EXIT_SUCCESS;

@@ -14,9 +14,9 @@
 #include <thread>
 
 #include "showme/core/error.hpp"
+#include "showme/core/program_command_line.hpp"
 #include "showme/core/program_main.hpp"
 #include "showme/core/shutdown_signal.hpp"
-#include "showme/core/version.hpp"
 #include "showme/dds/participant.hpp"
 #include "showme/dds/topic_names.hpp"
 #include "showme/dds/writer.hpp"
@@ -116,9 +116,6 @@ int run(const ServiceOptions& options) {
 
 int main(int argc, char** argv) {
   CLI::App app{"showme-perception: publishes the element poses of a video or camera on DDS"};
-  app.set_version_flag("--version", fmt::format("showme-perception {}", showme::version()));
-  app.failure_message(
-      [](const CLI::App*, const CLI::Error& error) { return fmt::format("showme-perception: {}\n", error.what()); });
   showme::ServiceOptions options;
   auto* source = app.add_option_group("source", "Where the frames come from");
   source->add_option("--video", options.video, "Video file (mp4, avi, ...) replayed reliably, every frame")
@@ -140,11 +137,7 @@ int main(int argc, char** argv) {
   app.add_flag("--realtime", options.realtime, "Replay a file at its frame rate instead of as fast as perception goes");
   app.add_flag("--filter", options.filter, "Temporal jitter filter on the poses (off by default)");
   bool verbose = false;
-  app.add_flag("-v,--verbose", verbose, "Log debug messages");
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& error) {
-    return app.exit(error);
-  }
+  showme::add_program_options(app, "showme-perception", verbose);
+  CLI11_PARSE(app, argc, argv);
   return showme::run_program("showme-perception", verbose, [&options] { return showme::run(options); });
 }
