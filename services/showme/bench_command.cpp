@@ -10,7 +10,6 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
-#include <fstream>
 #include <limits>
 #include <memory>
 #include <numbers>
@@ -24,6 +23,7 @@
 
 #include "commands.hpp"
 #include "showme/core/error.hpp"
+#include "showme/core/text_file.hpp"
 #include "showme/infotheory/gap_filler.hpp"
 #include "showme/infotheory/information_parameters.hpp"
 #include "showme/infotheory/signal_computer.hpp"
@@ -539,11 +539,7 @@ int run_bench_analysis(const BenchAnalysisOptions& options) {
         {"goal_frames_per_second_met", rate_met},
         {"goal_ratio_met", ratio_met},
     };
-    std::ofstream out(options.json);
-    out << report.dump(2) << '\n';
-    if (!out) {
-      throw InvalidInputError(fmt::format("bench analysis: cannot write {}", options.json));
-    }
+    write_text_file(options.json, report.dump(2) + "\n", "bench analysis report");
   }
   return EXIT_SUCCESS;
 }

@@ -11,7 +11,6 @@
 #include <chrono>
 #include <cstdint>
 #include <cstdlib>
-#include <fstream>
 #include <limits>
 #include <memory>
 #include <numbers>
@@ -20,6 +19,7 @@
 
 #include "commands.hpp"
 #include "showme/core/error.hpp"
+#include "showme/core/text_file.hpp"
 #include "showme/perception/perception_pipeline.hpp"
 #include "showme/video_synthesis/demonstration_renderer.hpp"
 
@@ -181,9 +181,7 @@ int run_bench_perception(const BenchPerceptionOptions& options) {
         {"goal_frames_per_second_met", rate_met},
         {"goal_ratio_met", ratio_met},
     };
-    std::ofstream out(options.json);
-    out << report.dump(2) << '\n';
-    if (!out) throw OutputError(fmt::format("bench perception: cannot write {}", options.json));
+    write_text_file(options.json, report.dump(2) + "\n", "bench perception report");
   }
   return EXIT_SUCCESS;
 }

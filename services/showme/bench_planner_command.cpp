@@ -11,7 +11,6 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <map>
 #include <optional>
 #include <string>
@@ -19,6 +18,7 @@
 
 #include "commands.hpp"
 #include "showme/core/error.hpp"
+#include "showme/core/text_file.hpp"
 #include "showme/planner/collision_world.hpp"
 #include "showme/planner/motion_bench_maker.hpp"
 #include "showme/planner/motion_planner.hpp"
@@ -241,7 +241,7 @@ int run_bench_planner(const BenchPlannerOptions& options) {
                                    {"showme", to_json(scenario.project, scenario.valid)},
                                    {"baseline", to_json(scenario.baseline, scenario.valid)}});
     }
-    std::ofstream(options.json) << json.dump(2) << "\n";
+    write_text_file(options.json, json.dump(2) + "\n", "bench planner report");
   }
   bool clean = true;
   for (const auto& scenario : scenarios) clean = clean && scenario.project.dense_collisions == 0 && scenario.project.executed_collisions == 0 &&

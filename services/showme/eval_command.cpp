@@ -8,7 +8,6 @@
 #include <chrono>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <memory>
 #include <optional>
 #include <string>
@@ -17,6 +16,7 @@
 #include "commands.hpp"
 #include "showme/analysis/analysis_parameters.hpp"
 #include "showme/core/error.hpp"
+#include "showme/core/text_file.hpp"
 #include "showme/dataset/benchmark_definition.hpp"
 #include "showme/evaluation/benchmark_evaluation.hpp"
 #include "showme/evaluation/evaluation_report.hpp"
@@ -38,19 +38,6 @@ struct EvalOptions {
   bool through_video{false};
   std::string work_directory;
 };
-
-// Written beside the target and renamed into place: a file appears complete or not at all.
-void write_file(const std::filesystem::path& path, const std::string& contents) {
-  const auto staging = std::filesystem::path(path.string() + ".partial");
-  {
-    std::ofstream output(staging, std::ios::binary | std::ios::trunc);
-    output << contents;
-    if (!output) throw Error(fmt::format("{}: cannot write", path.string()));
-  }
-  std::error_code error;
-  std::filesystem::rename(staging, path, error);
-  if (error) throw Error(fmt::format("{}: cannot write: {}", path.string(), error.message()));
-}
 
 std::string markdown_of(const evaluation::EvaluationReport& report) {
   std::string text = evaluation::markdown_tables(report) + evaluation::markdown_pass_bys(report);
@@ -117,7 +104,7 @@ int run_tuning(const EvalOptions& options, const dataset::BenchmarkDefinition& d
                     {"success_rates", point.success_rates},
                     {"mean_success_rate", point.mean_success_rate}});
   }
-  if (!options.json.empty()) write_file(options.json, json.dump(2) + "\n");
+  if (!options.json.empty()) write_text_file(options.json, json.dump(2) + "\n", "tuning report");
   return EXIT_SUCCESS;
 }
 
@@ -159,8 +146,8 @@ int run_eval(const EvalOptions& options) {
     }
   }
   if (options.explain) fmt::print("failed demonstrations (first departure from the ground truth):\n{}", evaluation::explanations(report));
-  if (!options.json.empty()) write_file(options.json, evaluation::to_json(report).dump(2) + "\n");
-  if (!options.markdown.empty()) write_file(options.markdown, markdown_of(report));
+  if (!options.json.empty()) write_text_file(options.json, evaluation::to_json(report).dump(2) + "\n", "evaluation report");
+  if (!options.markdown.empty()) write_text_file(options.markdown, markdown_of(report), "evaluation tables");
   const auto elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   fmt::print("{} demonstrations x {} noise levels in {:.1f} s on {} threads\n", definition.demonstrations.size(),
              report.levels.size(), elapsed, options.threads);

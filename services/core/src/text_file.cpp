@@ -18,4 +18,16 @@ std::string read_text_file(const std::filesystem::path& path, std::string_view w
   return text.str();
 }
 
+void write_text_file(const std::filesystem::path& path, const std::string& contents, std::string_view what) {
+  const auto staging = std::filesystem::path(path.string() + ".partial");
+  {
+    std::ofstream output(staging, std::ios::binary | std::ios::trunc);
+    output << contents;
+    if (!output) throw OutputError(fmt::format("{}: cannot write the {}", path.string(), what));
+  }
+  std::error_code error;
+  std::filesystem::rename(staging, path, error);
+  if (error) throw OutputError(fmt::format("{}: cannot write the {}: {}", path.string(), what, error.message()));
+}
+
 }  // namespace showme

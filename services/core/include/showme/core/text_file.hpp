@@ -1,4 +1,5 @@
-// Reading a whole input file, with the error every showme reader gives when it cannot.
+// Reading a whole input file, and writing one whole output file, with the errors every showme
+// reader and writer gives when it cannot.
 #pragma once
 
 #include <filesystem>
@@ -9,5 +10,9 @@ namespace showme {
 
 // Throws InvalidInputError "<path>: cannot open the <what>" when the file cannot be read.
 [[nodiscard]] std::string read_text_file(const std::filesystem::path& path, std::string_view what);
+
+// Writes `contents` beside `path` and renames it into place, so the file appears complete or not
+// at all; throws OutputError "<path>: cannot write the <what>" when it cannot.
+void write_text_file(const std::filesystem::path& path, const std::string& contents, std::string_view what);
 
 }  // namespace showme
