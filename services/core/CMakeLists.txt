@@ -12,6 +12,7 @@ showme_add_library(showme_core
     src/segmentation_json.cpp
     src/shutdown_signal.cpp
     src/text_file.cpp
+    src/workcell.cpp
     ${CMAKE_CURRENT_BINARY_DIR}/version.cpp
   PUBLIC_DEPENDS Eigen3::Eigen nlohmann_json::nlohmann_json
   PRIVATE_DEPENDS fmt::fmt spdlog::spdlog yaml-cpp)

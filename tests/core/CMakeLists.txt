@@ -1,4 +1,4 @@
-foreach(_unit pose_stream scene_description)
+foreach(_unit pose_stream scene_description workcell)
   add_executable(test_core_${_unit} test_${_unit}.cpp)
   target_link_libraries(test_core_${_unit} PRIVATE showme::showme_core GTest::gtest_main)
   showme_target_defaults(test_core_${_unit})

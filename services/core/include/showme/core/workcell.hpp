@@ -1,0 +1,44 @@
+// The robot's workcell for a replica (YAML): where the Panda's base stands in the table frame of
+// the demonstration, the table, and the objects the robot handles with their geometry and their
+// initial poses. The simulated world starts from all of it; the executive uses only the fixed
+// parts (base, table, object geometry) and observes the poses.
+#pragma once
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "showme/core/planning.hpp"
+#include "showme/core/pose.hpp"
+#include "showme/core/scene_description.hpp"
+
+namespace showme {
+
+struct Workcell {
+  // T_table_base: the robot's base frame in the table frame (the frame of the pose stream).
+  Pose robot_base;
+  // The table as a box in the table frame (its top at z = 0), if it is to be modelled.
+  std::optional<SceneObject> table;
+  // Boxes in the table frame: their initial poses and sizes.
+  std::vector<SceneObject> objects;
+  // The arm's joint positions at the start (rad); empty: the ready pose.
+  std::vector<double> initial_joints;
+
+  // nullptr when no object has that name.
+  [[nodiscard]] const SceneObject* find_object(const std::string& name) const;
+  // The table and the objects expressed in the robot's base frame.
+  [[nodiscard]] std::vector<SceneObject> objects_in_base() const;
+  [[nodiscard]] std::optional<SceneObject> table_in_base() const;
+};
+
+// Throws InvalidInputError "<source>:<line>: <problem>" for YAML that does not parse, a missing or
+// repeated object name, an object `scene` (when given) does not know, a size that is not three
+// positive metres (an object without `size` takes the scene's), a pose that is not finite, a
+// quaternion that is not unit, or initial joints that are not numbers. The workcell may lack
+// objects of the scene (one taken away for the replica); the executive names any the plan needs.
+[[nodiscard]] Workcell parse_workcell(const std::string& yaml_text, const std::string& source_name,
+                                      const SceneDescription* scene = nullptr);
+[[nodiscard]] Workcell read_workcell(const std::filesystem::path& path, const SceneDescription* scene = nullptr);
+
+}  // namespace showme

@@ -1,0 +1,179 @@
+#include "showme/core/workcell.hpp"
+
+#include <fmt/format.h>
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <numbers>
+#include <set>
+
+#include "showme/core/error.hpp"
+#include "showme/core/text_file.hpp"
+
+namespace showme {
+namespace {
+
+// How thick the table is modelled (m): its top is z = 0 of the table frame.
+constexpr double kTableThickness = 0.04;
+
+class WorkcellParser {
+ public:
+  explicit WorkcellParser(const std::string& source) : source_(source) {}
+
+  [[noreturn]] void fail(const YAML::Node& node, const std::string& problem) const {
+    throw InvalidInputError(fmt::format("{}:{}: {}", source_, node.Mark().line + 1, problem));
+  }
+
+  double number(const YAML::Node& node, const std::string& what) const {
+    double value = 0.0;
+    try {
+      value = node.as<double>();
+    } catch (const YAML::Exception&) {
+      fail(node, fmt::format("{}: '{}' is not a number", what, node.IsScalar() ? node.Scalar() : "(not a scalar)"));
+    }
+    if (!std::isfinite(value)) fail(node, fmt::format("{}: not a finite number", what));
+    return value;
+  }
+
+  std::vector<double> numbers(const YAML::Node& node, std::size_t min_count, std::size_t max_count,
+                              const std::string& what) const {
+    if (!node.IsSequence() || node.size() < min_count || node.size() > max_count) {
+      fail(node, min_count == max_count ? fmt::format("{} must be a list of {} numbers", what, min_count)
+                                        : fmt::format("{} must be a list of {} to {} numbers", what, min_count, max_count));
+    }
+    std::vector<double> values;
+    for (const auto& entry : node) values.push_back(number(entry, what));
+    return values;
+  }
+
+  // {position: [x, y(, z)], yaw_deg: a | orientation: [qx, qy, qz, qw]}; z defaults to `default_z`.
+  Pose pose(const YAML::Node& node, double default_z, const std::string& what) const {
+    if (!node["position"]) fail(node, fmt::format("{}: no position [x, y] or [x, y, z]", what));
+    const auto position = numbers(node["position"], 2, 3, what + " position");
+    Pose pose;
+    pose.position = Eigen::Vector3d(position[0], position[1], position.size() == 3 ? position[2] : default_z);
+    if (node["yaw_deg"] && node["orientation"]) fail(node, fmt::format("{}: give yaw_deg or orientation, not both", what));
+    if (node["yaw_deg"]) {
+      const double yaw = number(node["yaw_deg"], what + " yaw_deg") * std::numbers::pi / 180.0;
+      pose.orientation = Eigen::Quaterniond(Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()));
+    } else if (node["orientation"]) {
+      const auto q = numbers(node["orientation"], 4, 4, what + " orientation [qx, qy, qz, qw]");
+      pose.orientation = Eigen::Quaterniond(q[3], q[0], q[1], q[2]);
+      if (std::abs(pose.orientation.norm() - 1.0) > 1e-6) {
+        fail(node["orientation"], fmt::format("{}: the orientation is not a unit quaternion (norm {})", what,
+                                              pose.orientation.norm()));
+      }
+      pose.orientation.normalize();
+    }
+    return pose;
+  }
+
+  std::array<double, 3> size(const YAML::Node& node, const std::string& object) const {
+    const auto values = numbers(node, 3, 3, fmt::format("object '{}': size [dx, dy, dz]", object));
+    for (double value : values) {
+      if (value <= 0.0) fail(node, fmt::format("object '{}': size entries must be positive metres", object));
+    }
+    return {values[0], values[1], values[2]};
+  }
+
+  std::string name(const YAML::Node& node) {
+    if (!node || !node.IsScalar() || node.Scalar().empty()) fail(node, "an object needs a non-empty name");
+    if (!names_.insert(node.Scalar()).second) fail(node, fmt::format("object '{}' is listed twice", node.Scalar()));
+    return node.Scalar();
+  }
+
+ private:
+  const std::string& source_;
+  std::set<std::string> names_;
+};
+
+const ObjectDescription* find_described(const SceneDescription* scene, const std::string& name) {
+  if (scene == nullptr) return nullptr;
+  for (const auto& object : scene->objects) {
+    if (object.name == name) return &object;
+  }
+  return nullptr;
+}
+
+}  // namespace
+
+const SceneObject* Workcell::find_object(const std::string& name) const {
+  for (const auto& object : objects) {
+    if (object.name == name) return &object;
+  }
+  return nullptr;
+}
+
+std::vector<SceneObject> Workcell::objects_in_base() const {
+  const Pose base_from_table = robot_base.inverse();
+  std::vector<SceneObject> in_base = objects;
+  for (auto& object : in_base) object.pose = base_from_table * object.pose;
+  return in_base;
+}
+
+std::optional<SceneObject> Workcell::table_in_base() const {
+  if (!table) return std::nullopt;
+  SceneObject in_base = *table;
+  in_base.pose = robot_base.inverse() * in_base.pose;
+  return in_base;
+}
+
+Workcell parse_workcell(const std::string& yaml_text, const std::string& source_name, const SceneDescription* scene) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(yaml_text);
+  } catch (const YAML::ParserException& error) {
+    throw InvalidInputError(fmt::format("{}:{}: {}", source_name, error.mark.line + 1, error.msg));
+  }
+  if (!root.IsMap()) {
+    throw InvalidInputError(fmt::format("{}:1: the workcell file must be a mapping with 'robot_base' and 'objects'", source_name));
+  }
+  WorkcellParser parser(source_name);
+  Workcell cell;
+  if (!root["robot_base"]) parser.fail(root, "no robot_base: {position: [x, y, z], yaw_deg: a}");
+  cell.robot_base = parser.pose(root["robot_base"], 0.0, "robot_base");
+  if (const YAML::Node table = root["table"]) {
+    if (!table["size"]) parser.fail(table, "table: no size [dx, dy]");
+    const auto size = parser.numbers(table["size"], 2, 2, "table size [dx, dy]");
+    if (size[0] <= 0.0 || size[1] <= 0.0) parser.fail(table["size"], "table size entries must be positive metres");
+    SceneObject box{"table", ShapeType::kBox, {size[0], size[1], kTableThickness}, {}};
+    if (table["position"]) {
+      const auto centre = parser.numbers(table["position"], 2, 2, "table position [x, y]");
+      box.pose.position = Eigen::Vector3d(centre[0], centre[1], -0.5 * kTableThickness);
+    } else {
+      box.pose.position = Eigen::Vector3d(0.0, 0.0, -0.5 * kTableThickness);
+    }
+    cell.table = box;
+  }
+  if (const YAML::Node joints = root["initial_joints"]) {
+    cell.initial_joints = parser.numbers(joints, 1, 64, "initial_joints");
+  }
+  const YAML::Node objects = root["objects"];
+  if (!objects || !objects.IsSequence()) parser.fail(objects ? objects : root, "'objects' must be a list of objects");
+  for (const auto& entry : objects) {
+    if (!entry.IsMap()) parser.fail(entry, "an object must be {name: ..., position: [x, y(, z)], ...}");
+    SceneObject object;
+    object.name = parser.name(entry["name"]);
+    if (cell.table && object.name == "table") parser.fail(entry, "'table' names the table; call the object otherwise");
+    const ObjectDescription* described = find_described(scene, object.name);
+    if (scene != nullptr && described == nullptr) {
+      parser.fail(entry, fmt::format("object '{}' is not an object of the scene", object.name));
+    }
+    if (entry["size"]) {
+      object.dimensions = parser.size(entry["size"], object.name);
+    } else if (described != nullptr && described->size) {
+      object.dimensions = *described->size;
+    } else {
+      parser.fail(entry, fmt::format("object '{}' has no size, here or in the scene", object.name));
+    }
+    object.pose = parser.pose(entry, 0.5 * object.dimensions[2], fmt::format("object '{}'", object.name));
+    cell.objects.push_back(std::move(object));
+  }
+  return cell;
+}
+
+Workcell read_workcell(const std::filesystem::path& path, const SceneDescription* scene) {
+  return parse_workcell(read_text_file(path, "workcell file"), path.string(), scene);
+}
+
+}  // namespace showme

@@ -1,0 +1,78 @@
+// The workcell file: poses in the table frame, sizes from the scene, and one clear error per mistake.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "showme/core/error.hpp"
+#include "showme/core/workcell.hpp"
+
+namespace showme {
+namespace {
+
+SceneDescription scene() {
+  return parse_scene_description("hands: [right_hand]\nobjects:\n  - {name: tray, size: [0.4, 0.3, 0.02]}\n  - cup\n", "scene.yaml");
+}
+
+std::string error_of(const std::string& yaml) {
+  const SceneDescription described = scene();
+  try {
+    (void)parse_workcell(yaml, "cell.yaml", &described);
+  } catch (const InvalidInputError& error) {
+    return error.what();
+  }
+  return "";
+}
+
+TEST(Workcell, ReadsPosesInTheTableFrameAndExpressesThemInTheBase) {
+  const SceneDescription described = scene();
+  const Workcell cell = parse_workcell(
+      "robot_base: {position: [0.6, -0.1, 0.0], yaw_deg: 90}\n"
+      "table: {position: [0.6, 0.3], size: [1.1, 1.0]}\n"
+      "objects:\n"
+      "  - {name: tray, position: [0.6, 0.5], yaw_deg: 90}\n"
+      "  - {name: cup, position: [0.3, 0.2, 0.06], orientation: [0, 0, 0, 1], size: [0.06, 0.06, 0.1]}\n",
+      "cell.yaml", &described);
+  ASSERT_EQ(cell.objects.size(), 2U);
+  EXPECT_EQ(cell.objects[0].dimensions, (std::array<double, 3>{0.4, 0.3, 0.02})) << "the scene's size";
+  EXPECT_DOUBLE_EQ(cell.objects[0].pose.position.z(), 0.01) << "resting on the table by default";
+  EXPECT_DOUBLE_EQ(cell.objects[1].pose.position.z(), 0.06);
+  ASSERT_TRUE(cell.table);
+  EXPECT_DOUBLE_EQ(cell.table->pose.position.z(), -0.02) << "the table's top is z = 0";
+
+  const auto in_base = cell.objects_in_base();
+  // The base stands at (0.6, -0.1) facing the table's +y: the tray, 0.6 m further along y, is 0.6 m
+  // ahead of it, and turned as the base is, so it has no yaw there.
+  EXPECT_NEAR(in_base[0].pose.position.x(), 0.6, 1e-12);
+  EXPECT_NEAR(in_base[0].pose.position.y(), 0.0, 1e-12);
+  EXPECT_NEAR(in_base[0].pose.orientation.angularDistance(Eigen::Quaterniond::Identity()), 0.0, 1e-12);
+  EXPECT_NEAR(in_base[1].pose.position.x(), 0.3, 1e-12);
+  EXPECT_NEAR(in_base[1].pose.position.y(), 0.3, 1e-12) << "the table's -x is the base's +y";
+  EXPECT_NEAR(cell.table_in_base()->pose.position.x(), 0.4, 1e-12);
+  EXPECT_EQ(cell.find_object("cup")->dimensions[0], 0.06);
+  EXPECT_EQ(cell.find_object("bottle"), nullptr);
+}
+
+TEST(Workcell, NamesWhatIsWrong) {
+  const std::string base = "robot_base: {position: [0, 0, 0]}\n";
+  EXPECT_NE(error_of("objects: []\n").find("no robot_base"), std::string::npos);
+  EXPECT_NE(error_of(base + "objects:\n  - {name: cup, position: [0.3, 0.2]}\n").find("'cup' has no size"), std::string::npos);
+  EXPECT_NE(error_of(base + "objects:\n  - {name: vase, position: [0.3, 0.2], size: [1, 1, 1]}\n")
+                .find("'vase' is not an object of the scene"),
+            std::string::npos);
+  EXPECT_NE(error_of(base + "objects:\n  - {name: tray, position: [0.3, .nan]}\n").find("not a finite number"),
+            std::string::npos);
+  EXPECT_NE(error_of(base + "objects:\n  - {name: tray, position: [0.3, 0.2], orientation: [0, 0, 1, 1]}\n")
+                .find("not a unit quaternion"),
+            std::string::npos);
+  EXPECT_NE(error_of(base + "objects:\n  - {name: tray, position: [0, 0]}\n  - {name: tray, position: [1, 0]}\n")
+                .find("cell.yaml:4: object 'tray' is listed twice"),
+            std::string::npos);
+  EXPECT_NE(error_of(base + "objects:\n  - {name: tray, position: [0, 0], size: [0.1, -1, 0.1]}\n").find("positive"),
+            std::string::npos);
+  EXPECT_NE(error_of("robot_base: [\n").find("cell.yaml:"), std::string::npos);
+  EXPECT_EQ(error_of(base + "objects:\n  - {name: tray, position: [0, 0]}\n"), "") << "a workcell may lack scene objects";
+}
+
+}  // namespace
+}  // namespace showme
