@@ -1,10 +1,11 @@
 # showme_controller: the simulated Panda and Franka Hand the controller service runs at 1 kHz — the
-# trajectory checks, the arm and gripper stepped tick by tick, and the tabletop world of boxes.
-# No DDS here: the controller service wraps this library.
+# trajectory checks, the arm and gripper stepped tick by tick, the clock keeping the ticks to real time
+# and the tabletop world of boxes. No DDS here: the controller service (service/) wraps this library.
 showme_add_library(showme_controller
   SOURCES
     src/simulated_panda.cpp
     src/simulated_world.cpp
+    src/tick_clock.cpp
     src/trajectory_validator.cpp
   PUBLIC_DEPENDS
     showme::showme_core
@@ -12,3 +13,5 @@ showme_add_library(showme_controller
     Eigen3::Eigen
   PRIVATE_DEPENDS
     fmt::fmt)
+
+add_subdirectory(service)

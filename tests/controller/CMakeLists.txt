@@ -6,3 +6,22 @@ foreach(_unit trajectory_validator simulated_panda simulated_world)
   showme_target_defaults(test_controller_${_unit})
   gtest_discover_tests(test_controller_${_unit} PROPERTIES TIMEOUT 300)
 endforeach()
+
+# The real-time tick clock of the controller service (on made-up time points, no wall clock).
+add_executable(test_controller_tick_clock test_tick_clock.cpp)
+target_link_libraries(test_controller_tick_clock PRIVATE showme::showme_controller GTest::gtest_main)
+showme_target_defaults(test_controller_tick_clock)
+gtest_discover_tests(test_controller_tick_clock)
+
+# The controller service across processes: real DDS on a private domain over loopback, the
+# workcells of the bundled demonstration.
+add_executable(test_controller_service test_controller_service.cpp)
+target_link_libraries(test_controller_service PRIVATE
+  showme::showme_controller showme::showme_dds showme_test_support GTest::gtest_main)
+target_compile_definitions(test_controller_service PRIVATE
+  SHOWME_CONTROLLER_BINARY="$<TARGET_FILE:showme-controller>"
+  SHOWME_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+add_dependencies(test_controller_service showme-controller)
+showme_target_defaults(test_controller_service)
+gtest_discover_tests(test_controller_service
+  PROPERTIES ENVIRONMENT "CYCLONEDDS_URI=file://${SHOWME_LOOPBACK_CONFIG}" TIMEOUT 300)

@@ -1,0 +1,227 @@
+// showme-controller: the controller service. A simulated Panda and Franka Hand (showme_controller)
+// stepped at 1 kHz in real time: it executes the trajectory and gripper commands addressed to its
+// robot, reports their results, publishes joint states, and publishes the simulated objects' poses
+// on the topic and frame perception uses, so the rest of the system cannot tell it from a camera.
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+#include <spdlog/spdlog.h>
+
+#include <Eigen/Core>
+
+#include <chrono>
+#include <cstdint>
+#include <cstdlib>
+#include <optional>
+#include <string>
+#include <thread>
+#include <utility>
+#include <vector>
+
+#include "showme/controller/simulated_panda.hpp"
+#include "showme/controller/simulated_world.hpp"
+#include "showme/controller/tick_clock.hpp"
+#include "showme/core/error.hpp"
+#include "showme/core/program_command_line.hpp"
+#include "showme/core/program_main.hpp"
+#include "showme/core/scene_description.hpp"
+#include "showme/core/shutdown_signal.hpp"
+#include "showme/core/workcell.hpp"
+#include "showme/dds/participant.hpp"
+#include "showme/dds/reader.hpp"
+#include "showme/dds/topic_names.hpp"
+#include "showme/dds/writer.hpp"
+#include "showme/planner/primitive_planner.hpp"
+#include "showme/planner/robot_model.hpp"
+
+namespace showme {
+namespace {
+
+using controller::SimulatedPanda;
+
+struct ServiceOptions {
+  std::string workcell;
+  std::string scene;
+  std::string robot{"panda"};
+  std::string world_name{"replica"};
+  double pose_rate_hz{30.0};
+  double state_rate_hz{100.0};
+  int domain_id{-1};
+};
+
+// A trajectory is held in memory and checked sample by sample before it runs: five minutes at
+// 1 kHz is far beyond any primitive, and refusing more keeps one absurd sample from stalling the loop.
+constexpr std::size_t kMaxTrajectoryPoints = 300'000;
+
+// The table top is the table frame's z = 0 plane (workcell.hpp); the base stands upright on it, so
+// in the base frame the plane is at the height of the table frame's origin.
+double table_top_z(const Workcell& workcell) { return workcell.robot_base.inverse().position.z(); }
+
+Eigen::VectorXd initial_positions(const Workcell& workcell) {
+  if (workcell.initial_joints.empty()) return planner::ready_positions();
+  return Eigen::Map<const Eigen::VectorXd>(workcell.initial_joints.data(),
+                                           static_cast<Eigen::Index>(workcell.initial_joints.size()));
+}
+
+// The simulation's object poses in the table frame, as perception reports them.
+FramePoses world_poses(const SimulatedPanda& robot, const Workcell& workcell, const std::string& world_name,
+                       std::uint64_t frame) {
+  FramePoses poses{world_name, frame, robot.time_s(), false, robot.world().object_poses()};
+  for (auto& element : poses.elements) element.pose = workcell.robot_base * element.pose;
+  return poses;
+}
+
+TrajectoryResult to_trajectory_result(const std::string& robot, const controller::GripperResult& result) {
+  return {robot, result.id, result.outcome, result.message};
+}
+
+const char* outcome_name(TrajectoryOutcome outcome) {
+  switch (outcome) {
+    case TrajectoryOutcome::kAccepted: return "accepted";
+    case TrajectoryOutcome::kRejected: return "rejected";
+    case TrajectoryOutcome::kSucceeded: return "succeeded";
+    case TrajectoryOutcome::kAborted: return "aborted";
+  }
+  return "unknown";
+}
+
+void report(dds::Writer<TrajectoryResult>& results, const char* what, const TrajectoryResult& result) {
+  spdlog::info("{} {} [{}] {}", what, result.id, outcome_name(result.outcome), result.message);
+  results.write(result);
+}
+
+int run(const ServiceOptions& options) {
+  using namespace std::chrono;
+  std::optional<SceneDescription> scene;
+  if (!options.scene.empty()) scene = read_scene_description(options.scene);
+  const Workcell workcell = read_workcell(options.workcell, scene ? &*scene : nullptr);
+  controller::WorldOptions world_options;
+  world_options.table_top_z = table_top_z(workcell);
+  controller::SimulationOptions simulation_options;
+  simulation_options.robot = options.robot;
+  const auto simulation = [&] {
+    try {
+      return SimulatedPanda(planner::RobotModel::panda(), initial_positions(workcell),
+                            controller::SimulatedWorld(workcell.objects_in_base(), world_options), simulation_options);
+    } catch (const InvalidInputError& error) {
+      throw InvalidInputError(fmt::format("{}: {}", options.workcell, error.what()));
+    }
+  };
+  SimulatedPanda robot = simulation();
+
+  const auto domain =
+      options.domain_id >= 0 ? static_cast<dds_domainid_t>(options.domain_id) : dds::domain_id_from_environment(0);
+  dds::Participant participant(domain);
+  dds::Reader<TrajectoryCommand> trajectory_commands(participant, dds::topics::kTrajectoryCommands, dds::QosProfile::kCommand);
+  dds::Reader<GripperCommand> gripper_commands(participant, dds::topics::kGripperCommands, dds::QosProfile::kCommand);
+  dds::Writer<TrajectoryResult> results(participant, dds::topics::kTrajectoryResults, dds::QosProfile::kCommand);
+  dds::Writer<JointState> joint_states(participant, dds::topics::kJointStates, dds::QosProfile::kLive);
+  dds::Writer<FramePoses> element_poses(participant, dds::topics::kElementPoses, dds::QosProfile::kLive);
+  const ShutdownSignal shutdown;
+  fmt::print("showme-controller: simulating '{}' with {} objects on domain {}\n", options.robot, workcell.objects.size(), domain);
+  std::fflush(stdout);
+
+  const auto take_commands = [&] {
+    for (const auto& command : trajectory_commands.take()) {
+      if (command.robot != options.robot) {
+        spdlog::debug("ignored trajectory {} for robot '{}'", command.id, command.robot);
+        continue;
+      }
+      if (command.trajectory.points.size() > kMaxTrajectoryPoints) {
+        report(results, "trajectory",
+               {options.robot, command.id, TrajectoryOutcome::kRejected,
+                fmt::format("trajectory {} has {} points, more than the {} (5 min at 1 kHz) the controller takes", command.id,
+                            command.trajectory.points.size(), kMaxTrajectoryPoints)});
+        continue;
+      }
+      report(results, "trajectory", robot.execute(command));
+    }
+    for (const auto& command : gripper_commands.take()) {
+      if (command.robot != options.robot) {
+        spdlog::debug("ignored gripper command {} for robot '{}'", command.id, command.robot);
+        continue;
+      }
+      report(results, "gripper command", to_trajectory_result(options.robot, robot.move_gripper(command)));
+    }
+  };
+  const auto report_finished = [&] {
+    for (const auto& result : robot.take_results()) report(results, "trajectory", result);
+    for (const auto& result : robot.take_gripper_results()) {
+      report(results, "gripper command", to_trajectory_result(options.robot, result));
+    }
+  };
+
+  controller::PublishRate state_rate(options.state_rate_hz, controller::kControlPeriod);
+  controller::PublishRate pose_rate(options.pose_rate_hz, controller::kControlPeriod);
+  std::uint64_t frame = 0;
+  const auto publish = [&] {
+    if (state_rate.due(robot.ticks())) joint_states.write(robot.joint_state());
+    if (pose_rate.due(robot.ticks())) element_poses.write(world_poses(robot, workcell, options.world_name, frame++));
+  };
+
+  const auto period = duration_cast<steady_clock::duration>(duration<double>(controller::kControlPeriod));
+  controller::TickClock clock(steady_clock::now(), period);
+  auto next_overrun_log = steady_clock::now() + seconds(1);
+  std::uint64_t logged_overruns = 0;
+  std::uint64_t logged_late_ticks = 0;
+  publish();
+  while (!shutdown.requested()) {
+    take_commands();
+    const auto now = steady_clock::now();
+    if (const std::uint64_t due = clock.take_due(now); due > 0) {
+      robot.step(due);
+      report_finished();
+      publish();
+    }
+    if (now >= next_overrun_log) {
+      if (clock.overruns() > logged_overruns) {
+        spdlog::debug("{} late wake-ups in the last second, {} ticks stepped late", clock.overruns() - logged_overruns,
+                      clock.late_ticks() - logged_late_ticks);
+      }
+      logged_overruns = clock.overruns();
+      logged_late_ticks = clock.late_ticks();
+      next_overrun_log = now + seconds(1);
+    }
+    std::this_thread::sleep_until(clock.next_due());
+  }
+
+  // Whatever still runs ends as aborted, so a waiting executive is not left without a result; the
+  // pose stream ends as perception's does, with an empty end_of_stream sample.
+  robot.stop("the controller was stopped");
+  report_finished();
+  FramePoses end{options.world_name, frame, robot.time_s(), true, {}};
+  element_poses.write(end);
+  if (!results.wait_for_acknowledgments(seconds(2))) {
+    spdlog::warn("not every reader of {} acknowledged the last results within 2 s", dds::topics::kTrajectoryResults);
+  }
+  fmt::print("showme-controller: stopped by a signal after {:.3f} s simulated ({} late wake-ups, {} ticks stepped late)\n",
+             robot.time_s(), clock.overruns(), clock.late_ticks());
+  return EXIT_SUCCESS;
+}
+
+}  // namespace
+}  // namespace showme
+
+int main(int argc, char** argv) {
+  CLI::App app{"showme-controller: a simulated Panda and Franka Hand at 1 kHz over DDS, with the objects of its workcell"};
+  showme::ServiceOptions options;
+  app.add_option("--workcell", options.workcell, "Workcell YAML: the robot's base, the table, the objects and their poses")
+      ->required()
+      ->check(CLI::ExistingFile);
+  app.add_option("--scene", options.scene, "Scene YAML giving the sizes of objects the workcell leaves without one")
+      ->check(CLI::ExistingFile);
+  app.add_option("--robot", options.robot, "Robot name: the key of the commands it takes and of its states")
+      ->capture_default_str();
+  app.add_option("--world-name", options.world_name, "Name of the object pose stream (its 'demonstration' key)")
+      ->capture_default_str();
+  app.add_option("--pose-rate", options.pose_rate_hz, "Object poses published per second")
+      ->check(CLI::Range(0.1, 1000.0))
+      ->capture_default_str();
+  app.add_option("--state-rate", options.state_rate_hz, "Joint states published per second")
+      ->check(CLI::Range(0.1, 1000.0))
+      ->capture_default_str();
+  app.add_option("--domain", options.domain_id, "DDS domain id (default: SHOWME_DOMAIN_ID or 0)")->check(CLI::Range(0, 232));
+  bool verbose = false;
+  showme::add_program_options(app, "showme-controller", verbose);
+  CLI11_PARSE(app, argc, argv);
+  return showme::run_program("showme-controller", verbose, [&options] { return showme::run(options); });
+}
