@@ -33,3 +33,21 @@ add_executable(test_analysis_occlusion_bridging test_occlusion_bridging.cpp)
 target_link_libraries(test_analysis_occlusion_bridging PRIVATE showme::showme_analysis showme_test_support GTest::gtest_main)
 showme_target_defaults(test_analysis_occlusion_bridging)
 gtest_discover_tests(test_analysis_occlusion_bridging)
+
+add_executable(test_analysis_streaming_analysis test_streaming_analysis.cpp)
+target_link_libraries(test_analysis_streaming_analysis PRIVATE showme::showme_analysis GTest::gtest_main)
+target_compile_definitions(test_analysis_streaming_analysis PRIVATE SHOWME_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+showme_target_defaults(test_analysis_streaming_analysis)
+gtest_discover_tests(test_analysis_streaming_analysis)
+
+# showme-analysis as a process, fed and read over DDS by the test's own participant.
+add_executable(test_analysis_service test_analysis_service.cpp)
+target_link_libraries(test_analysis_service PRIVATE
+  showme::showme_analysis showme::showme_dds showme_test_support fmt::fmt GTest::gtest_main)
+target_compile_definitions(test_analysis_service PRIVATE
+  SHOWME_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+  SHOWME_ANALYSIS_BINARY="$<TARGET_FILE:showme-analysis>")
+add_dependencies(test_analysis_service showme-analysis)
+showme_target_defaults(test_analysis_service)
+gtest_discover_tests(test_analysis_service
+  PROPERTIES ENVIRONMENT "CYCLONEDDS_URI=file://${SHOWME_LOOPBACK_CONFIG}" TIMEOUT 300)

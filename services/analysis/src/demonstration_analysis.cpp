@@ -146,11 +146,18 @@ AnalysisResult analyze_demonstration(const PoseStream& poses, const std::string&
                                         source_name, result.segmentation.frames));
   }
   if (progress) progress("behavior tree");
-  for (const auto& activity : result.segmentation.activities) {
-    result.task_plan.activities.push_back({activity.hand, activity.object, activity.primitives});
-  }
-  result.task_plan.behavior_tree_xml = bt::to_xml(bt::build_behavior_tree(result.task_plan.activities));
+  result.task_plan = task_plan_of(result.segmentation);
   return result;
+}
+
+TaskPlan task_plan_of(const Segmentation& segmentation) {
+  TaskPlan plan;
+  plan.demonstration = segmentation.demonstration;
+  for (const auto& activity : segmentation.activities) {
+    plan.activities.push_back({activity.hand, activity.object, activity.primitives});
+  }
+  plan.behavior_tree_xml = bt::to_xml(bt::build_behavior_tree(plan.activities));
+  return plan;
 }
 
 }  // namespace showme::analysis

@@ -48,4 +48,8 @@ using ProgressCallback = std::function<void(std::string_view stage)>;
                                                    const SceneDescription& scene, const AnalysisParameters& parameters,
                                                    const ProgressCallback& progress = {});
 
+// The task plan of a segmentation: one activity plan per activity and their Behavior Tree, as
+// analyze_demonstration builds it (also for a segmentation read back from segmentation.json).
+[[nodiscard]] TaskPlan task_plan_of(const Segmentation& segmentation);
+
 }  // namespace showme::analysis
