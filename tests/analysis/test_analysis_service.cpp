@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <list>
 #include <map>
+#include <set>
 #include <string>
 #include <unistd.h>
 
@@ -33,6 +34,18 @@ using namespace std::chrono_literals;
 dds_domainid_t private_domain() { return static_cast<dds_domainid_t>(150 + ::getpid() % 10); }
 
 constexpr auto kDeadline = 120s;
+
+// Takes until a sample of every name in `names` arrived (latest per name kept).
+template <class T>
+std::map<std::string, T> take_by_demonstration(dds::Reader<T>& reader, std::size_t names) {
+  std::map<std::string, T> latest;
+  const auto deadline = std::chrono::steady_clock::now() + kDeadline;
+  while (latest.size() < names && std::chrono::steady_clock::now() < deadline) {
+    for (auto& value : reader.take()) latest[value.demonstration] = std::move(value);
+    (void)reader.wait_for_data(200ms);
+  }
+  return latest;
+}
 
 class AnalysisService : public ::testing::Test {
  protected:
@@ -65,6 +78,28 @@ class AnalysisService : public ::testing::Test {
     return result;
   }
 
+  // Takes the latched samples until `names` all arrived and checks each against the whole
+  // analysis; returns every name a plan or a segmentation arrived for.
+  std::set<std::string> expect_published(dds::Reader<Segmentation>& segmentations, dds::Reader<TaskPlan>& plans,
+                                         const std::vector<std::string>& names) const {
+    const auto segmentation = take_by_demonstration(segmentations, names.size());
+    const auto plan = take_by_demonstration(plans, names.size());
+    std::set<std::string> published;
+    for (const auto& [name, value] : plan) published.insert(name);
+    for (const auto& [name, value] : segmentation) published.insert(name);
+    for (const auto& name : names) {
+      const auto expected = expected_for(name);
+      EXPECT_FALSE(expected.task_plan.activities.empty());
+      if (!plan.contains(name) || !segmentation.contains(name)) {
+        ADD_FAILURE() << "nothing published for " << name;
+        continue;
+      }
+      EXPECT_EQ(segmentation.at(name), expected.segmentation) << name;
+      EXPECT_EQ(plan.at(name), expected.task_plan) << name;
+    }
+    return published;
+  }
+
   const std::filesystem::path scene_file_ = kExampleDirectory / "scene.yaml";
   const SceneDescription scene_ = read_scene_description(scene_file_);
   const PoseStream poses_ = read_pose_stream(kExampleDirectory / "poses.csv");
@@ -72,18 +107,6 @@ class AnalysisService : public ::testing::Test {
   std::filesystem::path dir_;
   std::list<ChildProcess> services_;
 };
-
-// Takes until a sample of every name in `names` arrived (latest per name kept).
-template <class T>
-std::map<std::string, T> take_by_demonstration(dds::Reader<T>& reader, std::size_t names) {
-  std::map<std::string, T> latest;
-  const auto deadline = std::chrono::steady_clock::now() + kDeadline;
-  while (latest.size() < names && std::chrono::steady_clock::now() < deadline) {
-    for (auto& value : reader.take()) latest[value.demonstration] = std::move(value);
-    (void)reader.wait_for_data(200ms);
-  }
-  return latest;
-}
 
 TEST_F(AnalysisService, GraphsArriveDuringTheStreamAndTheEndBringsTheWholeAnalysis) {
   dds::Participant participant(domain_);
@@ -111,13 +134,7 @@ TEST_F(AnalysisService, GraphsArriveDuringTheStreamAndTheEndBringsTheWholeAnalys
 
   writer.write(frames.back());
   const auto expected = expected_for("cups");
-  const auto segmentation = take_by_demonstration(segmentations, 1);
-  const auto plan = take_by_demonstration(plans, 1);
-  ASSERT_EQ(segmentation.count("cups"), 1U);
-  ASSERT_EQ(plan.count("cups"), 1U);
-  EXPECT_EQ(segmentation.at("cups"), expected.segmentation);
-  EXPECT_EQ(plan.at("cups"), expected.task_plan);
-  EXPECT_FALSE(expected.task_plan.activities.empty());
+  EXPECT_EQ(expect_published(segmentations, plans, {"cups"}), std::set<std::string>{"cups"});
 
   // The rest of the graphs after the end: the final analysis's from final_frames() on.
   std::size_t rest = 0;
@@ -154,18 +171,8 @@ TEST_F(AnalysisService, InterleavedDemonstrationsCompleteAndAFailingOneHarmsNone
     if (i < left.size()) writer.write(left[i]);
     if (i >= offset) writer.write(right[i - offset]);
   }
-  const auto plan = take_by_demonstration(plans, 2);
-  const auto segmentation = take_by_demonstration(segmentations, 2);
-  for (const std::string name : {"left", "right"}) {
-    const auto expected = expected_for(name);
-    ASSERT_EQ(plan.count(name), 1U) << name;
-    ASSERT_EQ(segmentation.count(name), 1U) << name;
-    EXPECT_EQ(plan.at(name), expected.task_plan) << name;
-    EXPECT_EQ(segmentation.at(name), expected.segmentation) << name;
-  }
   // "still" ended before the others: had it been published, it would have come first.
-  EXPECT_EQ(plan.count("still"), 0U);
-  EXPECT_EQ(segmentation.count("still"), 0U);
+  EXPECT_EQ(expect_published(segmentations, plans, {"left", "right"}), (std::set<std::string>{"left", "right"}));
   EXPECT_FALSE(service.wait_for_exit(0ms).has_value()) << "the service stopped";
 }
 
@@ -192,12 +199,7 @@ TEST_F(AnalysisService, KilledAndRestartedServiceStillGivesALateSubscriberThePla
   dds::Participant late(domain_);
   dds::Reader<TaskPlan> plans(late, dds::topics::kTaskPlans, dds::QosProfile::kLatched);
   dds::Reader<Segmentation> segmentations(late, dds::topics::kSegmentations, dds::QosProfile::kLatched);
-  const auto plan = take_by_demonstration(plans, 1);
-  const auto segmentation = take_by_demonstration(segmentations, 1);
-  ASSERT_EQ(plan.count("cups"), 1U);
-  ASSERT_EQ(segmentation.count("cups"), 1U);
-  EXPECT_EQ(plan.at("cups"), expected.task_plan);
-  EXPECT_EQ(segmentation.at("cups"), expected.segmentation);
+  EXPECT_EQ(expect_published(segmentations, plans, {"cups"}), std::set<std::string>{"cups"});
 }
 
 }  // namespace
