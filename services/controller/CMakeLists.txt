@@ -7,6 +7,7 @@ showme_add_library(showme_controller
     src/simulated_world.cpp
     src/tick_clock.cpp
     src/trajectory_validator.cpp
+    src/workcell_simulation.cpp
   PUBLIC_DEPENDS
     showme::showme_core
     showme::showme_planner

@@ -130,6 +130,30 @@ TEST(SimulatedWorld, ReleasedInTheAirItDropsOntoWhatIsBelow) {
   EXPECT_NEAR(world.object("cup").pose.position.z(), 0.04, 1e-12);
 }
 
+TEST(SimulatedWorld, LetGoInsideAnOpenBoxItRestsOnTheFloor) {
+  // An open 30 x 20 x 10 cm box with 1 cm walls and floor; the cup let go 3 cm above its floor.
+  WorldOptions options;
+  options.open_boxes = {{"bin", 0.01}};
+  const SceneObject bin{"bin", ShapeType::kBox, {0.30, 0.20, 0.10}, Pose{Eigen::Vector3d(0.6, 0.0, 0.05), yaw(0.2)}};
+  SimulatedWorld world({{"cup", ShapeType::kBox, {0.05, 0.03, 0.08}, Pose{Eigen::Vector3d(0.45, 0.15, 0.04), yaw(0.3)}}, bin},
+                       options);
+  Eigen::Isometry3d tip = cup_grasp();
+  world.grip("cup", tip);
+  tip.translation() = Eigen::Vector3d(0.6, 0.0, 0.01 + 0.03 + 0.06);
+  world.follow(tip);
+  world.release();
+  EXPECT_NEAR(world.object("cup").pose.position.z(), 0.01 + 0.04, 1e-12) << "on the floor, not on the box's top";
+
+  // The same box solid: the cup stays where it was let go, inside it (nothing below catches it).
+  SimulatedWorld solid({{"cup", ShapeType::kBox, {0.05, 0.03, 0.08}, Pose{Eigen::Vector3d(0.45, 0.15, 0.04), yaw(0.3)}}, bin});
+  tip = cup_grasp();
+  solid.grip("cup", tip);
+  tip.translation() = Eigen::Vector3d(0.6, 0.0, 0.01 + 0.03 + 0.06);
+  solid.follow(tip);
+  solid.release();
+  EXPECT_NEAR(solid.object("cup").pose.position.z(), 0.04, 1e-12) << "through to the table";
+}
+
 TEST(SimulatedWorld, RefusesMalformedObjects) {
   const SceneObject box{"box", ShapeType::kBox, {0.04, 0.04, 0.04}, Pose{}};
   EXPECT_THROW(SimulatedWorld({box, box}), InvalidInputError);

@@ -53,6 +53,27 @@ TEST(Workcell, ReadsPosesInTheTableFrameAndExpressesThemInTheBase) {
   EXPECT_EQ(cell.find_object("bottle"), nullptr);
 }
 
+TEST(Workcell, ModelsAnOpenBoxAsAFloorAndFourWalls) {
+  const Workcell cell = parse_workcell(
+      "robot_base: {position: [0, 0, 0]}\n"
+      "objects:\n  - {name: box, position: [0.5, 0.0], size: [0.36, 0.26, 0.08], open_top: 0.01}\n"
+      "  - {name: cup, position: [0.3, 0.2], size: [0.06, 0.06, 0.1]}\n",
+      "cell.yaml");
+  ASSERT_EQ(cell.open_boxes, (std::vector<OpenBox>{{"box", 0.01}}));
+  const auto shapes = cell.collision_shapes(*cell.find_object("box"));
+  ASSERT_EQ(shapes.size(), 5U);
+  EXPECT_EQ(shapes[0].name, "box") << "the floor keeps the name: things are put on it";
+  EXPECT_NEAR(shapes[0].pose.position.z(), 0.005, 1e-12);
+  EXPECT_NEAR(shapes[1].pose.position.x(), 0.5 + 0.175, 1e-12);
+  EXPECT_NEAR(shapes[1].pose.position.z() + 0.5 * shapes[1].dimensions[2], 0.08, 1e-12) << "the walls reach the top";
+  EXPECT_NEAR(shapes[3].dimensions[0], 0.34, 1e-12) << "between the x walls";
+  EXPECT_NEAR(shapes[3].dimensions[2], 0.07, 1e-12) << "on the floor";
+  EXPECT_EQ(cell.collision_shapes(*cell.find_object("cup")).size(), 1U);
+  // A pose relative to the box is relative to its floor after the offset.
+  EXPECT_NEAR(cell.named_shape_offset("box").position.z(), -0.035, 1e-12);
+  EXPECT_EQ(cell.named_shape_offset("cup").position, Eigen::Vector3d::Zero());
+}
+
 TEST(Workcell, NamesWhatIsWrong) {
   const std::string base = "robot_base: {position: [0, 0, 0]}\n";
   EXPECT_NE(error_of("objects: []\n").find("no robot_base"), std::string::npos);
@@ -71,6 +92,8 @@ TEST(Workcell, NamesWhatIsWrong) {
   EXPECT_NE(error_of(base + "objects:\n  - {name: tray, position: [0, 0], size: [0.1, -1, 0.1]}\n").find("positive"),
             std::string::npos);
   EXPECT_NE(error_of("robot_base: [\n").find("cell.yaml:"), std::string::npos);
+  EXPECT_NE(error_of(base + "objects:\n  - {name: tray, position: [0, 0], open_top: 0.2}\n").find("open_top wall thickness"),
+            std::string::npos);
   EXPECT_EQ(error_of(base + "objects:\n  - {name: tray, position: [0, 0]}\n"), "") << "a workcell may lack scene objects";
 }
 

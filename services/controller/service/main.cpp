@@ -20,6 +20,7 @@
 #include "showme/controller/simulated_panda.hpp"
 #include "showme/controller/simulated_world.hpp"
 #include "showme/controller/tick_clock.hpp"
+#include "showme/controller/workcell_simulation.hpp"
 #include "showme/core/error.hpp"
 #include "showme/core/program_command_line.hpp"
 #include "showme/core/program_main.hpp"
@@ -30,7 +31,6 @@
 #include "showme/dds/reader.hpp"
 #include "showme/dds/topic_names.hpp"
 #include "showme/dds/writer.hpp"
-#include "showme/planner/primitive_planner.hpp"
 #include "showme/planner/robot_model.hpp"
 
 namespace showme {
@@ -52,22 +52,10 @@ struct ServiceOptions {
 // 1 kHz is far beyond any primitive, and refusing more keeps one absurd sample from stalling the loop.
 constexpr std::size_t kMaxTrajectoryPoints = 300'000;
 
-// The table top is the table frame's z = 0 plane (workcell.hpp); the base stands upright on it, so
-// in the base frame the plane is at the height of the table frame's origin.
-double table_top_z(const Workcell& workcell) { return workcell.robot_base.inverse().position.z(); }
-
-Eigen::VectorXd initial_positions(const Workcell& workcell) {
-  if (workcell.initial_joints.empty()) return planner::ready_positions();
-  return Eigen::Map<const Eigen::VectorXd>(workcell.initial_joints.data(),
-                                           static_cast<Eigen::Index>(workcell.initial_joints.size()));
-}
-
 // The simulation's object poses in the table frame, as perception reports them.
 FramePoses world_poses(const SimulatedPanda& robot, const Workcell& workcell, const std::string& world_name,
                        std::uint64_t frame) {
-  FramePoses poses{world_name, frame, robot.time_s(), false, robot.world().object_poses()};
-  for (auto& element : poses.elements) element.pose = workcell.robot_base * element.pose;
-  return poses;
+  return {world_name, frame, robot.time_s(), false, controller::object_poses_in_table(robot.world(), workcell)};
 }
 
 TrajectoryResult to_trajectory_result(const std::string& robot, const controller::GripperResult& result) {
@@ -94,14 +82,12 @@ int run(const ServiceOptions& options) {
   std::optional<SceneDescription> scene;
   if (!options.scene.empty()) scene = read_scene_description(options.scene);
   const Workcell workcell = read_workcell(options.workcell, scene ? &*scene : nullptr);
-  controller::WorldOptions world_options;
-  world_options.table_top_z = table_top_z(workcell);
   controller::SimulationOptions simulation_options;
   simulation_options.robot = options.robot;
   const auto simulation = [&] {
     try {
-      return SimulatedPanda(planner::RobotModel::panda(), initial_positions(workcell),
-                            controller::SimulatedWorld(workcell.objects_in_base(), world_options), simulation_options);
+      return SimulatedPanda(planner::RobotModel::panda(), controller::initial_positions_of(workcell),
+                            controller::simulated_world_of(workcell), simulation_options);
     } catch (const InvalidInputError& error) {
       throw InvalidInputError(fmt::format("{}: {}", options.workcell, error.what()));
     }

@@ -148,9 +148,13 @@ void SimulatedWorld::release() {
   double support = options_.table_top_z;
   for (const auto& other : objects_) {
     if (&other == &object) continue;
-    const auto top = top_on_vertical(other, object.pose.position.x(), object.pose.position.y());
-    // Only what is below the object can catch it; something it overlaps sideways does not.
-    if (top && *top <= bottom + options_.support_gap) support = std::max(support, *top);
+    const auto open = std::find_if(options_.open_boxes.begin(), options_.open_boxes.end(),
+                                   [&](const OpenBox& box) { return box.name == other.name; });
+    for (const auto& shape : open == options_.open_boxes.end() ? std::vector<SceneObject>{other} : open_box_shapes(other, open->wall)) {
+      const auto top = top_on_vertical(shape, object.pose.position.x(), object.pose.position.y());
+      // Only what is below the object can catch it; something it overlaps sideways does not.
+      if (top && *top <= bottom + options_.support_gap) support = std::max(support, *top);
+    }
   }
   if (bottom - support > options_.support_gap) object.pose.position.z() -= bottom - support;
 }

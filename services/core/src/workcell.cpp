@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <set>
@@ -118,6 +119,36 @@ std::optional<SceneObject> Workcell::table_in_base() const {
   return in_base;
 }
 
+Pose Workcell::named_shape_offset(const std::string& name) const {
+  Pose offset;
+  const SceneObject* object = find_object(name);
+  for (const auto& open : open_boxes) {
+    if (open.name == name && object != nullptr) offset.position.z() = -0.5 * (object->dimensions[2] - open.wall);
+  }
+  return offset;
+}
+
+std::vector<SceneObject> open_box_shapes(const SceneObject& object, double wall) {
+  const auto [dx, dy, dz] = object.dimensions;
+  const auto part = [&](std::string name, double x, double y, double z, std::array<double, 3> size) {
+    Pose offset;
+    offset.position = Eigen::Vector3d(x, y, z);
+    return SceneObject{std::move(name), ShapeType::kBox, size, object.pose * offset};
+  };
+  const double wall_z = 0.5 * wall;  // the walls stand on the floor
+  return {part(object.name, 0.0, 0.0, -0.5 * (dz - wall), {dx, dy, wall}),
+          part(object.name + "/wall_x+", 0.5 * (dx - wall), 0.0, wall_z, {wall, dy, dz - wall}),
+          part(object.name + "/wall_x-", -0.5 * (dx - wall), 0.0, wall_z, {wall, dy, dz - wall}),
+          part(object.name + "/wall_y+", 0.0, 0.5 * (dy - wall), wall_z, {dx - 2.0 * wall, wall, dz - wall}),
+          part(object.name + "/wall_y-", 0.0, -0.5 * (dy - wall), wall_z, {dx - 2.0 * wall, wall, dz - wall})};
+}
+
+std::vector<SceneObject> Workcell::collision_shapes(const SceneObject& object) const {
+  const auto open = std::find_if(open_boxes.begin(), open_boxes.end(), [&](const OpenBox& box) { return box.name == object.name; });
+  if (open == open_boxes.end()) return {object};
+  return open_box_shapes(object, open->wall);
+}
+
 Workcell parse_workcell(const std::string& yaml_text, const std::string& source_name, const SceneDescription* scene) {
   YAML::Node root;
   try {
@@ -167,6 +198,15 @@ Workcell parse_workcell(const std::string& yaml_text, const std::string& source_
       parser.fail(entry, fmt::format("object '{}' has no size, here or in the scene", object.name));
     }
     object.pose = parser.pose(entry, 0.5 * object.dimensions[2], fmt::format("object '{}'", object.name));
+    if (const YAML::Node open = entry["open_top"]) {
+      // open_top: <wall thickness in metres>, thinner than half of every side.
+      const double wall = parser.number(open, fmt::format("object '{}' open_top (wall thickness)", object.name));
+      const double smallest = std::min({object.dimensions[0], object.dimensions[1], object.dimensions[2]});
+      if (wall <= 0.0 || 2.0 * wall >= smallest) {
+        parser.fail(open, fmt::format("object '{}': open_top wall thickness must be positive and under half its smallest side", object.name));
+      }
+      cell.open_boxes.push_back({object.name, wall});
+    }
     cell.objects.push_back(std::move(object));
   }
   return cell;

@@ -563,7 +563,9 @@ void weigh_and_box(TaskRun& run) {
   const double in_box_z = box.pose.position.z() - 0.5 * box.size.z() + 0.01 + 0.015;  // on its 1 cm floor
   run.place("profile_b1", {0.30, 0.03, 0.03}, box.point({run.jitter(0.01), -0.07}, 0).head<2>(), yaw_of(box.pose), in_box_z - 0.015);
   run.place("profile_b2", {0.30, 0.03, 0.03}, box.point({run.jitter(0.01), 0.07}, 0).head<2>(), yaw_of(box.pose), in_box_z - 0.015);
-  const TableObject profile = run.place("profile_c", {0.30, 0.03, 0.03}, from, heading(from, scale_xy) + run.jitter(0.3));
+  // Lying parallel to the box, as stock does: it goes in without turning (nothing turns a carried
+  // object here), and a 0.3 m profile fits the 0.26 m wide box only along it.
+  const TableObject profile = run.place("profile_c", {0.30, 0.03, 0.03}, from, yaw_of(box.pose) + run.jitter(0.05));
   const Eigen::Vector3d on_scale = scale.point({run.jitter(0.015), run.jitter(0.015)}, scale.top() + 0.015);
   const Eigen::Vector3d in_box = box.point({run.jitter(0.015), run.jitter(0.005)}, in_box_z);
   const auto to_scale = run.plan_carry("profile_c", profile.pose.position, on_scale, 0.0, true);

@@ -11,6 +11,7 @@
 
 #include "showme/core/element_poses.hpp"
 #include "showme/core/planning.hpp"
+#include "showme/core/workcell.hpp"
 
 namespace showme::controller {
 
@@ -30,6 +31,8 @@ struct WorldOptions {
   double grasp_reach{0.01};
   // m: a released object whose bottom is at most this above what is below it stays where it is.
   double support_gap{0.002};
+  // Objects that are open boxes: what is let go inside one rests on its floor.
+  std::vector<OpenBox> open_boxes;
 };
 
 class SimulatedWorld {

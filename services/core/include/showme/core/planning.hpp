@@ -5,6 +5,7 @@
 #include <array>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "showme/core/pose.hpp"
@@ -52,6 +53,10 @@ enum class PlanStatus {
   kInvalidRequest,
   kPlanningFailed
 };
+
+// "success", "no IK solution", "start in collision", "goal in collision", "timeout",
+// "invalid request", "planning failed".
+[[nodiscard]] std::string_view to_string(PlanStatus status);
 
 struct PlanReply {
   PlanStatus status{PlanStatus::kPlanningFailed};

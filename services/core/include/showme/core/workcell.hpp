@@ -15,6 +15,17 @@
 
 namespace showme {
 
+// A box open at the top (a container): a floor and four walls of `wall` metres.
+struct OpenBox {
+  std::string name;
+  double wall{0.01};
+  friend bool operator==(const OpenBox&, const OpenBox&) = default;
+};
+
+// The boxes an open box at its pose is made of: its floor (which keeps its name, so it is what
+// things are put on) and its four walls ("<name>/wall_x+", ...).
+[[nodiscard]] std::vector<SceneObject> open_box_shapes(const SceneObject& object, double wall);
+
 struct Workcell {
   // T_table_base: the robot's base frame in the table frame (the frame of the pose stream).
   Pose robot_base;
@@ -22,6 +33,8 @@ struct Workcell {
   std::optional<SceneObject> table;
   // Boxes in the table frame: their initial poses and sizes.
   std::vector<SceneObject> objects;
+  // Objects (by name, among `objects`) that are open boxes rather than solid ones.
+  std::vector<OpenBox> open_boxes;
   // The arm's joint positions at the start (rad); empty: the ready pose.
   std::vector<double> initial_joints;
 
@@ -30,6 +43,12 @@ struct Workcell {
   // The table and the objects expressed in the robot's base frame.
   [[nodiscard]] std::vector<SceneObject> objects_in_base() const;
   [[nodiscard]] std::optional<SceneObject> table_in_base() const;
+
+  // The boxes a planner sees of `object` (at any pose): itself, or open_box_shapes.
+  [[nodiscard]] std::vector<SceneObject> collision_shapes(const SceneObject& object) const;
+  // T_object_shape of the shape that keeps `name`'s name: identity, or for an open box its floor.
+  // A pose given relative to the object is relative to that shape after `offset.inverse() * pose`.
+  [[nodiscard]] Pose named_shape_offset(const std::string& name) const;
 };
 
 // Throws InvalidInputError "<source>:<line>: <problem>" for YAML that does not parse, a missing or

@@ -1,0 +1,17 @@
+# showme_executive: ticks a task plan's Behavior Tree and runs each action node as plan-then-move
+# against a planner, a robot and an observer of the objects; their in-process implementations (the
+# planner library and the simulated Panda) for `showme run`. No DDS here: the executive service
+# provides the DDS clients.
+showme_add_library(showme_executive
+  SOURCES
+    src/placement_check.cpp
+    src/simulated_cell.cpp
+    src/task_executor.cpp
+  PUBLIC_DEPENDS
+    showme::showme_core
+    showme::showme_controller
+    showme::showme_planner
+  PRIVATE_DEPENDS
+    showme::showme_bt
+    fmt::fmt
+    spdlog::spdlog)

@@ -1,0 +1,26 @@
+// How well a replica reproduced its demonstration: for each object the plan places on another,
+// the achieved pose relative to that object against the demonstrated one.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "showme/core/element_poses.hpp"
+#include "showme/core/task_plan.hpp"
+
+namespace showme::executive {
+
+struct PlacementError {
+  std::string object;
+  std::string target;
+  double position_error_m{0.0};  // |achieved − demonstrated| of the object's position in the target's frame
+  double yaw_error_rad{0.0};     // about the target's z axis, in [0, π]
+  double angle_error_rad{0.0};   // the whole rotation between the two
+};
+
+// One entry per object, for its last placement in the plan (move_to(o, bg) with a relative pose),
+// measured on `final_poses`; an object or target not among them is reported as absent (errors
+// infinite). The plan's move_away release poses are absolute and left out.
+[[nodiscard]] std::vector<PlacementError> check_placements(const TaskPlan& plan, const std::vector<ElementPose>& final_poses);
+
+}  // namespace showme::executive

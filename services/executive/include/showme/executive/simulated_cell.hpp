@@ -1,0 +1,50 @@
+// The executive's clients in one process, for `showme run` and tests: the planner library called
+// directly and the simulated Panda stepped tick by tick, as fast as it computes (no wall clock).
+#pragma once
+
+#include <cstdint>
+
+#include "showme/controller/simulated_panda.hpp"
+#include "showme/core/workcell.hpp"
+#include "showme/executive/execution_clients.hpp"
+#include "showme/planner/robot_model.hpp"
+
+namespace showme::executive {
+
+class LocalPlanner final : public PlannerClient {
+ public:
+  explicit LocalPlanner(const planner::RobotModel& model) : model_(model) {}
+  [[nodiscard]] PlanReply plan(const PlanRequest& request, std::chrono::milliseconds deadline) override;
+
+ private:
+  const planner::RobotModel& model_;
+};
+
+// The simulated Panda in the workcell's world, started from its initial joints (or the ready
+// pose) with the fingers open; object poses reported in the table frame.
+class SimulatedCell final : public RobotClient, public WorldObserver {
+ public:
+  // Throws InvalidInputError for initial joints the arm cannot take.
+  SimulatedCell(const planner::RobotModel& model, const Workcell& cell);
+
+  [[nodiscard]] std::optional<JointState> joint_state(std::chrono::milliseconds timeout) override;
+  [[nodiscard]] CommandOutcome execute(const JointTrajectory& trajectory, std::chrono::milliseconds deadline) override;
+  [[nodiscard]] CommandOutcome move_gripper(GripperAction action, double width, double speed, double force,
+                                            std::chrono::milliseconds deadline) override;
+  [[nodiscard]] std::optional<std::vector<ElementPose>> fresh_object_poses(std::chrono::milliseconds timeout) override;
+
+  [[nodiscard]] const controller::SimulatedPanda& robot() const { return robot_; }
+  // Every tip position (base frame) at 100 Hz of simulated time, for the replica's path.
+  [[nodiscard]] const std::vector<Eigen::Vector3d>& tip_path() const { return tip_path_; }
+
+ private:
+  // Steps until the robot is idle or `deadline` of simulated time passed; false on the deadline.
+  bool step_until_idle(std::chrono::milliseconds deadline);
+
+  Workcell cell_;
+  controller::SimulatedPanda robot_;
+  std::uint64_t next_id_{1};
+  std::vector<Eigen::Vector3d> tip_path_;
+};
+
+}  // namespace showme::executive

@@ -1,0 +1,60 @@
+#include "showme/executive/placement_check.hpp"
+
+#include <cmath>
+#include <limits>
+#include <map>
+#include <numbers>
+
+namespace showme::executive {
+namespace {
+
+const Pose* find_pose(const std::vector<ElementPose>& poses, const std::string& name) {
+  for (const auto& element : poses) {
+    if (element.name == name) return &element.pose;
+  }
+  return nullptr;
+}
+
+// The rotation's angle about z, of its z-axis twist: atan2 of the rotated x axis in the plane.
+double yaw_of(const Eigen::Quaterniond& rotation) {
+  const Eigen::Vector3d x = rotation * Eigen::Vector3d::UnitX();
+  return std::atan2(x.y(), x.x());
+}
+
+}  // namespace
+
+std::vector<PlacementError> check_placements(const TaskPlan& plan, const std::vector<ElementPose>& final_poses) {
+  std::map<std::string, std::size_t> index;  // object -> its entry
+  std::vector<PlacementError> errors;
+  std::vector<Pose> demonstrated;
+  for (const auto& activity : plan.activities) {
+    for (const auto& primitive : activity.primitives) {
+      if (primitive.type != PrimitiveType::kMoveTo || primitive.object.empty() || !primitive.relative_pose) continue;
+      auto [at, inserted] = index.try_emplace(primitive.object, errors.size());
+      if (inserted) {
+        errors.push_back({primitive.object, primitive.target});
+        demonstrated.push_back(*primitive.relative_pose);
+      } else {
+        errors[at->second].target = primitive.target;
+        demonstrated[at->second] = *primitive.relative_pose;
+      }
+    }
+  }
+  constexpr double kAbsent = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < errors.size(); ++i) {
+    const Pose* object = find_pose(final_poses, errors[i].object);
+    const Pose* target = find_pose(final_poses, errors[i].target);
+    if (object == nullptr || target == nullptr) {
+      errors[i].position_error_m = errors[i].yaw_error_rad = errors[i].angle_error_rad = kAbsent;
+      continue;
+    }
+    const Pose achieved = target->inverse() * *object;
+    errors[i].position_error_m = (achieved.position - demonstrated[i].position).norm();
+    errors[i].angle_error_rad = achieved.orientation.angularDistance(demonstrated[i].orientation);
+    const double yaw = std::remainder(yaw_of(achieved.orientation) - yaw_of(demonstrated[i].orientation), 2.0 * std::numbers::pi);
+    errors[i].yaw_error_rad = std::abs(yaw);
+  }
+  return errors;
+}
+
+}  // namespace showme::executive

@@ -1,0 +1,69 @@
+#include "showme/executive/simulated_cell.hpp"
+
+#include <fmt/format.h>
+
+#include "showme/core/error.hpp"
+#include "showme/planner/planning_context.hpp"
+#include "showme/controller/workcell_simulation.hpp"
+
+namespace showme::executive {
+namespace {
+
+// Simulated ticks between two points of the recorded tip path: 100 Hz.
+constexpr std::uint64_t kPathTicks = 10;
+
+}  // namespace
+
+PlanReply LocalPlanner::plan(const PlanRequest& request, std::chrono::milliseconds /*deadline*/) {
+  // In one process the call returns when planning is done; the request's own time limit bounds it.
+  return planner::plan_request(model_, request);
+}
+
+SimulatedCell::SimulatedCell(const planner::RobotModel& model, const Workcell& cell)
+    : cell_(cell), robot_(model, controller::initial_positions_of(cell), controller::simulated_world_of(cell)) {
+  tip_path_.push_back(robot_.tip_pose().translation());
+}
+
+std::optional<JointState> SimulatedCell::joint_state(std::chrono::milliseconds /*timeout*/) { return robot_.joint_state(); }
+
+bool SimulatedCell::step_until_idle(std::chrono::milliseconds deadline) {
+  const std::uint64_t last = robot_.ticks() + static_cast<std::uint64_t>(deadline.count());
+  while ((robot_.executing() || robot_.gripper_moving()) && robot_.ticks() < last) {
+    robot_.step();
+    if (robot_.ticks() % kPathTicks == 0) tip_path_.push_back(robot_.tip_pose().translation());
+  }
+  return !robot_.executing() && !robot_.gripper_moving();
+}
+
+CommandOutcome SimulatedCell::execute(const JointTrajectory& trajectory, std::chrono::milliseconds deadline) {
+  const TrajectoryResult accepted = robot_.execute({robot_.joint_state().robot, next_id_++, trajectory});
+  if (accepted.outcome != TrajectoryOutcome::kAccepted) return {accepted.outcome, accepted.message};
+  if (!step_until_idle(deadline)) {
+    robot_.stop("no result within the deadline");
+    (void)robot_.take_results();
+    throw TimeoutError(fmt::format("the trajectory did not end within {} ms", deadline.count()));
+  }
+  const auto results = robot_.take_results();
+  if (results.empty()) return {TrajectoryOutcome::kAborted, "no result"};
+  return {results.back().outcome, results.back().message};
+}
+
+CommandOutcome SimulatedCell::move_gripper(GripperAction action, double width, double speed, double force,
+                                           std::chrono::milliseconds deadline) {
+  const controller::GripperResult accepted = robot_.move_gripper({robot_.joint_state().robot, next_id_++, action, width, speed, force});
+  if (accepted.outcome != TrajectoryOutcome::kAccepted) return {accepted.outcome, accepted.message};
+  if (!step_until_idle(deadline)) {
+    robot_.stop("no result within the deadline");
+    (void)robot_.take_gripper_results();
+    throw TimeoutError(fmt::format("the gripper did not stop within {} ms", deadline.count()));
+  }
+  const auto results = robot_.take_gripper_results();
+  if (results.empty()) return {TrajectoryOutcome::kAborted, "no result"};
+  return {results.back().outcome, results.back().message};
+}
+
+std::optional<std::vector<ElementPose>> SimulatedCell::fresh_object_poses(std::chrono::milliseconds /*timeout*/) {
+  return controller::object_poses_in_table(robot_.world(), cell_);
+}
+
+}  // namespace showme::executive

@@ -1,0 +1,276 @@
+#include "showme/executive/task_executor.hpp"
+
+#include <fmt/format.h>
+#include <spdlog/spdlog.h>
+
+#include <cmath>
+#include <set>
+#include <utility>
+
+#include "showme/bt/behavior_tree_xml.hpp"
+#include "showme/bt/node_registry.hpp"
+#include "showme/core/error.hpp"
+
+namespace showme::executive {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+// The built-in control node the trees of SPEC §5 are made of.
+constexpr std::string_view kSequence = "Sequence";
+// A finger width change smaller than this (m) is no motion worth commanding.
+constexpr double kWidthTolerance = 1e-4;
+
+std::chrono::milliseconds seconds(double value) {
+  return std::chrono::milliseconds(static_cast<std::int64_t>(std::ceil(value * 1000.0)));
+}
+
+// One node of the tree in pre-order (its index is its node_id), with its primitive if it acts.
+struct FlatNode {
+  const bt::TreeNode* node{nullptr};
+  std::vector<std::uint32_t> children;
+  std::optional<Primitive> primitive;
+};
+
+void flatten(const bt::TreeNode& node, std::vector<FlatNode>& nodes) {
+  const auto id = static_cast<std::uint32_t>(nodes.size());
+  nodes.push_back({&node, {}, std::nullopt});
+  if (node.kind == kSequence) {
+    for (const auto& child : node.children) {
+      nodes[id].children.push_back(static_cast<std::uint32_t>(nodes.size()));
+      flatten(child, nodes);
+    }
+    return;
+  }
+  const bt::NodeModel* model = bt::default_node_registry().find(node.kind);
+  if (model == nullptr) {
+    throw InvalidInputError(fmt::format("node '{}' ({}): the executive runs Sequences and showme's action nodes only",
+                                        node.name, node.kind));
+  }
+  nodes[id].primitive = model->read(node);
+}
+
+std::string display_name(const bt::TreeNode& node) { return node.name.empty() ? node.kind : node.name; }
+
+// Runs the action nodes against the clients; keeps what is held between them.
+class ActionRunner {
+ public:
+  ActionRunner(const planner::RobotModel& model, const Workcell& cell, PlannerClient& planner, RobotClient& robot,
+               WorldObserver& world, const ExecutiveOptions& options)
+      : model_(model), cell_(cell), planner_(planner), robot_(robot), world_(world), options_(options) {}
+
+  // "" on success, else why the action failed.
+  std::string run(const Primitive& primitive) {
+    try {
+      return run_or_throw(primitive);
+    } catch (const Error& error) {
+      return error.what();
+    }
+  }
+
+  std::optional<std::vector<ElementPose>> observe() { return world_.fresh_object_poses(options_.observation_timeout); }
+
+ private:
+  std::string run_or_throw(const Primitive& primitive) {
+    const JointState state = current_state();
+    const std::vector<ElementPose> poses = observed_poses();
+    const Pose base_from_table = cell_.robot_base.inverse();
+
+    PlanRequest request;
+    request.goal_kind = GoalKind::kPrimitive;
+    request.goal_primitive = primitive;
+    if (primitive.type == PrimitiveType::kMoveAway && primitive.relative_pose) {
+      // The demonstrated release pose is where the object was put down on the table.
+      request.goal_primitive.relative_pose = base_from_table * *primitive.relative_pose;
+    }
+    request.start_positions = state.positions;
+    request.start_gripper_width = state.gripper_width;
+    if (const auto table = cell_.table_in_base()) request.scene.push_back(*table);
+    std::set<std::string> seen;
+    for (const ElementPose& element : poses) {
+      const SceneObject* geometry = cell_.find_object(element.name);
+      if (geometry == nullptr || (held_ && held_->name == element.name)) continue;
+      if (!element.pose.is_finite()) throw InvalidInputError(fmt::format("the observed pose of '{}' is not finite", element.name));
+      SceneObject object = *geometry;
+      object.pose = base_from_table * element.pose;
+      for (SceneObject& shape : cell_.collision_shapes(object)) request.scene.push_back(std::move(shape));
+      seen.insert(element.name);
+    }
+    if (!primitive.target.empty() && !primitive.object.empty()) {
+      // Poses relative to the target are relative to the shape that carries its name.
+      const Pose shape_from_target = cell_.named_shape_offset(primitive.target).inverse();
+      if (request.goal_primitive.relative_pose && primitive.type != PrimitiveType::kMoveAway) {
+        request.goal_primitive.relative_pose = shape_from_target * *request.goal_primitive.relative_pose;
+      }
+      for (Pose& pose : request.goal_primitive.pattern) pose = shape_from_target * pose;
+    }
+    for (const std::string* name : {&primitive.object, &primitive.target}) {
+      if (name->empty() || seen.count(*name) > 0 || (held_ && held_->name == *name)) continue;
+      throw InvalidInputError(fmt::format("'{}' is not seen", *name));
+    }
+    request.attached_object = held_;
+    request.planner = options_.planner;
+    request.time_limit_s = options_.planning_time_limit_s;
+
+    PlanReply reply;
+    try {
+      reply = planner_.plan(request, seconds(options_.planning_time_limit_s) + options_.planner_margin);
+    } catch (const Error& error) {
+      return fmt::format("planner not available: {}", error.what());
+    }
+    if (reply.status != PlanStatus::kSuccess) {
+      return fmt::format("planning failed ({}): {}", to_string(reply.status), reply.message);
+    }
+
+    const bool grasp = primitive.type == PrimitiveType::kGrasp;
+    if (grasp || std::abs(reply.gripper_width - state.gripper_width) > kWidthTolerance) {
+      const double travel_s = std::abs(reply.gripper_width - state.gripper_width) / options_.gripper_speed;
+      const CommandOutcome fingers =
+          call_robot([&] {
+            return robot_.move_gripper(grasp ? GripperAction::kGrasp : GripperAction::kMove, reply.gripper_width,
+                                       options_.gripper_speed, options_.grasp_force, seconds(travel_s) + options_.robot_margin);
+          });
+      if (fingers.outcome != TrajectoryOutcome::kSucceeded) {
+        return fmt::format("gripper {}: {}", fingers.outcome == TrajectoryOutcome::kRejected ? "refused" : "failed",
+                           fingers.message);
+      }
+      if (grasp) hold(primitive.object);
+      if (primitive.type == PrimitiveType::kRelease) held_.reset();
+    }
+
+    const double duration_s = reply.trajectory.points.empty() ? 0.0 : reply.trajectory.points.back().time_from_start;
+    const CommandOutcome motion =
+        call_robot([&] { return robot_.execute(reply.trajectory, seconds(duration_s) + options_.robot_margin); });
+    if (motion.outcome == TrajectoryOutcome::kRejected) return fmt::format("controller refused the trajectory: {}", motion.message);
+    if (motion.outcome != TrajectoryOutcome::kSucceeded) return fmt::format("trajectory aborted: {}", motion.message);
+    return "";
+  }
+
+  template <class Call>
+  CommandOutcome call_robot(Call call) {
+    try {
+      return call();
+    } catch (const TimeoutError& error) {
+      throw Error(fmt::format("controller not available: {}", error.what()));
+    }
+  }
+
+  JointState current_state() {
+    auto state = robot_.joint_state(options_.observation_timeout);
+    if (!state) {
+      throw Error(fmt::format("controller not available: no joint state of '{}' within {} ms", options_.robot,
+                              options_.observation_timeout.count()));
+    }
+    if (state->positions.size() != model_.dof()) {
+      throw InvalidInputError(fmt::format("the joint state of '{}' has {} positions, the arm {} joints", options_.robot,
+                                          state->positions.size(), model_.dof()));
+    }
+    return *state;
+  }
+
+  std::vector<ElementPose> observed_poses() {
+    auto poses = observe();
+    if (!poses) {
+      throw Error(fmt::format("no object poses observed within {} ms", options_.observation_timeout.count()));
+    }
+    return *poses;
+  }
+
+  // The fingers closed on `name`: it is held where the hand now has it.
+  void hold(const std::string& name) {
+    const SceneObject* geometry = cell_.find_object(name);
+    const JointState state = current_state();
+    for (const ElementPose& element : observed_poses()) {
+      if (element.name != name) continue;
+      const Eigen::VectorXd q = Eigen::Map<const Eigen::VectorXd>(state.positions.data(), static_cast<Eigen::Index>(state.positions.size()));
+      SceneObject held = *geometry;
+      held.pose = Pose::from_isometry(model_.tip_pose(q).inverse() * (cell_.robot_base.inverse() * element.pose).to_isometry());
+      held_ = std::move(held);
+      return;
+    }
+    throw Error(fmt::format("'{}' is no longer seen after the grasp", name));
+  }
+
+  const planner::RobotModel& model_;
+  const Workcell& cell_;
+  PlannerClient& planner_;
+  RobotClient& robot_;
+  WorldObserver& world_;
+  const ExecutiveOptions& options_;
+  std::optional<SceneObject> held_;  // in the tip frame
+};
+
+}  // namespace
+
+std::string_view to_string(NodeState state) {
+  switch (state) {
+    case NodeState::kIdle: return "idle";
+    case NodeState::kRunning: return "running";
+    case NodeState::kSuccess: return "success";
+    case NodeState::kFailure: return "failure";
+  }
+  return "unknown";
+}
+
+TaskExecutor::TaskExecutor(planner::RobotModel model, Workcell cell, PlannerClient& planner, RobotClient& robot,
+                           WorldObserver& world, ExecutiveOptions options)
+    : model_(std::move(model)), cell_(std::move(cell)), planner_(planner), robot_(robot), world_(world), options_(std::move(options)) {}
+
+ExecutionReport TaskExecutor::run(const TaskPlan& plan, const StatusCallback& on_status) {
+  const bt::BehaviorTree tree = bt::load_behavior_tree(plan.behavior_tree_xml, fmt::format("task plan '{}'", plan.demonstration));
+  std::vector<FlatNode> nodes;
+  flatten(tree.root, nodes);
+  for (const FlatNode& flat : nodes) {
+    if (!flat.primitive) continue;
+    for (const std::string* name : {&flat.primitive->object, &flat.primitive->target}) {
+      if (!name->empty() && cell_.find_object(*name) == nullptr) {
+        throw InvalidInputError(fmt::format("node '{}': the workcell does not describe object '{}'", display_name(*flat.node), *name));
+      }
+    }
+  }
+
+  const auto start = Clock::now();
+  ExecutionReport report;
+  for (std::uint32_t id = 0; id < nodes.size(); ++id) {
+    report.nodes.push_back({plan.demonstration, id, display_name(*nodes[id].node), nodes[id].node->kind, NodeState::kIdle, "", 0.0});
+  }
+  const auto set_state = [&](std::uint32_t id, NodeState state, std::string reason) {
+    NodeStatus& status = report.nodes[id];
+    status.state = state;
+    status.reason = std::move(reason);
+    status.time_s = std::chrono::duration<double>(Clock::now() - start).count();
+    spdlog::info("{} {}{}{}", status.node_name, to_string(state), status.reason.empty() ? "" : ": ", status.reason);
+    if (on_status) on_status(status);
+  };
+
+  ActionRunner actions(model_, cell_, planner_, robot_, world_, options_);
+  // A Sequence ticks its children in order and fails with the first that fails.
+  const std::function<bool(std::uint32_t)> tick = [&](std::uint32_t id) -> bool {
+    set_state(id, NodeState::kRunning, "");
+    const FlatNode& flat = nodes[id];
+    if (flat.primitive) {
+      const std::string failure = actions.run(*flat.primitive);
+      if (!failure.empty()) {
+        report.failure = fmt::format("{}: {}", display_name(*flat.node), failure);
+        set_state(id, NodeState::kFailure, failure);
+        return false;
+      }
+      set_state(id, NodeState::kSuccess, "");
+      return true;
+    }
+    for (std::uint32_t child : flat.children) {
+      if (!tick(child)) {
+        set_state(id, NodeState::kFailure, fmt::format("child '{}' failed", display_name(*nodes[child].node)));
+        return false;
+      }
+    }
+    set_state(id, NodeState::kSuccess, "");
+    return true;
+  };
+  report.succeeded = tick(0);
+  if (auto poses = actions.observe()) report.final_object_poses = std::move(*poses);
+  report.duration_s = std::chrono::duration<double>(Clock::now() - start).count();
+  return report;
+}
+
+}  // namespace showme::executive
