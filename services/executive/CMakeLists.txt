@@ -4,6 +4,7 @@
 # provides the DDS clients.
 showme_add_library(showme_executive
   SOURCES
+    src/execution_report_json.cpp
     src/placement_check.cpp
     src/simulated_cell.cpp
     src/task_executor.cpp
@@ -11,7 +12,9 @@ showme_add_library(showme_executive
     showme::showme_core
     showme::showme_controller
     showme::showme_planner
+    nlohmann_json::nlohmann_json
   PRIVATE_DEPENDS
     showme::showme_bt
     fmt::fmt
     spdlog::spdlog)
+add_subdirectory(service)

@@ -1,0 +1,110 @@
+#include "dds_clients.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+
+#include "showme/core/error.hpp"
+#include "showme/dds/topic_names.hpp"
+
+namespace showme::executive {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+// How long a command waits for the controller's reader and writer to be matched: a controller
+// that has not been discovered in this time is taken as absent.
+constexpr std::chrono::milliseconds kMatchTimeout{5000};
+
+// Samples that arrived before now are of the past: the caller asks for what comes after.
+template <class T, class Keep>
+std::optional<T> next_sample(dds::Reader<T>& reader, Keep keep, std::chrono::milliseconds timeout) {
+  (void)reader.take();
+  const auto deadline = Clock::now() + timeout;
+  while (true) {
+    std::optional<T> latest;
+    for (auto& sample : reader.take()) {
+      if (keep(sample)) latest = std::move(sample);
+    }
+    if (latest) return latest;
+    const auto now = Clock::now();
+    if (now >= deadline) return std::nullopt;
+    (void)reader.wait_for_data(deadline - now);
+  }
+}
+
+std::uint64_t first_command_id() {
+  return static_cast<std::uint64_t>(
+      std::chrono::duration_cast<std::chrono::microseconds>(std::chrono::system_clock::now().time_since_epoch()).count());
+}
+
+}  // namespace
+
+DdsPlannerClient::DdsPlannerClient(const dds::Participant& participant, std::string service_name)
+    : requester_(participant, std::move(service_name)) {}
+
+PlanReply DdsPlannerClient::plan(const PlanRequest& request, std::chrono::milliseconds deadline) {
+  return requester_.call(request, deadline);
+}
+
+DdsRobotClient::DdsRobotClient(const dds::Participant& participant, std::string robot)
+    : robot_(std::move(robot)),
+      trajectory_commands_(participant, dds::topics::kTrajectoryCommands, dds::QosProfile::kCommand),
+      gripper_commands_(participant, dds::topics::kGripperCommands, dds::QosProfile::kCommand),
+      results_(participant, dds::topics::kTrajectoryResults, dds::QosProfile::kCommand),
+      joint_states_(participant, dds::topics::kJointStates, dds::QosProfile::kLive),
+      next_id_(first_command_id()) {}
+
+std::optional<JointState> DdsRobotClient::joint_state(std::chrono::milliseconds timeout) {
+  return next_sample(joint_states_, [this](const JointState& state) { return state.robot == robot_; }, timeout);
+}
+
+template <class Command>
+CommandOutcome DdsRobotClient::send(dds::Writer<Command>& writer, const Command& command, const char* what,
+                                    std::chrono::milliseconds deadline) {
+  const auto match = std::min(deadline, kMatchTimeout);
+  if (!writer.wait_for_readers(1, match) || !results_.wait_for_writers(1, match)) {
+    throw TimeoutError(fmt::format("no controller matched on {} and {} within {} ms", writer.topic_name(),
+                                   dds::topics::kTrajectoryResults, match.count()));
+  }
+  (void)results_.take();  // results of earlier commands
+  writer.write(command);
+  const auto end = Clock::now() + deadline;
+  bool accepted = false;
+  while (true) {
+    for (const TrajectoryResult& result : results_.take()) {
+      if (result.robot != robot_ || result.id != command.id) continue;
+      if (result.outcome == TrajectoryOutcome::kAccepted) {
+        accepted = true;
+        continue;
+      }
+      return {result.outcome, result.message};
+    }
+    const auto now = Clock::now();
+    if (now >= end) break;
+    (void)results_.wait_for_data(end - now);
+  }
+  throw TimeoutError(accepted ? fmt::format("the {} {} was accepted but did not end within {} ms", what, command.id, deadline.count())
+                              : fmt::format("no answer to {} {} from '{}' within {} ms", what, command.id, robot_, deadline.count()));
+}
+
+CommandOutcome DdsRobotClient::execute(const JointTrajectory& trajectory, std::chrono::milliseconds deadline) {
+  return send(trajectory_commands_, TrajectoryCommand{robot_, next_id_++, trajectory}, "trajectory", deadline);
+}
+
+CommandOutcome DdsRobotClient::move_gripper(GripperAction action, double width, double speed, double force,
+                                            std::chrono::milliseconds deadline) {
+  return send(gripper_commands_, GripperCommand{robot_, next_id_++, action, width, speed, force}, "gripper command", deadline);
+}
+
+DdsWorldObserver::DdsWorldObserver(const dds::Participant& participant, std::string world)
+    : world_(std::move(world)), poses_(participant, dds::topics::kElementPoses, dds::QosProfile::kLive) {}
+
+std::optional<std::vector<ElementPose>> DdsWorldObserver::fresh_object_poses(std::chrono::milliseconds timeout) {
+  auto poses = next_sample(poses_, [this](const FramePoses& frame) { return frame.demonstration == world_ && !frame.end_of_stream; },
+                           timeout);
+  if (!poses) return std::nullopt;
+  return std::move(poses->elements);
+}
+
+}  // namespace showme::executive

@@ -1,0 +1,63 @@
+// The executive's clients over DDS: the planner service by request/reply, the controller by its
+// command and result topics and joint states, the objects by element poses (from perception or
+// the simulated world alike).
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+#include "showme/dds/participant.hpp"
+#include "showme/dds/planning_service.hpp"
+#include "showme/dds/reader.hpp"
+#include "showme/dds/requester.hpp"
+#include "showme/dds/writer.hpp"
+#include "showme/executive/execution_clients.hpp"
+
+namespace showme::executive {
+
+class DdsPlannerClient final : public PlannerClient {
+ public:
+  DdsPlannerClient(const dds::Participant& participant, std::string service_name);
+  [[nodiscard]] PlanReply plan(const PlanRequest& request, std::chrono::milliseconds deadline) override;
+
+ private:
+  dds::Requester<dds::PlanningService> requester_;
+};
+
+class DdsRobotClient final : public RobotClient {
+ public:
+  DdsRobotClient(const dds::Participant& participant, std::string robot);
+
+  [[nodiscard]] std::optional<JointState> joint_state(std::chrono::milliseconds timeout) override;
+  [[nodiscard]] CommandOutcome execute(const JointTrajectory& trajectory, std::chrono::milliseconds deadline) override;
+  [[nodiscard]] CommandOutcome move_gripper(GripperAction action, double width, double speed, double force,
+                                            std::chrono::milliseconds deadline) override;
+
+ private:
+  // Writes the command once the controller reads the topic, then waits for its final result.
+  template <class Command>
+  CommandOutcome send(dds::Writer<Command>& writer, const Command& command, const char* what,
+                      std::chrono::milliseconds deadline);
+
+  std::string robot_;
+  dds::Writer<TrajectoryCommand> trajectory_commands_;
+  dds::Writer<GripperCommand> gripper_commands_;
+  dds::Reader<TrajectoryResult> results_;
+  dds::Reader<JointState> joint_states_;
+  // Commands are numbered from one counter (the controller answers both on one topic), started
+  // from the clock so that a restarted executive does not reuse its predecessor's ids.
+  std::uint64_t next_id_;
+};
+
+class DdsWorldObserver final : public WorldObserver {
+ public:
+  // `world` is the demonstration key of the stream that shows the robot's objects.
+  DdsWorldObserver(const dds::Participant& participant, std::string world);
+  [[nodiscard]] std::optional<std::vector<ElementPose>> fresh_object_poses(std::chrono::milliseconds timeout) override;
+
+ private:
+  std::string world_;
+  dds::Reader<FramePoses> poses_;
+};
+
+}  // namespace showme::executive
