@@ -1,13 +1,16 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<!-- Several hosts, unicast only: every host lists every host (itself included) as a peer, and no
-     multicast is sent. Copy this file to each host, set the peers to your hosts' addresses and
-     the interface to the one that reaches them, and point CYCLONEDDS_URI at it (docs/deployment.md).
-     The addresses below are placeholders of the TEST-NET-1 documentation range. -->
+<!-- Several hosts, unicast only, one file for every host. Cyclone expands ${VAR} in each value
+     when it reads the file; each host sets, before starting a showme process:
+       SHOWME_DDS_INTERFACE  the IPv4 address of this host's interface that reaches the others
+       SHOWME_DDS_PEERS      every host's address, this one's included, separated by commas
+                             (e.g. 10.0.0.1,10.0.0.2,10.0.0.3)
+     Either one unset makes the participant fail with the message below. No multicast is sent;
+     room for 32 participants per host (MaxAutoParticipantIndex). See docs/deployment.md. -->
 <CycloneDDS xmlns="https://cdds.io/config">
   <Domain id="any">
     <General>
       <Interfaces>
-        <NetworkInterface autodetermine="true"/>
+        <NetworkInterface address="${SHOWME_DDS_INTERFACE:?unset (this host's IPv4 address, docs/deployment.md); }"/>
       </Interfaces>
       <AllowMulticast>false</AllowMulticast>
     </General>
@@ -15,9 +18,7 @@
       <ParticipantIndex>auto</ParticipantIndex>
       <MaxAutoParticipantIndex>31</MaxAutoParticipantIndex>
       <Peers>
-        <Peer address="192.0.2.10"/>
-        <Peer address="192.0.2.11"/>
-        <Peer address="192.0.2.12"/>
+        <Peer address="${SHOWME_DDS_PEERS:?unset (every host's address, commas between, docs/deployment.md); }"/>
       </Peers>
     </Discovery>
   </Domain>
