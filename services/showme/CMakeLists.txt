@@ -9,7 +9,8 @@ showme_add_executable(showme
     generate_command.cpp
     eval_command.cpp
     perceive_command.cpp
+    run_command.cpp
     board_options.cpp
     calibrate_command.cpp
     markers_command.cpp
-  DEPENDS showme::showme_analysis showme::showme_dataset showme::showme_dds showme::showme_evaluation showme::showme_video_synthesis showme::showme_perception showme::showme_planner CLI11::CLI11)
+  DEPENDS showme::showme_analysis showme::showme_dataset showme::showme_dds showme::showme_evaluation showme::showme_executive showme::showme_video_synthesis showme::showme_perception showme::showme_planner CLI11::CLI11)

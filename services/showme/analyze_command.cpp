@@ -20,16 +20,12 @@ struct AnalyzeOptions {
   std::string poses;
   std::string scene;
   std::string out;
-  std::string config;
-  bool strict{false};
-  std::string mode;
+  AnalysisOptions analysis;
 };
 
 int run_analyze(const AnalyzeOptions& options) {
   const auto start = std::chrono::steady_clock::now();
-  auto parameters = options.config.empty() ? analysis::AnalysisParameters{} : analysis::read_analysis_parameters(options.config);
-  parameters.strict_elements = parameters.strict_elements || options.strict;
-  if (!options.mode.empty()) parameters.mode = analysis::mode_from_name(options.mode);
+  const auto parameters = analysis_parameters_of(options.analysis);
   const auto scene = read_scene_description(options.scene);
   const auto poses = read_pose_stream(std::filesystem::path(options.poses));
   spdlog::debug("{}: {} rows, {} frames; {} hands, {} objects", options.poses, poses.samples.size(), poses.frame_count(),
@@ -59,6 +55,20 @@ int run_analyze(const AnalyzeOptions& options) {
 
 }  // namespace
 
+analysis::AnalysisParameters analysis_parameters_of(const AnalysisOptions& options) {
+  auto parameters = options.config.empty() ? analysis::AnalysisParameters{} : analysis::read_analysis_parameters(options.config);
+  parameters.strict_elements = parameters.strict_elements || options.strict;
+  if (!options.mode.empty()) parameters.mode = analysis::mode_from_name(options.mode);
+  return parameters;
+}
+
+void add_analysis_options(CLI::App& command, AnalysisOptions& options) {
+  command.add_option("--config", options.config, "YAML file overriding analysis parameters")->check(CLI::ExistingFile);
+  command.add_option("--mode", options.mode, "Interaction detection: paper (SPEC §3-§4 as the paper) or robust")
+      ->check(CLI::IsMember({"paper", "robust"}));
+  command.add_flag("--strict", options.strict, "Treat pose-stream elements missing from the scene as an error");
+}
+
 void add_analyze_command(CLI::App& app, Action& action) {
   auto options = std::make_shared<AnalyzeOptions>();
   CLI::App* command = app.add_subcommand("analyze", "Segment a demonstration and write its Behavior Tree (SPEC §2)");
@@ -67,10 +77,7 @@ void add_analyze_command(CLI::App& app, Action& action) {
       ->check(CLI::ExistingFile);
   command->add_option("--scene", options->scene, "Scene YAML (hands, objects)")->required()->check(CLI::ExistingFile);
   command->add_option("--out", options->out, "Output directory")->required();
-  command->add_option("--config", options->config, "YAML file overriding analysis parameters")->check(CLI::ExistingFile);
-  command->add_option("--mode", options->mode, "Interaction detection: paper (SPEC §3-§4 as the paper) or robust")
-      ->check(CLI::IsMember({"paper", "robust"}));
-  command->add_flag("--strict", options->strict, "Treat pose-stream elements missing from the scene as an error");
+  add_analysis_options(*command, options->analysis);
   command->callback([&action, options] { action = [options] { return run_analyze(*options); }; });
 }
 

@@ -4,6 +4,9 @@
 #include <CLI/CLI.hpp>
 
 #include <functional>
+#include <string>
+
+#include "showme/analysis/analysis_parameters.hpp"
 
 namespace showme::cli {
 
@@ -12,6 +15,17 @@ using Action = std::function<int()>;
 
 void add_dds_check_command(CLI::App& app, Action& action);
 void add_analyze_command(CLI::App& app, Action& action);
+void add_run_command(CLI::App& app, Action& action);
+
+// The analysis options `analyze` and `run` share: --config, --mode, --strict.
+struct AnalysisOptions {
+  std::string config;
+  std::string mode;
+  bool strict{false};
+};
+void add_analysis_options(CLI::App& command, AnalysisOptions& options);
+// Throws InvalidInputError for a config file that does not parse.
+[[nodiscard]] analysis::AnalysisParameters analysis_parameters_of(const AnalysisOptions& options);
 void add_bench_command(CLI::App& app, Action& action);
 // `bench perception`, a subcommand of `bench` (bench_perception_command.cpp).
 void add_bench_perception_command(CLI::App& bench, Action& action);

@@ -15,6 +15,7 @@ int main(int argc, char** argv) {
   showme::add_program_options(app, "showme", verbose);
 
   showme::cli::Action action;
+  showme::cli::add_run_command(app, action);
   showme::cli::add_analyze_command(app, action);
   showme::cli::add_bench_command(app, action);
   showme::cli::add_generate_command(app, action);

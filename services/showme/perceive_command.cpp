@@ -23,6 +23,7 @@
 #include <vector>
 
 #include "commands.hpp"
+#include "video_perception.hpp"
 #include "showme/core/error.hpp"
 #include "showme/core/pose_stream.hpp"
 #include "showme/core/shutdown_signal.hpp"
@@ -38,13 +39,9 @@ namespace {
 namespace fs = std::filesystem;
 
 struct PerceiveOptions {
-  std::string video;
-  std::string camera;
-  std::string calibration;
-  std::string markers;
+  VideoInputs inputs;
   std::string out;
   std::string debug_video;
-  bool filter{false};
 };
 
 constexpr double kAxisLength = 0.04;  // metres, axes drawn on each element in the debug video
@@ -139,7 +136,9 @@ class DebugVideo {
   bool finished_{false};
 };
 
-void write_poses(const PoseStream& stream, const fs::path& path) {
+}  // namespace
+
+void write_pose_stream_file(const PoseStream& stream, const fs::path& path) {
   const fs::path partial = partial_path_for(path);
   {
     std::ofstream out(partial);
@@ -155,10 +154,9 @@ void write_poses(const PoseStream& stream, const fs::path& path) {
   rename_into_place(partial, path);
 }
 
-std::string summary(const perception::PerceptionReport& report, const perception::VideoSource& source, const PoseStream& stream,
-                    const fs::path& out, bool interrupted) {
-  std::string text = fmt::format("perceived {} frames of {} ({:.1f} s at {:.3g} frames/s) in {}", report.frames, source.name(),
-                                 static_cast<double>(report.frames) / source.fps(), source.fps(), report.table_frame);
+std::string PerceivedStream::summary(const std::filesystem::path& out) const {
+  std::string text = fmt::format("perceived {} frames of {} ({:.1f} s at {:.3g} frames/s) in {}", report.frames, source_name,
+                                 static_cast<double>(report.frames) / fps, fps, report.table_frame);
   std::vector<std::string> rates;
   for (const auto& [element, frames] : report.frames_per_element) {
     rates.push_back(fmt::format("{} {:.1f} %", element, report.frames > 0 ? 100.0 * static_cast<double>(frames) / static_cast<double>(report.frames) : 0.0));
@@ -175,55 +173,67 @@ std::string summary(const perception::PerceptionReport& report, const perception
   if (report.duplicate_detections > 0) text += fmt::format("; {} detections of an id seen twice in a frame dropped", report.duplicate_detections);
   if (report.unfitted_detections > 0) text += fmt::format("; {} partly covered markers dropped", report.unfitted_detections);
   text += fmt::format("; {} rows written to {}", stream.samples.size(), out.string());
-  if (source.truncated()) text += " (the video ended early: truncated or damaged)";
+  if (truncated) text += " (the video ended early: truncated or damaged)";
   if (interrupted) text += " (interrupted)";
   return text + ".";
 }
 
-int run_perceive(const PerceiveOptions& options) {
+PerceivedStream perceive_video(const VideoInputs& inputs, const std::string& debug_video) {
   // FFmpeg's own log lines ("moov atom not found") would come before showme's one clear line;
   // OPENCV_FFMPEG_LOGLEVEL set by the user still wins.
   ::setenv("OPENCV_FFMPEG_LOGLEVEL", "0", 0);
   // ... and so would OpenCV's warnings ("can't open camera by index").
   cv::utils::logging::setLogLevel(cv::utils::logging::LOG_LEVEL_ERROR);
-  const fs::path out(options.out);
-  require_directory_of(out, "pose stream");
-  const auto calibration = perception::read_camera_calibration(options.calibration);
-  auto map = perception::read_marker_map(options.markers);
-  auto source = options.video.empty() ? perception::VideoSource::open_camera(options.camera)
-                                      : perception::VideoSource::open_file(options.video);
+  const auto calibration = perception::read_camera_calibration(inputs.calibration);
+  auto map = perception::read_marker_map(inputs.markers);
+  auto source = inputs.video.empty() ? perception::VideoSource::open_camera(inputs.camera)
+                                     : perception::VideoSource::open_file(inputs.video);
   if (source.frame_size() != calibration.image_size) {
     throw InvalidInputError(fmt::format("{}: frames are {}x{} pixels, the calibration {} is for {}x{}", source.name(),
-                                        source.frame_size().width, source.frame_size().height, options.calibration,
+                                        source.frame_size().width, source.frame_size().height, inputs.calibration,
                                         calibration.image_size.width, calibration.image_size.height));
   }
   perception::PerceptionOptions perception_options;
-  perception_options.filter.enabled = options.filter;
+  perception_options.filter.enabled = inputs.filter;
   perception::PerceptionPipeline pipeline(calibration, std::move(map), perception_options);
   std::optional<DebugVideo> debug;
-  if (!options.debug_video.empty()) debug.emplace(options.debug_video, source.fps(), source.frame_size());
+  if (!debug_video.empty()) debug.emplace(debug_video, source.fps(), source.frame_size());
 
   const ShutdownSignal shutdown;
-  PoseStream stream;
+  PerceivedStream perceived;
   while (!shutdown.requested()) {
     auto frame = source.next();
     if (!frame) break;
     const FramePoses poses = pipeline.perceive(*frame);
     for (const auto& element : poses.elements) {
-      stream.samples.push_back({frame->index, frame->time_s, element.name, element.pose, 0});
+      perceived.stream.samples.push_back({frame->index, frame->time_s, element.name, element.pose, 0});
     }
     if (debug) debug->write(*frame, poses, pipeline);
   }
-  const bool interrupted = shutdown.requested();
-  if (interrupted) spdlog::warn("{}: interrupted (signal {}); writing what was perceived so far", source.name(), shutdown.signal_number());
-  const auto report = pipeline.report();
-  if (stream.samples.empty()) {
-    throw Error(fmt::format("{}: no element of the marker map {} was found in {} frames; nothing written", source.name(),
-                            options.markers, report.frames));
+  perceived.interrupted = shutdown.requested();
+  if (perceived.interrupted) {
+    spdlog::warn("{}: interrupted (signal {}); keeping what was perceived so far", source.name(), shutdown.signal_number());
   }
-  write_poses(stream, out);
+  perceived.report = pipeline.report();
+  perceived.source_name = source.name();
+  perceived.fps = source.fps();
+  perceived.truncated = source.truncated();
+  if (perceived.stream.samples.empty()) {
+    throw Error(fmt::format("{}: no element of the marker map {} was found in {} frames; nothing written", source.name(),
+                            inputs.markers, perceived.report.frames));
+  }
   if (debug) debug->finish();
-  fmt::print("{}\n", summary(report, source, stream, out, interrupted));
+  return perceived;
+}
+
+namespace {
+
+int run_perceive(const PerceiveOptions& options) {
+  const fs::path out(options.out);
+  require_directory_of(out, "pose stream");
+  const PerceivedStream perceived = perceive_video(options.inputs, options.debug_video);
+  write_pose_stream_file(perceived.stream, out);
+  fmt::print("{}\n", perceived.summary(out));
   return EXIT_SUCCESS;
 }
 
@@ -232,18 +242,18 @@ int run_perceive(const PerceiveOptions& options) {
 void add_perceive_command(CLI::App& app, Action& action) {
   auto options = std::make_shared<PerceiveOptions>();
   CLI::App* command = app.add_subcommand("perceive", "Turn an ArUco video or a camera into a pose stream (SPEC §2)");
-  auto* video = command->add_option("--video", options->video, "Video file (mp4, avi, anything FFmpeg reads)");
-  auto* camera = command->add_option("--camera", options->camera, "V4L2 camera, e.g. /dev/video0");
+  auto* video = command->add_option("--video", options->inputs.video, "Video file (mp4, avi, anything FFmpeg reads)");
+  auto* camera = command->add_option("--camera", options->inputs.camera, "V4L2 camera, e.g. /dev/video0");
   video->excludes(camera);
   camera->excludes(video);
-  command->add_option("--calib", options->calibration, "Camera calibration YAML (showme calibrate, or <stem>_calibration.yaml)")
+  command->add_option("--calib", options->inputs.calibration, "Camera calibration YAML (showme calibrate, or <stem>_calibration.yaml)")
       ->required();
-  command->add_option("--markers", options->markers, "Marker map YAML (<stem>_markers.yaml)")->required();
+  command->add_option("--markers", options->inputs.markers, "Marker map YAML (<stem>_markers.yaml)")->required();
   command->add_option("--out", options->out, "Pose stream CSV to write")->required();
-  command->add_flag("--filter", options->filter, "Smooth each element's jitter with a one-euro filter (off by default)");
+  command->add_flag("--filter", options->inputs.filter, "Smooth each element's jitter with a one-euro filter (off by default)");
   command->add_option("--debug-video", options->debug_video, "Also write the video with markers and element axes drawn (.mp4, .avi)");
   command->callback([&action, options] {
-    if (options->video.empty() == options->camera.empty()) {
+    if (options->inputs.video.empty() == options->inputs.camera.empty()) {
       throw CLI::ValidationError("perceive", "give either --video FILE or --camera DEVICE");
     }
     action = [options] { return run_perceive(*options); };

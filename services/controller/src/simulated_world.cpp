@@ -152,11 +152,13 @@ void SimulatedWorld::release() {
                                    [&](const OpenBox& box) { return box.name == other.name; });
     for (const auto& shape : open == options_.open_boxes.end() ? std::vector<SceneObject>{other} : open_box_shapes(other, open->wall)) {
       const auto top = top_on_vertical(shape, object.pose.position.x(), object.pose.position.y());
-      // Only what is below the object can catch it; something it overlaps sideways does not.
-      if (top && *top <= bottom + options_.support_gap) support = std::max(support, *top);
+      // Only what is below the object's centre can catch it; something it stands beside (a wall,
+      // a taller neighbour) does not.
+      if (top && *top <= object.pose.position.z()) support = std::max(support, *top);
     }
   }
-  if (bottom - support > options_.support_gap) object.pose.position.z() -= bottom - support;
+  // Let go a little inside its support (a placement a few millimetres low), it rests on top of it.
+  if (std::abs(bottom - support) > options_.support_gap) object.pose.position.z() -= bottom - support;
 }
 
 }  // namespace showme::controller

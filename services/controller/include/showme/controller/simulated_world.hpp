@@ -29,7 +29,7 @@ struct WorldOptions {
   // the planner's grasp(o) requires (the tip is held 2 cm below a tall box's top, so the distance
   // to its centre would not do).
   double grasp_reach{0.01};
-  // m: a released object whose bottom is at most this above what is below it stays where it is.
+  // m: a released object whose bottom is within this of what is below it stays where it is.
   double support_gap{0.002};
   // Objects that are open boxes: what is let go inside one rests on its floor.
   std::vector<OpenBox> open_boxes;
@@ -69,10 +69,11 @@ class SimulatedWorld {
   void grip(const std::string& name, const Eigen::Isometry3d& tip);
   // The held object follows the hand.
   void follow(const Eigen::Isometry3d& tip);
-  // The fingers have opened: the held object (if any) is let go where it is. It stays there when
-  // something supports it (its bottom within support_gap above the table or the top of an object
-  // under its centre, or lower); else it drops straight down, orientation unchanged, onto the
-  // highest such top under its centre.
+  // The fingers have opened: the held object (if any) is let go where it is, orientation
+  // unchanged, and comes to rest on the highest support under its centre: the table, or the top
+  // of an object (an open box's floor) below the object's centre. Within support_gap of it, it
+  // stays; above, it drops straight down onto it; a little inside it (placed a few millimetres
+  // low), it rests on top of it.
   void release();
 
  private:

@@ -1,0 +1,119 @@
+// `showme run`: the main job in one process, no service to start — a video (or a pose stream) is
+// perceived, analysed into a task plan, and the plan replayed by the simulated Panda in a workcell
+// (a new arrangement of the objects); the analysis outputs, the replica's record and a summary.
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+
+#include <chrono>
+#include <cstdlib>
+#include <filesystem>
+#include <memory>
+#include <string>
+
+#include "commands.hpp"
+#include "showme/analysis/analysis_outputs.hpp"
+#include "showme/analysis/demonstration_analysis.hpp"
+#include "showme/core/scene_description.hpp"
+#include "showme/core/text_file.hpp"
+#include "showme/core/workcell.hpp"
+#include "showme/executive/execution_report_json.hpp"
+#include "showme/executive/placement_check.hpp"
+#include "showme/executive/simulated_cell.hpp"
+#include "showme/executive/task_executor.hpp"
+#include "video_perception.hpp"
+
+namespace showme::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct RunOptions {
+  VideoInputs video;
+  std::string poses;
+  std::string scene;
+  std::string workcell;
+  std::string out;
+  AnalysisOptions analysis;
+};
+
+int run_main_job(const RunOptions& options) {
+  const auto start = std::chrono::steady_clock::now();
+  const auto parameters = analysis_parameters_of(options.analysis);
+  const SceneDescription scene = read_scene_description(options.scene);
+  const Workcell cell = read_workcell(options.workcell, &scene);
+  const fs::path out(options.out);
+
+  std::optional<PerceivedStream> perceived;
+  if (!options.video.video.empty()) perceived = perceive_video(options.video);
+  const PoseStream poses = perceived ? perceived->stream : read_pose_stream(fs::path(options.poses));
+  const std::string source = perceived ? options.video.video : options.poses;
+
+  const analysis::AnalysisResult result = analysis::analyze_demonstration(poses, source, scene, parameters);
+  analysis::write_analysis_outputs(result, out);  // replaces the directory whole: first
+  if (perceived) {
+    write_pose_stream_file(poses, out / "poses.csv");
+    fmt::print("{}\n", perceived->summary(out / "poses.csv"));
+  }
+  fmt::print("analysis: {} activities, {} scene graphs\n", result.segmentation.activities.size(), result.scene_graphs.size());
+
+  const planner::RobotModel model = planner::RobotModel::panda();
+  executive::SimulatedCell simulation(model, cell);
+  executive::LocalPlanner planner(model);
+  executive::TaskExecutor executor(model, cell, planner, simulation, simulation);
+  const executive::ExecutionReport report = executor.run(result.task_plan);
+  const auto placements = executive::check_placements(result.task_plan, report.final_object_poses);
+  auto record = executive::to_json(result.task_plan, report, placements);
+  record["workcell"] = options.workcell;
+  record["simulated_time_s"] = simulation.robot().time_s();
+  write_text_file(out / "replica.json", record.dump(2) + "\n", "replica record");
+
+  std::size_t succeeded = 0;
+  for (const auto& node : report.nodes) succeeded += node.state == NodeState::kSuccess ? 1 : 0;
+  fmt::print("replica in {}: {} of {} nodes succeeded, {:.1f} s of robot motion\n", options.workcell, succeeded,
+             report.nodes.size(), simulation.robot().time_s());
+  fmt::print("{}", executive::placement_summary(placements));
+  for (const auto& element : report.final_object_poses) {
+    const auto& p = element.pose.position;
+    fmt::print("  {} at ({:.3f}, {:.3f}, {:.3f}) m\n", element.name, p.x(), p.y(), p.z());
+  }
+  const auto elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  fmt::print("outputs in {}: segmentation.json, task.xml, scene_graphs.jsonl, signals.csv, {}replica.json ({:.1f} s)\n",
+             out.string(), perceived ? "poses.csv, " : "", elapsed);
+  if (!report.succeeded) {
+    fmt::print(stderr, "showme run: the replica failed: {}\n", report.failure);
+    return EXIT_FAILURE;
+  }
+  return EXIT_SUCCESS;
+}
+
+}  // namespace
+
+void add_run_command(CLI::App& app, Action& action) {
+  auto options = std::make_shared<RunOptions>();
+  CLI::App* command = app.add_subcommand(
+      "run", "The main job in one process: video or poses -> analysis -> task plan -> replica by the simulated Panda");
+  auto* video = command->add_option("--video", options->video.video, "Demonstration video")->check(CLI::ExistingFile);
+  auto* poses = command->add_option("--poses", options->poses, "Or its pose stream CSV")->check(CLI::ExistingFile);
+  video->excludes(poses);
+  poses->excludes(video);
+  auto* calibration = command->add_option("--calib", options->video.calibration, "With --video: camera calibration YAML")
+                          ->check(CLI::ExistingFile);
+  auto* markers = command->add_option("--markers", options->video.markers, "With --video: marker map YAML")->check(CLI::ExistingFile);
+  calibration->needs(video);
+  markers->needs(video);
+  command->add_option("--scene", options->scene, "Scene YAML (hands, objects)")->required()->check(CLI::ExistingFile);
+  command->add_option("--workcell", options->workcell, "Workcell YAML: the robot's base and the new arrangement of the objects")
+      ->required()
+      ->check(CLI::ExistingFile);
+  command->add_option("--out", options->out, "Output directory")->required();
+  add_analysis_options(*command, options->analysis);
+  command->callback([&action, options] {
+    if (options->video.video.empty() == options->poses.empty()) throw CLI::ValidationError("run", "give either --video FILE or --poses FILE");
+    if (!options->video.video.empty() && (options->video.calibration.empty() || options->video.markers.empty())) {
+      throw CLI::ValidationError("run", "--video needs --calib and --markers");
+    }
+    action = [options] { return run_main_job(*options); };
+  });
+}
+
+}  // namespace showme::cli

@@ -1,0 +1,41 @@
+// A recorded video (or a camera) perceived into a pose stream, shared by `showme perceive` and
+// `showme run`.
+#pragma once
+
+#include <filesystem>
+#include <string>
+
+#include "showme/core/pose_stream.hpp"
+#include "showme/perception/perception_pipeline.hpp"
+
+namespace showme::cli {
+
+struct VideoInputs {
+  std::string video;   // a file, or
+  std::string camera;  // a V4L2 device
+  std::string calibration;
+  std::string markers;
+  bool filter{false};
+};
+
+struct PerceivedStream {
+  PoseStream stream;
+  perception::PerceptionReport report;
+  std::string source_name;
+  double fps{0.0};
+  bool truncated{false};    // the video ended before its declared length
+  bool interrupted{false};  // a signal ended it; the stream holds what came before
+
+  // One line: frames, detection rates, what was dropped, where the rows went.
+  [[nodiscard]] std::string summary(const std::filesystem::path& out) const;
+};
+
+// Every frame until the end (or a signal). `debug_video` (optional, .mp4 or .avi) gets the
+// detections drawn. Throws InvalidInputError for unreadable inputs or a calibration of another
+// image size, Error when no element was found at all.
+[[nodiscard]] PerceivedStream perceive_video(const VideoInputs& inputs, const std::string& debug_video = {});
+
+// The pose stream CSV (SPEC §2), written beside `path` and renamed into place.
+void write_pose_stream_file(const PoseStream& stream, const std::filesystem::path& path);
+
+}  // namespace showme::cli
