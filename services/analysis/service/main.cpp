@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
 #include <cctype>
 #include <chrono>
 #include <cstdlib>
@@ -60,6 +61,19 @@ std::string file_name_of(const std::string& demonstration) {
     }
   }
   return name.empty() ? std::string("%") : name;
+}
+
+// Two graphs of one frame that say the same: who interacts with what, and how (the MI may differ
+// in its last bits between a context's analysis and the whole one).
+bool same_interaction(const SceneGraph& a, const SceneGraph& b) {
+  if (a.frame != b.frame || a.hand != b.hand || a.topology != b.topology || a.ho.target != b.ho.target ||
+      a.ho.type != b.ho.type || a.oo != b.oo || a.nodes.size() != b.nodes.size()) {
+    return false;
+  }
+  for (std::size_t i = 0; i < a.nodes.size(); ++i) {
+    if (a.nodes[i].name != b.nodes[i].name || a.nodes[i].members != b.nodes[i].members) return false;
+  }
+  return true;
 }
 
 class AnalysisService {
@@ -117,11 +131,15 @@ class AnalysisService {
     }
     auto& analysis = *running->second;
     try {
-      for (const auto& graph : analysis.add(frame)) graphs_.write(graph);
+      for (auto& graph : analysis.add(frame)) {
+        graphs_.write(graph);
+        streamed_[name].push_back(std::move(graph));
+      }
       if (analysis.ended()) finish(analysis);
     } catch (const Error& error) {
       spdlog::error("'{}' not analysed: {}", name, error.what());
       running_.erase(running);
+      streamed_.erase(name);
       refuse(name, frame);
       return;
     }
@@ -139,8 +157,26 @@ class AnalysisService {
 
   void finish(const analysis::StreamingAnalysis& analysis) {
     const analysis::AnalysisResult result = analysis.finish();
+    // The last frames' graphs, and every graph the whole analysis gives otherwise than the
+    // stream did (robust mode estimates from the whole demonstration): a subscriber keeps the
+    // last graph it got of a frame.
+    const std::vector<SceneGraph> streamed = std::move(streamed_[analysis.demonstration()]);
+    streamed_.erase(analysis.demonstration());
+    std::size_t corrections = 0;
     for (const auto& graph : result.scene_graphs) {
-      if (graph.frame >= analysis.final_frames()) graphs_.write(graph);
+      if (graph.frame >= analysis.final_frames()) {
+        graphs_.write(graph);
+        continue;
+      }
+      const auto same = std::find_if(streamed.begin(), streamed.end(), [&](const SceneGraph& sent) { return same_interaction(sent, graph); });
+      if (same == streamed.end()) {
+        graphs_.write(graph);
+        ++corrections;
+      }
+    }
+    if (corrections > 0) {
+      spdlog::info("'{}': {} scene graphs of the whole analysis differed from the streamed ones and were sent again",
+                   analysis.demonstration(), corrections);
     }
     // Stored before it is published, so a plan a subscriber has seen is one a restart publishes
     // again; a state that cannot be stored is no reason to withhold the plan now.
@@ -185,6 +221,7 @@ class AnalysisService {
   std::map<std::string, SceneDescription> scenes_;
   dds::Reader<FramePoses> poses_;
   dds::Writer<SceneGraph> graphs_;
+  std::map<std::string, std::vector<SceneGraph>> streamed_;  // by demonstration, until it ends
   dds::Writer<Segmentation> segmentations_;
   dds::Writer<TaskPlan> plans_;
   std::map<std::string, std::unique_ptr<analysis::StreamingAnalysis>> running_;
