@@ -76,6 +76,18 @@ void expect_first_action_failed(const PipelineObservation& observation, const st
   for (std::size_t i = 3; i < nodes.size(); ++i) EXPECT_NE(nodes[i].state, NodeState::kSuccess) << nodes[i].node_name;
 }
 
+// Runs the executive on `plan` to its end: exit status 1, "showme-executive: move_to(cup_1): <reason>..."
+// on its stderr, and the same failure in the node statuses the observer received.
+void expect_executive_fails_first_action(dds_domainid_t domain, const std::filesystem::path& dir, const std::filesystem::path& plan,
+                                         PipelineObserver& observer, const std::string& reason) {
+  const auto command = executive_command(domain, "tray_moved", dir / "report.json", plan);
+  const auto result = run_command(command.binary, command.arguments, kDeadline);
+  EXPECT_EQ(result.exit_status, 1) << result.standard_error;
+  EXPECT_NE(result.standard_error.find("showme-executive: move_to(cup_1): " + reason), std::string::npos) << result.standard_error;
+  observer.pump();
+  expect_first_action_failed(observer.observation(), reason);
+}
+
 class PipelineReplica : public PipelineTest, public ::testing::WithParamInterface<std::string> {};
 
 TEST_P(PipelineReplica, VideoToPlacedCupsWithEveryServiceAProcess) {
@@ -119,13 +131,7 @@ TEST_F(PipelineTest, PlannerStoppedFailsTheFirstActionAndTheExecutiveExits) {
   ASSERT_EQ(::kill(planner.pid(), SIGTERM), 0);
   ASSERT_EQ(planner.wait_for_exit(30s), std::optional<int>(0));
 
-  const auto command = executive_command(domain, "tray_moved", dir.path() / "report.json", plan);
-  const auto result = run_command(command.binary, command.arguments, kDeadline);
-  EXPECT_EQ(result.exit_status, 1) << result.standard_error;
-  EXPECT_NE(result.standard_error.find("showme-executive: move_to(cup_1): planner not available: "), std::string::npos)
-      << result.standard_error;
-  observer.pump();
-  expect_first_action_failed(observer.observation(), "planner not available: ");
+  expect_executive_fails_first_action(domain, dir.path(), plan, observer, "planner not available: ");
   print_wall_time("planner stopped", start);
 }
 
@@ -180,13 +186,7 @@ TEST_F(PipelineTest, ControllerRefusesTrajectoriesOverItsLimitsWithTheValidators
   start_ready(services_, controller_command(domain, "tray_moved"));
   start_ready(services_, planner_command(domain, {"--urdf", fast.urdf.string(), "--limits", fast.limits.string()}));
 
-  const auto command = executive_command(domain, "tray_moved", dir.path() / "report.json", plan);
-  const auto result = run_command(command.binary, command.arguments, kDeadline);
-  EXPECT_EQ(result.exit_status, 1) << result.standard_error;
-  EXPECT_NE(result.standard_error.find("showme-executive: move_to(cup_1): controller refused the trajectory: "), std::string::npos)
-      << result.standard_error;
-  observer.pump();
-  expect_first_action_failed(observer.observation(), "controller refused the trajectory: ");
+  expect_executive_fails_first_action(domain, dir.path(), plan, observer, "controller refused the trajectory: ");
   // The validator's own words: a velocity or acceleration over the (real) limit, sample and joint named.
   const auto nodes = last_status_per_node(observer.observation());
   ASSERT_GE(nodes.size(), 3U);
