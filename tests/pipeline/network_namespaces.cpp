@@ -86,7 +86,8 @@ const NetworkNamespaces::Host& NetworkNamespaces::host(const std::string& name) 
 }
 
 std::vector<std::string> NetworkNamespaces::exec_prefix(const std::string& name) const {
-  return {ip_, "netns", "exec", host(name).namespace_name};
+  // The multi-host configuration takes each host's own address from the environment.
+  return {ip_, "netns", "exec", host(name).namespace_name, "env", "SHOWME_DDS_INTERFACE=" + host(name).address};
 }
 
 void NetworkNamespaces::run(const std::vector<std::string>& arguments) {

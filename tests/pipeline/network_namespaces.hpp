@@ -31,7 +31,8 @@ class NetworkNamespaces {
 
   [[nodiscard]] const std::vector<Host>& hosts() const noexcept { return hosts_; }
   [[nodiscard]] const Host& host(const std::string& name) const;
-  // `ip netns exec NS`: the prefix that runs a command on `name`.
+  // `ip netns exec NS env SHOWME_DDS_INTERFACE=<its address>`: the prefix that runs a command on
+  // `name`, with deploy/cyclonedds/multi-host.xml's variable for this host set.
   [[nodiscard]] std::vector<std::string> exec_prefix(const std::string& name) const;
 
  private:

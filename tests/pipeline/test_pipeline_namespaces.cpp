@@ -25,30 +25,11 @@ constexpr dds_domainid_t kDomain = 177;
 // The multi-host Cyclone configuration of deploy/cyclonedds/ in its ${VAR} form: the interface from
 // the environment, unicast discovery to every host, no multicast. Written by the test until the
 // deploy branch's file is on main.
-std::filesystem::path write_multi_host_configuration(const std::filesystem::path& dir, const NetworkNamespaces& network) {
-  const auto path = dir / "multihost.xml";
-  std::ofstream xml(path);
-  xml << R"(<?xml version="1.0" encoding="UTF-8"?>
-<CycloneDDS xmlns="https://cdds.io/config">
-  <Domain id="any">
-    <General>
-      <Interfaces>
-        <NetworkInterface name="${SHOWME_DDS_INTERFACE}"/>
-      </Interfaces>
-      <AllowMulticast>false</AllowMulticast>
-    </General>
-    <Discovery>
-      <ParticipantIndex>auto</ParticipantIndex>
-      <MaxAutoParticipantIndex>7</MaxAutoParticipantIndex>
-      <Peers>
-)";
-  for (const auto& host : network.hosts()) xml << "        <Peer address=\"" << host.address << "\"/>\n";
-  xml << R"(      </Peers>
-    </Discovery>
-  </Domain>
-</CycloneDDS>
-)";
-  return path;
+// Every host's address, commas between: deploy/cyclonedds/multi-host.xml's peer list.
+std::string peer_list(const NetworkNamespaces& network) {
+  std::string peers;
+  for (const auto& host : network.hosts()) peers += (peers.empty() ? "" : ",") + host.address;
+  return peers;
 }
 
 class PipelineNamespaces : public ::testing::Test {
@@ -68,10 +49,11 @@ TEST_F(PipelineNamespaces, ReplicaWithEveryServiceOnAHostOfItsOwn) {
   const NetworkNamespaces network(*ip, {"checker", "planner", "controller", "analysis", "executive", "perception"});
   // Declared after the network: every process goes before the namespaces it runs in.
   ServiceSet services;
-  const auto configuration = write_multi_host_configuration(dir.path(), network);
-  // Inherited through `ip netns exec` by every service.
+  // The deployment's own multi-host configuration, inherited through `ip netns exec` by every
+  // service; each host's interface address comes with its exec prefix.
+  const std::filesystem::path configuration = std::filesystem::path(SHOWME_SOURCE_DIR) / "deploy" / "cyclonedds" / "multi-host.xml";
   setenv("CYCLONEDDS_URI", ("file://" + configuration.string()).c_str(), 1);
-  setenv("SHOWME_DDS_INTERFACE", NetworkNamespaces::kInterface, 1);
+  setenv("SHOWME_DDS_PEERS", peer_list(network).c_str(), 1);
 
   auto& checker = services.start(network.exec_prefix("checker"), PIPELINE_CHECKER_BINARY,
                                   {std::to_string(kDomain), kDemonstration, kWorld, std::to_string(kDeadline.count())});
