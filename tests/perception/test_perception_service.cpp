@@ -25,8 +25,8 @@ namespace {
 
 using namespace std::chrono_literals;
 
-// A domain of its own per test process, clear of the DDS suite's fixed ids (120-141).
-dds_domainid_t private_domain() { return static_cast<dds_domainid_t>(150 + ::getpid() % 80); }
+// A domain of its own per test process among 190-229, clear of the other service tests' (120-189).
+dds_domainid_t private_domain() { return static_cast<dds_domainid_t>(190 + ::getpid() % 40); }
 
 class PerceptionService : public ::testing::Test {
  protected:

@@ -33,8 +33,8 @@ struct ExecutionProgress {
   double duration_s{0.0};  // the last point's time_from_start
 };
 
-// What became of a gripper command (there is no gripper result topic: the executive watches the
-// width in the joint states; the library reports anyway, for tests and logs).
+// What became of a gripper command; the controller service publishes it on trajectory_results
+// under the command's id, with the width and the held object in its logs.
 struct GripperResult {
   std::uint64_t id{0};
   TrajectoryOutcome outcome{TrajectoryOutcome::kAccepted};
