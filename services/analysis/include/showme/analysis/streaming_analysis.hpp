@@ -61,7 +61,6 @@ class StreamingAnalysis {
   std::optional<std::uint64_t> last_frame_;  // the last frame accepted
   bool ended_{false};
   std::uint64_t final_frames_{0};
-  std::uint64_t horizon_at_last_analysis_{0};
   std::optional<std::uint64_t> last_idle_frame_;  // latest final frame where no hand had a graph
   std::uint64_t context_analyses_{0};
   std::uint64_t context_frames_analysed_{0};
