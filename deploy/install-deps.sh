@@ -14,6 +14,8 @@ packages=(
   libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
   libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libspdlog-dev libtinyxml2-dev
   libgtest-dev libgmock-dev libbenchmark-dev
+  # The visual report's test opens it in a headless browser, with a font to draw its text.
+  chromium fonts-dejavu-core
 )
 
 sudo=()

@@ -12,6 +12,7 @@
 #include "commands.hpp"
 #include "showme/analysis/analysis_outputs.hpp"
 #include "showme/analysis/demonstration_analysis.hpp"
+#include "showme/report/analysis_report.hpp"
 
 namespace showme::cli {
 namespace {
@@ -20,6 +21,7 @@ struct AnalyzeOptions {
   std::string poses;
   std::string scene;
   std::string out;
+  std::string report;
   AnalysisOptions analysis;
 };
 
@@ -47,6 +49,7 @@ int run_analyze(const AnalyzeOptions& options) {
   }
   clear_progress();
   analysis::write_analysis_outputs(result, options.out);
+  if (!options.report.empty()) report::write_analysis_report(result, options.poses, options.report);
   const auto elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   fmt::print("{} activities, {} scene graphs; outputs in {} ({:.2f} s)\n", result.segmentation.activities.size(),
              result.scene_graphs.size(), options.out, elapsed);
@@ -78,6 +81,7 @@ void add_analyze_command(CLI::App& app, Action& action) {
   command->add_option("--scene", options->scene, "Scene YAML (hands, objects)")->required()->check(CLI::ExistingFile);
   command->add_option("--out", options->out, "Output directory")->required();
   add_analysis_options(*command, options->analysis);
+  command->add_option("--report", options->report, "Also write the visual report (one self-contained HTML file) here");
   command->callback([&action, options] { action = [options] { return run_analyze(*options); }; });
 }
 

@@ -20,6 +20,7 @@
 #include "showme/executive/placement_check.hpp"
 #include "showme/executive/simulated_cell.hpp"
 #include "showme/executive/task_executor.hpp"
+#include "showme/report/analysis_report.hpp"
 #include "video_perception.hpp"
 
 namespace showme::cli {
@@ -33,6 +34,7 @@ struct RunOptions {
   std::string scene;
   std::string workcell;
   std::string out;
+  std::string report;
   AnalysisOptions analysis;
 };
 
@@ -54,6 +56,7 @@ int run_main_job(const RunOptions& options) {
     write_pose_stream_file(poses, out / "poses.csv");
     fmt::print("{}\n", perceived->summary(out / "poses.csv"));
   }
+  if (!options.report.empty()) report::write_analysis_report(result, source, options.report);
   fmt::print("analysis: {} activities, {} scene graphs\n", result.segmentation.activities.size(), result.scene_graphs.size());
 
   const planner::RobotModel model = planner::RobotModel::panda();
@@ -107,6 +110,7 @@ void add_run_command(CLI::App& app, Action& action) {
       ->check(CLI::ExistingFile);
   command->add_option("--out", options->out, "Output directory")->required();
   add_analysis_options(*command, options->analysis);
+  command->add_option("--report", options->report, "Also write the visual report of the analysis (HTML) here");
   command->callback([&action, options] {
     if (options->video.video.empty() == options->poses.empty()) throw CLI::ValidationError("run", "give either --video FILE or --poses FILE");
     if (!options->video.video.empty() && (options->video.calibration.empty() || options->video.markers.empty())) {

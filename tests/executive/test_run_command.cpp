@@ -7,10 +7,10 @@
 
 #include <filesystem>
 #include <fstream>
-#include <random>
 #include <string>
 
 #include "command_runner.hpp"
+#include "temporary_directory.hpp"
 
 namespace showme {
 namespace {
@@ -24,19 +24,6 @@ constexpr std::chrono::seconds kTimeout{300};
 
 class RunCommand : public ::testing::Test {
  protected:
-  void SetUp() override {
-    std::random_device random;
-    for (int attempt = 0; attempt < 100 && directory_.empty(); ++attempt) {
-      const fs::path candidate = fs::temp_directory_path() / ("showme-run-test-" + std::to_string(getpid()) + "-" + std::to_string(random()));
-      if (fs::create_directory(candidate)) directory_ = candidate;
-    }
-    ASSERT_FALSE(directory_.empty()) << "cannot create a temporary directory";
-  }
-  void TearDown() override {
-    std::error_code ignored;
-    if (!directory_.empty()) fs::remove_all(directory_, ignored);
-  }
-
   [[nodiscard]] static CommandResult run(const std::vector<std::string>& arguments) {
     std::vector<std::string> all{"run"};
     all.insert(all.end(), arguments.begin(), arguments.end());
@@ -48,7 +35,8 @@ class RunCommand : public ::testing::Test {
     return nlohmann::json::parse(input);
   }
 
-  fs::path directory_;
+  testing::TemporaryDirectory temporary_{"showme-run-test"};
+  const fs::path& directory_ = temporary_.path();
 };
 
 TEST_F(RunCommand, ReplaysTheBundledVideoWithTheTrayMoved) {

@@ -29,17 +29,6 @@ double success_time(const std::vector<NodeStatus>& nodes, const std::string& nam
 
 }  // namespace
 
-TemporaryDirectory::TemporaryDirectory(const std::string& stem)
-    : path_(std::filesystem::temp_directory_path() / (stem + "_" + std::to_string(::getpid()))) {
-  std::filesystem::remove_all(path_);
-  std::filesystem::create_directories(path_);
-}
-
-TemporaryDirectory::~TemporaryDirectory() {
-  std::error_code ignored;
-  std::filesystem::remove_all(path_, ignored);
-}
-
 ChildProcess& ServiceSet::start(const std::vector<std::string>& prefix, const std::string& binary,
                                 const std::vector<std::string>& arguments) {
   if (prefix.empty()) return children_.emplace_back(binary, arguments);

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "child_process.hpp"
+#include "temporary_directory.hpp"
 #include "pipeline_observer.hpp"
 
 namespace showme::testing {
@@ -25,19 +26,6 @@ inline const std::filesystem::path kExamples = std::filesystem::path(SHOWME_SOUR
 // A bound on every wait, so that a broken pipeline fails instead of hanging; nothing is asserted
 // about how long anything takes.
 inline constexpr std::chrono::seconds kDeadline{300};
-
-// A fresh directory under the system's temporary directory, removed with everything in it.
-class TemporaryDirectory {
- public:
-  explicit TemporaryDirectory(const std::string& stem);
-  ~TemporaryDirectory();
-  TemporaryDirectory(const TemporaryDirectory&) = delete;
-  TemporaryDirectory& operator=(const TemporaryDirectory&) = delete;
-  [[nodiscard]] const std::filesystem::path& path() const noexcept { return path_; }
-
- private:
-  std::filesystem::path path_;
-};
 
 // The services a test started; every one is stopped (SIGTERM, then SIGKILL) when the set goes.
 class ServiceSet {

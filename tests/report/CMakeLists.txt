@@ -1,0 +1,13 @@
+# The visual report: its sections, its curves against the signals, display decimation.
+add_executable(test_report_analysis_report test_analysis_report.cpp)
+target_link_libraries(test_report_analysis_report PRIVATE showme::showme_report GTest::gtest_main)
+target_compile_definitions(test_report_analysis_report PRIVATE SHOWME_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
+showme_target_defaults(test_report_analysis_report)
+gtest_discover_tests(test_report_analysis_report)
+
+add_executable(test_report_in_browser test_report_in_browser.cpp)
+target_link_libraries(test_report_in_browser PRIVATE showme_test_support GTest::gtest_main)
+target_compile_definitions(test_report_in_browser PRIVATE SHOWME_BINARY="$<TARGET_FILE:showme>" SHOWME_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
+add_dependencies(test_report_in_browser showme)
+showme_target_defaults(test_report_in_browser)
+gtest_discover_tests(test_report_in_browser PROPERTIES TIMEOUT 600)
