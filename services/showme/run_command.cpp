@@ -8,6 +8,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "commands.hpp"
@@ -47,7 +48,9 @@ int run_main_job(const RunOptions& options) {
 
   std::optional<PerceivedStream> perceived;
   if (!options.video.video.empty()) perceived = perceive_video(options.video);
-  const PoseStream poses = perceived ? perceived->stream : read_pose_stream(fs::path(options.poses));
+  std::optional<PoseStream> read;
+  if (!perceived) read = read_pose_stream(fs::path(options.poses));
+  const PoseStream& poses = perceived ? perceived->stream : *read;  // no copy of a long stream
   const std::string source = perceived ? options.video.video : options.poses;
 
   const analysis::AnalysisResult result = analysis::analyze_demonstration(poses, source, scene, parameters);

@@ -35,31 +35,29 @@ bool SimulatedCell::step_until_idle(std::chrono::milliseconds deadline) {
   return !robot_.executing() && !robot_.gripper_moving();
 }
 
+template <class TakeResults>
+CommandOutcome SimulatedCell::run_to_end(TakeResults take_results, std::chrono::milliseconds deadline, const char* what) {
+  if (!step_until_idle(deadline)) {
+    robot_.stop("no result within the deadline");
+    (void)take_results();
+    throw TimeoutError(fmt::format("the {} did not end within {} ms", what, deadline.count()));
+  }
+  const auto results = take_results();
+  if (results.empty()) return {TrajectoryOutcome::kAborted, "no result"};
+  return {results.back().outcome, results.back().message};
+}
+
 CommandOutcome SimulatedCell::execute(const JointTrajectory& trajectory, std::chrono::milliseconds deadline) {
   const TrajectoryResult accepted = robot_.execute({robot_.joint_state().robot, next_id_++, trajectory});
   if (accepted.outcome != TrajectoryOutcome::kAccepted) return {accepted.outcome, accepted.message};
-  if (!step_until_idle(deadline)) {
-    robot_.stop("no result within the deadline");
-    (void)robot_.take_results();
-    throw TimeoutError(fmt::format("the trajectory did not end within {} ms", deadline.count()));
-  }
-  const auto results = robot_.take_results();
-  if (results.empty()) return {TrajectoryOutcome::kAborted, "no result"};
-  return {results.back().outcome, results.back().message};
+  return run_to_end([this] { return robot_.take_results(); }, deadline, "trajectory");
 }
 
 CommandOutcome SimulatedCell::move_gripper(GripperAction action, double width, double speed, double force,
                                            std::chrono::milliseconds deadline) {
   const controller::GripperResult accepted = robot_.move_gripper({robot_.joint_state().robot, next_id_++, action, width, speed, force});
   if (accepted.outcome != TrajectoryOutcome::kAccepted) return {accepted.outcome, accepted.message};
-  if (!step_until_idle(deadline)) {
-    robot_.stop("no result within the deadline");
-    (void)robot_.take_gripper_results();
-    throw TimeoutError(fmt::format("the gripper did not stop within {} ms", deadline.count()));
-  }
-  const auto results = robot_.take_gripper_results();
-  if (results.empty()) return {TrajectoryOutcome::kAborted, "no result"};
-  return {results.back().outcome, results.back().message};
+  return run_to_end([this] { return robot_.take_gripper_results(); }, deadline, "gripper command");
 }
 
 std::optional<std::vector<ElementPose>> SimulatedCell::fresh_object_poses(std::chrono::milliseconds /*timeout*/) {

@@ -40,6 +40,10 @@ class SimulatedCell final : public RobotClient, public WorldObserver {
  private:
   // Steps until the robot is idle or `deadline` of simulated time passed; false on the deadline.
   bool step_until_idle(std::chrono::milliseconds deadline);
+  // Steps an accepted command to its end and returns its last result; past `deadline` the robot
+  // is stopped and TimeoutError names `what` did not end.
+  template <class TakeResults>
+  CommandOutcome run_to_end(TakeResults take_results, std::chrono::milliseconds deadline, const char* what);
 
   Workcell cell_;
   controller::SimulatedPanda robot_;
