@@ -3,9 +3,10 @@
 showme_add_library(showme_report
   SOURCES
     src/analysis_report.cpp
+    src/behavior_tree_diagram.cpp
     src/svg_chart.cpp
   PUBLIC_DEPENDS
     showme::showme_analysis
-  PRIVATE_DEPENDS
     showme::showme_bt
+  PRIVATE_DEPENDS
     fmt::fmt)

@@ -5,6 +5,13 @@ target_compile_definitions(test_report_analysis_report PRIVATE SHOWME_EXAMPLES_D
 showme_target_defaults(test_report_analysis_report)
 gtest_discover_tests(test_report_analysis_report)
 
+# The Behavior Tree diagram: a box per node, an edge per child, boxes apart, text escaped.
+add_executable(test_report_behavior_tree_diagram test_behavior_tree_diagram.cpp)
+target_link_libraries(test_report_behavior_tree_diagram PRIVATE showme::showme_report GTest::gtest_main)
+target_compile_definitions(test_report_behavior_tree_diagram PRIVATE SHOWME_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
+showme_target_defaults(test_report_behavior_tree_diagram)
+gtest_discover_tests(test_report_behavior_tree_diagram)
+
 add_executable(test_report_in_browser test_report_in_browser.cpp)
 target_link_libraries(test_report_in_browser PRIVATE showme_test_support GTest::gtest_main)
 target_compile_definitions(test_report_in_browser PRIVATE SHOWME_BINARY="$<TARGET_FILE:showme>" SHOWME_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
