@@ -3,6 +3,7 @@
 configure_file(src/version.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/version.cpp @ONLY)
 showme_add_library(showme_core
   SOURCES
+    src/command_runner.cpp
     src/planning.cpp
     src/pose.cpp
     src/pose_stream.cpp

@@ -5,10 +5,12 @@ showme_add_executable(showme
     bench_command.cpp
     bench_perception_command.cpp
     bench_planner_command.cpp
+    bench_report_command.cpp
     dds_check_command.cpp
     generate_command.cpp
     eval_command.cpp
     perceive_command.cpp
+    report_command.cpp
     run_command.cpp
     board_options.cpp
     calibrate_command.cpp

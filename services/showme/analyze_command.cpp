@@ -49,7 +49,13 @@ int run_analyze(const AnalyzeOptions& options) {
   }
   clear_progress();
   analysis::write_analysis_outputs(result, options.out);
-  if (!options.report.empty()) report::write_analysis_report(result, options.poses, options.report);
+  if (!options.report.empty()) {
+    report::ReportInputs inputs;
+    inputs.source_name = options.poses;
+    inputs.keyframes_note = "showme analyze reads a pose stream (showme report --video draws the keyframes)";
+    inputs.replica_note = "showme analyze runs none (showme run does, and showme report --replica draws its record)";
+    report::write_analysis_report(result, inputs, options.report);
+  }
   const auto elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   fmt::print("{} activities, {} scene graphs; outputs in {} ({:.2f} s)\n", result.segmentation.activities.size(),
              result.scene_graphs.size(), options.out, elapsed);

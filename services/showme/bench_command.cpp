@@ -573,6 +573,7 @@ void add_bench_command(CLI::App& app, Action& action) {
 
   add_bench_perception_command(*bench, action);
   add_bench_planner_command(*bench, action);
+  add_bench_report_command(*bench, action);
 }
 
 }  // namespace showme::cli

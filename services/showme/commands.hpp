@@ -16,6 +16,7 @@ using Action = std::function<int()>;
 void add_dds_check_command(CLI::App& app, Action& action);
 void add_analyze_command(CLI::App& app, Action& action);
 void add_run_command(CLI::App& app, Action& action);
+void add_report_command(CLI::App& app, Action& action);
 
 // The analysis options `analyze` and `run` share: --config, --mode, --strict.
 struct AnalysisOptions {
@@ -30,6 +31,7 @@ void add_bench_command(CLI::App& app, Action& action);
 // `bench perception`, a subcommand of `bench` (bench_perception_command.cpp).
 void add_bench_perception_command(CLI::App& bench, Action& action);
 void add_bench_planner_command(CLI::App& bench, Action& action);
+void add_bench_report_command(CLI::App& bench, Action& action);
 void add_generate_command(CLI::App& app, Action& action);
 void add_eval_command(CLI::App& app, Action& action);
 void add_perceive_command(CLI::App& app, Action& action);

@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
   showme::cli::Action action;
   showme::cli::add_run_command(app, action);
   showme::cli::add_analyze_command(app, action);
+  showme::cli::add_report_command(app, action);
   showme::cli::add_bench_command(app, action);
   showme::cli::add_generate_command(app, action);
   showme::cli::add_eval_command(app, action);

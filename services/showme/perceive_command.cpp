@@ -5,8 +5,6 @@
 #include <spdlog/spdlog.h>
 #include <unistd.h>
 
-#include <opencv2/aruco.hpp>
-#include <opencv2/calib3d.hpp>
 #include <opencv2/core/utils/logger.hpp>
 #include <opencv2/imgproc.hpp>
 #include <opencv2/videoio.hpp>
@@ -28,8 +26,8 @@
 #include "showme/core/pose_stream.hpp"
 #include "showme/core/shutdown_signal.hpp"
 #include "showme/perception/camera_calibration.hpp"
-#include "showme/perception/detail/cv_pose.hpp"
 #include "showme/perception/marker_map.hpp"
+#include "showme/perception/perception_drawing.hpp"
 #include "showme/perception/perception_pipeline.hpp"
 #include "showme/perception/video_source.hpp"
 
@@ -44,7 +42,6 @@ struct PerceiveOptions {
   std::string debug_video;
 };
 
-constexpr double kAxisLength = 0.04;  // metres, axes drawn on each element in the debug video
 
 // Where a file is written before it is renamed into place: beside it (same file system), hidden,
 // the extension kept last because video writers choose the format by it.
@@ -100,24 +97,7 @@ class DebugVideo {
 
   void write(const perception::VideoFrame& frame, const FramePoses& poses, const perception::PerceptionPipeline& pipeline) {
     cv::Mat image = frame.image.clone();
-    std::vector<std::vector<cv::Point2f>> corners;
-    std::vector<int> ids;
-    for (const auto& detection : pipeline.last_detections()) {
-      corners.emplace_back(detection.corners.begin(), detection.corners.end());
-      ids.push_back(detection.id);
-    }
-    if (!ids.empty()) cv::aruco::drawDetectedMarkers(image, corners, ids);
-    const auto table_from_camera = pipeline.table_from_camera();
-    if (table_from_camera) {
-      const auto& calibration = pipeline.calibration();
-      const cv::Mat distortion(calibration.distortion, true);
-      for (const auto& element : poses.elements) {
-        cv::Vec3d rvec;
-        cv::Vec3d tvec;
-        perception::detail::rvec_tvec_from_pose(table_from_camera->inverse() * element.pose, rvec, tvec);
-        cv::drawFrameAxes(image, calibration.camera_matrix, distortion, rvec, tvec, static_cast<float>(kAxisLength), 2);
-      }
-    }
+    perception::draw_perception(image, poses, pipeline);
     cv::putText(image, fmt::format("frame {}  t {:.3f} s", frame.index, frame.time_s), {12, 28}, cv::FONT_HERSHEY_SIMPLEX, 0.7,
                 cv::Scalar(255, 255, 255), 2, cv::LINE_AA);
     writer_.write(image);
@@ -135,6 +115,14 @@ class DebugVideo {
   cv::VideoWriter writer_;
   bool finished_{false};
 };
+
+// FFmpeg's own log lines ("moov atom not found") would come before showme's one clear line;
+// OPENCV_FFMPEG_LOGLEVEL set by the user still wins.
+void quiet_video_backend() {
+  ::setenv("OPENCV_FFMPEG_LOGLEVEL", "0", 0);
+  // ... and so would OpenCV's warnings ("can't open camera by index").
+  cv::utils::logging::setLogLevel(cv::utils::logging::LOG_LEVEL_ERROR);
+}
 
 }  // namespace
 
@@ -179,11 +167,7 @@ std::string PerceivedStream::summary(const std::filesystem::path& out) const {
 }
 
 PerceivedStream perceive_video(const VideoInputs& inputs, const std::string& debug_video) {
-  // FFmpeg's own log lines ("moov atom not found") would come before showme's one clear line;
-  // OPENCV_FFMPEG_LOGLEVEL set by the user still wins.
-  ::setenv("OPENCV_FFMPEG_LOGLEVEL", "0", 0);
-  // ... and so would OpenCV's warnings ("can't open camera by index").
-  cv::utils::logging::setLogLevel(cv::utils::logging::LOG_LEVEL_ERROR);
+  quiet_video_backend();
   const auto calibration = perception::read_camera_calibration(inputs.calibration);
   auto map = perception::read_marker_map(inputs.markers);
   auto source = inputs.video.empty() ? perception::VideoSource::open_camera(inputs.camera)
@@ -224,6 +208,14 @@ PerceivedStream perceive_video(const VideoInputs& inputs, const std::string& deb
   }
   if (debug) debug->finish();
   return perceived;
+}
+
+std::vector<report::Keyframe> render_report_keyframes(const VideoInputs& inputs, const analysis::AnalysisResult& result) {
+  quiet_video_backend();
+  report::KeyframeVideo source{inputs.video, perception::read_camera_calibration(inputs.calibration),
+                               perception::read_marker_map(inputs.markers), {}};
+  source.perception.filter.enabled = inputs.filter;
+  return report::render_keyframes(source, result);
 }
 
 namespace {

@@ -14,6 +14,7 @@
 #include "commands.hpp"
 #include "showme/analysis/analysis_outputs.hpp"
 #include "showme/analysis/demonstration_analysis.hpp"
+#include "showme/core/error.hpp"
 #include "showme/core/scene_description.hpp"
 #include "showme/core/text_file.hpp"
 #include "showme/core/workcell.hpp"
@@ -59,32 +60,53 @@ int run_main_job(const RunOptions& options) {
     write_pose_stream_file(poses, out / "poses.csv");
     fmt::print("{}\n", perceived->summary(out / "poses.csv"));
   }
-  if (!options.report.empty()) report::write_analysis_report(result, source, options.report);
   fmt::print("analysis: {} activities, {} scene graphs\n", result.segmentation.activities.size(), result.scene_graphs.size());
 
+  report::ReportInputs report_inputs;
+  report_inputs.source_name = source;
+  if (perceived) {
+    report_inputs.keyframes = render_report_keyframes(options.video, result);
+  } else {
+    report_inputs.keyframes_note = "the demonstration was given as a pose stream, not a video";
+  }
+  const fs::path report_path = options.report.empty() ? out / "report.html" : fs::path(options.report);
+
   const planner::RobotModel model = planner::RobotModel::panda();
-  executive::SimulatedCell simulation(model, cell);
-  executive::LocalPlanner planner(model);
-  executive::TaskExecutor executor(model, cell, planner, simulation, simulation);
-  const executive::ExecutionReport report = executor.run(result.task_plan);
+  std::optional<executive::SimulatedCell> simulation;
+  executive::ExecutionReport report;
+  try {
+    simulation.emplace(model, cell);
+    executive::LocalPlanner planner(model);
+    executive::TaskExecutor executor(model, cell, planner, *simulation, *simulation);
+    report = executor.run(result.task_plan);
+  } catch (const Error& error) {
+    // The analysis is done and worth seeing: its report first, then the one line of why.
+    report_inputs.replica_note = fmt::format("it could not start: {}", error.what());
+    report::write_analysis_report(result, report_inputs, report_path);
+    throw;
+  }
   const auto placements = executive::check_placements(result.task_plan, report.final_object_poses);
   auto record = executive::to_json(result.task_plan, report, placements);
   record["workcell"] = options.workcell;
-  record["simulated_time_s"] = simulation.robot().time_s();
+  record["simulated_time_s"] = simulation->robot().time_s();
+  record["cell"] = executive::to_json(cell);
+  record["paths"] = executive::to_json(simulation->paths());
   write_text_file(out / "replica.json", record.dump(2) + "\n", "replica record");
+  report_inputs.replica = std::move(record);
+  report::write_analysis_report(result, report_inputs, report_path);
 
   std::size_t succeeded = 0;
   for (const auto& node : report.nodes) succeeded += node.state == NodeState::kSuccess ? 1 : 0;
   fmt::print("replica in {}: {} of {} nodes succeeded, {:.1f} s of robot motion\n", options.workcell, succeeded,
-             report.nodes.size(), simulation.robot().time_s());
+             report.nodes.size(), simulation->robot().time_s());
   fmt::print("{}", executive::placement_summary(placements));
   for (const auto& element : report.final_object_poses) {
     const auto& p = element.pose.position;
     fmt::print("  {} at ({:.3f}, {:.3f}, {:.3f}) m\n", element.name, p.x(), p.y(), p.z());
   }
   const auto elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  fmt::print("outputs in {}: segmentation.json, task.xml, scene_graphs.jsonl, signals.csv, {}replica.json ({:.1f} s)\n",
-             out.string(), perceived ? "poses.csv, " : "", elapsed);
+  fmt::print("outputs in {}: segmentation.json, task.xml, scene_graphs.jsonl, signals.csv, {}replica.json; report {} ({:.1f} s)\n",
+             out.string(), perceived ? "poses.csv, " : "", report_path.string(), elapsed);
   if (!report.succeeded) {
     fmt::print(stderr, "showme run: the replica failed: {}\n", report.failure);
     return EXIT_FAILURE;
@@ -113,7 +135,7 @@ void add_run_command(CLI::App& app, Action& action) {
       ->check(CLI::ExistingFile);
   command->add_option("--out", options->out, "Output directory")->required();
   add_analysis_options(*command, options->analysis);
-  command->add_option("--report", options->report, "Also write the visual report of the analysis (HTML) here");
+  command->add_option("--report", options->report, "Where to write the visual report (HTML); default <out>/report.html");
   command->callback([&action, options] {
     if (options->video.video.empty() == options->poses.empty()) throw CLI::ValidationError("run", "give either --video FILE or --poses FILE");
     if (!options->video.video.empty() && (options->video.calibration.empty() || options->video.markers.empty())) {

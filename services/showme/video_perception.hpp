@@ -1,12 +1,14 @@
-// A recorded video (or a camera) perceived into a pose stream, shared by `showme perceive` and
-// `showme run`.
+// A recorded video (or a camera) perceived into a pose stream, shared by `showme perceive`,
+// `showme run` and `showme report` (its keyframes).
 #pragma once
 
 #include <filesystem>
 #include <string>
 
+#include "showme/analysis/demonstration_analysis.hpp"
 #include "showme/core/pose_stream.hpp"
 #include "showme/perception/perception_pipeline.hpp"
+#include "showme/report/keyframes.hpp"
 
 namespace showme::cli {
 
@@ -34,6 +36,9 @@ struct PerceivedStream {
 // detections drawn. Throws InvalidInputError for unreadable inputs or a calibration of another
 // image size, Error when no element was found at all.
 [[nodiscard]] PerceivedStream perceive_video(const VideoInputs& inputs, const std::string& debug_video = {});
+
+// The recorded video's keyframes for the visual report, perceived as perceive_video perceives.
+[[nodiscard]] std::vector<report::Keyframe> render_report_keyframes(const VideoInputs& inputs, const analysis::AnalysisResult& result);
 
 // The pose stream CSV (SPEC §2), written beside `path` and renamed into place.
 void write_pose_stream_file(const PoseStream& stream, const std::filesystem::path& path);

@@ -5,8 +5,10 @@
 
 #include <nlohmann/json.hpp>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <string>
 
 #include "command_runner.hpp"
@@ -62,6 +64,30 @@ TEST_F(RunCommand, ReplaysTheBundledVideoWithTheTrayMoved) {
     EXPECT_LT(placement["yaw_error_deg"].get<double>(), 5.0) << placement.dump();
   }
   EXPECT_GT(record["simulated_time_s"].get<double>(), 5.0);
+  // What the visual report draws the replica from.
+  EXPECT_EQ(record["initial_object_poses"].size(), 3U);
+  EXPECT_EQ(record["cell"]["objects"].size(), 3U);
+  EXPECT_GT(record["paths"]["tip"].size(), 100U);
+  EXPECT_GT(record["paths"]["objects"]["cup_1"].size(), 50U) << "carried";
+  for (const auto& placement : record["placements"]) {
+    double squared = 0.0;
+    for (int axis = 0; axis < 3; ++axis) {
+      const double d = placement["achieved"]["position"][axis].get<double>() - placement["demonstrated"]["position"][axis].get<double>();
+      squared += d * d;
+    }
+    EXPECT_NEAR(std::sqrt(squared), placement["position_error_m"].get<double>(), 1e-12) << placement.dump();
+  }
+  // The report beside the outputs, with the video's keyframes and the replica.
+  std::ifstream report_file(out / "report.html");
+  ASSERT_TRUE(report_file) << "report.html";
+  const std::string report((std::istreambuf_iterator<char>(report_file)), std::istreambuf_iterator<char>());
+  std::size_t keyframes = 0;
+  for (auto at = report.find("<figure class=\"keyframe\""); at != std::string::npos; at = report.find("<figure class=\"keyframe\"", at + 1)) {
+    ++keyframes;
+  }
+  EXPECT_GE(keyframes, 4U);
+  EXPECT_NE(report.find("The replica succeeded"), std::string::npos);
+  EXPECT_NE(report.find("<polyline data-path=\"tip\""), std::string::npos);
 }
 
 TEST_F(RunCommand, ReplaysAPoseStreamAndReportsAFailedReplica) {
@@ -84,6 +110,10 @@ TEST_F(RunCommand, ReplaysAPoseStreamAndReportsAFailedReplica) {
   EXPECT_EQ(record["nodes"][2]["name"], "move_to(cup_1)");
   EXPECT_EQ(record["nodes"][2]["state"], "failure");
   EXPECT_TRUE(fs::exists(out / "task.xml")) << "the analysis is kept";
+  std::ifstream report_file(out / "report.html");
+  const std::string report((std::istreambuf_iterator<char>(report_file)), std::istreambuf_iterator<char>());
+  EXPECT_NE(report.find("The replica failed: move_to(cup_1): planning failed"), std::string::npos) << "the report has the failure";
+  EXPECT_NE(report.find("No keyframes: the demonstration was given as a pose stream, not a video."), std::string::npos);
 }
 
 TEST_F(RunCommand, NamesWhatIsWrongWithItsInputs) {

@@ -18,3 +18,14 @@ target_compile_definitions(test_report_in_browser PRIVATE SHOWME_BINARY="$<TARGE
 add_dependencies(test_report_in_browser showme)
 showme_target_defaults(test_report_in_browser)
 gtest_discover_tests(test_report_in_browser PROPERTIES TIMEOUT 600)
+
+add_executable(test_report_replica_section test_replica_section.cpp)
+target_link_libraries(test_report_replica_section PRIVATE showme::showme_report GTest::gtest_main)
+showme_target_defaults(test_report_replica_section)
+gtest_discover_tests(test_report_replica_section)
+
+add_executable(test_report_keyframes test_keyframes.cpp)
+target_link_libraries(test_report_keyframes PRIVATE showme::showme_report GTest::gtest_main)
+target_compile_definitions(test_report_keyframes PRIVATE SHOWME_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
+showme_target_defaults(test_report_keyframes)
+gtest_discover_tests(test_report_keyframes)

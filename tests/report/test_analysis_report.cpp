@@ -7,23 +7,16 @@
 #include <regex>
 #include <sstream>
 
-#include "showme/analysis/demonstration_analysis.hpp"
-#include "showme/core/pose_stream.hpp"
-#include "showme/core/scene_description.hpp"
+#include "bundled_analysis.hpp"
 #include "showme/report/analysis_report.hpp"
 #include "showme/report/svg_chart.hpp"
 
 namespace showme::report {
 namespace {
 
-const std::filesystem::path kDemonstration = std::filesystem::path(SHOWME_EXAMPLES_DIR) / "cups_on_tray";
+using testing::kDemonstration;
 
-const analysis::AnalysisResult& bundled() {
-  static const analysis::AnalysisResult result = analysis::analyze_demonstration(
-      read_pose_stream(kDemonstration / "poses.csv"), "poses.csv", read_scene_description(kDemonstration / "scene.yaml"),
-      analysis::AnalysisParameters{});
-  return result;
-}
+const analysis::AnalysisResult& bundled() { return testing::bundled_analysis(); }
 
 std::string attribute(const std::string& element, const std::string& name) {
   const std::regex pattern(name + "=\"([^\"]*)\"");
@@ -31,9 +24,17 @@ std::string attribute(const std::string& element, const std::string& name) {
   return std::regex_search(element, match, pattern) ? match[1].str() : "";
 }
 
+ReportInputs inputs_named(std::string source_name) {
+  ReportInputs inputs;
+  inputs.source_name = std::move(source_name);
+  inputs.keyframes_note = "no video given";
+  inputs.replica_note = "none was run";
+  return inputs;
+}
+
 TEST(AnalysisReport, HasEverySectionWithItsPlots) {
-  const std::string html = analysis_report_html(bundled(), "poses.csv");
-  for (const char* id : {"activities", "timeline", "behavior-tree", "parameters"}) {
+  const std::string html = analysis_report_html(bundled(), inputs_named("poses.csv"));
+  for (const char* id : {"activities", "timeline", "keyframes", "behavior-tree", "replica", "parameters"}) {
     EXPECT_NE(html.find(std::string("<section id=\"") + id + "\""), std::string::npos) << id;
   }
   EXPECT_NE(html.find("id=\"activity-1\""), std::string::npos);
@@ -43,7 +44,9 @@ TEST(AnalysisReport, HasEverySectionWithItsPlots) {
   EXPECT_NE(html.find("manipulation"), std::string::npos) << "the HO phases are shaded";
   EXPECT_NE(html.find("significant OO"), std::string::npos);
   EXPECT_NE(html.find("class=\"unit\""), std::string::npos) << "the units on the time axis";
-  EXPECT_NE(html.find("MoveTo: move_to(tray)"), std::string::npos) << "the tree's action nodes";
+  EXPECT_NE(html.find("class=\"bt-node\" data-kind=\"MoveTo\""), std::string::npos) << "the tree's action nodes";
+  EXPECT_NE(html.find("No keyframes: no video given."), std::string::npos) << "a section without its input says why";
+  EXPECT_NE(html.find("No replica: none was run."), std::string::npos);
   EXPECT_NE(html.find("&quot;hand_object_distance&quot;: 0.15"), std::string::npos) << "the parameters";
   EXPECT_EQ(html.find("<script"), std::string::npos) << "nothing runs";
   EXPECT_EQ(html.find("http://"), html.find("http://www.w3.org/2000/svg")) << "nothing is fetched";
@@ -51,7 +54,7 @@ TEST(AnalysisReport, HasEverySectionWithItsPlots) {
 
 TEST(AnalysisReport, ItsCurvesAreTheNumbersOfTheSignals) {
   const auto& result = bundled();
-  const std::string html = analysis_report_html(result, "poses.csv");
+  const std::string html = analysis_report_html(result, inputs_named("poses.csv"));
   // The first chart: activity 1's HO, right_hand with cup_1.
   const auto start = html.find("<svg xmlns=\"http://www.w3.org/2000/svg\" class=\"chart\"");
   ASSERT_NE(start, std::string::npos);

@@ -14,26 +14,19 @@
 #include <utility>
 #include <vector>
 
-#include "showme/analysis/demonstration_analysis.hpp"
+#include "bundled_analysis.hpp"
 #include "showme/bt/behavior_tree_xml.hpp"
-#include "showme/core/pose_stream.hpp"
-#include "showme/core/scene_description.hpp"
 #include "showme/report/behavior_tree_diagram.hpp"
 #include "showme/report/svg_chart.hpp"
 
 namespace showme::report {
 namespace {
 
-const std::filesystem::path kDemonstration = std::filesystem::path(SHOWME_EXAMPLES_DIR) / "cups_on_tray";
 constexpr std::size_t kMaxLineCharacters = 40;
 
 const bt::BehaviorTree& bundled_tree() {
-  static const bt::BehaviorTree tree = [] {
-    const analysis::AnalysisResult result = analysis::analyze_demonstration(
-        read_pose_stream(kDemonstration / "poses.csv"), "poses.csv", read_scene_description(kDemonstration / "scene.yaml"),
-        analysis::AnalysisParameters{});
-    return bt::load_behavior_tree(result.task_plan.behavior_tree_xml, "poses.csv (task plan)");
-  }();
+  static const bt::BehaviorTree tree =
+      bt::load_behavior_tree(testing::bundled_analysis().task_plan.behavior_tree_xml, "poses.csv (task plan)");
   return tree;
 }
 

@@ -1,26 +1,11 @@
-// A command run to completion by a test, with its stdout and stderr captured apart, for tests of a
-// command's whole contract (exit status, what goes to which stream), where ChildProcess, which
-// reads stdout only and line by line, does not fit.
+// The tests run commands with core's run_command; this keeps their spelling of it.
 #pragma once
 
-#include <chrono>
-#include <string>
-#include <vector>
+#include "showme/core/command_runner.hpp"
 
 namespace showme::testing {
 
-struct CommandResult {
-  // The exit code, or 128 + the signal number when a signal ended the child (as a shell reports it);
-  // a child still running at the timeout is killed with SIGKILL, so it reports 128 + 9.
-  int exit_status;
-  std::string standard_output;
-  std::string standard_error;
-};
-
-// Runs `executable` (a path; no PATH search) with `arguments`, stdin from /dev/null, and waits for it
-// to exit. The child is always reaped, also on timeout, and dies with the test (PR_SET_PDEATHSIG).
-// A failed exec reports status 127. Throws std::runtime_error when no child could be started.
-[[nodiscard]] CommandResult run_command(const std::string& executable, const std::vector<std::string>& arguments,
-                                        std::chrono::seconds timeout);
+using showme::CommandResult;
+using showme::run_command;
 
 }  // namespace showme::testing

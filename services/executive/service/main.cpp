@@ -95,7 +95,10 @@ int run(const ServiceOptions& options) {
   const executive::ExecutionReport report = executor.run(plan, [&](const NodeStatus& status) { statuses.write(status); });
   const auto placements = executive::check_placements(plan, report.final_object_poses);
   if (!options.report.empty()) {
-    write_text_file(options.report, executive::to_json(plan, report, placements).dump(2) + "\n", "execution report");
+    auto record = executive::to_json(plan, report, placements);
+    record["workcell"] = options.workcell;
+    record["cell"] = executive::to_json(cell);  // so `showme report --replica` can draw it
+    write_text_file(options.report, record.dump(2) + "\n", "execution report");
   }
   if (!statuses.wait_for_acknowledgments(std::chrono::seconds(2))) {
     spdlog::warn("not every reader acknowledged the node statuses (they stay latched while this service runs)");

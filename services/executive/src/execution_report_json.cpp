@@ -15,6 +15,38 @@ nlohmann::ordered_json finite_or_null(double value) {
   return std::isfinite(value) ? nlohmann::ordered_json(value) : nlohmann::ordered_json(nullptr);
 }
 
+nlohmann::ordered_json point_json(const Eigen::Vector3d& point) { return {point.x(), point.y(), point.z()}; }
+
+nlohmann::ordered_json pose_json(const Pose& pose) {
+  const auto& q = pose.orientation;
+  return {{"position", point_json(pose.position)},
+          {"orientation", {q.x(), q.y(), q.z(), q.w()}},
+          {"yaw_deg", yaw_of(q) / kDegree}};
+}
+
+nlohmann::ordered_json element_poses_json(const std::vector<ElementPose>& elements) {
+  auto json = nlohmann::ordered_json::array();
+  for (const ElementPose& element : elements) {
+    const auto entry = pose_json(element.pose);
+    json.push_back(nlohmann::ordered_json{{"name", element.name}});
+    json.back().update(entry);
+  }
+  return json;
+}
+
+// Dimensions as the planner's shapes have them: a box's three sides, a cylinder's radius and
+// length, a sphere's radius.
+nlohmann::ordered_json shape_json(const SceneObject& object) {
+  auto json = pose_json(object.pose);
+  const auto& d = object.dimensions;
+  switch (object.shape) {
+    case ShapeType::kBox: json["shape"] = "box"; json["dimensions"] = {d[0], d[1], d[2]}; break;
+    case ShapeType::kCylinder: json["shape"] = "cylinder"; json["dimensions"] = {d[0], d[1]}; break;
+    case ShapeType::kSphere: json["shape"] = "sphere"; json["dimensions"] = {d[0]}; break;
+  }
+  return json;
+}
+
 }  // namespace
 
 nlohmann::ordered_json to_json(const TaskPlan& plan, const ExecutionReport& report, const std::vector<PlacementError>& placements) {
@@ -32,20 +64,41 @@ nlohmann::ordered_json to_json(const TaskPlan& plan, const ExecutionReport& repo
                              {"reason", node.reason},
                              {"time_s", node.time_s}});
   }
-  json["final_object_poses"] = nlohmann::ordered_json::array();
-  for (const ElementPose& element : report.final_object_poses) {
-    const auto& p = element.pose.position;
-    const auto& q = element.pose.orientation;
-    json["final_object_poses"].push_back(
-        {{"name", element.name}, {"position", {p.x(), p.y(), p.z()}}, {"orientation", {q.x(), q.y(), q.z(), q.w()}}});
-  }
+  json["initial_object_poses"] = element_poses_json(report.initial_object_poses);
+  json["final_object_poses"] = element_poses_json(report.final_object_poses);
   json["placements"] = nlohmann::ordered_json::array();
   for (const PlacementError& placement : placements) {
     json["placements"].push_back({{"object", placement.object},
                                   {"target", placement.target},
                                   {"position_error_m", finite_or_null(placement.position_error_m)},
                                   {"yaw_error_deg", finite_or_null(placement.yaw_error_rad / kDegree)},
-                                  {"angle_error_deg", finite_or_null(placement.angle_error_rad / kDegree)}});
+                                  {"angle_error_deg", finite_or_null(placement.angle_error_rad / kDegree)},
+                                  {"demonstrated", pose_json(placement.demonstrated)},
+                                  {"achieved", placement.achieved ? pose_json(*placement.achieved) : nlohmann::ordered_json(nullptr)}});
+  }
+  return json;
+}
+
+nlohmann::ordered_json to_json(const Workcell& cell) {
+  nlohmann::ordered_json json;
+  json["robot_base"] = pose_json(cell.robot_base);
+  json["table"] = cell.table ? shape_json(*cell.table) : nlohmann::ordered_json(nullptr);
+  json["objects"] = nlohmann::ordered_json::array();
+  for (const SceneObject& object : cell.objects) {
+    json["objects"].push_back(nlohmann::ordered_json{{"name", object.name}});
+    json["objects"].back().update(shape_json(object));
+  }
+  return json;
+}
+
+nlohmann::ordered_json to_json(const MotionPaths& paths) {
+  nlohmann::ordered_json json;
+  json["tip"] = nlohmann::ordered_json::array();
+  for (const auto& point : paths.tip) json["tip"].push_back(point_json(point));
+  json["objects"] = nlohmann::ordered_json::object();
+  for (const auto& [name, path] : paths.objects) {
+    auto& points = json["objects"][name] = nlohmann::ordered_json::array();
+    for (const auto& point : path) points.push_back(point_json(point));
   }
   return json;
 }

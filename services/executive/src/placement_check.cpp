@@ -15,29 +15,23 @@ const Pose* find_pose(const std::vector<ElementPose>& poses, const std::string& 
   return nullptr;
 }
 
-// The rotation's angle about z, of its z-axis twist: atan2 of the rotated x axis in the plane.
+}  // namespace
+
 double yaw_of(const Eigen::Quaterniond& rotation) {
   const Eigen::Vector3d x = rotation * Eigen::Vector3d::UnitX();
   return std::atan2(x.y(), x.x());
 }
 
-}  // namespace
-
 std::vector<PlacementError> check_placements(const TaskPlan& plan, const std::vector<ElementPose>& final_poses) {
   std::map<std::string, std::size_t> index;  // object -> its entry
   std::vector<PlacementError> errors;
-  std::vector<Pose> demonstrated;
   for (const auto& activity : plan.activities) {
     for (const auto& primitive : activity.primitives) {
       if (primitive.type != PrimitiveType::kMoveTo || primitive.object.empty() || !primitive.relative_pose) continue;
       auto [at, inserted] = index.try_emplace(primitive.object, errors.size());
-      if (inserted) {
-        errors.push_back({primitive.object, primitive.target});
-        demonstrated.push_back(*primitive.relative_pose);
-      } else {
-        errors[at->second].target = primitive.target;
-        demonstrated[at->second] = *primitive.relative_pose;
-      }
+      if (inserted) errors.emplace_back().object = primitive.object;
+      errors[at->second].target = primitive.target;
+      errors[at->second].demonstrated = *primitive.relative_pose;
     }
   }
   constexpr double kAbsent = std::numeric_limits<double>::infinity();
@@ -49,9 +43,11 @@ std::vector<PlacementError> check_placements(const TaskPlan& plan, const std::ve
       continue;
     }
     const Pose achieved = target->inverse() * *object;
-    errors[i].position_error_m = (achieved.position - demonstrated[i].position).norm();
-    errors[i].angle_error_rad = achieved.orientation.angularDistance(demonstrated[i].orientation);
-    const double yaw = std::remainder(yaw_of(achieved.orientation) - yaw_of(demonstrated[i].orientation), 2.0 * std::numbers::pi);
+    const Pose& demonstrated = errors[i].demonstrated;
+    errors[i].achieved = achieved;
+    errors[i].position_error_m = (achieved.position - demonstrated.position).norm();
+    errors[i].angle_error_rad = achieved.orientation.angularDistance(demonstrated.orientation);
+    const double yaw = std::remainder(yaw_of(achieved.orientation) - yaw_of(demonstrated.orientation), 2.0 * std::numbers::pi);
     errors[i].yaw_error_rad = std::abs(yaw);
   }
   return errors;

@@ -21,7 +21,18 @@ PlanReply LocalPlanner::plan(const PlanRequest& request, std::chrono::millisecon
 
 SimulatedCell::SimulatedCell(const planner::RobotModel& model, const Workcell& cell)
     : cell_(cell), robot_(model, controller::initial_positions_of(cell), controller::simulated_world_of(cell)) {
-  tip_path_.push_back(robot_.tip_pose().translation());
+  record_paths();
+}
+
+void SimulatedCell::record_paths() {
+  constexpr double kPathStep = 0.001;  // m
+  const auto append = [](std::vector<Eigen::Vector3d>& path, const Eigen::Vector3d& point) {
+    if (path.empty() || (path.back() - point).norm() >= kPathStep) path.push_back(point);
+  };
+  append(paths_.tip, (cell_.robot_base * Pose::from_isometry(robot_.tip_pose())).position);
+  for (const ElementPose& element : controller::object_poses_in_table(robot_.world(), cell_)) {
+    append(paths_.objects[element.name], element.pose.position);
+  }
 }
 
 std::optional<JointState> SimulatedCell::joint_state(std::chrono::milliseconds /*timeout*/) { return robot_.joint_state(); }
@@ -30,7 +41,7 @@ bool SimulatedCell::step_until_idle(std::chrono::milliseconds deadline) {
   const std::uint64_t last = robot_.ticks() + static_cast<std::uint64_t>(deadline.count());
   while ((robot_.executing() || robot_.gripper_moving()) && robot_.ticks() < last) {
     robot_.step();
-    if (robot_.ticks() % kPathTicks == 0) tip_path_.push_back(robot_.tip_pose().translation());
+    if (robot_.ticks() % kPathTicks == 0) record_paths();
   }
   return !robot_.executing() && !robot_.gripper_moving();
 }

@@ -68,7 +68,13 @@ class ActionRunner {
     }
   }
 
-  std::optional<std::vector<ElementPose>> observe() { return world_.fresh_object_poses(options_.observation_timeout); }
+  std::optional<std::vector<ElementPose>> observe() {
+    auto poses = world_.fresh_object_poses(options_.observation_timeout);
+    if (poses && !first_observation_) first_observation_ = *poses;
+    return poses;
+  }
+  // What the objects were seen at before anything moved (the replica's initial arrangement).
+  [[nodiscard]] const std::optional<std::vector<ElementPose>>& first_observation() const { return first_observation_; }
 
  private:
   std::string run_or_throw(const Primitive& primitive) {
@@ -197,6 +203,7 @@ class ActionRunner {
   RobotClient& robot_;
   WorldObserver& world_;
   const ExecutiveOptions& options_;
+  std::optional<std::vector<ElementPose>> first_observation_;
   std::optional<SceneObject> held_;  // in the tip frame
 };
 
@@ -269,6 +276,7 @@ ExecutionReport TaskExecutor::run(const TaskPlan& plan, const StatusCallback& on
   };
   report.succeeded = tick(0);
   if (auto poses = actions.observe()) report.final_object_poses = std::move(*poses);
+  if (actions.first_observation()) report.initial_object_poses = *actions.first_observation();
   report.duration_s = std::chrono::duration<double>(Clock::now() - start).count();
   return report;
 }

@@ -12,6 +12,8 @@
 #include "showme/bt/behavior_tree_xml.hpp"
 #include "showme/core/text_file.hpp"
 #include "showme/core/version.hpp"
+#include "showme/report/behavior_tree_diagram.hpp"
+#include "showme/report/detail/replica_section.hpp"
 #include "showme/report/svg_chart.hpp"
 
 namespace showme::report {
@@ -27,9 +29,14 @@ constexpr const char* kStyle = R"(
 body { font-family: sans-serif; margin: 24px; color: #222; }
 section { margin-bottom: 32px; }
 h2 { border-bottom: 1px solid #ccc; }
-.tree ul { list-style: none; padding-left: 20px; border-left: 1px dashed #bbb; }
-.tree .control { font-weight: bold; }
-.tree .action { background: #eef5ff; border: 1px solid #9bc; border-radius: 4px; padding: 1px 6px; }
+.keyframes { display: flex; flex-wrap: wrap; gap: 12px; }
+.keyframe { width: 480px; margin: 0; }
+.keyframe img { width: 100%; }
+.keyframe figcaption { font-size: 12px; }
+table.placements { border-collapse: collapse; }
+table.placements td, table.placements th { border: 1px solid #ccc; padding: 2px 8px; font-size: 13px; }
+.note { color: #666; font-style: italic; }
+.scroll { overflow-x: auto; }
 pre { background: #f6f6f6; padding: 8px; }
 )";
 
@@ -82,6 +89,27 @@ std::vector<ChartSpan> spans_of(std::uint64_t from, std::uint64_t to, LabelOf la
   return spans;
 }
 
+// Where a pair has no measurement (one of them was not seen, so SPEC §3 has no row): said under
+// the chart, so a gap in a curve is not taken for a drawing fault.
+std::string gaps_note(const ChartSeries& series, const std::string& a, const std::string& b) {
+  std::vector<std::string> runs;
+  for (std::size_t i = 0; i < series.points.size();) {
+    if (std::isfinite(series.points[i].y)) {
+      ++i;
+      continue;
+    }
+    std::size_t end = i;
+    while (end + 1 < series.points.size() && !std::isfinite(series.points[end + 1].y)) ++end;
+    runs.push_back(end == i ? fmt::format("{:.0f}", series.points[i].x) : fmt::format("{:.0f}–{:.0f}", series.points[i].x, series.points[end].x));
+    i = end + 1;
+  }
+  if (runs.empty()) return "";
+  std::string joined;
+  for (const auto& run : runs) joined += (joined.empty() ? "" : ", ") + run;
+  return fmt::format(R"svg(<p class="note gaps">No measurement of {} with {} in frames {} (one of them not seen).</p>)svg",
+                     escape_markup(a), escape_markup(b), joined);
+}
+
 std::string activity_section(const analysis::AnalysisResult& result, const SignalIndex& signals, std::size_t number,
                              const Activity& activity) {
   const auto& parameters = result.parameters;
@@ -117,7 +145,13 @@ std::string activity_section(const analysis::AnalysisResult& result, const Signa
         return graph->second->ho.type == HoType::kManipulation ? "manipulation" : "contact only";
       },
       {{"manipulation", "#2ca02c"}, {"contact only", "#ff7f0e"}});
-  html += to_svg(ho);
+  html += to_svg(ho) + gaps_note(ho.series.front(), activity.hand, activity.object);
+  for (const auto& bridge : result.occlusion_bridges) {
+    if (bridge.object != activity.object || bridge.last_frame < from || bridge.first_frame > to) continue;
+    html += fmt::format(R"svg(<p class="note bridge">{} was hidden in frames {}–{}{}: the analysis bridged the gap (robust mode); signals.csv, drawn here, keeps what was measured.</p>)svg",
+                        escape_markup(bridge.object), bridge.first_frame, bridge.last_frame,
+                        bridge.hand.empty() ? std::string(" and stayed put") : " and carried by " + escape_markup(bridge.hand));
+  }
 
   std::set<std::string> backgrounds;
   for (const auto& unit : activity.units) {
@@ -143,7 +177,7 @@ std::string activity_section(const analysis::AnalysisResult& result, const Signa
           return graph->second->oo->type == OoType::kSignificant ? "significant OO" : "temporary OO";
         },
         {{"significant OO", "#9467bd"}, {"temporary OO", "#7f7f7f"}});
-    html += to_svg(oo);
+    html += to_svg(oo) + gaps_note(oo.series.front(), activity.object, background);
   }
   html += "<p>Primitives: ";
   for (std::size_t i = 0; i < activity.primitives.size(); ++i) {
@@ -187,26 +221,48 @@ std::string timeline_svg(const Segmentation& segmentation) {
   return svg + "</svg>";
 }
 
-void tree_html(const bt::TreeNode& node, std::string& html) {
-  const bool control = !node.children.empty();
-  html += fmt::format(R"svg(<li><span class="{}">{}</span>)svg", control ? "control" : "action",
-                      escape_markup(node.name.empty() ? node.kind : node.kind + ": " + node.name));
-  if (!control && !node.ports.empty()) {
-    html += " <small>";
-    for (const auto& port : node.ports) html += escape_markup(port.name) + "=" + escape_markup(port.value.substr(0, 60)) + " ";
-    html += "</small>";
+std::string base64(const std::string& bytes) {
+  static constexpr char kAlphabet[] = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  std::string text;
+  text.reserve((bytes.size() + 2) / 3 * 4);
+  for (std::size_t i = 0; i < bytes.size(); i += 3) {
+    const std::size_t left = std::min<std::size_t>(3, bytes.size() - i);
+    std::uint32_t group = 0;
+    for (std::size_t j = 0; j < 3; ++j) group = (group << 8) | (j < left ? static_cast<unsigned char>(bytes[i + j]) : 0U);
+    for (std::size_t j = 0; j < 4; ++j) text += j <= left ? kAlphabet[(group >> (18 - 6 * j)) & 0x3F] : '=';
   }
-  if (control) {
-    html += "<ul>";
-    for (const auto& child : node.children) tree_html(child, html);
-    html += "</ul>";
+  return text;
+}
+
+std::string keyframes_section(const ReportInputs& inputs) {
+  std::string html = R"svg(<section id="keyframes"><h2>Keyframes</h2>)svg";
+  if (inputs.keyframes.empty()) {
+    return html + fmt::format(R"svg(<p class="note">No keyframes: {}.</p></section>)svg",
+                              escape_markup(inputs.keyframes_note.empty() ? "none were rendered" : inputs.keyframes_note));
   }
-  html += "</li>";
+  html += "<p>Each interaction unit's first and middle frame and each activity's last, with the detected markers, each element's "
+          "axes, and the frame's scene graphs: the HO edge green for manipulation and orange for contact only, the OO edge purple "
+          "when significant and grey when temporary.</p><div class=\"keyframes\">";
+  for (const Keyframe& keyframe : inputs.keyframes) {
+    html += fmt::format(R"svg(<figure class="keyframe" data-frame="{}"><img alt="frame {}" src="data:image/jpeg;base64,{}"><figcaption>{}</figcaption></figure>)svg",
+                        keyframe.frame, keyframe.frame, base64(keyframe.jpeg), escape_markup(keyframe.caption));
+  }
+  return html + "</div></section>";
+}
+
+std::string replica_section(const ReportInputs& inputs) {
+  std::string html = R"svg(<section id="replica"><h2>Replica</h2>)svg";
+  if (!inputs.replica) {
+    return html + fmt::format(R"svg(<p class="note">No replica: {}.</p></section>)svg",
+                              escape_markup(inputs.replica_note.empty() ? "none was run" : inputs.replica_note));
+  }
+  return html + detail::replica_section_html(*inputs.replica) + "</section>";
 }
 
 }  // namespace
 
-std::string analysis_report_html(const analysis::AnalysisResult& result, const std::string& source_name) {
+std::string analysis_report_html(const analysis::AnalysisResult& result, const ReportInputs& inputs) {
+  const std::string& source_name = inputs.source_name;
   const SignalIndex signals(result.signals);
   std::string html = fmt::format(R"svg(<!DOCTYPE html><html lang="en"><head><meta charset="utf-8"><title>showme report: {}</title><style>{}</style></head><body>)svg",
                                  escape_markup(source_name), kStyle);
@@ -219,19 +275,23 @@ std::string analysis_report_html(const analysis::AnalysisResult& result, const s
   }
   html += "</section>";
   html += R"svg(<section id="timeline"><h2>Interaction units and activities</h2>)svg" + timeline_svg(result.segmentation) + "</section>";
-  html += R"svg(<section id="behavior-tree"><h2>Behavior Tree</h2><div class="tree"><ul>)svg";
-  if (!result.task_plan.behavior_tree_xml.empty()) {
+  html += keyframes_section(inputs);
+  html += R"svg(<section id="behavior-tree"><h2>Behavior Tree</h2>)svg";
+  if (result.task_plan.behavior_tree_xml.empty()) {
+    html += R"svg(<p class="note">No Behavior Tree: nothing was manipulated.</p>)svg";
+  } else {
     const bt::BehaviorTree tree = bt::load_behavior_tree(result.task_plan.behavior_tree_xml, source_name + " (task plan)");
-    tree_html(tree.root, html);
+    html += R"svg(<div class="scroll">)svg" + behavior_tree_svg(tree) + "</div>";
   }
-  html += "</ul></div></section>";
+  html += "</section>";
+  html += replica_section(inputs);
   html += fmt::format(R"svg(<section id="parameters"><h2>Parameters and version</h2><p>showme {}</p><pre>{}</pre></section>)svg",
                       escape_markup(std::string(version())), escape_markup(analysis::to_json(result.parameters).dump(2)));
   return html + "</body></html>\n";
 }
 
-void write_analysis_report(const analysis::AnalysisResult& result, const std::string& source_name, const std::filesystem::path& path) {
-  write_text_file(path, analysis_report_html(result, source_name), "report");
+void write_analysis_report(const analysis::AnalysisResult& result, const ReportInputs& inputs, const std::filesystem::path& path) {
+  write_text_file(path, analysis_report_html(result, inputs), "report");
 }
 
 }  // namespace showme::report

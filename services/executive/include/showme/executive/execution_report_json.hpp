@@ -1,6 +1,7 @@
 // A replica's record as JSON (replica.json of `showme run`, --report of the executive service):
-// every node's last status, the objects' final poses, and how far each placement is from the
-// demonstrated one.
+// every node's last status, the objects' initial and final poses, and each placement's achieved
+// pose against the demonstrated one; with the workcell's geometry and the motion's paths when
+// known, so the visual report can draw the replica from the record alone.
 #pragma once
 
 #include <nlohmann/json.hpp>
@@ -8,13 +9,21 @@
 #include <string>
 #include <vector>
 
+#include "showme/core/workcell.hpp"
 #include "showme/executive/placement_check.hpp"
+#include "showme/executive/motion_paths.hpp"
 #include "showme/executive/task_executor.hpp"
 
 namespace showme::executive {
 
 [[nodiscard]] nlohmann::ordered_json to_json(const TaskPlan& plan, const ExecutionReport& report,
                                              const std::vector<PlacementError>& placements);
+
+// "cell": the robot's base, the table and the objects' sizes (table frame).
+[[nodiscard]] nlohmann::ordered_json to_json(const Workcell& cell);
+
+// "paths": {"tip": [[x, y, z], ...], "objects": {"<name>": [[x, y, z], ...]}} (table frame).
+[[nodiscard]] nlohmann::ordered_json to_json(const MotionPaths& paths);
 
 // One line per placement, e.g. "cup_1 on tray: 0.4 mm and 0.1 deg of yaw from the demonstrated pose".
 [[nodiscard]] std::string placement_summary(const std::vector<PlacementError>& placements);

@@ -2,6 +2,7 @@
 // the achieved pose relative to that object against the demonstrated one.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -16,11 +17,16 @@ struct PlacementError {
   double position_error_m{0.0};  // |achieved − demonstrated| of the object's position in the target's frame
   double yaw_error_rad{0.0};     // about the target's z axis, in [0, π]
   double angle_error_rad{0.0};   // the whole rotation between the two
+  Pose demonstrated;              // the object in the target's frame, as the plan has it
+  std::optional<Pose> achieved;   // ... and as it ended; absent when either was not seen
 };
 
 // One entry per object, for its last placement in the plan (move_to(o, bg) with a relative pose),
 // measured on `final_poses`; an object or target not among them is reported as absent (errors
 // infinite). The plan's move_away release poses are absolute and left out.
+// The rotation's twist about z: the angle of its rotated x axis in the xy plane (rad).
+[[nodiscard]] double yaw_of(const Eigen::Quaterniond& rotation);
+
 [[nodiscard]] std::vector<PlacementError> check_placements(const TaskPlan& plan, const std::vector<ElementPose>& final_poses);
 
 }  // namespace showme::executive

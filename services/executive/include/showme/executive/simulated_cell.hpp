@@ -7,6 +7,7 @@
 #include "showme/controller/simulated_panda.hpp"
 #include "showme/core/workcell.hpp"
 #include "showme/executive/execution_clients.hpp"
+#include "showme/executive/motion_paths.hpp"
 #include "showme/planner/robot_model.hpp"
 
 namespace showme::executive {
@@ -34,12 +35,13 @@ class SimulatedCell final : public RobotClient, public WorldObserver {
   [[nodiscard]] std::optional<std::vector<ElementPose>> fresh_object_poses(std::chrono::milliseconds timeout) override;
 
   [[nodiscard]] const controller::SimulatedPanda& robot() const { return robot_; }
-  // Every tip position (base frame) at 100 Hz of simulated time, for the replica's path.
-  [[nodiscard]] const std::vector<Eigen::Vector3d>& tip_path() const { return tip_path_; }
+  // Sampled at 100 Hz of simulated time.
+  [[nodiscard]] const MotionPaths& paths() const { return paths_; }
 
  private:
   // Steps until the robot is idle or `deadline` of simulated time passed; false on the deadline.
   bool step_until_idle(std::chrono::milliseconds deadline);
+  void record_paths();
   // Steps an accepted command to its end and returns its last result; past `deadline` the robot
   // is stopped and TimeoutError names `what` did not end.
   template <class TakeResults>
@@ -48,7 +50,7 @@ class SimulatedCell final : public RobotClient, public WorldObserver {
   Workcell cell_;
   controller::SimulatedPanda robot_;
   std::uint64_t next_id_{1};
-  std::vector<Eigen::Vector3d> tip_path_;
+  MotionPaths paths_;
 };
 
 }  // namespace showme::executive

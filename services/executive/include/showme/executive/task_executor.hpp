@@ -42,7 +42,8 @@ struct ExecutionReport {
   std::string failure;
   // The last status of every node, in tree order (index = node_id).
   std::vector<NodeStatus> nodes;
-  // The objects' poses (table frame) observed at the end.
+  // The objects' poses (table frame) first observed, before anything moved, and at the end.
+  std::vector<ElementPose> initial_object_poses;
   std::vector<ElementPose> final_object_poses;
   double duration_s{0.0};  // wall-clock time of the run
 };

@@ -1,4 +1,4 @@
-#include "command_runner.hpp"
+#include "showme/core/command_runner.hpp"
 
 #include <fcntl.h>
 #include <poll.h>
@@ -10,11 +10,12 @@
 #include <array>
 #include <cerrno>
 #include <cstring>
-#include <stdexcept>
 #include <thread>
 #include <utility>
 
-namespace showme::testing {
+#include "showme/core/error.hpp"
+
+namespace showme {
 namespace {
 
 // Closes the descriptor on every path out, exceptions included, so a failed run leaks nothing.
@@ -54,7 +55,7 @@ Pipe make_pipe() {
   // O_CLOEXEC so that a child started concurrently by another thread does not inherit our ends and
   // keep the pipe open after our child exits.
   std::array<int, 2> fds{};
-  if (pipe2(fds.data(), O_CLOEXEC) != 0) throw std::runtime_error(std::string("pipe2: ") + std::strerror(errno));
+  if (pipe2(fds.data(), O_CLOEXEC) != 0) throw Error(std::string("pipe2: ") + std::strerror(errno));
   return {FileDescriptor(fds[0]), FileDescriptor(fds[1])};
 }
 
@@ -111,7 +112,7 @@ CommandResult run_command(const std::string& executable, const std::vector<std::
   Pipe err = make_pipe();
   const pid_t parent = getpid();
   const pid_t pid = fork();
-  if (pid < 0) throw std::runtime_error(std::string("fork: ") + std::strerror(errno));
+  if (pid < 0) throw Error(std::string("fork: ") + std::strerror(errno));
   if (pid == 0) {
     prctl(PR_SET_PDEATHSIG, SIGKILL);
     if (getppid() != parent) _exit(127);  // the parent died before prctl took effect
@@ -154,4 +155,4 @@ CommandResult run_command(const std::string& executable, const std::vector<std::
   return result;
 }
 
-}  // namespace showme::testing
+}  // namespace showme
