@@ -5,6 +5,8 @@
 #include <gtest/gtest.h>
 
 #include <signal.h>
+#include <sys/prctl.h>
+#include <sys/wait.h>
 
 #include <Eigen/Geometry>
 
@@ -53,6 +55,7 @@ constexpr dds_domainid_t kPickAndPlaceDomain = 160;
 constexpr dds_domainid_t kRefusalDomain = 161;
 constexpr dds_domainid_t kShutdownDomain = 162;
 constexpr dds_domainid_t kBadInputDomain = 163;
+constexpr dds_domainid_t kLostSourceDomain = 164;
 
 // A bound on every wait, so a broken service fails the test instead of hanging it; nothing is
 // asserted about how long anything takes.
@@ -178,6 +181,7 @@ class ControllerLink {
 
   [[nodiscard]] const std::vector<TrajectoryResult>& results_seen() const { return results_seen_; }
   [[nodiscard]] const std::vector<FramePoses>& frames_seen() const { return frames_seen_; }
+  [[nodiscard]] const std::vector<JointState>& states_seen() const { return states_seen_; }
 
  private:
   void pump() {
@@ -509,6 +513,71 @@ TEST_F(ControllerService, ASignalAbortsTheRunningTrajectoryEndsThePoseStreamAndE
     EXPECT_GT(frames.back().frame, frames[frames.size() - 2].frame);
   }
   EXPECT_EQ(std::count_if(frames.begin(), frames.end(), [](const FramePoses& f) { return f.end_of_stream; }), 1);
+}
+
+// A commander in a process of its own, forked before this process starts DDS (a child of a DDS
+// process would inherit its state without its threads): it sends one trajectory and then waits
+// to be killed. Killed and reaped at the end of its scope whatever happened.
+class ForkedCommander {
+ public:
+  ForkedCommander(dds_domainid_t domain, TrajectoryCommand command) : pid_(::fork()) {
+    if (pid_ < 0) throw std::runtime_error("fork failed");
+    if (pid_ > 0) return;
+    ::prctl(PR_SET_PDEATHSIG, SIGKILL);
+    {
+      dds::Participant participant(domain);
+      dds::Writer<TrajectoryCommand> writer(participant, dds::topics::kTrajectoryCommands, dds::QosProfile::kCommand);
+      if (writer.wait_for_readers(1, std::chrono::duration_cast<std::chrono::milliseconds>(kDeadline))) writer.write(command);
+      for (;;) ::pause();
+    }
+  }
+  ~ForkedCommander() { kill(); }
+  ForkedCommander(const ForkedCommander&) = delete;
+  ForkedCommander& operator=(const ForkedCommander&) = delete;
+
+  void kill() {
+    if (pid_ <= 0) return;
+    ::kill(pid_, SIGKILL);
+    int status = 0;
+    ::waitpid(pid_, &status, 0);
+    pid_ = 0;
+  }
+
+ private:
+  pid_t pid_;
+};
+
+TEST_F(ControllerService, HoldsTheArmWhenTheCommandersProcessDiesMidMotion) {
+  // Slow (a fiftieth of the limits: half a minute or more), so it is mid-motion when the
+  // commander is killed.
+  Eigen::VectorXd to = ready();
+  to[0] += 1.5;
+  to[1] += 0.3;
+  ForkedCommander commander(kLostSourceDomain, TrajectoryCommand{"panda", 1, testing::timed({ready(), to}, 0.02, 0.02)});
+  ControllerLink link(kLostSourceDomain);
+  ChildProcess service(SHOWME_CONTROLLER_BINARY, service_arguments(kLostSourceDomain));
+  ASSERT_TRUE(service.wait_for_line(ready_line(kLostSourceDomain), kDeadline)) << "the service did not start";
+  ASSERT_TRUE(link.connected());
+  const auto accepted = link.next_result(1);
+  ASSERT_TRUE(accepted) << "the commander's trajectory never arrived";
+  ASSERT_EQ(accepted->outcome, TrajectoryOutcome::kAccepted) << accepted->message;
+  ASSERT_TRUE(link.wait_until([&] { return !link.states_seen().empty() && link.states_seen().back().positions[0] > ready()[0] + 0.01; }))
+      << "the arm did not start moving";
+
+  commander.kill();
+  const auto aborted = link.next_result(1);
+  ASSERT_TRUE(aborted) << "no result after the commander died";
+  EXPECT_EQ(aborted->outcome, TrajectoryOutcome::kAborted);
+  EXPECT_NE(aborted->message.find("its source was lost"), std::string::npos) << aborted->message;
+  // Held where it was: at rest, between the start and the goal, and it stays there.
+  const auto held = link.settled_state();
+  ASSERT_TRUE(held);
+  EXPECT_GT(held->positions[0], ready()[0] + 0.01);
+  EXPECT_LT(held->positions[0], to[0] - 0.01);
+  const auto later = link.settled_state();
+  ASSERT_TRUE(later);
+  EXPECT_EQ(later->positions, held->positions);
+  EXPECT_FALSE(service.wait_for_exit(100ms)) << "the controller keeps serving";
 }
 
 TEST_F(ControllerService, ABadWorkcellIsOneLineAndAFailingStatus) {

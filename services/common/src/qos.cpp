@@ -1,5 +1,7 @@
 #include "showme/dds/qos.hpp"
 
+#include <chrono>
+
 namespace showme::dds {
 
 std::string_view to_string(QosProfile profile) {
@@ -34,6 +36,10 @@ Qos::Qos(QosProfile profile) : qos_(dds_create_qos()) {
       dds_qset_reliability(qos, DDS_RELIABILITY_RELIABLE, DDS_SECS(10));
       dds_qset_history(qos, DDS_HISTORY_KEEP_ALL, 0);
       dds_qset_durability(qos, DDS_DURABILITY_VOLATILE);
+      // A commander that dies (kill -9, a cable pulled) is noticed within a lease, not the
+      // participant's 10 s: the controller holds the arm rather than finish a trajectory nobody
+      // watches any more.
+      dds_qset_liveliness(qos, DDS_LIVELINESS_AUTOMATIC, std::chrono::duration_cast<std::chrono::nanoseconds>(kCommandLivelinessLease).count());
       break;
   }
 }

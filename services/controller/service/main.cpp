@@ -8,6 +8,7 @@
 
 #include <Eigen/Core>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdint>
 #include <cstdlib>
@@ -106,8 +107,16 @@ int run(const ServiceOptions& options) {
   fmt::print("showme-controller: simulating '{}' with {} objects on domain {}\n", options.robot, workcell.objects.size(), domain);
   std::fflush(stdout);
 
+  // Whose commands run: a command whose writer's liveliness lapses mid-motion (its executive was
+  // killed or cut off) is not finished unwatched — the arm holds where it is.
+  struct Source {
+    std::uint64_t id{0};
+    dds_instance_handle_t writer{0};
+  };
+  std::optional<Source> trajectory_source;
+  std::optional<Source> gripper_source;
   const auto take_commands = [&] {
-    for (const auto& command : trajectory_commands.take()) {
+    for (const auto& [command, writer] : trajectory_commands.take_with_writers()) {
       if (command.robot != options.robot) {
         spdlog::debug("ignored trajectory {} for robot '{}'", command.id, command.robot);
         continue;
@@ -119,14 +128,33 @@ int run(const ServiceOptions& options) {
                             command.trajectory.points.size(), kMaxTrajectoryPoints)});
         continue;
       }
-      report(results, "trajectory", robot.execute(command));
+      const TrajectoryResult result = robot.execute(command);
+      if (result.outcome == TrajectoryOutcome::kAccepted) trajectory_source = Source{command.id, writer};
+      report(results, "trajectory", result);
     }
-    for (const auto& command : gripper_commands.take()) {
+    for (const auto& [command, writer] : gripper_commands.take_with_writers()) {
       if (command.robot != options.robot) {
         spdlog::debug("ignored gripper command {} for robot '{}'", command.id, command.robot);
         continue;
       }
-      report(results, "gripper command", to_trajectory_result(options.robot, robot.move_gripper(command)));
+      const controller::GripperResult result = robot.move_gripper(command);
+      if (result.outcome == TrajectoryOutcome::kAccepted) gripper_source = Source{command.id, writer};
+      report(results, "gripper command", to_trajectory_result(options.robot, result));
+    }
+  };
+  const auto source_lost = [](const std::optional<Source>& source, const auto& change) {
+    return source && (change.alive_writers == 0 || std::find(change.lost.begin(), change.lost.end(), source->writer) != change.lost.end());
+  };
+  const auto hold_if_source_lost = [&] {
+    const auto trajectory_change = trajectory_commands.take_liveliness_change();
+    const auto gripper_change = gripper_commands.take_liveliness_change();
+    const auto progress = robot.progress();
+    const bool trajectory_running = progress && trajectory_source && progress->id == trajectory_source->id;
+    const bool gripper_running = robot.gripper_moving() && gripper_source;
+    if ((trajectory_running && source_lost(trajectory_source, trajectory_change)) ||
+        (gripper_running && source_lost(gripper_source, gripper_change))) {
+      spdlog::warn("the writer of the running command was lost: holding the arm where it is");
+      robot.stop("its source was lost (the commanding process died or was cut off): the arm holds where it is");
     }
   };
   const auto report_finished = [&] {
@@ -152,6 +180,7 @@ int run(const ServiceOptions& options) {
   publish();
   while (!shutdown.requested()) {
     take_commands();
+    hold_if_source_lost();
     const auto now = steady_clock::now();
     if (const std::uint64_t due = clock.take_due(now); due > 0) {
       robot.step(due);

@@ -3,6 +3,7 @@
 
 #include <dds/dds.h>
 
+#include <chrono>
 #include <memory>
 #include <string_view>
 
@@ -12,8 +13,12 @@ enum class QosProfile {
   kStream,   // per-frame streams from a file: reliable, keep all, volatile; every sample arrives
   kLive,     // live per-frame data: best effort, keep last 1; the latest sample wins
   kLatched,  // state a late joiner needs: reliable, transient local, keep last 1 per instance
-  kCommand,  // commands and RPC: reliable, keep all, volatile
+  kCommand,  // commands and RPC: reliable, keep all, volatile; writers' liveliness leased
 };
+
+// How long a command writer may be silent before its readers count it lost (automatic
+// liveliness: its participant asserts it, so only a dead or cut-off process lapses).
+inline constexpr std::chrono::milliseconds kCommandLivelinessLease{1000};
 
 [[nodiscard]] std::string_view to_string(QosProfile profile);
 

@@ -37,19 +37,33 @@ class Reader {
     waitset_.attach(read_condition_.handle());
   }
 
+  // A sample and the writer it came from (its publication handle), for a reader that must know
+  // whose command it runs.
+  struct Received {
+    T value;
+    dds_instance_handle_t writer{0};
+  };
+
   // Every sample received so far (up to kBatch per call), oldest first.
   [[nodiscard]] std::vector<T> take() {
     std::vector<T> values;
+    for (auto& received : take_with_writers()) values.push_back(std::move(received.value));
+    return values;
+  }
+
+  [[nodiscard]] std::vector<Received> take_with_writers() {
+    std::vector<Received> values;
     std::array<void*, kBatch> samples{};
     std::array<dds_sample_info_t, kBatch> infos{};
     const dds_return_t count =
         check(dds_take(reader_.handle(), samples.data(), infos.data(), kBatch, kBatch), "take from " + topic_name_);
     for (dds_return_t i = 0; i < count; ++i) {
-      if (!infos[static_cast<std::size_t>(i)].valid_data) continue;
+      const dds_sample_info_t& info = infos[static_cast<std::size_t>(i)];
+      if (!info.valid_data) continue;
       try {
-        T value;
-        from_c(*static_cast<const typename Traits::CType*>(samples[static_cast<std::size_t>(i)]), value);
-        values.push_back(std::move(value));
+        Received received{T{}, info.publication_handle};
+        from_c(*static_cast<const typename Traits::CType*>(samples[static_cast<std::size_t>(i)]), received.value);
+        values.push_back(std::move(received));
       } catch (const Error& error) {
         ++dropped_;
         spdlog::warn("dropped a sample on {}: {}", topic_name_, error.what());
@@ -57,6 +71,22 @@ class Reader {
     }
     if (count > 0) dds_return_loan(reader_.handle(), samples.data(), count);
     return values;
+  }
+
+  // The writers whose liveliness lapsed since the last call (the last one's handle when several
+  // did at once), and how many are alive now. Only profiles with a lease (kCommand) lapse before
+  // the participant's own lease ends.
+  struct LivelinessChange {
+    std::vector<dds_instance_handle_t> lost;
+    std::uint32_t alive_writers{0};
+  };
+  [[nodiscard]] LivelinessChange take_liveliness_change() {
+    dds_liveliness_changed_status_t status{};
+    check(dds_get_liveliness_changed_status(reader_.handle(), &status), "liveliness of the writers of " + topic_name_);
+    LivelinessChange change;
+    change.alive_writers = status.alive_count;
+    if (status.not_alive_count_change > 0 || status.alive_count_change < 0) change.lost.push_back(status.last_publication_handle);
+    return change;
   }
 
   // Blocks until at least one sample is available or the timeout passes.
