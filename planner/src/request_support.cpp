@@ -11,6 +11,12 @@ namespace {
 // How much clearance (m) is worth one radian of joint motion when ranking IK solutions.
 constexpr double kClearancePerRadian = 0.05;
 
+// Far beyond any workcell and any primitive, and small enough that one request cannot occupy the
+// planner for everyone else or fill its memory: refused as absurd rather than attempted.
+constexpr double kMaxTimeLimitS = 300.0;
+constexpr std::size_t kMaxSceneObjects = 10'000;
+constexpr std::size_t kMaxAllowedContacts = 10'000;
+
 }  // namespace
 
 PlanReply refused(PlanStatus status, std::string message) {
@@ -43,6 +49,15 @@ std::string common_problem(const RobotModel& model, const PlanRequest& request) 
     return fmt::format("no OMPL planner named '{}' (have: {})", request.planner, fmt::join(names, ", "));
   }
   if (!(request.time_limit_s > 0.0) || !std::isfinite(request.time_limit_s)) return "time_limit_s must be positive";
+  if (request.time_limit_s > kMaxTimeLimitS) {
+    return fmt::format("time_limit_s {} is over the planner's {} s", request.time_limit_s, kMaxTimeLimitS);
+  }
+  if (request.scene.size() > kMaxSceneObjects) {
+    return fmt::format("the scene has {} objects, more than the planner's {}", request.scene.size(), kMaxSceneObjects);
+  }
+  if (request.allowed_contacts.size() > kMaxAllowedContacts) {
+    return fmt::format("{} allowed contacts, more than the planner's {}", request.allowed_contacts.size(), kMaxAllowedContacts);
+  }
   for (const double scaling : {request.velocity_scaling, request.acceleration_scaling}) {
     if (!(scaling > 0.0 && scaling <= 1.0)) return fmt::format("scaling {} is outside (0, 1]", scaling);
   }

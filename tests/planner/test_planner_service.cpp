@@ -123,6 +123,18 @@ TEST_F(PlannerService, BadRequestsGetTheirOwnStatusAndTheServiceGoesOn) {
   EXPECT_EQ(unknown.status, PlanStatus::kInvalidRequest);
   EXPECT_NE(unknown.message.find("NoSuchPlanner"), std::string::npos) << unknown.message;
 
+  // Absurd sizes no sane client sends: refused at once rather than attempted.
+  auto forever = joint_request({0.6, -0.3, 0.2, -2.0, 0.1, 1.8, 0.9});
+  forever.time_limit_s = 1e9;
+  const auto forever_reply = call(forever);
+  EXPECT_EQ(forever_reply.status, PlanStatus::kInvalidRequest);
+  EXPECT_NE(forever_reply.message.find("time_limit_s 1000000000 is over the planner's 300 s"), std::string::npos) << forever_reply.message;
+  auto crowded = joint_request({0.6, -0.3, 0.2, -2.0, 0.1, 1.8, 0.9});
+  crowded.scene.assign(20'000, box("pebble", 5.0, 5.0, 0.0, 0.01, 0.01, 0.01));
+  const auto crowded_reply = call(crowded);
+  EXPECT_EQ(crowded_reply.status, PlanStatus::kInvalidRequest);
+  EXPECT_NE(crowded_reply.message.find("the scene has 20000 objects"), std::string::npos) << crowded_reply.message;
+
   // Still serving, and right.
   const auto after = call(joint_request({0.6, -0.3, 0.2, -2.0, 0.1, 1.8, 0.9}));
   EXPECT_EQ(after.status, PlanStatus::kSuccess) << after.message;

@@ -4,7 +4,6 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
-#include <fstream>
 #include <sstream>
 
 #include "showme/core/error.hpp"
@@ -67,10 +66,7 @@ void write_charuco_board(const CharucoBoardDescription& board, const std::filesy
   text << fmt::format("square_length: {}\n", board.square_length);
   text << fmt::format("marker_length: {}\n", board.marker_length);
   text << "dictionary: " << board.dictionary << '\n';
-  std::ofstream file(path, std::ios::binary | std::ios::trunc);
-  file << text.str();
-  file.close();
-  if (!file) throw OutputError(fmt::format("{}: cannot write the ChArUco board", path.string()));
+  write_text_file(path, text.str(), "ChArUco board");
 }
 
 CharucoBoardDescription parse_charuco_board(const std::string& yaml_text, const std::string& source_name) {

@@ -8,7 +8,6 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
-#include <fstream>
 #include <set>
 #include <sstream>
 
@@ -225,10 +224,7 @@ void write_marker_map(const MarkerMap& map, const std::filesystem::path& path) {
     text << fmt::format("  - {{id: {}, element: {}, side: {}, element_from_marker: {}}}\n", marker.id,
                         yaml_string(marker.element), marker.side, yaml_pose(marker.element_from_marker));
   }
-  std::ofstream file(path, std::ios::binary | std::ios::trunc);
-  file << text.str();
-  file.close();
-  if (!file) throw OutputError(fmt::format("{}: cannot write the marker map", path.string()));
+  write_text_file(path, text.str(), "marker map");
 }
 
 MarkerMap parse_marker_map(const std::string& yaml_text, const std::string& source_name) {
