@@ -24,6 +24,13 @@ endif()
 option(SHOWME_WERROR "Treat warnings in showme's own code as errors" ${_showme_werror_default})
 option(SHOWME_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(SHOWME_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(SHOWME_FUZZ "Instrument showme's code for libFuzzer and build the fuzz harnesses (Clang only)" OFF)
+# libFuzzer and -fsanitize=fuzzer-no-link exist only in Clang; gcc would fail on the first file.
+if(SHOWME_FUZZ AND NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+  message(FATAL_ERROR "SHOWME_FUZZ=ON needs Clang (libFuzzer), but the C++ compiler is "
+    "${CMAKE_CXX_COMPILER_ID}: configure with the fuzz preset (cmake --preset fuzz) or "
+    "-DCMAKE_CXX_COMPILER=clang++ -DCMAKE_C_COMPILER=clang")
+endif()
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(showme_target_defaults)

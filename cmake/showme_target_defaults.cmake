@@ -15,6 +15,22 @@ function(showme_target_defaults target)
     target_compile_options(${target} PRIVATE -fsanitize=address,undefined -fno-omit-frame-pointer)
     target_link_options(${target} PRIVATE -fsanitize=address,undefined)
   endif()
+  # Coverage instrumentation for libFuzzer and the sanitizers that turn silent corruption into a
+  # finding; the fuzzer's main() is linked into the harnesses only (showme_add_fuzz_harness).
+  if(SHOWME_FUZZ)
+    target_compile_options(${target} PRIVATE
+      -fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+    target_link_options(${target} PRIVATE -fsanitize=address,undefined)
+  endif()
+endfunction()
+
+# A libFuzzer harness (one LLVMFuzzerTestOneInput): libFuzzer supplies main(). Only with SHOWME_FUZZ.
+function(showme_add_fuzz_harness name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;DEPENDS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_DEPENDS})
+  showme_target_defaults(${name})
+  target_link_options(${name} PRIVATE -fsanitize=fuzzer,address,undefined)
 endfunction()
 
 # A component library: include/ public, src/ private, exported as showme::<name>.

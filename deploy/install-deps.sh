@@ -16,6 +16,8 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   # The visual report's test opens it in a headless browser, with a font to draw its text.
   chromium fonts-dejavu-core
+  # The fuzz preset (deploy/fuzz.sh): Clang and its libFuzzer and sanitizer runtimes.
+  clang libclang-rt-14-dev
 )
 
 sudo=()

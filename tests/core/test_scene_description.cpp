@@ -37,5 +37,14 @@ TEST(SceneDescription, BadInputNamesFileLineAndProblem) {
   EXPECT_NE(error_of("hands: [h\n").find("scene.yaml:"), std::string::npos);
 }
 
+// Found by fuzz_scene_description: an object entry without a 'name' key escaped as
+// YAML::InvalidNode instead of being refused.
+TEST(SceneDescription, ObjectWithoutNameIsRefused) {
+  EXPECT_EQ(error_of("hands:\n  - hand\nobjects:\n  - na=me: \"a b\"\n    size: [1, 2, 3]\n"),
+            "scene.yaml:4: an object needs a 'name' ({name: ..., size: [dx, dy, dz]})");
+  EXPECT_EQ(error_of("hands: [h]\nobjects: [{size: [1, 2, 3]}]\n"),
+            "scene.yaml:2: an object needs a 'name' ({name: ..., size: [dx, dy, dz]})");
+}
+
 }  // namespace
 }  // namespace showme

@@ -125,6 +125,97 @@ TEST_F(CameraCalibrationFile, MissingOrGarbageFilesAreRefusedNotCrashed) {
   EXPECT_FALSE(refusal(std::string("\x89PNG\r\n\x1a\n", 8)).empty());
 }
 
+// Found by fuzz_camera_calibration: a matrix header whose rows did not parse as a number made
+// OpenCV allocate 48 GB before it looked at the data.
+TEST_F(CameraCalibrationFile, MatrixHeaderClaimingAHugeMatrixIsRefusedBeforeAllocating) {
+  const std::string not_a_number =
+      "%YAML:1.0\n---\ncamera_matrix: !!opencv-matrix\n   rows: binary3\n   cols: 3\n   dt: d\n"
+      "   data: [ 900., 0., 640., 0., 905., 360., 0., 0., 11. ]\n" + std::string(kImageSize) + kDistortion5;
+  EXPECT_NE(refusal(not_a_number).find("'camera_matrix' must have 1 to 16 rows"), std::string::npos)
+      << refusal(not_a_number);
+  const std::string header = "%YAML:1.0\n---\n";
+  const std::string huge =
+      "camera_matrix: !!opencv-matrix\n   rows: 100000\n   cols: 100000\n   dt: d\n   data: [ 1. ]\n";
+  EXPECT_NE(refusal(header + kImageSize + huge + kDistortion5).find("'camera_matrix' must have 1 to 16 rows"),
+            std::string::npos);
+  const std::string n_dimensional =
+      "camera_matrix: !!opencv-nd-matrix\n   sizes: [ 3, 3, 100000 ]\n   dt: d\n   data: [ 1. ]\n";
+  EXPECT_NE(refusal(header + kImageSize + n_dimensional + kDistortion5).find("'camera_matrix' is not an !!opencv-matrix"),
+            std::string::npos);
+  const std::string two_channels =
+      "camera_matrix: !!opencv-matrix\n   rows: 3\n   cols: 3\n   dt: \"2d\"\n"
+      "   data: [ 900., 0., 640., 0., 905., 360., 0., 0., 1., 0., 0., 0., 0., 0., 0., 0., 0., 0. ]\n";
+  EXPECT_NE(refusal(header + kImageSize + two_channels + kDistortion5).find("must have one channel"), std::string::npos)
+      << refusal(header + kImageSize + two_channels + kDistortion5);
+}
+
+// Found by fuzz_camera_calibration: NUL bytes in the text made OpenCV's XML parser dereference a
+// null pointer.
+TEST_F(CameraCalibrationFile, TextWithANulByteIsRefusedBeforeOpenCvParsesIt) {
+  const std::string xml = std::string("<?xml version=") + std::string(82, '\0') +
+                          "\"1.0\"?>\n<opencv_stora\"><rows>5</rows><cols>1</cols><dt>d</dt>\n<data>0.1 -0.2 0.001 0.002 0.03</data></distortion_coeffici-ents>\n<image_width>1280</ima\n</opencv_storage>\n";
+  EXPECT_NE(refusal(xml).find("byte 14 is NUL: not a text file"), std::string::npos) << refusal(xml);
+}
+
+// Found by fuzz_camera_calibration: XML cut short in an attribute made OpenCV's XML parser
+// dereference a null pointer; only YAML is read since.
+TEST_F(CameraCalibrationFile, XmlAndJsonAreRefusedBeforeOpenCvParsesThem) {
+  const std::string cut_short =
+      "<?xml version=\"1.0\"?>\n<opencv_storage>\n"
+      "<camera_matrix type_id=\"opencv-matrix\"><rows>3</rows><cols>3</cols><dt>d</dt>\n"
+      "<data>900. \xc9. 640. 0. 905. 360. 0. 0. 1.</data></camera_matrix>\n"
+      "<distortion_coefficients type_id=\n";
+  EXPECT_NE(refusal(cut_short).find("not a YAML camera calibration"), std::string::npos) << refusal(cut_short);
+  EXPECT_NE(refusal("{\"image_width\": 1280}").find("not a YAML camera calibration"), std::string::npos);
+  EXPECT_NE(refusal("camera_matrix: 1\n").find("not a YAML camera calibration"), std::string::npos);
+  // cv::FileStorage skips a UTF-8 byte order mark, so the check does too.
+  EXPECT_EQ(refusal("\xEF\xBB\xBF%YAML:1.0\n---\n" + std::string(kImageSize) + kCameraMatrix + kDistortion5), "");
+}
+
+// Found by fuzz_camera_calibration: an empty key made OpenCV's YAML parser throw
+// std::length_error, which escaped as an exception that is not showme's.
+TEST_F(CameraCalibrationFile, EmptyKeyIsRefused) {
+  const std::string found =
+      "%YAML:1.0\ncamera_matrix: !!opencv-matrix\n   rows: 3\n   :l3 sco\n   dt: d\n"
+      "   data: [ 900., 0., 640., 0., 905., 360., 0ht: 720\nreprojection_error: 0.25\n";
+  EXPECT_NE(refusal(found).find("not a camera calibration file"), std::string::npos) << refusal(found);
+}
+
+// Found by fuzz_camera_calibration: a file whose top level is not a mapping made OpenCV assert
+// (cv::Exception, not showme's error) at the first key looked up.
+TEST_F(CameraCalibrationFile, TopLevelThatIsNotAMappingIsRefused) {
+  const std::string found =
+      "%YAML:1.0\n"
+      "--camera_in_ta)le: !!opencv-matrix\n"
+      "   rovs: 2\n"
+      "   cols: 4\n"
+      "   dcamera_matvixt: d\n"
+      "   data: [ 1., 5., 0., 5.8594819860e-01, 0., -1., 0.,\n"
+      "       3.7284346985314315e-01, 0., 0., -1., 1.4174343043417121e+00, 0.,\n"
+      "       0., 0., 1. ]\n";
+  EXPECT_NE(refusal(found).find("must be a mapping of keys"), std::string::npos) << refusal(found);
+  EXPECT_NE(refusal("%YAML:1.0\n---\n- 1\n- 2\n").find("must be a mapping of keys"), std::string::npos);
+  EXPECT_NE(refusal("%YAML:1.0\n---\n" + std::string(kImageSize) + kCameraMatrix + kDistortion5 + "reprojection_error: .nan\n")
+                .find("'reprojection_error' must be a finite number"),
+            std::string::npos);
+}
+
+// The calibration parsed from memory is the one read from the file, and errors name the source.
+TEST_F(CameraCalibrationFile, TextInMemoryParsesLikeTheFile) {
+  const std::string text = std::string("%YAML:1.0\n---\n") + kImageSize + kCameraMatrix + kDistortion5;
+  const CameraCalibration parsed = parse_camera_calibration(text, "inline");
+  const CameraCalibration read = read_camera_calibration(write(text));
+  EXPECT_EQ(parsed.camera_matrix, read.camera_matrix);
+  EXPECT_EQ(parsed.distortion, read.distortion);
+  EXPECT_EQ(parsed.image_size, read.image_size);
+  try {
+    (void)parse_camera_calibration(std::string("%YAML:1.0\n---\n") + kImageSize + kCameraMatrix, "inline");
+    FAIL() << "no error";
+  } catch (const InvalidInputError& error) {
+    EXPECT_STREQ(error.what(), "inline: missing 'distortion_coefficients'");
+  }
+}
+
 TEST_F(CameraCalibrationFile, UnwritablePathIsAnOutputErrorNamingIt) {
   CameraCalibration calibration;
   calibration.distortion = {0, 0, 0, 0, 0};

@@ -89,6 +89,9 @@ SceneDescription parse_scene_description(const std::string& yaml_text, const std
       if (entry.IsScalar()) {
         object.name = parser.name(entry, "object");
       } else if (entry.IsMap()) {
+        // A missing key is an invalid node that throws YAML::InvalidNode on any question but
+        // "is it there", and has no line: report it at the entry.
+        if (!entry["name"]) parser.fail(entry, "an object needs a 'name' ({name: ..., size: [dx, dy, dz]})");
         object.name = parser.name(entry["name"], "object");
         if (entry["size"]) object.size = parser.size(entry["size"], object.name);
       } else {

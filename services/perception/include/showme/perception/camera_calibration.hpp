@@ -5,6 +5,7 @@
 
 #include <filesystem>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include <opencv2/core.hpp>
@@ -33,9 +34,14 @@ struct CameraCalibration {
 // Throws OutputError naming the file when it cannot be written.
 void write_camera_calibration(const CameraCalibration& calibration, const std::filesystem::path& path);
 
-// Throws InvalidInputError naming the file and the missing or malformed key: a camera matrix that
+// Throws InvalidInputError naming the file and the missing or malformed key (or a file that is not
+// cv::FileStorage YAML): a camera matrix that
 // is not 3x3 with positive focal lengths, a distortion vector of a length OpenCV does not use, a
 // non-positive image size, a camera_in_table that is not a rigid transform.
 [[nodiscard]] CameraCalibration read_camera_calibration(const std::filesystem::path& path);
+
+// The same checks on a file's text already in memory; errors name `source_name`. Only YAML is
+// read (text starting with "%YAML"): OpenCV's XML reader crashes on malformed files.
+[[nodiscard]] CameraCalibration parse_camera_calibration(const std::string& text, const std::string& source_name);
 
 }  // namespace showme::perception

@@ -1,0 +1,5 @@
+hands:
+  - hand
+objects:
+  - name: "a b"
+    size: [1, 2, 3]
