@@ -18,6 +18,8 @@ packages=(
   chromium fonts-dejavu-core
   # The fuzz preset (deploy/fuzz.sh): Clang and its libFuzzer and sanitizer runtimes.
   clang libclang-rt-14-dev
+  # deploy/security/make-test-pki.sh (and its test) make and sign the DDS Security documents.
+  openssl
 )
 
 sudo=()

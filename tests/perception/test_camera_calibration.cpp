@@ -173,16 +173,24 @@ TEST_F(CameraCalibrationFile, XmlAndJsonAreRefusedBeforeOpenCvParsesThem) {
 }
 
 // Found by fuzz_camera_calibration: an empty key made OpenCV's YAML parser throw
-// std::length_error, which escaped as an exception that is not showme's.
+// std::length_error, which escaped as an exception that is not showme's (yaml-cpp reads the
+// calibration since, and names the line).
 TEST_F(CameraCalibrationFile, EmptyKeyIsRefused) {
   const std::string found =
       "%YAML:1.0\ncamera_matrix: !!opencv-matrix\n   rows: 3\n   :l3 sco\n   dt: d\n"
       "   data: [ 900., 0., 640., 0., 905., 360., 0ht: 720\nreprojection_error: 0.25\n";
-  EXPECT_NE(refusal(found).find("not a camera calibration file"), std::string::npos) << refusal(found);
+  EXPECT_NE(refusal(found).find("line 5: illegal map value"), std::string::npos) << refusal(found);
+}
+
+// Found by fuzz_camera_calibration: OpenCV 4.6's YAML parser never returned on these 21 bytes,
+// which is why the calibration is read with yaml-cpp.
+TEST_F(CameraCalibrationFile, BytesThatHungOpenCvsParserAreRefused) {
+  EXPECT_NE(refusal("%YAML:1.0\n s:0\na---\nb\n"), "");
 }
 
 // Found by fuzz_camera_calibration: a file whose top level is not a mapping made OpenCV assert
-// (cv::Exception, not showme's error) at the first key looked up.
+// (cv::Exception, not showme's error) at the first key looked up. yaml-cpp reads the first of
+// them as a mapping with one odd key.
 TEST_F(CameraCalibrationFile, TopLevelThatIsNotAMappingIsRefused) {
   const std::string found =
       "%YAML:1.0\n"
@@ -193,7 +201,7 @@ TEST_F(CameraCalibrationFile, TopLevelThatIsNotAMappingIsRefused) {
       "   data: [ 1., 5., 0., 5.8594819860e-01, 0., -1., 0.,\n"
       "       3.7284346985314315e-01, 0., 0., -1., 1.4174343043417121e+00, 0.,\n"
       "       0., 0., 1. ]\n";
-  EXPECT_NE(refusal(found).find("must be a mapping of keys"), std::string::npos) << refusal(found);
+  EXPECT_NE(refusal(found).find("missing 'camera_matrix'"), std::string::npos) << refusal(found);
   EXPECT_NE(refusal("%YAML:1.0\n---\n- 1\n- 2\n").find("must be a mapping of keys"), std::string::npos);
   EXPECT_NE(refusal("%YAML:1.0\n---\n" + std::string(kImageSize) + kCameraMatrix + kDistortion5 + "reprojection_error: .nan\n")
                 .find("'reprojection_error' must be a finite number"),

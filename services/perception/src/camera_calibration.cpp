@@ -3,9 +3,9 @@
 #include <fmt/format.h>
 
 #include <opencv2/core/persistence.hpp>
+#include <yaml-cpp/yaml.h>
 
 #include <cmath>
-#include <stdexcept>
 #include <string>
 #include <string_view>
 
@@ -54,113 +54,113 @@ CameraCalibration parse_camera_calibration(const std::string& text, const std::s
   const auto fail = [&](const std::string& problem) {
     return InvalidInputError(fmt::format("{}: {}", source_name, problem));
   };
-  // OpenCV refuses an empty buffer with an assertion rather than a parse error.
   if (text.empty()) throw fail("the camera calibration is empty");
-  // OpenCV's parsers take a NUL byte for the end of their buffer, and its XML parser then
-  // dereferences a null pointer (as it does on XML cut short): a calibration is YAML text, as
-  // cv::FileStorage writes it, so anything else is refused before OpenCV parses it.
-  if (const auto nul = text.find('\0'); nul != std::string::npos) {
-    throw fail(fmt::format("byte {} is NUL: not a text file", nul));
-  }
-  const std::size_t start = text.starts_with(kUtf8Bom) ? kUtf8Bom.size() : 0;
-  if (text.compare(start, kYamlSignature.size(), kYamlSignature) != 0) {
+  if (const auto nul = text.find('\0'); nul != std::string::npos) throw fail(fmt::format("byte {} is NUL: not a text file", nul));
+  // Read with yaml-cpp, not cv::FileStorage: fuzzing found OpenCV 4.6's parsers dereferencing
+  // null pointers, allocating what a header claims and looping forever on a few bytes, while
+  // yaml-cpp is the parser every other file of showme goes through. The file is what
+  // cv::FileStorage writes; its first line, "%YAML:1.0", is no YAML 1.2 directive and is dropped
+  // (kept as an empty line, so line numbers stay the file's).
+  std::string body = text.starts_with(kUtf8Bom) ? text.substr(kUtf8Bom.size()) : text;
+  if (!body.starts_with(kYamlSignature)) {
     throw fail("not a YAML camera calibration (it must start with cv::FileStorage's '%YAML:1.0')");
   }
-  cv::FileStorage storage;
+  const auto first_line_end = body.find('\n');
+  body = first_line_end == std::string::npos ? std::string() : body.substr(first_line_end);
+
   try {
-    storage.open(text, cv::FileStorage::READ | cv::FileStorage::MEMORY);
-  } catch (const cv::Exception& error) {
-    throw fail(fmt::format("not a camera calibration file ({})", error.msg));
-  } catch (const std::length_error& error) {
-    // OpenCV's YAML parser builds a string of negative length for an empty key ("   : 3"),
-    // which throws this rather than a cv::Exception.
-    throw fail(fmt::format("not a camera calibration file ({})", error.what()));
-  }
-  if (!storage.isOpened()) throw fail("cannot open the camera calibration");
-  // Looking a key up in anything but a mapping is an assertion (cv::Exception) in OpenCV, and so
-  // is asking for the root of a file that holds no document.
-  cv::FileNode top;
-  try {
-    top = storage.root();
-  } catch (const cv::Exception&) {
-  }
-  if (!top.isMap()) throw fail("the camera calibration must be a mapping of keys ('camera_matrix', ...)");
-  const auto matrix = [&](const char* key) {
-    const cv::FileNode node = top[key];
-    if (node.empty()) throw fail(fmt::format("missing '{}'", key));
-    // OpenCV allocates rows x cols before it counts the data, so a header claiming a huge (or an
-    // n-dimensional) matrix would exhaust memory before the file is found wrong: bound it first.
-    if (!node.isMap() || !node["sizes"].empty()) throw fail(fmt::format("'{}' is not an !!opencv-matrix", key));
-    for (const char* side : {"rows", "cols"}) {
-      const cv::FileNode count = node[side];
-      if (!count.isInt() || static_cast<int>(count) < 1 || static_cast<int>(count) > kMaxMatrixSide) {
-        throw fail(fmt::format("'{}' must have 1 to {} {}", key, kMaxMatrixSide, side));
+    const YAML::Node top = YAML::Load(body);
+    if (!top.IsMap()) throw fail("the camera calibration must be a mapping of keys ('camera_matrix', ...)");
+    // An !!opencv-matrix: rows, cols, dt and its data row by row.
+    const auto matrix = [&](const char* key) {
+      const YAML::Node node = top[key];
+      if (!node) throw fail(fmt::format("missing '{}'", key));
+      if (!node.IsMap() || !node["rows"] || !node["cols"] || !node["data"]) throw fail(fmt::format("'{}' is not an !!opencv-matrix", key));
+      int sides[2] = {0, 0};
+      for (int i = 0; i < 2; ++i) {
+        const char* side = i == 0 ? "rows" : "cols";
+        int count = 0;
+        if (!node[side].IsScalar() || !YAML::convert<int>::decode(node[side], count) || count < 1 || count > kMaxMatrixSide) {
+          throw fail(fmt::format("'{}' must have 1 to {} {}", key, kMaxMatrixSide, side));
+        }
+        sides[i] = count;
       }
-    }
-    cv::Mat value;
-    try {
-      node >> value;
-    } catch (const cv::Exception&) {
-      throw fail(fmt::format("'{}' is not an !!opencv-matrix", key));
-    }
-    if (value.empty()) throw fail(fmt::format("missing '{}'", key));
-    if (value.channels() != 1) throw fail(fmt::format("'{}' must have one channel (dt: d)", key));
-    value.convertTo(value, CV_64F);
-    for (auto it = value.begin<double>(); it != value.end<double>(); ++it) {
-      if (!std::isfinite(*it)) throw fail(fmt::format("'{}' holds a value that is not finite", key));
-    }
-    return value;
-  };
+      // One channel of any depth (u, c, w, s, i, f, d); "2d" and the like are images, not matrices.
+      if (const YAML::Node depth = node["dt"]) {
+        const std::string code = depth.IsScalar() ? depth.Scalar() : std::string();
+        if (code.size() != 1 || std::string_view("ucwsifd").find(code[0]) == std::string_view::npos) {
+          throw fail(fmt::format("'{}' must have one channel (dt: d)", key));
+        }
+      }
+      const YAML::Node data = node["data"];
+      const auto expected = static_cast<std::size_t>(sides[0] * sides[1]);
+      if (!data.IsSequence() || data.size() != expected) {
+        throw fail(fmt::format("'{}' must hold {} numbers ({} x {})", key, expected, sides[0], sides[1]));
+      }
+      cv::Mat value(sides[0], sides[1], CV_64F);
+      for (std::size_t i = 0; i < expected; ++i) {
+        double number = 0.0;
+        if (!data[i].IsScalar() || !YAML::convert<double>::decode(data[i], number) || !std::isfinite(number)) {
+          throw fail(fmt::format("'{}' holds a value that is not a finite number", key));
+        }
+        value.at<double>(static_cast<int>(i) / sides[1], static_cast<int>(i) % sides[1]) = number;
+      }
+      return value;
+    };
+    const auto integer = [&](const char* key) {
+      const YAML::Node node = top[key];
+      if (!node) throw fail(fmt::format("missing '{}'", key));
+      int value = 0;
+      if (!node.IsScalar() || !YAML::convert<int>::decode(node, value)) throw fail(fmt::format("'{}' must be an integer", key));
+      return value;
+    };
 
-  CameraCalibration calibration;
-  const cv::Mat k = matrix("camera_matrix");
-  if (k.rows != 3 || k.cols != 3) throw fail("'camera_matrix' must be 3x3");
-  for (int r = 0; r < 3; ++r) {
-    for (int c = 0; c < 3; ++c) calibration.camera_matrix(r, c) = k.at<double>(r, c);
-  }
-  if (calibration.camera_matrix(0, 0) <= 0.0 || calibration.camera_matrix(1, 1) <= 0.0 ||
-      calibration.camera_matrix(2, 2) != 1.0) {
-    throw fail("'camera_matrix' must have positive focal lengths and a last row of 0 0 1");
-  }
-  const cv::Mat d = matrix("distortion_coefficients");
-  if (!is_distortion_length(d.total())) {
-    throw fail(fmt::format("'distortion_coefficients' holds {} numbers; OpenCV uses 4, 5, 8, 12 or 14", d.total()));
-  }
-  calibration.distortion.assign(d.begin<double>(), d.end<double>());
+    CameraCalibration calibration;
+    const cv::Mat k = matrix("camera_matrix");
+    if (k.rows != 3 || k.cols != 3) throw fail("'camera_matrix' must be 3x3");
+    for (int r = 0; r < 3; ++r) {
+      for (int c = 0; c < 3; ++c) calibration.camera_matrix(r, c) = k.at<double>(r, c);
+    }
+    if (calibration.camera_matrix(0, 0) <= 0.0 || calibration.camera_matrix(1, 1) <= 0.0 ||
+        calibration.camera_matrix(2, 2) != 1.0) {
+      throw fail("'camera_matrix' must have positive focal lengths and a last row of 0 0 1");
+    }
+    const cv::Mat d = matrix("distortion_coefficients");
+    if (!is_distortion_length(d.total())) {
+      throw fail(fmt::format("'distortion_coefficients' holds {} numbers; OpenCV uses 4, 5, 8, 12 or 14", d.total()));
+    }
+    calibration.distortion.assign(d.begin<double>(), d.end<double>());
 
-  for (const char* key : {"image_width", "image_height"}) {
-    if (top[key].empty()) throw fail(fmt::format("missing '{}'", key));
-    if (!top[key].isInt()) throw fail(fmt::format("'{}' must be an integer", key));
-  }
-  calibration.image_size = cv::Size(static_cast<int>(top["image_width"]), static_cast<int>(top["image_height"]));
-  if (calibration.image_size.width <= 0 || calibration.image_size.height <= 0) throw fail("the image size must be positive");
+    calibration.image_size = cv::Size(integer("image_width"), integer("image_height"));
+    if (calibration.image_size.width <= 0 || calibration.image_size.height <= 0) throw fail("the image size must be positive");
 
-  if (!top["camera_in_table"].empty()) {
-    const cv::Mat t = matrix("camera_in_table");
-    if (t.rows != 4 || t.cols != 4) throw fail("'camera_in_table' must be 4x4");
-    Eigen::Matrix4d transform;
-    for (int r = 0; r < 4; ++r) {
-      for (int c = 0; c < 4; ++c) transform(r, c) = t.at<double>(r, c);
+    if (top["camera_in_table"]) {
+      const cv::Mat t = matrix("camera_in_table");
+      if (t.rows != 4 || t.cols != 4) throw fail("'camera_in_table' must be 4x4");
+      Eigen::Matrix4d transform;
+      for (int r = 0; r < 4; ++r) {
+        for (int c = 0; c < 4; ++c) transform(r, c) = t.at<double>(r, c);
+      }
+      const Eigen::Matrix3d rotation = transform.block<3, 3>(0, 0);
+      if ((rotation * rotation.transpose() - Eigen::Matrix3d::Identity()).norm() > 1e-4 || rotation.determinant() < 0.0) {
+        throw fail("'camera_in_table' must be a rigid transform");
+      }
+      Eigen::Isometry3d isometry = Eigen::Isometry3d::Identity();
+      // Re-orthonormalize: the file may carry rounded numbers.
+      isometry.linear() = Eigen::Quaterniond(rotation).normalized().toRotationMatrix();
+      isometry.translation() = transform.block<3, 1>(0, 3);
+      calibration.camera_in_table = Pose::from_isometry(isometry);
     }
-    const Eigen::Matrix3d rotation = transform.block<3, 3>(0, 0);
-    if ((rotation * rotation.transpose() - Eigen::Matrix3d::Identity()).norm() > 1e-4 || rotation.determinant() < 0.0) {
-      throw fail("'camera_in_table' must be a rigid transform");
+    if (const YAML::Node node = top["reprojection_error"]) {
+      double error = 0.0;
+      if (!node.IsScalar() || !YAML::convert<double>::decode(node, error)) throw fail("'reprojection_error' must be a number");
+      if (!std::isfinite(error) || error < 0.0) throw fail("'reprojection_error' must be a finite number of pixels, not negative");
+      calibration.reprojection_error_px = error;
     }
-    Eigen::Isometry3d isometry = Eigen::Isometry3d::Identity();
-    // Re-orthonormalize: the file may carry rounded numbers.
-    isometry.linear() = Eigen::Quaterniond(rotation).normalized().toRotationMatrix();
-    isometry.translation() = transform.block<3, 1>(0, 3);
-    calibration.camera_in_table = Pose::from_isometry(isometry);
+    return calibration;
+  } catch (const YAML::Exception& error) {
+    throw fail(fmt::format("line {}: {}", error.mark.line + 1, error.msg));
   }
-  if (!top["reprojection_error"].empty()) {
-    if (!top["reprojection_error"].isReal() && !top["reprojection_error"].isInt()) {
-      throw fail("'reprojection_error' must be a number");
-    }
-    const double error = static_cast<double>(top["reprojection_error"]);
-    if (!std::isfinite(error) || error < 0.0) throw fail("'reprojection_error' must be a finite number of pixels, not negative");
-    calibration.reprojection_error_px = error;
-  }
-  return calibration;
 }
 
 CameraCalibration read_camera_calibration(const std::filesystem::path& path) {
