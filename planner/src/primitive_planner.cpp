@@ -43,7 +43,12 @@ const Eigen::Vector3d kUp = Eigen::Vector3d::UnitZ();
 struct Refusal {
   PlanStatus status;
   std::string message;
+  // The sampling's bad luck rather than the problem's: planning it afresh may well succeed.
+  bool worth_retrying{false};
 };
+
+// Attempts at a primitive whose timed path cut a corner into an obstacle, within its time limit.
+constexpr int kMaxAttempts = 3;
 
 [[nodiscard]] Refusal refusal(PlanStatus status, std::string message) { return {status, std::move(message)}; }
 
@@ -567,7 +572,9 @@ class PrimitivePlanner {
     const auto timing = std::chrono::steady_clock::now();
     const TimedPath timed = time_segments(model_, segments_, request_.velocity_scaling, request_.acceleration_scaling);
     if (!timed.collision_free) {
-      throw refusal(PlanStatus::kPlanningFailed, fmt::format("{}: the timed path touches an obstacle between its checked states", notation()));
+      Refusal why = refusal(PlanStatus::kPlanningFailed, fmt::format("{}: the timed path touches an obstacle between its checked states", notation()));
+      why.worth_retrying = true;
+      throw why;
     }
     PlanReply reply;
     reply.status = PlanStatus::kSuccess;
@@ -611,11 +618,23 @@ PlanReply plan_primitive(const RobotModel& model, const PlanRequest& request) {
   if (const auto problem = detail::common_problem(model, request); !problem.empty()) {
     return refused(PlanStatus::kInvalidRequest, problem);
   }
+  const auto start = std::chrono::steady_clock::now();
+  PlanRequest attempt = request;
   try {
-    PrimitivePlanner planner(model, request);
-    return planner.plan();
-  } catch (const Refusal& why) {
-    return refused(why.status, why.message);
+    for (int attempts = 1;; ++attempts) {
+      try {
+        PrimitivePlanner planner(model, attempt);
+        return planner.plan();
+      } catch (const Refusal& why) {
+        // The time-optimal path between checked states may bend into an obstacle the samples
+        // passed by; another sampling rarely does. The whole request keeps its time limit.
+        const double left = request.time_limit_s - std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        if (!why.worth_retrying || attempts >= kMaxAttempts || left < 0.1 * request.time_limit_s) {
+          return refused(why.status, attempts == 1 ? why.message : fmt::format("{} (attempt {} of {})", why.message, attempts, kMaxAttempts));
+        }
+        attempt.time_limit_s = left;
+      }
+    }
   } catch (const InvalidInputError& error) {
     return refused(PlanStatus::kInvalidRequest, error.what());
   } catch (const std::exception& error) {
