@@ -143,7 +143,7 @@ int run_bench_report(const BenchReportOptions& options) {
     inputs.keyframes_note = "the benchmark ran with --no-video";
   }
   if (!options.replica.empty()) {
-    inputs.replica = nlohmann::ordered_json::parse(read_text_file(options.replica, "replica record"));
+    inputs.replica = read_replica_record(options.replica);
   } else {
     inputs.replica_note = "the benchmark was given no replica record (--replica)";
   }

@@ -33,15 +33,6 @@ struct ReportOptions {
   AnalysisOptions analysis;
 };
 
-nlohmann::ordered_json read_replica_record(const fs::path& path) {
-  const std::string text = read_text_file(path, "replica record");
-  try {
-    return nlohmann::ordered_json::parse(text);
-  } catch (const nlohmann::json::parse_error& error) {
-    throw InvalidInputError(fmt::format("{}: not a replica record: {}", path.string(), error.what()));
-  }
-}
-
 int run_report(const ReportOptions& options) {
   const auto start = std::chrono::steady_clock::now();
   const auto parameters = analysis_parameters_of(options.analysis);
@@ -77,6 +68,15 @@ int run_report(const ReportOptions& options) {
 }
 
 }  // namespace
+
+nlohmann::ordered_json read_replica_record(const std::filesystem::path& path) {
+  const std::string text = read_text_file(path, "replica record");
+  try {
+    return nlohmann::ordered_json::parse(text);
+  } catch (const nlohmann::json::parse_error& error) {
+    throw InvalidInputError(fmt::format("{}: not a replica record: {}", path.string(), error.what()));
+  }
+}
 
 void add_report_command(CLI::App& app, Action& action) {
   auto options = std::make_shared<ReportOptions>();

@@ -2,6 +2,8 @@
 // `showme run` and `showme report` (its keyframes).
 #pragma once
 
+#include <nlohmann/json.hpp>
+
 #include <filesystem>
 #include <string>
 
@@ -39,6 +41,10 @@ struct PerceivedStream {
 
 // The recorded video's keyframes for the visual report, perceived as perceive_video perceives.
 [[nodiscard]] std::vector<report::Keyframe> render_report_keyframes(const VideoInputs& inputs, const analysis::AnalysisResult& result);
+
+// A replica record (replica.json) for the report; InvalidInputError naming the file when it is
+// not JSON.
+[[nodiscard]] nlohmann::ordered_json read_replica_record(const std::filesystem::path& path);
 
 // The pose stream CSV (SPEC §2), written beside `path` and renamed into place.
 void write_pose_stream_file(const PoseStream& stream, const std::filesystem::path& path);
