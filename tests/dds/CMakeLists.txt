@@ -13,7 +13,7 @@ foreach(_unit round_trip request_reply conversions)
 endforeach()
 
 # DDS Security: the real planner and controller with identities from deploy/security/make-test-pki.sh
-# through deploy/cyclonedds/secure.xml. Debian's package puts the security plugins outside the
+# through deploy/cyclonedds/loopback.xml with security.xml added. Debian's package puts the security plugins outside the
 # loader's path; without them the test skips.
 find_path(SHOWME_DDS_SECURITY_LIBDIR libdds_security_auth.so
   PATHS /usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}/libddsc0debian /usr/lib/${CMAKE_LIBRARY_ARCHITECTURE} /usr/local/lib /usr/lib

@@ -1,5 +1,5 @@
 // DDS Security across processes: the real showme-planner and showme-controller, each with its own
-// identity from deploy/security/make-test-pki.sh through deploy/cyclonedds/secure.xml, on a private
+// identity from deploy/security/make-test-pki.sh through deploy/cyclonedds/loopback.xml and security.xml, on a private
 // domain over loopback. A client with the executive's identity plans and moves the arm; a
 // participant without an identity finds none of their endpoints and gets no plan; a client whose
 // permissions leave out publishing trajectory commands is refused the writer, while what it may
@@ -38,8 +38,8 @@ using namespace std::chrono_literals;
 using Clock = std::chrono::steady_clock;
 
 const std::filesystem::path kSource = SHOWME_SOURCE_DIR;
-const std::filesystem::path kSecureConfig = kSource / "deploy" / "cyclonedds" / "secure.xml";
 const std::filesystem::path kLoopbackConfig = kSource / "deploy" / "cyclonedds" / "loopback.xml";
+const std::filesystem::path kSecurityConfig = kSource / "deploy" / "cyclonedds" / "security.xml";
 const std::filesystem::path kMakePki = kSource / "deploy" / "security" / "make-test-pki.sh";
 const std::filesystem::path kExamples = kSource / "examples" / "cups_on_tray";
 
@@ -69,11 +69,11 @@ bool security_plugins_installed() {
   return true;
 }
 
-// The secure configuration with `identity`, for the next participant this process or a child
-// started from now on creates on a new domain: Cyclone reads the file and expands the variables
-// when a domain is created.
+// The loopback configuration with security.xml added (as a deployment adds it to multi-host.xml)
+// and `identity`, for the next participant this process or a child started from now on creates on
+// a new domain: Cyclone reads the files and expands the variables when a domain is created.
 void use_identity(const std::string& identity) {
-  setenv("CYCLONEDDS_URI", ("file://" + kSecureConfig.string()).c_str(), 1);
+  setenv("CYCLONEDDS_URI", ("file://" + kLoopbackConfig.string() + ",file://" + kSecurityConfig.string()).c_str(), 1);
   setenv("SHOWME_IDENTITY", identity.c_str(), 1);
 }
 

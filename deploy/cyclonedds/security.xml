@@ -1,8 +1,12 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<!-- One host, loopback only (as loopback.xml), with DDS Security: every participant authenticates
-     with an identity signed by the CA, joins only with permissions the CA signed, and showme's
-     topics are access-controlled and encrypted (docs/security.md). Cyclone expands ${VAR} in each
-     value when a process joins the domain; each process sets, before it starts:
+<!-- DDS Security, to add to the network configuration of the hosts, loopback.xml or multi-host.xml,
+     by naming both (Cyclone merges the files in order):
+       CYCLONEDDS_URI=file://.../loopback.xml,file://.../security.xml
+       CYCLONEDDS_URI=file://.../multi-host.xml,file://.../security.xml
+     Every participant authenticates with an identity signed by the CA, joins only with permissions
+     the CA signed, and showme's topics are access-controlled and encrypted (docs/security.md).
+     Cyclone expands ${VAR} in each value when a process joins the domain; each process sets,
+     before it starts:
        SHOWME_SECURITY_DIR  the directory of deploy/security/make-test-pki.sh's layout: ca.pem,
                             governance.p7s, and one directory per identity
        SHOWME_IDENTITY      this process's identity, a directory in it (planner, controller, ...)
@@ -10,19 +14,6 @@
      package puts them outside the loader's path, so they are named by full path). -->
 <CycloneDDS xmlns="https://cdds.io/config">
   <Domain id="any">
-    <General>
-      <Interfaces>
-        <NetworkInterface name="lo"/>
-      </Interfaces>
-      <AllowMulticast>false</AllowMulticast>
-    </General>
-    <Discovery>
-      <ParticipantIndex>auto</ParticipantIndex>
-      <MaxAutoParticipantIndex>63</MaxAutoParticipantIndex>
-      <Peers>
-        <Peer address="127.0.0.1"/>
-      </Peers>
-    </Discovery>
     <Security>
       <Authentication>
         <Library path="${SHOWME_DDS_SECURITY_LIBDIR:-/usr/lib/x86_64-linux-gnu/libddsc0debian}/libdds_security_auth.so"
