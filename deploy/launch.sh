@@ -131,10 +131,10 @@ start() {
 
 echo "launch: domain $domain, CYCLONEDDS_URI=$CYCLONEDDS_URI, outputs in $out"
 start planner
-start controller --workcell "$workcell" --scene "$demo_dir/scene.yaml"
+start controller --workcell "$workcell" --scene "$demo_dir/scene.yaml" --state-file "$out/state/controller.json"
 start analysis --scene-for "$demonstration=$demo_dir/scene.yaml" --state-dir "$out/state" --out-dir "$out/analysis"
 start executive --workcell "$workcell" --scene "$demo_dir/scene.yaml" --demonstration "$demonstration" \
-  --report "$out/execution_report.json"
+  --report "$out/execution_report.json" --state-dir "$out/state/executive"
 executive_pid=${pids[-1]}
 # Two subscribers of element_poses: the analysis and the executive (the world's poses), so the
 # replay starts only once the analysis reads it too.

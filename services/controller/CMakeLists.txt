@@ -5,6 +5,7 @@ showme_add_library(showme_controller
   SOURCES
     src/simulated_panda.cpp
     src/simulated_world.cpp
+    src/simulation_state.cpp
     src/tick_clock.cpp
     src/trajectory_validator.cpp
     src/workcell_simulation.cpp
@@ -13,6 +14,7 @@ showme_add_library(showme_controller
     showme::showme_planner
     Eigen3::Eigen
   PRIVATE_DEPENDS
-    fmt::fmt)
+    fmt::fmt
+    nlohmann_json::nlohmann_json)
 
 add_subdirectory(service)

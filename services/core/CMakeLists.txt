@@ -6,6 +6,7 @@ showme_add_library(showme_core
     src/command_runner.cpp
     src/planning.cpp
     src/pose.cpp
+    src/pose_json.cpp
     src/pose_stream.cpp
     src/program_main.cpp
     src/scene_description.cpp

@@ -7,6 +7,12 @@ foreach(_unit trajectory_validator simulated_panda simulated_world)
   gtest_discover_tests(test_controller_${_unit} PROPERTIES TIMEOUT 300)
 endforeach()
 
+# The controller's state file, and a simulation restored from it.
+add_executable(test_controller_simulation_state test_simulation_state.cpp)
+target_link_libraries(test_controller_simulation_state PRIVATE showme::showme_controller showme_test_support GTest::gtest_main)
+showme_target_defaults(test_controller_simulation_state)
+gtest_discover_tests(test_controller_simulation_state PROPERTIES TIMEOUT 300)
+
 # The real-time tick clock of the controller service (on made-up time points, no wall clock).
 add_executable(test_controller_tick_clock test_tick_clock.cpp)
 target_link_libraries(test_controller_tick_clock PRIVATE showme::showme_controller GTest::gtest_main)

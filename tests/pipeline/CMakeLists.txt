@@ -1,6 +1,7 @@
 # The whole pipeline across processes: planner, controller, analysis, executive and perception as
 # separate services on a private domain — over loopback, in network namespaces of the test's own
-# (root only, skipped otherwise), and with a service stopped, refusing or restarted.
+# (root only, skipped otherwise), with a service stopped, refusing or restarted, and each service
+# killed in turn mid-replica.
 set(_pipeline_services showme-planner showme-controller showme-analysis showme-executive showme-perception)
 set(_pipeline_definitions
   SHOWME_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
@@ -28,6 +29,13 @@ target_link_libraries(test_pipeline_processes PRIVATE showme_pipeline_support sh
 add_dependencies(test_pipeline_processes ${_pipeline_services})
 showme_target_defaults(test_pipeline_processes)
 gtest_discover_tests(test_pipeline_processes
+  PROPERTIES ENVIRONMENT "CYCLONEDDS_URI=file://${SHOWME_LOOPBACK_CONFIG}" TIMEOUT 900)
+
+add_executable(test_pipeline_faults test_pipeline_faults.cpp)
+target_link_libraries(test_pipeline_faults PRIVATE showme_pipeline_support GTest::gtest_main)
+add_dependencies(test_pipeline_faults ${_pipeline_services})
+showme_target_defaults(test_pipeline_faults)
+gtest_discover_tests(test_pipeline_faults
   PROPERTIES ENVIRONMENT "CYCLONEDDS_URI=file://${SHOWME_LOOPBACK_CONFIG}" TIMEOUT 900)
 
 add_executable(test_pipeline_namespaces test_pipeline_namespaces.cpp network_namespaces.cpp)

@@ -80,7 +80,9 @@ void expect_first_action_failed(const PipelineObservation& observation, const st
 // on its stderr, and the same failure in the node statuses the observer received.
 void expect_executive_fails_first_action(dds_domainid_t domain, const std::filesystem::path& dir, const std::filesystem::path& plan,
                                          PipelineObserver& observer, const std::string& reason) {
-  const auto command = executive_command(domain, "tray_moved", dir / "report.json", plan);
+  auto command = executive_command(domain, "tray_moved", dir / "report.json", plan);
+  // A planner that is gone is waited for (test_pipeline_faults.cpp); here, briefly.
+  command.arguments.insert(command.arguments.end(), {"--recovery-timeout", "2"});
   const auto result = run_command(command.binary, command.arguments, kDeadline);
   EXPECT_EQ(result.exit_status, 1) << result.standard_error;
   EXPECT_NE(result.standard_error.find("showme-executive: move_to(cup_1): " + reason), std::string::npos) << result.standard_error;

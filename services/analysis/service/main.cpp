@@ -8,7 +8,6 @@
 #include <spdlog/spdlog.h>
 
 #include <algorithm>
-#include <cctype>
 #include <chrono>
 #include <cstdlib>
 #include <filesystem>
@@ -49,20 +48,6 @@ struct ServiceOptions {
   int domain_id{-1};
 };
 
-// A demonstration's name as a file name: letters, digits, '-' and '_' kept, every other byte as
-// %XX, so two names never share a file and none escapes the directory.
-std::string file_name_of(const std::string& demonstration) {
-  std::string name;
-  for (const unsigned char c : demonstration) {
-    if (std::isalnum(c) != 0 || c == '-' || c == '_') {
-      name += static_cast<char>(c);
-    } else {
-      name += fmt::format("%{:02X}", c);
-    }
-  }
-  return name.empty() ? std::string("%") : name;
-}
-
 // Two graphs of one frame that say the same: who interacts with what, and how (the MI may differ
 // in its last bits between a context's analysis and the whole one).
 bool same_interaction(const SceneGraph& a, const SceneGraph& b) {
@@ -100,7 +85,11 @@ class AnalysisService {
   // Takes what arrived within the timeout and analyses it.
   void step(std::chrono::milliseconds timeout) {
     (void)poses_.wait_for_data(timeout);
-    for (const auto& frame : poses_.take()) handle(frame);
+    for (const auto& [frame, writer] : poses_.take_with_writers()) {
+      if (!resumed(frame, writer)) continue;
+      handle(frame);
+    }
+    report_lost_sources();
   }
 
   void report_unfinished() const {
@@ -140,13 +129,63 @@ class AnalysisService {
       spdlog::error("'{}' not analysed: {}", name, error.what());
       running_.erase(running);
       streamed_.erase(name);
+      sources_.erase(name);
       refuse(name, frame);
       return;
     }
-    if (analysis.ended()) running_.erase(running);
+    if (analysis.ended()) {
+      running_.erase(running);
+      sources_.erase(name);
+    }
+  }
+
+  // A demonstration's publisher died before the end of its stream (kill -9, a cable pulled: its
+  // participant's lease ran out). Everything received stays; a publisher that comes back and
+  // replays the stream from its start (perception re-reading the video) continues it, the frames
+  // already analysed skipped.
+  void report_lost_sources() {
+    const auto change = poses_.take_liveliness_change();
+    if (change.lost.empty() && change.alive_writers > 0) return;
+    for (auto& [name, source] : sources_) {
+      if (source.interrupted || !running_.contains(name)) continue;
+      if (change.alive_writers > 0 && std::find(change.lost.begin(), change.lost.end(), source.writer) == change.lost.end()) continue;
+      source.interrupted = true;
+      spdlog::warn("'{}': its publisher was lost after frame {}, before the end of its stream; waiting for it to come back "
+                   "(frames up to {} sent again are skipped)",
+                   name, source.last_frame, source.last_frame);
+    }
+  }
+
+  // False for a frame of a running demonstration it already had from a publisher that came back
+  // (or a new one that replays the stream from its start): skipped, counted, reported once.
+  // Repeats from the publisher it has are the analysis's to warn of.
+  bool resumed(const FramePoses& frame, dds_instance_handle_t writer) {
+    if (!running_.contains(frame.demonstration)) {
+      sources_[frame.demonstration] = Source{writer, frame.frame};
+      return true;
+    }
+    Source& source = sources_[frame.demonstration];
+    const bool replaying = source.interrupted || writer != source.writer;
+    if (replaying && frame.frame <= source.last_frame && !frame.end_of_stream) {
+      if (source.skipped++ == 0 && !source.interrupted) {
+        spdlog::warn("'{}': a new publisher sends its stream again from frame {}; frames up to {} are skipped", frame.demonstration,
+                     frame.frame, source.last_frame);
+      }
+      return false;
+    }
+    if (replaying) {
+      spdlog::info("'{}': its stream resumed at frame {} ({} frames already analysed were sent again and skipped)",
+                   frame.demonstration, frame.frame, source.skipped);
+      source.interrupted = false;
+      source.skipped = 0;
+    }
+    source.writer = writer;
+    source.last_frame = std::max(source.last_frame, frame.frame);
+    return true;
   }
 
   void refuse(const std::string& name, const FramePoses& frame) {
+    sources_.erase(name);
     if (!frame.end_of_stream) refused_.insert(name);
   }
 
@@ -226,6 +265,14 @@ class AnalysisService {
   dds::Writer<TaskPlan> plans_;
   std::map<std::string, std::unique_ptr<analysis::StreamingAnalysis>> running_;
   std::set<std::string> refused_;  // failed or without a scene: ignored until their end of stream
+  // Where each running demonstration's stream is and who publishes it.
+  struct Source {
+    dds_instance_handle_t writer{0};
+    std::uint64_t last_frame{0};
+    bool interrupted{false};
+    std::uint64_t skipped{0};  // frames sent again since the interruption
+  };
+  std::map<std::string, Source> sources_;
 };
 
 int run(const ServiceOptions& options) {

@@ -20,6 +20,7 @@
 
 #include "showme/controller/simulated_panda.hpp"
 #include "showme/controller/simulated_world.hpp"
+#include "showme/controller/simulation_state.hpp"
 #include "showme/controller/tick_clock.hpp"
 #include "showme/controller/workcell_simulation.hpp"
 #include "showme/core/error.hpp"
@@ -46,8 +47,13 @@ struct ServiceOptions {
   std::string world_name{"replica"};
   double pose_rate_hz{30.0};
   double state_rate_hz{100.0};
+  std::string state_file;
   int domain_id{-1};
 };
+
+// How often (simulated time) the state file is written while the arm or the fingers move: a
+// controller killed mid-motion comes back within this much of where the arm was.
+constexpr std::uint64_t kStateFilePeriodTicks = 50;
 
 // A trajectory is held in memory and checked sample by sample before it runs: five minutes at
 // 1 kHz is far beyond any primitive, and refusing more keeps one absurd sample from stalling the loop.
@@ -85,15 +91,44 @@ int run(const ServiceOptions& options) {
   const Workcell workcell = read_workcell(options.workcell, scene ? &*scene : nullptr);
   controller::SimulationOptions simulation_options;
   simulation_options.robot = options.robot;
+  std::optional<controller::SimulationState> saved;
+  if (!options.state_file.empty()) saved = controller::read_simulation_state(options.state_file);
+  if (saved && !saved->robot.empty() && saved->robot != options.robot) {
+    throw InvalidInputError(fmt::format("{}: the state of robot '{}', not '{}'", options.state_file, saved->robot, options.robot));
+  }
   const auto simulation = [&] {
     try {
+      if (saved) {
+        return controller::restore_simulation(planner::RobotModel::panda(), controller::simulated_world_of(workcell), *saved,
+                                              simulation_options);
+      }
       return SimulatedPanda(planner::RobotModel::panda(), controller::initial_positions_of(workcell),
                             controller::simulated_world_of(workcell), simulation_options);
     } catch (const InvalidInputError& error) {
-      throw InvalidInputError(fmt::format("{}: {}", options.workcell, error.what()));
+      throw InvalidInputError(fmt::format("{}: {}", saved ? options.state_file : options.workcell, error.what()));
     }
   };
   SimulatedPanda robot = simulation();
+  if (saved) {
+    spdlog::info("{}: carrying on from the saved state{}", options.state_file,
+                 saved->held ? fmt::format(", holding '{}'", *saved->held) : std::string());
+  }
+  // Saved when anything ends and periodically while something moves; a state that cannot be
+  // saved is logged, never a reason to stop the arm.
+  std::uint64_t saved_at_tick = 0;
+  std::uint64_t frame = saved ? saved->world_frame : 0;  // of the world's pose stream
+  const auto save_state = [&] {
+    if (options.state_file.empty()) return;
+    saved_at_tick = robot.ticks();
+    try {
+      auto state = controller::simulation_state_of(robot, options.robot);
+      state.world_frame = frame;
+      controller::write_simulation_state(options.state_file, state);
+    } catch (const Error& error) {
+      spdlog::error("{}", error.what());
+    }
+  };
+  save_state();
 
   const auto domain =
       options.domain_id >= 0 ? static_cast<dds_domainid_t>(options.domain_id) : dds::domain_id_from_environment(0);
@@ -158,15 +193,20 @@ int run(const ServiceOptions& options) {
     }
   };
   const auto report_finished = [&] {
-    for (const auto& result : robot.take_results()) report(results, "trajectory", result);
-    for (const auto& result : robot.take_gripper_results()) {
-      report(results, "gripper command", to_trajectory_result(options.robot, result));
+    const auto trajectories = robot.take_results();
+    const auto gripper = robot.take_gripper_results();
+    // The world a result reports is the one a restart carries on from.
+    if (!trajectories.empty() || !gripper.empty()) {
+      save_state();
+    } else if ((robot.executing() || robot.gripper_moving()) && robot.ticks() >= saved_at_tick + kStateFilePeriodTicks) {
+      save_state();
     }
+    for (const auto& result : trajectories) report(results, "trajectory", result);
+    for (const auto& result : gripper) report(results, "gripper command", to_trajectory_result(options.robot, result));
   };
 
   controller::PublishRate state_rate(options.state_rate_hz, controller::kControlPeriod);
   controller::PublishRate pose_rate(options.pose_rate_hz, controller::kControlPeriod);
-  std::uint64_t frame = 0;
   const auto publish = [&] {
     if (state_rate.due(robot.ticks())) joint_states.write(robot.joint_state());
     if (pose_rate.due(robot.ticks())) element_poses.write(world_poses(robot, workcell, options.world_name, frame++));
@@ -234,6 +274,8 @@ int main(int argc, char** argv) {
   app.add_option("--state-rate", options.state_rate_hz, "Joint states published per second")
       ->check(CLI::Range(0.1, 1000.0))
       ->capture_default_str();
+  app.add_option("--state-file", options.state_file,
+                 "JSON file keeping the arm's, the fingers' and the objects' state: a restart carries on from it");
   app.add_option("--domain", options.domain_id, "DDS domain id (default: SHOWME_DOMAIN_ID or 0)")->check(CLI::Range(0, 232));
   bool verbose = false;
   showme::add_program_options(app, "showme-controller", verbose);

@@ -37,6 +37,8 @@ SimulatedPanda::SimulatedPanda(planner::RobotModel model, const Eigen::VectorXd&
     throw InvalidInputError(fmt::format("simulated panda: gripper width {} m outside [0, {}] m", width_, kMaxGripperWidth));
   }
   qdot_ = Eigen::VectorXd::Zero(q_.size());
+  // A world that starts with an object held (a restored state) has the fingers closed on it.
+  if (world_.held()) contact_width_ = width_;
   world_.follow(tip_pose());
 }
 

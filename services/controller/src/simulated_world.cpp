@@ -136,6 +136,23 @@ void SimulatedWorld::grip(const std::string& name, const Eigen::Isometry3d& tip)
   held_in_tip_ = Pose::from_isometry(tip).inverse() * it->pose;
 }
 
+void SimulatedWorld::place(const std::string& name, const Pose& pose) {
+  if (!pose.is_finite()) throw InvalidInputError(fmt::format("simulated world: the pose of '{}' is not finite", name));
+  const auto it = std::find_if(objects_.begin(), objects_.end(), [&](const SceneObject& o) { return o.name == name; });
+  if (it == objects_.end()) throw InvalidInputError(fmt::format("simulated world: no object '{}' to place", name));
+  if (held_ && objects_[*held_].name == name) throw InvalidInputError(fmt::format("simulated world: '{}' is held", name));
+  it->pose = pose;
+}
+
+void SimulatedWorld::hold(const std::string& name, const Pose& in_tip) {
+  if (!in_tip.is_finite()) throw InvalidInputError(fmt::format("simulated world: the held pose of '{}' is not finite", name));
+  if (held_) throw InvalidInputError(fmt::format("simulated world: cannot hold '{}' while holding '{}'", name, objects_[*held_].name));
+  const auto it = std::find_if(objects_.begin(), objects_.end(), [&](const SceneObject& o) { return o.name == name; });
+  if (it == objects_.end()) throw InvalidInputError(fmt::format("simulated world: no object '{}' to hold", name));
+  held_ = static_cast<std::size_t>(it - objects_.begin());
+  held_in_tip_ = in_tip;
+}
+
 void SimulatedWorld::follow(const Eigen::Isometry3d& tip) {
   if (held_) objects_[*held_].pose = Pose::from_isometry(tip) * held_in_tip_;
 }

@@ -73,22 +73,11 @@ class Reader {
   }
 
   Pose pose(const Json& json, const std::string& where) const {
-    const auto& position = field(json, "position", where);
-    const auto& orientation = field(json, "orientation", where);
-    if (!position.is_array() || position.size() != 3 || !orientation.is_array() || orientation.size() != 4) {
-      fail(where, "a pose is {\"position\": [x, y, z], \"orientation\": [qx, qy, qz, qw]}");
+    try {
+      return read_pose_json(json, where);
+    } catch (const InvalidInputError& error) {
+      throw InvalidInputError(fmt::format("{}: {}", source_, error.what()));
     }
-    for (const auto& value : position) {
-      if (!value.is_number()) fail(where, "pose entries must be numbers");
-    }
-    for (const auto& value : orientation) {
-      if (!value.is_number()) fail(where, "pose entries must be numbers");
-    }
-    Pose result;
-    result.position = Eigen::Vector3d(position[0].get<double>(), position[1].get<double>(), position[2].get<double>());
-    result.orientation = Eigen::Quaterniond(orientation[3].get<double>(), orientation[0].get<double>(),
-                                            orientation[1].get<double>(), orientation[2].get<double>());
-    return result;
   }
 
   Primitive primitive(const Json& json, const std::string& where) const {
@@ -148,11 +137,6 @@ class Reader {
 };
 
 }  // namespace
-
-nlohmann::ordered_json pose_json(const Pose& pose) {
-  return {{"position", {pose.position.x(), pose.position.y(), pose.position.z()}},
-          {"orientation", {pose.orientation.x(), pose.orientation.y(), pose.orientation.z(), pose.orientation.w()}}};
-}
 
 nlohmann::ordered_json segmentation_json(const Segmentation& segmentation) {
   Json activities = Json::array();

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <cctype>
 #include <fstream>
 #include <sstream>
 
@@ -28,6 +29,18 @@ void write_text_file(const std::filesystem::path& path, const std::string& conte
   std::error_code error;
   std::filesystem::rename(staging, path, error);
   if (error) throw OutputError(fmt::format("{}: cannot write the {}: {}", path.string(), what, error.message()));
+}
+
+std::string file_name_of(std::string_view name) {
+  std::string file;
+  for (const unsigned char c : name) {
+    if (std::isalnum(c) != 0 || c == '-' || c == '_') {
+      file += static_cast<char>(c);
+    } else {
+      file += fmt::format("%{:02X}", c);
+    }
+  }
+  return file.empty() ? std::string("%") : file;
 }
 
 }  // namespace showme

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <optional>
 
 #include "showme/core/error.hpp"
 #include "showme/dds/topic_names.hpp"
@@ -15,6 +16,8 @@ using Clock = std::chrono::steady_clock;
 // How long a command waits for the controller's reader and writer to be matched: a controller
 // that has not been discovered in this time is taken as absent.
 constexpr std::chrono::milliseconds kMatchTimeout{5000};
+// How often a command's wait looks at the controller's liveliness (no sample wakes it for that).
+constexpr std::chrono::milliseconds kLossCheckPeriod{100};
 
 // Samples that arrived before now are of the past: the caller asks for what comes after.
 template <class T, class Keep>
@@ -47,6 +50,8 @@ PlanReply DdsPlannerClient::plan(const PlanRequest& request, std::chrono::millis
   return requester_.call(request, deadline);
 }
 
+bool DdsPlannerClient::wait_until_available(std::chrono::milliseconds timeout) { return requester_.wait_for_service(timeout); }
+
 DdsRobotClient::DdsRobotClient(const dds::Participant& participant, std::string robot)
     : robot_(std::move(robot)),
       trajectory_commands_(participant, dds::topics::kTrajectoryCommands, dds::QosProfile::kCommand),
@@ -68,21 +73,32 @@ CommandOutcome DdsRobotClient::send(dds::Writer<Command>& writer, const Command&
                                    dds::topics::kTrajectoryResults, match.count()));
   }
   (void)results_.take();  // results of earlier commands
+  (void)results_.take_liveliness_change();  // and losses before this command
   writer.write(command);
   const auto end = Clock::now() + deadline;
   bool accepted = false;
+  std::optional<dds_instance_handle_t> controller;  // the writer of the answers
   while (true) {
-    for (const TrajectoryResult& result : results_.take()) {
+    for (const auto& [result, writer_handle] : results_.take_with_writers()) {
       if (result.robot != robot_ || result.id != command.id) continue;
+      controller = writer_handle;
       if (result.outcome == TrajectoryOutcome::kAccepted) {
         accepted = true;
         continue;
       }
       return {result.outcome, result.message};
     }
+    // The results writer's liveliness is leased (kCommand): a controller that died is known
+    // within a second, not at the end of a long motion's deadline.
+    const auto change = results_.take_liveliness_change();
+    if (controller &&
+        (change.alive_writers == 0 || std::find(change.lost.begin(), change.lost.end(), *controller) != change.lost.end())) {
+      throw TimeoutError(fmt::format("'{}' was lost during {} {} ({})", robot_, what, command.id,
+                                     accepted ? "accepted, running" : "answered, not ended"));
+    }
     const auto now = Clock::now();
     if (now >= end) break;
-    (void)results_.wait_for_data(end - now);
+    (void)results_.wait_for_data(std::min<Clock::duration>(end - now, kLossCheckPeriod));
   }
   throw TimeoutError(accepted ? fmt::format("the {} {} was accepted but did not end within {} ms", what, command.id, deadline.count())
                               : fmt::format("no answer to {} {} from '{}' within {} ms", what, command.id, robot_, deadline.count()));

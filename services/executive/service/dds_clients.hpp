@@ -19,6 +19,7 @@ class DdsPlannerClient final : public PlannerClient {
  public:
   DdsPlannerClient(const dds::Participant& participant, std::string service_name);
   [[nodiscard]] PlanReply plan(const PlanRequest& request, std::chrono::milliseconds deadline) override;
+  [[nodiscard]] bool wait_until_available(std::chrono::milliseconds timeout) override;
 
  private:
   dds::Requester<dds::PlanningService> requester_;
@@ -34,7 +35,8 @@ class DdsRobotClient final : public RobotClient {
                                             std::chrono::milliseconds deadline) override;
 
  private:
-  // Writes the command once the controller reads the topic, then waits for its final result.
+  // Writes the command once the controller reads the topic, then waits for its final result;
+  // throws TimeoutError at the deadline, or as soon as the controller's results writer is lost.
   template <class Command>
   CommandOutcome send(dds::Writer<Command>& writer, const Command& command, const char* what,
                       std::chrono::milliseconds deadline);

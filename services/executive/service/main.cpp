@@ -7,6 +7,7 @@
 
 #include <chrono>
 #include <cstdlib>
+#include <filesystem>
 #include <optional>
 #include <string>
 
@@ -39,6 +40,8 @@ struct ServiceOptions {
   std::string robot{"panda"};
   std::string planner_service{"planner"};
   double planning_time_s{5.0};
+  double recovery_timeout_s{30.0};
+  std::string state_dir;
   std::string report;
   int domain_id{-1};
 };
@@ -91,6 +94,11 @@ int run(const ServiceOptions& options) {
   executive::ExecutiveOptions executive_options;
   executive_options.robot = options.robot;
   executive_options.planning_time_limit_s = options.planning_time_s;
+  executive_options.recovery_timeout = std::chrono::milliseconds(static_cast<std::int64_t>(options.recovery_timeout_s * 1000.0));
+  if (!options.state_dir.empty()) {
+    std::filesystem::create_directories(options.state_dir);
+    executive_options.progress_file = std::filesystem::path(options.state_dir) / (file_name_of(plan.demonstration) + ".progress.json");
+  }
   executive::TaskExecutor executor(planner::RobotModel::panda(), cell, planner, robot, world, executive_options);
   const executive::ExecutionReport report = executor.run(plan, [&](const NodeStatus& status) { statuses.write(status); });
   const auto placements = executive::check_placements(plan, report.final_object_poses);
@@ -132,6 +140,12 @@ int main(int argc, char** argv) {
   app.add_option("--planning-time", options.planning_time_s, "Planning time limit per node, s")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
+  app.add_option("--recovery-timeout", options.recovery_timeout_s,
+                 "Seconds a lost planner or controller is waited for before its action fails")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  app.add_option("--state-dir", options.state_dir,
+                 "Directory keeping what is done of the plan: a restarted executive carries on from it");
   app.add_option("--report", options.report, "Write the execution report (JSON) here");
   app.add_option("--domain", options.domain_id, "DDS domain id (default: SHOWME_DOMAIN_ID or 0)")->check(CLI::Range(0, 232));
   bool verbose = false;

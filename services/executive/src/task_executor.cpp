@@ -3,13 +3,16 @@
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
 #include <cmath>
+#include <functional>
 #include <set>
 #include <utility>
 
 #include "showme/bt/behavior_tree_xml.hpp"
 #include "showme/bt/node_registry.hpp"
 #include "showme/core/error.hpp"
+#include "showme/executive/execution_progress.hpp"
 
 namespace showme::executive {
 namespace {
@@ -52,6 +55,27 @@ void flatten(const bt::TreeNode& node, std::vector<FlatNode>& nodes) {
 
 std::string display_name(const bt::TreeNode& node) { return node.name.empty() ? node.kind : node.name; }
 
+// The services an action needs that may be lost and come back.
+enum class Peer { kPlanner, kController };
+
+std::string_view peer_name(Peer peer) { return peer == Peer::kPlanner ? "planner" : "controller"; }
+
+// The planner or the controller did not answer: the action may be run again once it is back.
+class PeerUnavailable : public Error {
+ public:
+  PeerUnavailable(Peer peer, const std::string& why)
+      : Error(fmt::format("{} not available: {}", peer_name(peer), why)), peer_(peer) {}
+  [[nodiscard]] Peer peer() const noexcept { return peer_; }
+
+ private:
+  Peer peer_;
+};
+
+struct ActionOutcome {
+  std::string failure;                // empty on success
+  std::optional<Peer> unavailable;    // the failure is that this peer did not answer
+};
+
 // Runs the action nodes against the clients; keeps what is held between them.
 class ActionRunner {
  public:
@@ -59,25 +83,60 @@ class ActionRunner {
                WorldObserver& world, const ExecutiveOptions& options)
       : model_(model), cell_(cell), planner_(planner), robot_(robot), world_(world), options_(options) {}
 
-  // "" on success, else why the action failed.
-  std::string run(const Primitive& primitive) {
+  // Runs action node `node_id`; on failure why, and whether a peer was lost.
+  ActionOutcome run(const Primitive& primitive, std::uint32_t node_id) {
     try {
-      return run_or_throw(primitive);
+      return {run_or_throw(primitive, node_id), std::nullopt};
+    } catch (const PeerUnavailable& lost) {
+      return {lost.what(), lost.peer()};
     } catch (const Error& error) {
-      return error.what();
+      return {error.what(), std::nullopt};
     }
   }
 
+  // True once `peer` answers again within `timeout` (the controller: a joint state arrives).
+  bool wait_for(Peer peer, std::chrono::milliseconds timeout) {
+    if (peer == Peer::kPlanner) return planner_.wait_until_available(timeout);
+    return robot_.joint_state(timeout).has_value();
+  }
+
+  // What a restarted executive carries on from.
+  void restore(const ExecutionProgress& progress) {
+    if (!progress.initial_object_poses.empty()) first_observation_ = progress.initial_object_poses;
+    fingers_done_ = progress.fingers_done;
+    if (progress.held) {
+      const SceneObject* geometry = cell_.find_object(*progress.held);
+      if (geometry == nullptr) throw InvalidInputError(fmt::format("the saved progress holds '{}', which the workcell does not describe", *progress.held));
+      SceneObject held = *geometry;
+      held.pose = progress.held_in_tip;
+      held_ = std::move(held);
+    }
+  }
+  void save_to(ExecutionProgress& progress) const {
+    progress.fingers_done = fingers_done_;
+    progress.held.reset();
+    if (held_) {
+      progress.held = held_->name;
+      progress.held_in_tip = held_->pose;
+    }
+    if (first_observation_) progress.initial_object_poses = *first_observation_;
+  }
+  // Called whenever what save_to() writes changes.
+  void on_change(std::function<void()> callback) { on_change_ = std::move(callback); }
+
   std::optional<std::vector<ElementPose>> observe() {
     auto poses = world_.fresh_object_poses(options_.observation_timeout);
-    if (poses && !first_observation_) first_observation_ = *poses;
+    if (poses && !first_observation_) {
+      first_observation_ = *poses;
+      changed();
+    }
     return poses;
   }
   // What the objects were seen at before anything moved (the replica's initial arrangement).
   [[nodiscard]] const std::optional<std::vector<ElementPose>>& first_observation() const { return first_observation_; }
 
  private:
-  std::string run_or_throw(const Primitive& primitive) {
+  std::string run_or_throw(const Primitive& primitive, std::uint32_t node_id) {
     const JointState state = current_state();
     const std::vector<ElementPose> poses = observed_poses();
     const Pose base_from_table = cell_.robot_base.inverse();
@@ -122,14 +181,16 @@ class ActionRunner {
     try {
       reply = planner_.plan(request, seconds(options_.planning_time_limit_s) + options_.planner_margin);
     } catch (const Error& error) {
-      return fmt::format("planner not available: {}", error.what());
+      throw PeerUnavailable(Peer::kPlanner, error.what());
     }
     if (reply.status != PlanStatus::kSuccess) {
       return fmt::format("planning failed ({}): {}", to_string(reply.status), reply.message);
     }
 
     const bool grasp = primitive.type == PrimitiveType::kGrasp;
-    if (grasp || std::abs(reply.gripper_width - state.gripper_width) > kWidthTolerance) {
+    // A run again (after a lost peer or a restart) does not repeat a finger motion that ended.
+    const bool fingers_done = fingers_done_ == node_id;
+    if (!fingers_done && (grasp || std::abs(reply.gripper_width - state.gripper_width) > kWidthTolerance)) {
       const double travel_s = std::abs(reply.gripper_width - state.gripper_width) / options_.gripper_speed;
       const CommandOutcome fingers =
           call_robot([&] {
@@ -142,6 +203,8 @@ class ActionRunner {
       }
       if (grasp) hold(primitive.object);
       if (primitive.type == PrimitiveType::kRelease) held_.reset();
+      fingers_done_ = node_id;
+      changed();
     }
 
     const double duration_s = reply.trajectory.points.empty() ? 0.0 : reply.trajectory.points.back().time_from_start;
@@ -149,7 +212,12 @@ class ActionRunner {
         call_robot([&] { return robot_.execute(reply.trajectory, seconds(duration_s) + options_.robot_margin); });
     if (motion.outcome == TrajectoryOutcome::kRejected) return fmt::format("controller refused the trajectory: {}", motion.message);
     if (motion.outcome != TrajectoryOutcome::kSucceeded) return fmt::format("trajectory aborted: {}", motion.message);
+    fingers_done_.reset();
     return "";
+  }
+
+  void changed() const {
+    if (on_change_) on_change_();
   }
 
   template <class Call>
@@ -157,21 +225,31 @@ class ActionRunner {
     try {
       return call();
     } catch (const TimeoutError& error) {
-      throw Error(fmt::format("controller not available: {}", error.what()));
+      throw PeerUnavailable(Peer::kController, error.what());
     }
   }
 
+  // The arm's state once it is at rest.
   JointState current_state() {
-    auto state = robot_.joint_state(options_.observation_timeout);
-    if (!state) {
-      throw Error(fmt::format("controller not available: no joint state of '{}' within {} ms", options_.robot,
-                              options_.observation_timeout.count()));
+    const auto deadline = Clock::now() + options_.rest_timeout;
+    while (true) {
+      auto state = robot_.joint_state(options_.observation_timeout);
+      if (!state) {
+        throw PeerUnavailable(Peer::kController, fmt::format("no joint state of '{}' within {} ms", options_.robot,
+                                                             options_.observation_timeout.count()));
+      }
+      if (state->positions.size() != model_.dof()) {
+        throw InvalidInputError(fmt::format("the joint state of '{}' has {} positions, the arm {} joints", options_.robot,
+                                            state->positions.size(), model_.dof()));
+      }
+      const bool at_rest = std::all_of(state->velocities.begin(), state->velocities.end(),
+                                       [&](double velocity) { return std::abs(velocity) < options_.rest_velocity; });
+      if (at_rest) return *state;
+      if (Clock::now() >= deadline) {
+        throw Error(fmt::format("the arm of '{}' is still moving after {} ms: an action starts from rest", options_.robot,
+                                options_.rest_timeout.count()));
+      }
     }
-    if (state->positions.size() != model_.dof()) {
-      throw InvalidInputError(fmt::format("the joint state of '{}' has {} positions, the arm {} joints", options_.robot,
-                                          state->positions.size(), model_.dof()));
-    }
-    return *state;
   }
 
   std::vector<ElementPose> observed_poses() {
@@ -205,6 +283,8 @@ class ActionRunner {
   const ExecutiveOptions& options_;
   std::optional<std::vector<ElementPose>> first_observation_;
   std::optional<SceneObject> held_;  // in the tip frame
+  std::optional<std::uint32_t> fingers_done_;  // the action whose finger motion ended
+  std::function<void()> on_change_;
 };
 
 }  // namespace
@@ -251,17 +331,62 @@ ExecutionReport TaskExecutor::run(const TaskPlan& plan, const StatusCallback& on
   };
 
   ActionRunner actions(model_, cell_, planner_, robot_, world_, options_);
+  ExecutionProgress progress{plan.demonstration, plan_digest(plan), {}, std::nullopt, std::nullopt, {}, {}};
+  if (!options_.progress_file.empty()) {
+    if (auto saved = read_execution_progress(options_.progress_file)) {
+      if (saved->demonstration == progress.demonstration && saved->plan_digest == progress.plan_digest) {
+        spdlog::info("{}: carrying on after {} finished actions{}", options_.progress_file.string(), saved->done.size(),
+                     saved->held ? fmt::format(", holding '{}'", *saved->held) : std::string());
+        progress = std::move(*saved);
+        actions.restore(progress);
+      } else {
+        spdlog::warn("{}: the progress of another plan ('{}'), not carried on", options_.progress_file.string(), saved->demonstration);
+      }
+    }
+  }
+  const auto save_progress = [&] {
+    if (options_.progress_file.empty()) return;
+    actions.save_to(progress);
+    try {
+      write_execution_progress(options_.progress_file, progress);
+    } catch (const Error& error) {
+      spdlog::error("{} (a restart will start the plan over)", error.what());
+    }
+  };
+  actions.on_change(save_progress);
+
+  // An action whose planner or controller was lost waits for it and runs again, a few times.
+  const auto run_action = [&](std::uint32_t id, const Primitive& primitive) -> std::string {
+    for (int recoveries = 0;; ++recoveries) {
+      const ActionOutcome outcome = actions.run(primitive, id);
+      if (outcome.failure.empty() || !outcome.unavailable || recoveries >= options_.max_recoveries) return outcome.failure;
+      const auto peer = peer_name(*outcome.unavailable);
+      set_state(id, NodeState::kRunning,
+                fmt::format("{} lost: {}; waiting up to {} s for it to come back", peer, outcome.failure,
+                            std::chrono::duration<double>(options_.recovery_timeout).count()));
+      if (!actions.wait_for(*outcome.unavailable, options_.recovery_timeout)) {
+        return fmt::format("{} (not back within {} s)", outcome.failure, std::chrono::duration<double>(options_.recovery_timeout).count());
+      }
+      set_state(id, NodeState::kRunning, fmt::format("the {} is back: running the action again", peer));
+    }
+  };
   // A Sequence ticks its children in order and fails with the first that fails.
   const std::function<bool(std::uint32_t)> tick = [&](std::uint32_t id) -> bool {
-    set_state(id, NodeState::kRunning, "");
     const FlatNode& flat = nodes[id];
+    if (flat.primitive && std::find(progress.done.begin(), progress.done.end(), id) != progress.done.end()) {
+      set_state(id, NodeState::kSuccess, "done before the executive restarted");
+      return true;
+    }
+    set_state(id, NodeState::kRunning, "");
     if (flat.primitive) {
-      const std::string failure = actions.run(*flat.primitive);
+      const std::string failure = run_action(id, *flat.primitive);
       if (!failure.empty()) {
         report.failure = fmt::format("{}: {}", display_name(*flat.node), failure);
         set_state(id, NodeState::kFailure, failure);
         return false;
       }
+      progress.done.push_back(id);
+      save_progress();
       set_state(id, NodeState::kSuccess, "");
       return true;
     }
@@ -275,6 +400,10 @@ ExecutionReport TaskExecutor::run(const TaskPlan& plan, const StatusCallback& on
     return true;
   };
   report.succeeded = tick(0);
+  if (report.succeeded && !options_.progress_file.empty()) {
+    std::error_code error;
+    std::filesystem::remove(options_.progress_file, error);  // the next run of the plan starts it over
+  }
   if (auto poses = actions.observe()) report.final_object_poses = std::move(*poses);
   if (actions.first_observation()) report.initial_object_poses = *actions.first_observation();
   report.duration_s = std::chrono::duration<double>(Clock::now() - start).count();

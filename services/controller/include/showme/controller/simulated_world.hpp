@@ -69,6 +69,11 @@ class SimulatedWorld {
   void grip(const std::string& name, const Eigen::Isometry3d& tip);
   // The held object follows the hand.
   void follow(const Eigen::Isometry3d& tip);
+  // A state restored (simulation_state.hpp): `name` is moved to `pose` (base frame), or is held
+  // with `in_tip` as its pose in the tip frame, following the hand from the next follow(). Throw
+  // InvalidInputError for an unknown name, a non-finite pose, or moving the held object.
+  void place(const std::string& name, const Pose& pose);
+  void hold(const std::string& name, const Pose& in_tip);
   // The fingers have opened: the held object (if any) is let go where it is, orientation
   // unchanged, and comes to rest on the highest support under its centre: the table, or the top
   // of an object (an open box's floor) below the object's centre. Within support_gap of it, it

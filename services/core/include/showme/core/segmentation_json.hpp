@@ -7,6 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "showme/core/pose_json.hpp"
 #include "showme/core/segmentation.hpp"
 
 namespace showme {
@@ -14,9 +15,6 @@ namespace showme {
 // fps, frames, activities[start_frame, end_frame, hand, object, units, primitives], and
 // "demonstration" when the segmentation names one.
 [[nodiscard]] nlohmann::ordered_json segmentation_json(const Segmentation& segmentation);
-
-// {"position": [x, y, z], "orientation": [qx, qy, qz, qw]}, as every showme JSON output writes a pose.
-[[nodiscard]] nlohmann::ordered_json pose_json(const Pose& pose);
 
 // Reads ground_truth.json or segmentation.json; unknown keys are ignored. Throws
 // InvalidInputError "<path>: <problem>" for a file that is not JSON or misses a required field.

@@ -15,4 +15,8 @@ namespace showme {
 // at all; throws OutputError "<path>: cannot write the <what>" when it cannot.
 void write_text_file(const std::filesystem::path& path, const std::string& contents, std::string_view what);
 
+// A name (a demonstration's, from the wire) as a file name: letters, digits, '-' and '_' kept,
+// every other byte as %XX, so two names never share a file and none escapes its directory.
+[[nodiscard]] std::string file_name_of(std::string_view name);
+
 }  // namespace showme

@@ -20,6 +20,9 @@ class PlannerClient {
   // The planner's answer. Throws TimeoutError (or another showme::Error) when the planner cannot
   // be reached or does not answer within `deadline`.
   [[nodiscard]] virtual PlanReply plan(const PlanRequest& request, std::chrono::milliseconds deadline) = 0;
+  // True once the planner can be asked (again), false when it was not within `timeout`. An
+  // in-process planner always can.
+  [[nodiscard]] virtual bool wait_until_available(std::chrono::milliseconds /*timeout*/) { return true; }
 };
 
 // The end of a command: kSucceeded, or kRejected / kAborted with the robot's reason.
@@ -34,7 +37,7 @@ class RobotClient {
   // The arm's and fingers' latest state; nullopt when none arrived within `timeout`.
   [[nodiscard]] virtual std::optional<JointState> joint_state(std::chrono::milliseconds timeout) = 0;
   // Runs the trajectory to its end. Throws TimeoutError when the robot does not answer within
-  // `deadline` (its acceptance, then its result).
+  // `deadline` (its acceptance, then its result), or is lost before it answers.
   [[nodiscard]] virtual CommandOutcome execute(const JointTrajectory& trajectory, std::chrono::milliseconds deadline) = 0;
   // Moves (kMove) or closes (kGrasp) the fingers to `width` and waits for the result, as execute().
   [[nodiscard]] virtual CommandOutcome move_gripper(GripperAction action, double width, double speed, double force,

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <chrono>
+#include <filesystem>
 #include <functional>
 #include <optional>
 #include <string>
@@ -29,6 +30,19 @@ struct ExecutiveOptions {
   std::chrono::milliseconds robot_margin{5000};
   // How long to wait for a joint state or an observation of the objects.
   std::chrono::milliseconds observation_timeout{3000};
+  // An action plans from an arm at rest: how long to wait for every joint to move slower than
+  // rest_velocity (rad/s) — after a restart the controller may still be finishing (or holding)
+  // a dead executive's motion.
+  std::chrono::milliseconds rest_timeout{5000};
+  double rest_velocity{1e-3};
+  // A planner or controller that is lost mid-action (it died, its network went) is waited for this
+  // long, the node running with "... lost: ...; waiting", and the action then run again from a
+  // fresh observation, at most max_recoveries times per action; else the node fails.
+  std::chrono::milliseconds recovery_timeout{30000};
+  int max_recoveries{3};
+  // With a file, what is done of the plan is kept in it (execution_progress.hpp) and a run of the
+  // same plan carries on from it; it is removed when the plan succeeds.
+  std::filesystem::path progress_file;
   double gripper_speed{0.1};  // m/s
   double grasp_force{20.0};   // N
 };
