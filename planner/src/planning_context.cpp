@@ -18,9 +18,9 @@
 namespace showme::planner {
 namespace {
 
-using detail::finite;
 using detail::refused;
 using detail::to_vector;
+using detail::unit_pose;
 
 // The first thing wrong with a joint or pose goal, or "".
 std::string goal_problem(const RobotModel& model, const PlanRequest& request) {
@@ -33,7 +33,7 @@ std::string goal_problem(const RobotModel& model, const PlanRequest& request) {
       return "goal_positions holds a value that is not finite";
     }
   } else {
-    if (!finite(request.goal_pose)) return "goal_pose is not finite";
+    if (!unit_pose(request.goal_pose)) return "goal_pose is not finite or its quaternion not of unit length";
     if (std::abs(request.goal_pose.orientation.norm() - 1.0) > 1e-3) return "goal_pose's orientation is not a unit quaternion";
   }
   return "";

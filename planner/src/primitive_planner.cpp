@@ -52,7 +52,6 @@ constexpr int kMaxAttempts = 3;
 
 [[nodiscard]] Refusal refusal(PlanStatus status, std::string message) { return {status, std::move(message)}; }
 
-bool unit_pose(const Pose& pose) { return detail::finite(pose) && std::abs(pose.orientation.norm() - 1.0) <= 1e-3; }
 
 
 Eigen::Isometry3d shifted(const Eigen::Isometry3d& pose, const Eigen::Vector3d& by) {
@@ -130,12 +129,12 @@ class PrimitivePlanner {
                       fmt::format("{}: no object named '{}' in the scene or the hand", notation(), *name));
       }
     }
-    if (primitive_.relative_pose && !unit_pose(*primitive_.relative_pose)) {
+    if (primitive_.relative_pose && !detail::unit_pose(*primitive_.relative_pose)) {
       throw refusal(PlanStatus::kInvalidRequest,
                     fmt::format("{}: relative_pose is not finite or its quaternion not of unit length", notation()));
     }
     for (std::size_t i = 0; i < primitive_.pattern.size(); ++i) {
-      if (!unit_pose(primitive_.pattern[i])) {
+      if (!detail::unit_pose(primitive_.pattern[i])) {
         throw refusal(PlanStatus::kInvalidRequest,
                       fmt::format("{}: pattern pose {} is not finite or its quaternion not of unit length", notation(), i));
       }

@@ -28,6 +28,8 @@ PlanReply refused(PlanStatus status, std::string message) {
 
 bool finite(const Pose& pose) { return pose.position.allFinite() && pose.orientation.coeffs().allFinite(); }
 
+bool unit_pose(const Pose& pose) { return finite(pose) && std::abs(pose.orientation.norm() - 1.0) <= 1e-3; }
+
 Eigen::VectorXd to_vector(const std::vector<double>& values) {
   return Eigen::Map<const Eigen::VectorXd>(values.data(), static_cast<Eigen::Index>(values.size()));
 }
@@ -62,9 +64,13 @@ std::string common_problem(const RobotModel& model, const PlanRequest& request) 
     if (!(scaling > 0.0 && scaling <= 1.0)) return fmt::format("scaling {} is outside (0, 1]", scaling);
   }
   for (const auto& object : request.scene) {
-    if (!finite(object.pose)) return fmt::format("scene object '{}' has a pose that is not finite", object.name);
+    if (!unit_pose(object.pose)) {
+      return fmt::format("scene object '{}' has a pose that is not finite or whose quaternion is not of unit length", object.name);
+    }
   }
-  if (request.attached_object && !finite(request.attached_object->pose)) return "the attached object's pose is not finite";
+  if (request.attached_object && !unit_pose(request.attached_object->pose)) {
+    return "the attached object's pose is not finite or its quaternion not of unit length";
+  }
   return "";
 }
 

@@ -21,6 +21,9 @@ inline constexpr double kMaxGripperWidth = 0.08;
 
 [[nodiscard]] PlanReply refused(PlanStatus status, std::string message);
 [[nodiscard]] bool finite(const Pose& pose);
+// Finite, with a quaternion of unit length (within 1e-3): a pose the planner can take as a rigid
+// transform (Eigen scales by a quaternion's norm squared).
+[[nodiscard]] bool unit_pose(const Pose& pose);
 [[nodiscard]] Eigen::VectorXd to_vector(const std::vector<double>& values);
 
 // The first thing wrong with the request apart from its goal (start, gripper width, planner,

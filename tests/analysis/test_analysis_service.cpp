@@ -9,6 +9,7 @@
 #include <csignal>
 #include <chrono>
 #include <filesystem>
+#include <limits>
 #include <list>
 #include <map>
 #include <set>
@@ -173,6 +174,57 @@ TEST_F(AnalysisService, InterleavedDemonstrationsCompleteAndAFailingOneHarmsNone
   }
   // "still" ended before the others: had it been published, it would have come first.
   EXPECT_EQ(expect_published(segmentations, plans, {"left", "right"}), (std::set<std::string>{"left", "right"}));
+  EXPECT_FALSE(service.wait_for_exit(0ms).has_value()) << "the service stopped";
+}
+
+// Samples no sane perception sends, among a real stream: a NaN pose, a quaternion that is no
+// rotation, an element the scene does not name, frames sent again or out of order, a frame far
+// ahead. Each is dropped with a warning; the demonstration ends with the plan of the stream without
+// the two bad poses, and the service serves on.
+TEST_F(AnalysisService, HostileSamplesAreDroppedAndTheDemonstrationStillEndsWithItsPlan) {
+  dds::Participant participant(domain_);
+  dds::Writer<FramePoses> writer(participant, dds::topics::kElementPoses, dds::QosProfile::kStream);
+  dds::Reader<Segmentation> segmentations(participant, dds::topics::kSegmentations, dds::QosProfile::kLatched);
+  dds::Reader<TaskPlan> plans(participant, dds::topics::kTaskPlans, dds::QosProfile::kLatched);
+  auto& service = start_service({"--scene", scene_file_.string()});
+  ASSERT_TRUE(writer.wait_for_readers(1, 60s));
+
+  // The bad poses: the hand's at frame 200 NaN, the first object's at frame 300 scaled by 3.
+  PoseStream kept;
+  auto frames = frames_of(poses_, "hostile");
+  ASSERT_GT(frames.size(), 400U);
+  ASSERT_FALSE(frames[200].elements.empty());
+  ASSERT_GE(frames[300].elements.size(), 2U);
+  const std::string nan_element = frames[200].elements.front().name;
+  const std::string scaled_element = frames[300].elements.back().name;
+  frames[200].elements.front().pose.position.x() = std::numeric_limits<double>::quiet_NaN();
+  frames[300].elements.back().pose.orientation.coeffs() *= 3.0;
+  frames[100].elements.push_back({"ghost", Pose{}});
+  for (const auto& sample : poses_.samples) {
+    if ((sample.frame == 200 && sample.element == nan_element) || (sample.frame == 300 && sample.element == scaled_element)) continue;
+    kept.samples.push_back(sample);
+  }
+  for (std::size_t i = 0; i + 1 < frames.size(); ++i) {
+    writer.write(frames[i]);
+    if (i == 150) {
+      writer.write(frames[150]);  // again
+      writer.write(frames[20]);   // out of order
+      FramePoses far = frames[151];
+      far.frame = 1'000'000;  // far beyond anything a stream reaches next
+      writer.write(far);
+    }
+  }
+  writer.write(frames.back());
+
+  auto expected = analysis::analyze_demonstration(kept, "hostile", scene_, analysis::AnalysisParameters{});
+  expected.task_plan.demonstration = "hostile";
+  expected.segmentation.demonstration = "hostile";
+  const auto plan = take_by_demonstration(plans, 1);
+  const auto segmentation = take_by_demonstration(segmentations, 1);
+  ASSERT_TRUE(plan.contains("hostile")) << "no plan";
+  ASSERT_TRUE(segmentation.contains("hostile")) << "no segmentation";
+  EXPECT_EQ(plan.at("hostile"), expected.task_plan);
+  EXPECT_EQ(segmentation.at("hostile"), expected.segmentation);
   EXPECT_FALSE(service.wait_for_exit(0ms).has_value()) << "the service stopped";
 }
 

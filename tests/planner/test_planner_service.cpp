@@ -117,6 +117,21 @@ TEST_F(PlannerService, BadRequestsGetTheirOwnStatusAndTheServiceGoesOn) {
   EXPECT_EQ(nan_reply.status, PlanStatus::kInvalidRequest);
   EXPECT_NE(nan_reply.message.find("not finite"), std::string::npos) << nan_reply.message;
 
+  // Quaternions that are not rotations: a goal scaled by 2, a scene object of zeros.
+  PlanRequest scaled_goal = joint_request({});
+  scaled_goal.goal_kind = GoalKind::kPose;
+  scaled_goal.goal_pose.position = Eigen::Vector3d(0.4, 0.0, 0.4);
+  scaled_goal.goal_pose.orientation = Eigen::Quaterniond(0.0, 2.0, 0.0, 0.0);
+  const auto scaled = call(scaled_goal);
+  EXPECT_EQ(scaled.status, PlanStatus::kInvalidRequest) << scaled.message;
+  EXPECT_NE(scaled.message.find("goal_pose is not finite or its quaternion not of unit length"), std::string::npos) << scaled.message;
+  auto zero_object = joint_request({0.6, -0.3, 0.2, -2.0, 0.1, 1.8, 0.9});
+  zero_object.scene.push_back(box("crate", 0.5, 0.5, 0.5, 0.1, 0.1, 0.1));
+  zero_object.scene.back().pose.orientation = Eigen::Quaterniond(0.0, 0.0, 0.0, 0.0);
+  const auto zero = call(zero_object);
+  EXPECT_EQ(zero.status, PlanStatus::kInvalidRequest) << zero.message;
+  EXPECT_NE(zero.message.find("scene object 'crate'"), std::string::npos) << zero.message;
+
   auto unknown_planner = joint_request({0.6, -0.3, 0.2, -2.0, 0.1, 1.8, 0.9});
   unknown_planner.planner = "NoSuchPlanner";
   const auto unknown = call(unknown_planner);
