@@ -1,6 +1,7 @@
 // The executive when a peer is lost and when it is itself restarted, in-process on the simulated
-// cell: a planner that stops answering mid-task is waited for and the action run again; one that
-// does not come back fails its node with why; and a run that failed half-way leaves a progress
+// cell: a planner that stops answering mid-task is waited for and the action run again; a grasp
+// whose controller was lost after the fingers closed is not closed again; a planner that does not
+// come back fails its node with why; and a run that failed half-way leaves a progress
 // file from which a new executive carries on — the finished actions not repeated, the cup still in
 // the hand — to the cups on the tray.
 #include <gtest/gtest.h>
@@ -66,6 +67,28 @@ class InterruptedPlanner final : public PlannerClient {
   int requests_{0};
 };
 
+// The simulated cell whose `lost_at`th trajectory never gets an answer (the controller died as it
+// took it): its fingers and joint states answer as ever.
+class InterruptedRobot final : public RobotClient {
+ public:
+  InterruptedRobot(SimulatedCell& cell, int lost_at) : cell_(cell), lost_at_(lost_at) {}
+
+  std::optional<JointState> joint_state(std::chrono::milliseconds timeout) override { return cell_.joint_state(timeout); }
+  CommandOutcome execute(const JointTrajectory& trajectory, std::chrono::milliseconds deadline) override {
+    if (++trajectories_ == lost_at_) throw TimeoutError("'panda' was lost during trajectory 7 (accepted, running)");
+    return cell_.execute(trajectory, deadline);
+  }
+  CommandOutcome move_gripper(GripperAction action, double width, double speed, double force,
+                              std::chrono::milliseconds deadline) override {
+    return cell_.move_gripper(action, width, speed, force, deadline);
+  }
+
+ private:
+  SimulatedCell& cell_;
+  int lost_at_;
+  int trajectories_{0};
+};
+
 std::vector<NodeStatus> statuses_of(const std::vector<NodeStatus>& statuses, std::uint32_t node) {
   std::vector<NodeStatus> found;
   std::copy_if(statuses.begin(), statuses.end(), std::back_inserter(found), [&](const NodeStatus& status) { return status.node_id == node; });
@@ -100,6 +123,24 @@ TEST(ExecutiveRecovery, APlannerLostMidTaskIsWaitedForAndTheActionRunsAgain) {
   EXPECT_NE(node[1].reason.find("waiting up to 1 s for it to come back"), std::string::npos) << node[1].reason;
   EXPECT_EQ(node[2].reason, "the planner is back: running the action again");
   EXPECT_EQ(node[5].state, NodeState::kSuccess);
+  expect_cups_on_tray(report);
+}
+
+TEST(ExecutiveRecovery, AGraspWhoseFingersClosedBeforeTheControllerWasLostIsNotRepeated) {
+  const Workcell cell = tray_moved();
+  SimulatedCell simulation(panda(), cell);
+  InterruptedRobot robot(simulation, 2);  // grasp(cup_1)'s one-point trajectory, after the fingers closed
+  LocalPlanner planner(panda());
+  TaskExecutor executive(panda(), cell, planner, robot, simulation);
+  std::vector<NodeStatus> statuses;
+  const ExecutionReport report = executive.run(cups_on_tray_plan(), [&](const NodeStatus& status) { statuses.push_back(status); });
+  ASSERT_TRUE(report.succeeded) << report.failure;
+  const auto grasp = statuses_of(statuses, 3);
+  ASSERT_EQ(grasp.size(), 4U) << "running, lost, back, success";
+  EXPECT_EQ(grasp[1].reason.rfind("controller lost: controller not available: 'panda' was lost during trajectory", 0), 0U)
+      << grasp[1].reason;
+  EXPECT_EQ(grasp[2].reason, "the controller is back: running the action again");
+  EXPECT_EQ(grasp[3].state, NodeState::kSuccess);
   expect_cups_on_tray(report);
 }
 

@@ -137,6 +137,12 @@ class ActionRunner {
 
  private:
   std::string run_or_throw(const Primitive& primitive, std::uint32_t node_id) {
+    if (primitive.type == PrimitiveType::kGrasp && fingers_done_ == node_id) {
+      // Run again after its fingers closed: a grasp's trajectory is its start alone, nothing is left.
+      fingers_done_.reset();
+      changed();
+      return "";
+    }
     const JointState state = current_state();
     const std::vector<ElementPose> poses = observed_poses();
     const Pose base_from_table = cell_.robot_base.inverse();
