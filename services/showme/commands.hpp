@@ -32,6 +32,9 @@ void add_bench_command(CLI::App& app, Action& action);
 void add_bench_perception_command(CLI::App& bench, Action& action);
 void add_bench_planner_command(CLI::App& bench, Action& action);
 void add_bench_report_command(CLI::App& bench, Action& action);
+// `bench soak` and `bench planner-load`: the analysis and planner services under load, as processes.
+void add_bench_soak_command(CLI::App& bench, Action& action);
+void add_bench_planner_load_command(CLI::App& bench, Action& action);
 void add_generate_command(CLI::App& app, Action& action);
 void add_eval_command(CLI::App& app, Action& action);
 void add_perceive_command(CLI::App& app, Action& action);

@@ -51,3 +51,11 @@ add_dependencies(test_analysis_service showme-analysis)
 showme_target_defaults(test_analysis_service)
 gtest_discover_tests(test_analysis_service
   PROPERTIES ENVIRONMENT "CYCLONEDDS_URI=file://${SHOWME_LOOPBACK_CONFIG}" TIMEOUT 300)
+
+# `showme bench soak` for 12 s with two demonstrations: the soak command itself against the real
+# service (every graph and plan received, as offline). Domain 178 is no other test's.
+add_test(NAME bench_soak_short
+  COMMAND showme bench soak --minutes 0.2 --demonstrations 2 --domain 178
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(bench_soak_short PROPERTIES
+  ENVIRONMENT "CYCLONEDDS_URI=file://${SHOWME_LOOPBACK_CONFIG}" TIMEOUT 300)

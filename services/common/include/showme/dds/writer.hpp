@@ -49,6 +49,15 @@ class Writer {
     check(dds_writedispose(writer_.handle(), &sample.get()), "dispose on " + topic_name_);
   }
 
+  // Unregisters the instance of `value`'s key: this writer writes no more of it (a stream that
+  // ended), so readers may forget the instance once they took its samples, as they do when a
+  // writer goes away. A long-lived writer of many keys otherwise keeps every one alive in them.
+  void unregister(const T& value) {
+    detail::OwnedSample<typename Traits::CType> sample(Traits::descriptor());
+    to_c(value, sample.get());
+    check(dds_unregister_instance(writer_.handle(), &sample.get()), "unregister on " + topic_name_);
+  }
+
   [[nodiscard]] std::uint32_t matched_readers() const { return detail::publication_matched_count(writer_.handle()); }
 
   [[nodiscard]] bool wait_for_readers(std::uint32_t at_least, std::chrono::milliseconds timeout) const {

@@ -1,0 +1,329 @@
+// `showme bench planner-load`: the real showme-planner service asked by many clients at once,
+// each a DDS participant of its own with its own Requester, as many executives would ask it.
+// The same MotionBenchMaker joint-goal problems are first sent by one client alone, the baseline
+// of the same run: every request must be answered (a plan or a reasoned refusal, never a
+// timeout), and throughput and latency are compared between the two.
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <exception>
+#include <filesystem>
+#include <latch>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "commands.hpp"
+#include "service_process.hpp"
+#include "showme/core/error.hpp"
+#include "showme/core/planning.hpp"
+#include "showme/core/text_file.hpp"
+#include "showme/dds/participant.hpp"
+#include "showme/dds/planning_service.hpp"
+#include "showme/dds/requester.hpp"
+#include "showme/planner/collision_world.hpp"
+#include "showme/planner/motion_bench_maker.hpp"
+#include "showme/planner/robot_model.hpp"
+
+namespace showme::cli {
+namespace {
+
+namespace fs = std::filesystem;
+namespace pl = showme::planner;
+using Clock = std::chrono::steady_clock;
+
+constexpr std::chrono::seconds kStartTimeout{60};
+constexpr double kOpenGripper = 0.08;
+
+struct PlannerLoadOptions {
+  int clients{16};
+  int requests_per_client{10};
+  int domain_id{189};
+  std::string problems{"../shared/benchmarks/motionbenchmaker-panda"};
+  int workers{0};  // 0: the service's own default
+  double time_limit_s{1.0};
+  int timeout_s{300};
+  std::string json;
+};
+
+std::vector<fs::path> scenario_directories(const fs::path& root) {
+  const auto has_problems = [](const fs::path& directory) {
+    for (const auto& entry : fs::directory_iterator(directory)) {
+      if (entry.path().filename().string().starts_with("scene")) return true;
+    }
+    return false;
+  };
+  if (!fs::is_directory(root)) throw InvalidInputError(fmt::format("{}: not a directory", root.string()));
+  if (has_problems(root)) return {root};
+  std::vector<fs::path> directories;
+  for (const auto& entry : fs::directory_iterator(root)) {
+    if (entry.is_directory() && has_problems(entry.path())) directories.push_back(entry.path());
+  }
+  std::sort(directories.begin(), directories.end());
+  if (directories.empty()) throw InvalidInputError(fmt::format("{}: no sceneNNNN.yaml / requestNNNN.yaml pairs in it or below", root.string()));
+  return directories;
+}
+
+// `count` requests, problem k of each scenario in turn, only problems whose start and goal are
+// free in the world the service builds from the request (so each is a planning problem, not an
+// immediate refusal); the list repeats when there are fewer.
+std::vector<PlanRequest> requests_of(const PlannerLoadOptions& options, std::size_t count) {
+  const pl::RobotModel model = pl::RobotModel::panda();
+  std::vector<std::vector<pl::BenchmarkProblem>> scenarios;
+  std::size_t longest = 0;
+  for (const auto& directory : scenario_directories(options.problems)) {
+    scenarios.push_back(pl::read_benchmark_scenario(directory));
+    longest = std::max(longest, scenarios.back().size());
+  }
+  std::vector<PlanRequest> requests;
+  for (std::size_t k = 0; k < longest && requests.size() < count; ++k) {
+    for (const auto& scenario : scenarios) {
+      if (k >= scenario.size() || requests.size() >= count) continue;
+      const pl::BenchmarkProblem& problem = scenario[k];
+      const double width = std::clamp(problem.request.start_gripper_width, 0.0, kOpenGripper);
+      // As the service populates its world: the objects, and the base link allowed to touch them.
+      pl::CollisionWorld world(model);
+      world.set_objects(problem.scene.objects);
+      for (const auto& object : problem.scene.objects) world.allow(model.links().front().name, object.name);
+      const auto free = [&](const Eigen::VectorXd& q) { return model.within_limits(q, 1e-9) && !world.first_collision(q, width); };
+      if (!free(problem.request.start) || !free(problem.request.goal)) continue;
+      PlanRequest request;
+      request.start_positions.assign(problem.request.start.data(), problem.request.start.data() + problem.request.start.size());
+      request.start_gripper_width = width;
+      request.goal_kind = GoalKind::kJoints;
+      request.goal_positions.assign(problem.request.goal.data(), problem.request.goal.data() + problem.request.goal.size());
+      request.scene = problem.scene.objects;
+      request.time_limit_s = options.time_limit_s;
+      requests.push_back(std::move(request));
+    }
+  }
+  if (requests.empty()) throw InvalidInputError(fmt::format("{}: no problem valid under the project's collision model", options.problems));
+  for (std::size_t i = 0; requests.size() < count; ++i) requests.push_back(requests[i]);
+  return requests;
+}
+
+struct Call {
+  double latency_s{0.0};
+  std::optional<PlanStatus> status;  // nothing: no reply
+  std::string failure;               // why there was no plan reply
+};
+
+struct Phase {
+  int clients{0};
+  double wall_s{0.0};
+  std::vector<Call> calls;
+  std::vector<std::string> client_failures;
+
+  [[nodiscard]] std::size_t answered() const {
+    return static_cast<std::size_t>(std::count_if(calls.begin(), calls.end(), [](const Call& c) { return c.status.has_value(); }));
+  }
+  [[nodiscard]] std::size_t with(PlanStatus status) const {
+    return static_cast<std::size_t>(std::count_if(calls.begin(), calls.end(), [status](const Call& c) { return c.status == status; }));
+  }
+  [[nodiscard]] std::vector<double> latencies() const {
+    std::vector<double> values;
+    for (const auto& call : calls) {
+      if (call.status) values.push_back(call.latency_s);
+    }
+    return values;
+  }
+  [[nodiscard]] double requests_per_s() const { return static_cast<double>(answered()) / wall_s; }
+};
+
+double percentile(std::vector<double> values, double p) {
+  if (values.empty()) return std::nan("");
+  std::sort(values.begin(), values.end());
+  const auto rank = static_cast<std::size_t>(std::ceil(p / 100.0 * static_cast<double>(values.size())));
+  return values[std::clamp<std::size_t>(rank, 1, values.size()) - 1];
+}
+
+// `clients` threads, each with its own participant and Requester, share `requests` (client c
+// sends requests c, c + clients, ...), one call after the other; the clock runs from the moment
+// every client has matched the service to the last reply.
+Phase run_phase(dds_domainid_t domain, int clients, const std::vector<PlanRequest>& requests, std::chrono::seconds timeout) {
+  Phase phase;
+  phase.clients = clients;
+  phase.calls.resize(requests.size());
+  std::mutex mutex;
+  std::latch ready(clients);
+  std::latch go(1);
+  std::vector<std::jthread> threads;
+  for (int client = 0; client < clients; ++client) {
+    threads.emplace_back([&, client] {
+      std::optional<dds::Participant> participant;
+      std::optional<dds::Requester<dds::PlanningService>> requester;
+      std::string problem;
+      try {
+        participant.emplace(domain);
+        requester.emplace(*participant);
+        if (!requester->wait_for_service(kStartTimeout)) problem = fmt::format("no 'planner' service matched within {} s", kStartTimeout.count());
+      } catch (const std::exception& error) {
+        problem = error.what();
+      }
+      ready.count_down();
+      go.wait();
+      for (auto i = static_cast<std::size_t>(client); i < requests.size(); i += static_cast<std::size_t>(clients)) {
+        Call& call = phase.calls[i];
+        if (!problem.empty()) {
+          call.failure = problem;
+          continue;
+        }
+        const auto started = Clock::now();
+        try {
+          call.status = requester->call(requests[i], timeout).status;
+        } catch (const TimeoutError& error) {
+          call.failure = error.what();
+        } catch (const std::exception& error) {
+          call.failure = error.what();  // an answer, but no plan reply (a remote exception)
+        }
+        call.latency_s = std::chrono::duration<double>(Clock::now() - started).count();
+      }
+      if (!problem.empty()) {
+        std::lock_guard lock(mutex);
+        phase.client_failures.push_back(fmt::format("client {}: {}", client + 1, problem));
+      }
+    });
+  }
+  ready.wait();
+  const auto start = Clock::now();
+  go.count_down();
+  for (auto& thread : threads) thread.join();
+  phase.wall_s = std::chrono::duration<double>(Clock::now() - start).count();
+  return phase;
+}
+
+nlohmann::json to_json(const Phase& phase) {
+  const auto latencies = phase.latencies();
+  const auto number = [](double value) { return std::isfinite(value) ? nlohmann::json(value) : nlohmann::json(); };
+  std::map<std::string, std::size_t> statuses;
+  for (const auto& call : phase.calls) ++statuses[call.status ? std::string(to_string(*call.status)) : std::string("no reply")];
+  return {{"clients", phase.clients},
+          {"requests", phase.calls.size()},
+          {"answered", phase.answered()},
+          {"statuses", statuses},
+          {"wall_s", phase.wall_s},
+          {"requests_per_s", phase.requests_per_s()},
+          {"latency_ms_median", number(1e3 * percentile(latencies, 50))},
+          {"latency_ms_p95", number(1e3 * percentile(latencies, 95))},
+          {"latency_ms_max", number(1e3 * percentile(latencies, 100))},
+          {"client_failures", phase.client_failures}};
+}
+
+void print_row(const Phase& phase) {
+  const auto latencies = phase.latencies();
+  const std::size_t succeeded = phase.with(PlanStatus::kSuccess);
+  fmt::print("  | {} | {} | {} | {} | {} | {} | {:.1f} | {:.2f} | {:.0f} | {:.0f} | {:.0f} |\n", phase.clients, phase.calls.size(),
+             phase.answered(), succeeded, phase.answered() - succeeded, phase.calls.size() - phase.answered(), phase.wall_s,
+             phase.requests_per_s(), 1e3 * percentile(latencies, 50), 1e3 * percentile(latencies, 95), 1e3 * percentile(latencies, 100));
+}
+
+int run_bench_planner_load(const PlannerLoadOptions& options) {
+  const std::string uri = use_dds_configuration();
+  const std::string planner_binary = sibling_executable("showme-planner");
+  const auto total = static_cast<std::size_t>(options.clients) * static_cast<std::size_t>(options.requests_per_client);
+  const std::vector<PlanRequest> requests = requests_of(options, total);
+  const std::chrono::seconds timeout(options.timeout_s);
+
+  std::vector<std::string> arguments{"--domain", std::to_string(options.domain_id)};
+  if (options.workers > 0) arguments.insert(arguments.end(), {"--workers", std::to_string(options.workers)});
+  ServiceProcess service(planner_binary, arguments);
+  if (!service.wait_for_line_starting("showme-planner: serving", kStartTimeout)) {
+    throw Error(fmt::format("showme-planner did not say it was ready within {} s (exit status {}): {}", kStartTimeout.count(),
+                            service.exit_status().value_or(-1), service.last_lines()));
+  }
+  fmt::print("showme bench planner-load: {} clients x {} requests to {} on domain {}\n", options.clients, options.requests_per_client,
+             planner_binary, options.domain_id);
+  fmt::print("  the service: {}\n", service.last_lines());
+  fmt::print("  CYCLONEDDS_URI={}; CPU: {} x{}\n", uri, cpu_model_name(), std::thread::hardware_concurrency());
+  fmt::print("  requests: {} MotionBenchMaker joint goals from {} (start and goal free, scene objects as boxes and cylinders), "
+             "time limit {:g} s each, a reply awaited up to {} s\n",
+             requests.size(), options.problems, options.time_limit_s, options.timeout_s);
+  std::fflush(stdout);
+
+  const auto domain = static_cast<dds_domainid_t>(options.domain_id);
+  const Phase alone = run_phase(domain, 1, requests, timeout);
+  fmt::print("  1 client: {} of {} answered in {:.1f} s\n", alone.answered(), alone.calls.size(), alone.wall_s);
+  std::fflush(stdout);
+  const Phase crowd = run_phase(domain, options.clients, requests, timeout);
+  if (const auto status = service.exit_status()) {
+    throw Error(fmt::format("showme-planner exited with status {} during the benchmark: {}", *status, service.last_lines()));
+  }
+
+  fmt::print("\n  | clients | requests | answered | plans | refusals | unanswered | wall (s) | requests/s | median (ms) | p95 (ms) | max (ms) |\n");
+  fmt::print("  | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |\n");
+  print_row(alone);
+  print_row(crowd);
+  const auto a = alone.latencies(), c = crowd.latencies();
+  fmt::print("  {} / 1 clients: throughput {:.2f}x, median latency {:.2f}x, p95 {:.2f}x, max {:.2f}x\n\n", options.clients,
+             crowd.requests_per_s() / alone.requests_per_s(), percentile(c, 50) / percentile(a, 50), percentile(c, 95) / percentile(a, 95),
+             percentile(c, 100) / percentile(a, 100));
+  std::size_t unanswered = 0;
+  for (const Phase* phase : {&alone, &crowd}) {
+    std::map<std::string, std::size_t> refusals;
+    for (const auto& call : phase->calls) {
+      if (!call.status) {
+        ++unanswered;
+        ++refusals["no reply: " + call.failure];
+      } else if (*call.status != PlanStatus::kSuccess) {
+        ++refusals[std::string(to_string(*call.status))];
+      }
+    }
+    for (const auto& [why, count] : refusals) fmt::print("  {} client(s): x{} {}\n", phase->clients, count, why);
+    for (const auto& failure : phase->client_failures) fmt::print("  {}\n", failure);
+  }
+  fmt::print("  every request answered: {}\n", unanswered == 0 ? "yes" : fmt::format("NO ({} without a reply)", unanswered));
+
+  if (!options.json.empty()) {
+    const nlohmann::json report = {{"benchmark", "planner-load"},
+                                   {"clients", options.clients},
+                                   {"requests_per_client", options.requests_per_client},
+                                   {"domain", options.domain_id},
+                                   {"cyclonedds_uri", uri},
+                                   {"cpu", cpu_model_name()},
+                                   {"service", service.last_lines()},
+                                   {"problems", options.problems},
+                                   {"time_limit_s", options.time_limit_s},
+                                   {"one_client", to_json(alone)},
+                                   {"many_clients", to_json(crowd)},
+                                   {"unanswered", unanswered}};
+    write_text_file(options.json, report.dump(2) + "\n", "bench planner-load report");
+  }
+  return unanswered == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
+}
+
+}  // namespace
+
+void add_bench_planner_load_command(CLI::App& bench, Action& action) {
+  auto options = std::make_shared<PlannerLoadOptions>();
+  CLI::App* command = bench.add_subcommand(
+      "planner-load", "The showme-planner service asked by many concurrent clients, against one client with the same requests");
+  command->add_option("--clients", options->clients, "Clients at once, each its own DDS participant")
+      ->check(CLI::Range(1, 48))
+      ->capture_default_str();
+  command->add_option("--requests-per-client", options->requests_per_client, "Requests each client sends, one after the other")
+      ->check(CLI::Range(1, 10000))
+      ->capture_default_str();
+  command->add_option("--domain", options->domain_id, "A DDS domain of its own")->check(CLI::Range(0, 232))->capture_default_str();
+  command->add_option("--problems", options->problems, "MotionBenchMaker problems: a directory of sceneNNNN/requestNNNN pairs, or of such directories")
+      ->check(CLI::ExistingDirectory)
+      ->capture_default_str();
+  command->add_option("--workers", options->workers, "The service's --workers (0: its default)")->check(CLI::Range(0, 64));
+  command->add_option("--time-limit", options->time_limit_s, "Planning time limit of each request (s)")
+      ->check(CLI::Range(0.01, 300.0))
+      ->capture_default_str();
+  command->add_option("--timeout", options->timeout_s, "How long a client waits for each reply (s)")
+      ->check(CLI::Range(1, 3600))
+      ->capture_default_str();
+  command->add_option("--json", options->json, "Also write the figures to this JSON file");
+  command->callback([&action, options] { action = [options] { return run_bench_planner_load(*options); }; });
+}
+
+}  // namespace showme::cli
