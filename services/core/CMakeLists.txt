@@ -10,6 +10,7 @@ showme_add_library(showme_core
     src/pose_stream.cpp
     src/program_main.cpp
     src/scene_description.cpp
+    src/scene_graph.cpp
     src/scene_object_geometry.cpp
     src/segmentation.cpp
     src/segmentation_json.cpp

@@ -22,6 +22,7 @@
 #include <Eigen/Core>
 
 #include "commands.hpp"
+#include "service_process.hpp"
 #include "showme/core/error.hpp"
 #include "showme/core/text_file.hpp"
 #include "showme/infotheory/gap_filler.hpp"
@@ -439,18 +440,6 @@ struct Rate {
   }
 };
 
-[[nodiscard]] std::string cpu_model() {
-  std::ifstream cpuinfo("/proc/cpuinfo");
-  std::string line;
-  while (std::getline(cpuinfo, line)) {
-    if (line.starts_with("model name")) {
-      const auto colon = line.find(':');
-      return colon == std::string::npos ? line : line.substr(line.find_first_not_of(" \t", colon + 1));
-    }
-  }
-  return "unknown";
-}
-
 void validate(const BenchAnalysisOptions& options) {
   if (options.objects < 1 || (options.hands < 1 && options.objects < 2)) {
     throw InvalidInputError(fmt::format("bench analysis: {} hands and {} objects make no pair", options.hands,
@@ -479,7 +468,7 @@ int run_bench_analysis(const BenchAnalysisOptions& options) {
              options.seed);
   fmt::print("  synthetic stream: {} detections missing, {} element-frames still absent after gap filling\n",
              demonstration.detections_missing, demonstration.frames_absent);
-  fmt::print("  one thread, std::chrono::steady_clock, best of {} repeats; CPU: {}\n", options.repeat, cpu_model());
+  fmt::print("  one thread, std::chrono::steady_clock, best of {} repeats; CPU: {}\n", options.repeat, cpu_model_name());
 
   Rate incremental{frames};
   Rate direct{direct_frames};
@@ -527,7 +516,7 @@ int run_bench_analysis(const BenchAnalysisOptions& options) {
         {"frames", frames},
         {"seed", options.seed},
         {"repeats", options.repeat},
-        {"cpu", cpu_model()},
+        {"cpu", cpu_model_name()},
         {"incremental", incremental.to_json(pairs)},
         {"direct", direct.to_json(pairs)},
         {"direct_on_prefix", on_prefix},

@@ -33,6 +33,7 @@
 #include "showme/core/error.hpp"
 #include "showme/core/pose_stream.hpp"
 #include "showme/core/scene_description.hpp"
+#include "showme/core/scene_graph.hpp"
 #include "showme/core/text_file.hpp"
 #include "showme/dds/participant.hpp"
 #include "showme/dds/reader.hpp"
@@ -90,19 +91,6 @@ std::vector<FramePoses> frames_of(const PoseStream& poses, double rate_hz) {
 }
 
 using GraphKey = std::pair<std::uint64_t, std::string>;  // frame, hand
-
-// Who interacts with what and how: what a lost or wrong graph would change (the MI may differ in
-// its last bits between a context's analysis and the whole one).
-bool same_interaction(const SceneGraph& a, const SceneGraph& b) {
-  if (a.frame != b.frame || a.hand != b.hand || a.topology != b.topology || a.ho.target != b.ho.target ||
-      a.ho.type != b.ho.type || a.oo != b.oo || a.nodes.size() != b.nodes.size()) {
-    return false;
-  }
-  for (std::size_t i = 0; i < a.nodes.size(); ++i) {
-    if (a.nodes[i].name != b.nodes[i].name || a.nodes[i].members != b.nodes[i].members) return false;
-  }
-  return true;
-}
 
 // One demonstration as the sender played it: when each of its frames went out (seconds since
 // the start of the soak; the end of stream last).

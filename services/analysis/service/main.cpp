@@ -26,6 +26,7 @@
 #include "showme/core/program_command_line.hpp"
 #include "showme/core/program_main.hpp"
 #include "showme/core/scene_description.hpp"
+#include "showme/core/scene_graph.hpp"
 #include "showme/core/segmentation_json.hpp"
 #include "showme/core/shutdown_signal.hpp"
 #include "showme/core/text_file.hpp"
@@ -47,19 +48,6 @@ struct ServiceOptions {
   std::string out_dir;
   int domain_id{-1};
 };
-
-// Two graphs of one frame that say the same: who interacts with what, and how (the MI may differ
-// in its last bits between a context's analysis and the whole one).
-bool same_interaction(const SceneGraph& a, const SceneGraph& b) {
-  if (a.frame != b.frame || a.hand != b.hand || a.topology != b.topology || a.ho.target != b.ho.target ||
-      a.ho.type != b.ho.type || a.oo != b.oo || a.nodes.size() != b.nodes.size()) {
-    return false;
-  }
-  for (std::size_t i = 0; i < a.nodes.size(); ++i) {
-    if (a.nodes[i].name != b.nodes[i].name || a.nodes[i].members != b.nodes[i].members) return false;
-  }
-  return true;
-}
 
 class AnalysisService {
  public:

@@ -53,4 +53,8 @@ struct SceneGraph {
   friend bool operator==(const SceneGraph&, const SceneGraph&) = default;
 };
 
+// Two graphs of one frame that say the same: who interacts with what, and how. The MI in them may
+// differ in its last bits between a streamed context's analysis and the whole demonstration's.
+[[nodiscard]] bool same_interaction(const SceneGraph& a, const SceneGraph& b);
+
 }  // namespace showme
