@@ -1,5 +1,6 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
+include(showme_testing)
 add_subdirectory(support)
 add_subdirectory(core)
 add_subdirectory(dds)
