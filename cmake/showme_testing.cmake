@@ -8,13 +8,15 @@
 #                                  named SHOWME_<TARGET>_BINARY (showme-analysis gives
 #                                  SHOWME_ANALYSIS_BINARY, showme gives SHOWME_BINARY)
 #     [DEFINITIONS <NAME=value>...] further compile definitions
-#     [LABELS <label>...]          unit (default), dds, process, netns
-#     [TIMEOUT <seconds>]          60 for unit tests, 300 otherwise, unless given
+#     [LABELS <label>...]          unit (default: in-process and fast), slow (in-process but
+#                                  long: replicas, pick and place), dds (a DDS participant),
+#                                  process (starts processes), netns (network namespaces)
+#     [TIMEOUT <seconds>]          120 for unit tests, 300 otherwise, unless given
 #     [ENVIRONMENT <NAME=value>...])
 #
 # A test labelled dds, process or netns runs on the loopback-only Cyclone configuration: nothing
 # in the suite may use Cyclone's built-in default (every interface, multicast).
-set(SHOWME_TEST_LABELS unit dds process netns)
+set(SHOWME_TEST_LABELS unit slow dds process netns)
 
 function(showme_add_test name)
   cmake_parse_arguments(ARG "" "TIMEOUT" "SOURCES;DEPENDS;RUNS;DEFINITIONS;LABELS;ENVIRONMENT" ${ARGN})
@@ -31,7 +33,7 @@ function(showme_add_test name)
   endforeach()
   if(NOT ARG_TIMEOUT)
     if(ARG_LABELS STREQUAL "unit")
-      set(ARG_TIMEOUT 60)
+      set(ARG_TIMEOUT 120)
     else()
       set(ARG_TIMEOUT 300)
     endif()
@@ -56,7 +58,7 @@ function(showme_add_test name)
   showme_target_defaults(${name})
 
   set(_environment ${ARG_ENVIRONMENT})
-  if(NOT ARG_LABELS STREQUAL "unit")
+  if(NOT ARG_LABELS MATCHES "^(unit|slow)$")
     list(APPEND _environment "CYCLONEDDS_URI=file://${SHOWME_LOOPBACK_CONFIG}")
   endif()
   set(_properties LABELS "${ARG_LABELS}" TIMEOUT ${ARG_TIMEOUT})

@@ -20,6 +20,8 @@ packages=(
   clang libclang-rt-14-dev
   # deploy/security/make-test-pki.sh (and its test) make and sign the DDS Security documents.
   openssl
+  # deploy/check-format.sh (CI) and deploy/tidy.sh: the layout of .clang-format, the checks of .clang-tidy.
+  clang-format-14 clang-tidy-14
 )
 
 sudo=()

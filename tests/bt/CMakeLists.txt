@@ -1,14 +1,9 @@
-# Unit tests of showme_bt (SPEC §2 task.xml, §5 Behavior Tree). The parent has done
-# include(GoogleTest) and find_package(GTest). tinyxml2 is found here as well because the XML
-# test walks the written file independently of the library's own loader.
+# Unit tests of showme_bt (task.xml and the Behavior Tree). tinyxml2 is found here as well because
+# the XML test walks the written file independently of the library's own loader.
 find_package(tinyxml2 REQUIRED)
 
-foreach(unit IN ITEMS pose_text node_registry activity_tree behavior_tree_xml
-                      behavior_tree_loader)
-  add_executable(test_bt_${unit} test_${unit}.cpp)
-  target_link_libraries(test_bt_${unit} PRIVATE showme::showme_bt GTest::gtest_main)
-  showme_target_defaults(test_bt_${unit})
-  gtest_discover_tests(test_bt_${unit})
+foreach(_unit pose_text node_registry activity_tree behavior_tree_loader)
+  showme_add_test(test_bt_${_unit} SOURCES test_${_unit}.cpp DEPENDS showme::showme_bt)
 endforeach()
-
-target_link_libraries(test_bt_behavior_tree_xml PRIVATE tinyxml2::tinyxml2)
+showme_add_test(test_bt_behavior_tree_xml
+  SOURCES test_behavior_tree_xml.cpp DEPENDS showme::showme_bt tinyxml2::tinyxml2)

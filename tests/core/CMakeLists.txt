@@ -1,6 +1,4 @@
+# The shared vocabulary: pose streams, scene descriptions and workcells.
 foreach(_unit pose_stream scene_description workcell)
-  add_executable(test_core_${_unit} test_${_unit}.cpp)
-  target_link_libraries(test_core_${_unit} PRIVATE showme::showme_core GTest::gtest_main)
-  showme_target_defaults(test_core_${_unit})
-  gtest_discover_tests(test_core_${_unit})
+  showme_add_test(test_core_${_unit} SOURCES test_${_unit}.cpp DEPENDS showme::showme_core)
 endforeach()

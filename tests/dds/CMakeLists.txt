@@ -1,20 +1,23 @@
+# The DDS layer: typed round trips, request/reply and the conversions, against a peer process.
 add_executable(dds_test_peer dds_test_peer.cpp)
 target_link_libraries(dds_test_peer PRIVATE showme::showme_dds)
 showme_target_defaults(dds_test_peer)
 
-foreach(_unit round_trip request_reply conversions)
-  add_executable(test_dds_${_unit} test_${_unit}.cpp)
-  target_link_libraries(test_dds_${_unit} PRIVATE showme::showme_dds showme_test_support GTest::gtest_main)
-  target_compile_definitions(test_dds_${_unit} PRIVATE SHOWME_DDS_TEST_PEER="$<TARGET_FILE:dds_test_peer>")
+# The C types' conversions alone, no participant.
+showme_add_test(test_dds_conversions SOURCES test_conversions.cpp DEPENDS showme::showme_dds)
+
+foreach(_unit round_trip request_reply)
+  showme_add_test(test_dds_${_unit}
+    SOURCES test_${_unit}.cpp
+    DEPENDS showme::showme_dds showme_test_support
+    DEFINITIONS SHOWME_DDS_TEST_PEER="$<TARGET_FILE:dds_test_peer>"
+    LABELS dds process)
   add_dependencies(test_dds_${_unit} dds_test_peer)
-  showme_target_defaults(test_dds_${_unit})
-  gtest_discover_tests(test_dds_${_unit}
-    PROPERTIES ENVIRONMENT "CYCLONEDDS_URI=file://${SHOWME_LOOPBACK_CONFIG}" TIMEOUT 300)
 endforeach()
 
 # DDS Security: the real planner and controller with identities from deploy/security/make-test-pki.sh
-# through deploy/cyclonedds/loopback.xml with security.xml added. Debian's package puts the security plugins outside the
-# loader's path; without them the test skips.
+# through deploy/cyclonedds/loopback.xml with security.xml added. Debian's package puts the security
+# plugins outside the loader's path; without them the test skips.
 find_path(SHOWME_DDS_SECURITY_LIBDIR libdds_security_auth.so
   PATHS /usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}/libddsc0debian /usr/lib/${CMAKE_LIBRARY_ARCHITECTURE} /usr/local/lib /usr/lib
   NO_DEFAULT_PATH)
@@ -23,14 +26,9 @@ if(NOT SHOWME_DDS_SECURITY_LIBDIR)
 else()
   set(_security_libdir ${SHOWME_DDS_SECURITY_LIBDIR})
 endif()
-add_executable(test_dds_security test_security.cpp)
-target_link_libraries(test_dds_security PRIVATE showme::showme_dds showme_test_support GTest::gtest_main)
-target_compile_definitions(test_dds_security PRIVATE
-  SHOWME_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
-  SHOWME_DDS_SECURITY_LIBDIR="${_security_libdir}"
-  SHOWME_PLANNER_BINARY="$<TARGET_FILE:showme-planner>"
-  SHOWME_CONTROLLER_BINARY="$<TARGET_FILE:showme-controller>")
-add_dependencies(test_dds_security showme-planner showme-controller)
-showme_target_defaults(test_dds_security)
-gtest_discover_tests(test_dds_security
-  PROPERTIES ENVIRONMENT "CYCLONEDDS_URI=file://${SHOWME_LOOPBACK_CONFIG}" TIMEOUT 300)
+showme_add_test(test_dds_security
+  SOURCES test_security.cpp
+  DEPENDS showme::showme_dds showme_test_support
+  RUNS showme-planner showme-controller
+  DEFINITIONS SHOWME_DDS_SECURITY_LIBDIR="${_security_libdir}"
+  LABELS dds process)

@@ -1,5 +1,4 @@
-# Unit tests of showme_infotheory (SPEC §3). The parent has done include(GoogleTest) and
-# find_package(GTest).
+# Unit tests of showme_infotheory: hand-worked values, and the golden signals of shared/golden.
 
 # The golden files live in shared/ beside the clone (here and in CI).
 if(NOT DEFINED SHOWME_GOLDEN_DIR)
@@ -7,14 +6,10 @@ if(NOT DEFINED SHOWME_GOLDEN_DIR)
 endif()
 cmake_path(ABSOLUTE_PATH SHOWME_GOLDEN_DIR NORMALIZE)
 
-foreach(unit IN ITEMS quantization entropy co_information sliding_entropy gap_filler trend
-                      pair_signal_stream golden_signals)
-  add_executable(test_infotheory_${unit} test_${unit}.cpp)
-  target_link_libraries(test_infotheory_${unit} PRIVATE showme::showme_infotheory GTest::gtest_main)
-  showme_target_defaults(test_infotheory_${unit})
-  gtest_discover_tests(test_infotheory_${unit})
+foreach(_unit quantization entropy co_information sliding_entropy gap_filler trend pair_signal_stream)
+  showme_add_test(test_infotheory_${_unit} SOURCES test_${_unit}.cpp DEPENDS showme::showme_infotheory)
 endforeach()
-
-target_link_libraries(test_infotheory_golden_signals PRIVATE yaml-cpp)
-target_compile_definitions(test_infotheory_golden_signals PRIVATE
-  SHOWME_GOLDEN_DIR="${SHOWME_GOLDEN_DIR}")
+showme_add_test(test_infotheory_golden_signals
+  SOURCES test_golden_signals.cpp
+  DEPENDS showme::showme_infotheory yaml-cpp
+  DEFINITIONS SHOWME_GOLDEN_DIR="${SHOWME_GOLDEN_DIR}")

@@ -1,13 +1,6 @@
 # The planner library: the robot model and kinematics, collision checking, planning.
-foreach(_unit
-    robot_model
-    inverse_kinematics
-    time_parameterization
-    cartesian_path)
-  add_executable(test_planner_${_unit} test_${_unit}.cpp)
-  target_link_libraries(test_planner_${_unit} PRIVATE showme::showme_planner GTest::gtest_main)
-  showme_target_defaults(test_planner_${_unit})
-  gtest_discover_tests(test_planner_${_unit})
+foreach(_unit robot_model inverse_kinematics time_parameterization cartesian_path)
+  showme_add_test(test_planner_${_unit} SOURCES test_${_unit}.cpp DEPENDS showme::showme_planner)
 endforeach()
 
 # Collision checking (FCL directly too: the broad phase is compared with brute force) and the
@@ -17,24 +10,20 @@ if(NOT DEFINED SHOWME_BENCHMARKS_DIR)
 endif()
 cmake_path(ABSOLUTE_PATH SHOWME_BENCHMARKS_DIR NORMALIZE)
 foreach(_unit collision_world motion_bench_maker motion_certificate)
-  add_executable(test_planner_${_unit} test_${_unit}.cpp)
-  target_link_libraries(test_planner_${_unit} PRIVATE showme::showme_planner fcl GTest::gtest_main)
-  target_compile_definitions(test_planner_${_unit} PRIVATE SHOWME_BENCHMARKS_DIR="${SHOWME_BENCHMARKS_DIR}")
-  showme_target_defaults(test_planner_${_unit})
-  gtest_discover_tests(test_planner_${_unit} PROPERTIES TIMEOUT 300)
+  showme_add_test(test_planner_${_unit}
+    SOURCES test_${_unit}.cpp
+    DEPENDS showme::showme_planner fcl
+    DEFINITIONS SHOWME_BENCHMARKS_DIR="${SHOWME_BENCHMARKS_DIR}"
+    LABELS slow TIMEOUT 300)
 endforeach()
 
-# Primitive planning: pick and place on random tabletop layouts (planner issue, acceptance 4).
-add_executable(test_planner_primitive_planner test_primitive_planner.cpp)
-target_link_libraries(test_planner_primitive_planner PRIVATE showme::showme_planner GTest::gtest_main)
-showme_target_defaults(test_planner_primitive_planner)
-gtest_discover_tests(test_planner_primitive_planner PROPERTIES TIMEOUT 600)
+# Primitive planning: pick and place on random tabletop layouts.
+showme_add_test(test_planner_primitive_planner
+  SOURCES test_primitive_planner.cpp DEPENDS showme::showme_planner LABELS slow TIMEOUT 600)
 
 # The planner service across processes: real DDS on a private domain over loopback.
-add_executable(test_planner_service test_planner_service.cpp)
-target_link_libraries(test_planner_service PRIVATE showme::showme_dds showme::showme_planner showme_test_support GTest::gtest_main)
-target_compile_definitions(test_planner_service PRIVATE SHOWME_PLANNER_BINARY="$<TARGET_FILE:showme-planner>")
-add_dependencies(test_planner_service showme-planner)
-showme_target_defaults(test_planner_service)
-gtest_discover_tests(test_planner_service
-  PROPERTIES ENVIRONMENT "CYCLONEDDS_URI=file://${SHOWME_LOOPBACK_CONFIG}" TIMEOUT 300)
+showme_add_test(test_planner_service
+  SOURCES test_planner_service.cpp
+  DEPENDS showme::showme_dds showme::showme_planner showme_test_support
+  RUNS showme-planner
+  LABELS dds process)

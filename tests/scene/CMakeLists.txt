@@ -1,4 +1,3 @@
-add_executable(test_scene_scene_graph_builder test_scene_graph_builder.cpp)
-target_link_libraries(test_scene_scene_graph_builder PRIVATE showme::showme_scene showme_test_support fmt::fmt GTest::gtest_main)
-showme_target_defaults(test_scene_scene_graph_builder)
-gtest_discover_tests(test_scene_scene_graph_builder)
+# The scene graph builder: HO and OO edges from the measures.
+showme_add_test(test_scene_scene_graph_builder
+  SOURCES test_scene_graph_builder.cpp DEPENDS showme::showme_scene showme_test_support fmt::fmt)

@@ -1,4 +1,4 @@
-add_executable(test_segmentation_task_segmenter test_task_segmenter.cpp)
-target_link_libraries(test_segmentation_task_segmenter PRIVATE showme::showme_analysis showme::showme_bt showme_test_support fmt::fmt GTest::gtest_main)
-showme_target_defaults(test_segmentation_task_segmenter)
-gtest_discover_tests(test_segmentation_task_segmenter)
+# Interaction units, activities and primitives from scene graphs.
+showme_add_test(test_segmentation_task_segmenter
+  SOURCES test_task_segmenter.cpp
+  DEPENDS showme::showme_analysis showme::showme_bt showme_test_support fmt::fmt)
