@@ -61,12 +61,19 @@ function(showme_add_test name)
   if(NOT ARG_LABELS MATCHES "^(unit|slow)$")
     list(APPEND _environment "CYCLONEDDS_URI=file://${SHOWME_LOOPBACK_CONFIG}")
   endif()
-  set(_properties LABELS "${ARG_LABELS}" TIMEOUT ${ARG_TIMEOUT})
-  if(_environment)
-    list(APPEND _properties ENVIRONMENT "${_environment}")
-  endif()
   # Discovery runs the binary at test time, so a slow-starting binary never fails the build.
-  gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST PROPERTIES ${_properties})
+  # gtest_discover_tests flattens list-valued PROPERTIES (two labels, two variables), so the
+  # properties are set by a script of our own that CTest includes after the discovered tests.
+  gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST TEST_LIST ${name}_TESTS)
+  set(_script "${CMAKE_CURRENT_BINARY_DIR}/${name}_properties.cmake")
+  set(_content "if(${name}_TESTS)\n  set_tests_properties(\${${name}_TESTS} PROPERTIES\n")
+  string(APPEND _content "    LABELS [==[${ARG_LABELS}]==]\n    TIMEOUT ${ARG_TIMEOUT}\n")
+  if(_environment)
+    string(APPEND _content "    ENVIRONMENT [==[${_environment}]==]\n")
+  endif()
+  string(APPEND _content "  )\nendif()\n")
+  file(WRITE "${_script}" "${_content}")
+  set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES "${_script}")
 endfunction()
 
 # A test that is a command rather than a GoogleTest binary (a bench's short run, a script).
