@@ -128,7 +128,7 @@ class Sender {
   Sender(dds::Participant& participant, const SoakOptions& options, const std::vector<FramePoses>& frames)
       : options_(options), frames_(frames) {
     for (int slot = 0; slot < options.demonstrations; ++slot) {
-      writers_.push_back(std::make_unique<dds::Writer<FramePoses>>(participant, dds::topics::kElementPoses, dds::QosProfile::kStream));
+      writers_.push_back(std::make_unique<dds::Writer<FramePoses>>(participant, dds::topics::kElementPoses));
     }
   }
 
@@ -325,8 +325,8 @@ int run_bench_soak(const SoakOptions& options) {
 
   const auto domain = static_cast<dds_domainid_t>(options.domain_id);
   dds::Participant participant(domain);
-  dds::Reader<SceneGraph> graphs(participant, dds::topics::kSceneGraphs, dds::QosProfile::kStream);
-  dds::Reader<TaskPlan> plans(participant, dds::topics::kTaskPlans, dds::QosProfile::kLatched);
+  dds::Reader<SceneGraph> graphs(participant, dds::topics::kSceneGraphs);
+  dds::Reader<TaskPlan> plans(participant, dds::topics::kTaskPlans);
   Sender sender(participant, options, frames);
 
   ServiceProcess service(analysis_binary, {"--scene", scene_path.string(), "--domain", std::to_string(options.domain_id)});

@@ -111,10 +111,10 @@ class AnalysisService : public ::testing::Test {
 
 TEST_F(AnalysisService, GraphsArriveDuringTheStreamAndTheEndBringsTheWholeAnalysis) {
   dds::Participant participant(domain_);
-  dds::Writer<FramePoses> writer(participant, dds::topics::kElementPoses, dds::QosProfile::kStream);
-  dds::Reader<SceneGraph> graphs(participant, dds::topics::kSceneGraphs, dds::QosProfile::kStream);
-  dds::Reader<Segmentation> segmentations(participant, dds::topics::kSegmentations, dds::QosProfile::kLatched);
-  dds::Reader<TaskPlan> plans(participant, dds::topics::kTaskPlans, dds::QosProfile::kLatched);
+  dds::Writer<FramePoses> writer(participant, dds::topics::kElementPoses);
+  dds::Reader<SceneGraph> graphs(participant, dds::topics::kSceneGraphs);
+  dds::Reader<Segmentation> segmentations(participant, dds::topics::kSegmentations);
+  dds::Reader<TaskPlan> plans(participant, dds::topics::kTaskPlans);
   auto& service = start_service({"--scene", scene_file_.string(), "--out-dir", (dir_ / "out").string()});
   ASSERT_TRUE(writer.wait_for_readers(1, 60s));
   ASSERT_TRUE(graphs.wait_for_writers(1, 60s));
@@ -152,9 +152,9 @@ TEST_F(AnalysisService, GraphsArriveDuringTheStreamAndTheEndBringsTheWholeAnalys
 
 TEST_F(AnalysisService, InterleavedDemonstrationsCompleteAndAFailingOneHarmsNone) {
   dds::Participant participant(domain_);
-  dds::Writer<FramePoses> writer(participant, dds::topics::kElementPoses, dds::QosProfile::kStream);
-  dds::Reader<Segmentation> segmentations(participant, dds::topics::kSegmentations, dds::QosProfile::kLatched);
-  dds::Reader<TaskPlan> plans(participant, dds::topics::kTaskPlans, dds::QosProfile::kLatched);
+  dds::Writer<FramePoses> writer(participant, dds::topics::kElementPoses);
+  dds::Reader<Segmentation> segmentations(participant, dds::topics::kSegmentations);
+  dds::Reader<TaskPlan> plans(participant, dds::topics::kTaskPlans);
   // "left" takes the default scene, "right" its own; "still" has a scene but nothing moves in it.
   auto& service = start_service({"--scene", scene_file_.string(), "--scene-for", "right=" + scene_file_.string()});
   ASSERT_TRUE(writer.wait_for_readers(1, 60s));
@@ -183,9 +183,9 @@ TEST_F(AnalysisService, InterleavedDemonstrationsCompleteAndAFailingOneHarmsNone
 // the two bad poses, and the service serves on.
 TEST_F(AnalysisService, HostileSamplesAreDroppedAndTheDemonstrationStillEndsWithItsPlan) {
   dds::Participant participant(domain_);
-  dds::Writer<FramePoses> writer(participant, dds::topics::kElementPoses, dds::QosProfile::kStream);
-  dds::Reader<Segmentation> segmentations(participant, dds::topics::kSegmentations, dds::QosProfile::kLatched);
-  dds::Reader<TaskPlan> plans(participant, dds::topics::kTaskPlans, dds::QosProfile::kLatched);
+  dds::Writer<FramePoses> writer(participant, dds::topics::kElementPoses);
+  dds::Reader<Segmentation> segmentations(participant, dds::topics::kSegmentations);
+  dds::Reader<TaskPlan> plans(participant, dds::topics::kTaskPlans);
   auto& service = start_service({"--scene", scene_file_.string()});
   ASSERT_TRUE(writer.wait_for_readers(1, 60s));
 
@@ -233,7 +233,7 @@ TEST_F(AnalysisService, KilledAndRestartedServiceStillGivesALateSubscriberThePla
   const auto expected = expected_for("cups");
   {
     dds::Participant participant(domain_);
-    dds::Writer<FramePoses> writer(participant, dds::topics::kElementPoses, dds::QosProfile::kStream);
+    dds::Writer<FramePoses> writer(participant, dds::topics::kElementPoses);
     auto& service = start_service({"--scene", scene_file_.string(), "--state-dir", state.string()});
     ASSERT_TRUE(writer.wait_for_readers(1, 60s));
     for (const auto& frame : frames_of(poses_, "cups")) writer.write(frame);
@@ -249,8 +249,8 @@ TEST_F(AnalysisService, KilledAndRestartedServiceStillGivesALateSubscriberThePla
 
   start_service({"--scene", scene_file_.string(), "--state-dir", state.string()});
   dds::Participant late(domain_);
-  dds::Reader<TaskPlan> plans(late, dds::topics::kTaskPlans, dds::QosProfile::kLatched);
-  dds::Reader<Segmentation> segmentations(late, dds::topics::kSegmentations, dds::QosProfile::kLatched);
+  dds::Reader<TaskPlan> plans(late, dds::topics::kTaskPlans);
+  dds::Reader<Segmentation> segmentations(late, dds::topics::kSegmentations);
   EXPECT_EQ(expect_published(segmentations, plans, {"cups"}), std::set<std::string>{"cups"});
 }
 

@@ -85,11 +85,11 @@ class ControllerLink {
  public:
   explicit ControllerLink(dds_domainid_t domain)
       : participant_(domain),
-        trajectories_(participant_, dds::topics::kTrajectoryCommands, dds::QosProfile::kCommand),
-        grippers_(participant_, dds::topics::kGripperCommands, dds::QosProfile::kCommand),
-        results_(participant_, dds::topics::kTrajectoryResults, dds::QosProfile::kCommand),
-        states_(participant_, dds::topics::kJointStates, dds::QosProfile::kLive),
-        poses_(participant_, dds::topics::kElementPoses, dds::QosProfile::kLive) {}
+        trajectories_(participant_, dds::topics::kTrajectoryCommands),
+        grippers_(participant_, dds::topics::kGripperCommands),
+        results_(participant_, dds::topics::kTrajectoryResults),
+        states_(participant_, dds::topics::kJointStates),
+        poses_(participant_, dds::topics::kLiveElementPoses) {}
 
   // Every endpoint of the service matched ours, so no command or result is lost to discovery.
   [[nodiscard]] bool connected() const {
@@ -526,7 +526,7 @@ class ForkedCommander {
     ::prctl(PR_SET_PDEATHSIG, SIGKILL);
     {
       dds::Participant participant(domain);
-      dds::Writer<TrajectoryCommand> writer(participant, dds::topics::kTrajectoryCommands, dds::QosProfile::kCommand);
+      dds::Writer<TrajectoryCommand> writer(participant, dds::topics::kTrajectoryCommands);
       if (writer.wait_for_readers(1, std::chrono::duration_cast<std::chrono::milliseconds>(kDeadline))) writer.write(command);
       for (;;) ::pause();
     }

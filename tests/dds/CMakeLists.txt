@@ -34,3 +34,20 @@ add_dependencies(test_dds_security showme-planner showme-controller)
 showme_target_defaults(test_dds_security)
 gtest_discover_tests(test_dds_security
   PROPERTIES ENVIRONMENT "CYCLONEDDS_URI=file://${SHOWME_LOOPBACK_CONFIG}" TIMEOUT 300)
+
+# Loaned batches and typed topics, in one process (domain 127).
+showme_add_test(test_dds_loaned_samples
+  SOURCES test_loaned_samples.cpp
+  DEPENDS showme::showme_dds
+  LABELS dds)
+
+# DDS timeouts as TimeoutError: dds::check, a write a stopped peer does not acknowledge (domain
+# 128), a reply that comes late (domain 126).
+showme_add_test(test_dds_timeouts
+  SOURCES test_timeouts.cpp
+  DEPENDS showme::showme_dds showme_test_support
+  RUNS dds_test_peer
+  DEFINITIONS SHOWME_DDS_TEST_PEER="$<TARGET_FILE:dds_test_peer>"
+  # It starts a peer process too (label process), but showme_add_test keeps only the first of
+  # several labels, and drops the timeout and loopback environment with the others.
+  LABELS dds)

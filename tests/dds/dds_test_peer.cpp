@@ -38,9 +38,9 @@ void wait_for_stop() {
 
 template <class T>
 std::function<void()> echo_of(showme::dds::Participant& participant, std::vector<std::shared_ptr<void>>& keep) {
-  const std::string name = showme::testing::echo_topic<T>();
-  auto reader = std::make_shared<showme::dds::Reader<T>>(participant, name + "/in", showme::dds::QosProfile::kCommand);
-  auto writer = std::make_shared<showme::dds::Writer<T>>(participant, name + "/out", showme::dds::QosProfile::kCommand);
+  const showme::testing::EchoTopics<T> topics;
+  auto reader = std::make_shared<showme::dds::Reader<T>>(participant, topics.in());
+  auto writer = std::make_shared<showme::dds::Writer<T>>(participant, topics.out());
   keep.push_back(reader);
   keep.push_back(writer);
   return [reader, writer] {
@@ -97,7 +97,7 @@ int run_requester(showme::dds::Participant& participant, int client, int count) 
 }
 
 int run_latched_writer(showme::dds::Participant& participant) {
-  showme::dds::Writer<showme::TaskPlan> writer(participant, showme::testing::kLatchedTopic, showme::dds::QosProfile::kLatched);
+  showme::dds::Writer<showme::TaskPlan> writer(participant, showme::testing::kLatchedPlans);
   writer.write(showme::testing::sample_task_plan());
   fmt::print("written\n");
   std::fflush(stdout);

@@ -10,10 +10,11 @@
 
 #include "showme/core/planning.hpp"
 #include "showme/core/segmentation.hpp"
+#include "showme/dds/topic_names.hpp"
 
 namespace showme::testing {
 
-inline constexpr std::string_view kLatchedTopic = "showme/v1/test/latched_task_plans";
+inline constexpr dds::Topic<TaskPlan> kLatchedPlans{"showme/v1/test/latched_task_plans", dds::QosProfile::kLatched};
 
 // typeid names differ between compilers, but both processes come from the same build; only
 // [A-Za-z0-9_] survive into the topic name.
@@ -25,6 +26,20 @@ std::string echo_topic() {
   }
   return "showme/v1/test/echo/" + name;
 }
+
+// The echo peer's topics of type T: it reads <echo_topic>/in and writes <echo_topic>/out.
+template <class T>
+class EchoTopics {
+ public:
+  [[nodiscard]] const std::string& name() const noexcept { return name_; }
+  [[nodiscard]] dds::Topic<T> in() const noexcept { return {in_, dds::QosProfile::kCommand}; }
+  [[nodiscard]] dds::Topic<T> out() const noexcept { return {out_, dds::QosProfile::kCommand}; }
+
+ private:
+  std::string name_ = echo_topic<T>();
+  std::string in_ = name_ + "/in";
+  std::string out_ = name_ + "/out";
+};
 
 inline PlanRequest request_of(int client, int call) {
   PlanRequest request;

@@ -91,7 +91,7 @@ TEST_F(RequestReplyTest, LatchedSampleReachesAReaderThatJoinsLate) {
   constexpr dds_domainid_t kDomain = 125;
   ASSERT_TRUE(start_peer({"latched-writer", std::to_string(kDomain)}).wait_for_line("written", kPeerStartTimeout));
   dds::Participant participant(kDomain);
-  dds::Reader<TaskPlan> reader(participant, kLatchedTopic, dds::QosProfile::kLatched);
+  dds::Reader<TaskPlan> reader(participant, kLatchedPlans);
   const auto received = reader.take_at_least(1, 10s);
   ASSERT_EQ(received.size(), 1u);
   EXPECT_EQ(received.front(), sample_task_plan());

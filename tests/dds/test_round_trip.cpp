@@ -27,9 +27,10 @@ class RoundTripTest : public DdsProcessTest {
     const auto domain = static_cast<dds_domainid_t>(130 + test_index);
     participant_.emplace(domain);
     ASSERT_TRUE(start_peer({"echo", std::to_string(domain)}).wait_for_line("ready", kPeerStartTimeout));
-    const std::string name = echo_topic<T>();
-    dds::Writer<T> writer(*participant_, name + "/in", dds::QosProfile::kCommand);
-    dds::Reader<T> reader(*participant_, name + "/out", dds::QosProfile::kCommand);
+    const EchoTopics<T> topics;
+    const std::string& name = topics.name();
+    dds::Writer<T> writer(*participant_, topics.in());
+    dds::Reader<T> reader(*participant_, topics.out());
     ASSERT_TRUE(writer.wait_for_readers(1, std::chrono::seconds(10))) << name << ": the peer's reader did not match";
     ASSERT_TRUE(reader.wait_for_writers(1, std::chrono::seconds(10))) << name << ": the peer's writer did not match";
     writer.write(sent);

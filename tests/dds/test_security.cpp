@@ -22,6 +22,7 @@
 #include "showme/core/error.hpp"
 #include "showme/core/planning.hpp"
 #include "showme/core/trajectory.hpp"
+#include "showme/dds/detail/loaned_samples.hpp"
 #include "showme/dds/error.hpp"
 #include "showme/dds/participant.hpp"
 #include "showme/dds/planning_service.hpp"
@@ -125,8 +126,8 @@ class Discovered {
 
   [[nodiscard]] int foreign_participants() {
     int count = 0;
-    for_each_sample(participants_, [&](const void* sample) {
-      if (!same(static_cast<const dds_builtintopic_participant_t*>(sample)->key, own_)) ++count;
+    for_each_sample<dds_builtintopic_participant_t>(participants_, [&](const dds_builtintopic_participant_t& sample) {
+      if (!same(sample.key, own_)) ++count;
     });
     return count;
   }
@@ -136,21 +137,18 @@ class Discovered {
   // The participant part of an endpoint's GUID is its participant's.
   static bool same_participant(const dds_guid_t& a, const dds_guid_t& b) { return std::equal(a.v, a.v + 12, b.v); }
 
-  template <class Visit>
+  // Read, not taken: each call sees every endpoint discovered so far.
+  template <class CType, class Visit>
   void for_each_sample(dds_entity_t reader, Visit visit) {
-    void* samples[16] = {};
-    dds_sample_info_t infos[16];
-    const dds_return_t count = dds::check(dds_read(reader, samples, infos, 16, 16), "read a built-in topic");
-    for (dds_return_t i = 0; i < count; ++i) {
-      if (infos[i].valid_data && infos[i].instance_state == DDS_IST_ALIVE) visit(samples[i]);
+    for (const auto sample : dds::detail::LoanedSamples<CType, 16>::read(reader, "read a built-in topic")) {
+      if (sample.info.valid_data && sample.info.instance_state == DDS_IST_ALIVE) visit(sample.data);
     }
-    if (count > 0) dds_return_loan(reader, samples, count);
   }
 
   int foreign_endpoints_of(dds_entity_t reader) {
     int count = 0;
-    for_each_sample(reader, [&](const void* sample) {
-      if (!same_participant(static_cast<const dds_builtintopic_endpoint_t*>(sample)->participant_key, own_)) ++count;
+    for_each_sample<dds_builtintopic_endpoint_t>(reader, [&](const dds_builtintopic_endpoint_t& sample) {
+      if (!same_participant(sample.participant_key, own_)) ++count;
     });
     return count;
   }
@@ -230,9 +228,9 @@ TEST_F(SecureServices, TheExecutivesIdentityPlansAndMovesTheArm) {
   const auto joined = Clock::now();
   dds::Participant participant(kAuthorisedDomain);
   dds::Requester<dds::PlanningService> planner(participant);
-  dds::Writer<TrajectoryCommand> commands(participant, dds::topics::kTrajectoryCommands, dds::QosProfile::kCommand);
-  dds::Reader<TrajectoryResult> results(participant, dds::topics::kTrajectoryResults, dds::QosProfile::kCommand);
-  dds::Reader<JointState> states(participant, dds::topics::kJointStates, dds::QosProfile::kLive);
+  dds::Writer<TrajectoryCommand> commands(participant, dds::topics::kTrajectoryCommands);
+  dds::Reader<TrajectoryResult> results(participant, dds::topics::kTrajectoryResults);
+  dds::Reader<JointState> states(participant, dds::topics::kJointStates);
   ASSERT_TRUE(planner.wait_for_service(kDeadline)) << "the planner was not discovered";
   ASSERT_TRUE(commands.wait_for_readers(1, kDeadline)) << "the controller's command reader was not discovered";
   ASSERT_TRUE(results.wait_for_writers(1, kDeadline) && states.wait_for_writers(1, kDeadline));
@@ -272,9 +270,9 @@ TEST_F(SecureServices, AParticipantWithoutAnIdentityFindsNoEndpointAndGetsNoPlan
   dds::Participant intruder(kIntruderLocalDomain);
   Discovered discovered(intruder);
   dds::Requester<dds::PlanningService> requester(intruder);
-  dds::Writer<TrajectoryCommand> commands(intruder, dds::topics::kTrajectoryCommands, dds::QosProfile::kCommand);
-  dds::Reader<TrajectoryResult> results(intruder, dds::topics::kTrajectoryResults, dds::QosProfile::kCommand);
-  dds::Reader<JointState> states(intruder, dds::topics::kJointStates, dds::QosProfile::kLive);
+  dds::Writer<TrajectoryCommand> commands(intruder, dds::topics::kTrajectoryCommands);
+  dds::Reader<TrajectoryResult> results(intruder, dds::topics::kTrajectoryResults);
+  dds::Reader<JointState> states(intruder, dds::topics::kJointStates);
 
   const auto quiet_until = Clock::now() + kQuietPeriod;
   while (Clock::now() < quiet_until) {
@@ -310,19 +308,19 @@ TEST_F(SecureServices, ACommanderWithoutTrajectoryRightsIsRefusedTheWriterAndThe
   use_identity("rogue_commander");
   dds::Participant rogue(kRogueDomain);
   // It may read trajectory commands, so the topic exists for it: the refusal is the writer's.
-  dds::Reader<TrajectoryCommand> command_reader(rogue, dds::topics::kTrajectoryCommands, dds::QosProfile::kCommand);
+  dds::Reader<TrajectoryCommand> command_reader(rogue, dds::topics::kTrajectoryCommands);
   try {
-    dds::Writer<TrajectoryCommand> writer(rogue, dds::topics::kTrajectoryCommands, dds::QosProfile::kCommand);
-    FAIL() << "Cyclone let rogue_commander create a writer of " << dds::topics::kTrajectoryCommands;
+    dds::Writer<TrajectoryCommand> writer(rogue, dds::topics::kTrajectoryCommands);
+    FAIL() << "Cyclone let rogue_commander create a writer of " << dds::topics::kTrajectoryCommands.name;
   } catch (const dds::DdsError& error) {
     EXPECT_EQ(error.code(), DDS_RETCODE_NOT_ALLOWED_BY_SECURITY) << error.what();
   }
 
   // Authenticated and allowed the rest: it plans, hears the arm and commands the gripper.
   dds::Requester<dds::PlanningService> planner(rogue);
-  dds::Writer<GripperCommand> grippers(rogue, dds::topics::kGripperCommands, dds::QosProfile::kCommand);
-  dds::Reader<TrajectoryResult> results(rogue, dds::topics::kTrajectoryResults, dds::QosProfile::kCommand);
-  dds::Reader<JointState> states(rogue, dds::topics::kJointStates, dds::QosProfile::kLive);
+  dds::Writer<GripperCommand> grippers(rogue, dds::topics::kGripperCommands);
+  dds::Reader<TrajectoryResult> results(rogue, dds::topics::kTrajectoryResults);
+  dds::Reader<JointState> states(rogue, dds::topics::kJointStates);
   ASSERT_TRUE(planner.wait_for_service(kDeadline)) << "the planner was not discovered";
   ASSERT_TRUE(grippers.wait_for_readers(1, kDeadline) && results.wait_for_writers(1, kDeadline) &&
               states.wait_for_writers(1, kDeadline))
@@ -361,12 +359,12 @@ dds_return_t refusal_of(Make make) {
 TEST_F(SecureServices, TheObserverMayReadSceneGraphsAndPlansButNotWriteOrCallThePlanner) {
   use_identity("observer");
   dds::Participant observer(kObserverDomain);
-  dds::Reader<SceneGraph> graphs(observer, dds::topics::kSceneGraphs, dds::QosProfile::kStream);
-  dds::Reader<TaskPlan> plans(observer, dds::topics::kTaskPlans, dds::QosProfile::kLatched);
-  EXPECT_EQ(refusal_of([&] { dds::Writer<TaskPlan>(observer, dds::topics::kTaskPlans, dds::QosProfile::kLatched); }),
+  dds::Reader<SceneGraph> graphs(observer, dds::topics::kSceneGraphs);
+  dds::Reader<TaskPlan> plans(observer, dds::topics::kTaskPlans);
+  EXPECT_EQ(refusal_of([&] { dds::Writer<TaskPlan>(observer, dds::topics::kTaskPlans); }),
             DDS_RETCODE_NOT_ALLOWED_BY_SECURITY);
   EXPECT_EQ(refusal_of([&] { dds::Requester<dds::PlanningService>{observer}; }), DDS_RETCODE_NOT_ALLOWED_BY_SECURITY);
-  EXPECT_EQ(refusal_of([&] { dds::Reader<JointState>(observer, dds::topics::kJointStates, dds::QosProfile::kLive); }),
+  EXPECT_EQ(refusal_of([&] { dds::Reader<JointState>(observer, dds::topics::kJointStates); }),
             DDS_RETCODE_NOT_ALLOWED_BY_SECURITY);
 }
 

@@ -68,7 +68,7 @@ TEST_F(PerceptionService, SubscriberGetsEveryFrameInOrderWithThePosesPerceiveWri
 
   const dds_domainid_t domain = private_domain();
   dds::Participant participant(domain);
-  dds::Reader<FramePoses> reader(participant, dds::topics::kElementPoses, dds::QosProfile::kStream);
+  dds::Reader<FramePoses> reader(participant, dds::topics::kElementPoses);
   ChildProcess service(SHOWME_PERCEPTION_BINARY,
                        {"--video", video_.video.string(), "--calib", video_.calibration.string(), "--markers",
                         video_.marker_map.string(), "--domain", std::to_string(domain), "--wait-for-subscribers", "1",

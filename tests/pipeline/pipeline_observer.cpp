@@ -28,16 +28,6 @@ ElementPose pose_from_json(const nlohmann::json& json) {
   return element;
 }
 
-// Takes until the reader is empty: a reader hands out at most one batch per call.
-template <class T, class Use>
-void take_all(dds::Reader<T>& reader, Use use) {
-  while (true) {
-    auto values = reader.take();
-    if (values.empty()) return;
-    for (auto& value : values) use(std::move(value));
-  }
-}
-
 }  // namespace
 
 std::vector<NodeStatus> last_status_per_node(const PipelineObservation& observation) {
@@ -111,24 +101,24 @@ PipelineObserver::PipelineObserver(dds_domainid_t domain, std::string demonstrat
     : demonstration_(std::move(demonstration)),
       world_(std::move(world)),
       participant_(domain),
-      statuses_(participant_, dds::topics::kNodeStatuses, dds::QosProfile::kLatched),
-      plans_(participant_, dds::topics::kTaskPlans, dds::QosProfile::kLatched),
-      graphs_(participant_, dds::topics::kSceneGraphs, dds::QosProfile::kStream),
+      statuses_(participant_, dds::topics::kNodeStatuses),
+      plans_(participant_, dds::topics::kTaskPlans),
+      graphs_(participant_, dds::topics::kSceneGraphs),
       // Live, as the executive reads it: the controller offers no more.
-      poses_(participant_, dds::topics::kElementPoses, dds::QosProfile::kLive) {}
+      poses_(participant_, dds::topics::kLiveElementPoses) {}
 
 void PipelineObserver::pump() {
-  take_all(statuses_, [&](NodeStatus status) {
+  for (auto& status : statuses_.take_all()) {
     if (status.demonstration == demonstration_) observation_.statuses.push_back(std::move(status));
-  });
-  take_all(plans_, [&](TaskPlan plan) {
+  }
+  for (auto& plan : plans_.take_all()) {
     if (plan.demonstration == demonstration_) observation_.plan = std::move(plan);
-  });
-  take_all(graphs_, [&](const SceneGraph& graph) { observation_.scene_graphs += graph.demonstration == demonstration_ ? 1 : 0; });
+  }
+  for (const auto& graph : graphs_.take_all()) observation_.scene_graphs += graph.demonstration == demonstration_ ? 1 : 0;
   // Perception's stream of the demonstration comes on the same topic under another key.
-  take_all(poses_, [&](FramePoses frame) {
+  for (auto& frame : poses_.take_all()) {
     if (frame.demonstration == world_ && !frame.end_of_stream) observation_.world = std::move(frame);
-  });
+  }
 }
 
 bool PipelineObserver::executive_finished() const {

@@ -55,10 +55,10 @@ class AnalysisService {
       : options_(options),
         parameters_(options.config.empty() ? analysis::AnalysisParameters{}
                                            : analysis::read_analysis_parameters(options.config)),
-        poses_(participant, dds::topics::kElementPoses, dds::QosProfile::kStream),
-        graphs_(participant, dds::topics::kSceneGraphs, dds::QosProfile::kStream),
-        segmentations_(participant, dds::topics::kSegmentations, dds::QosProfile::kLatched),
-        plans_(participant, dds::topics::kTaskPlans, dds::QosProfile::kLatched) {
+        poses_(participant, dds::topics::kElementPoses),
+        graphs_(participant, dds::topics::kSceneGraphs),
+        segmentations_(participant, dds::topics::kSegmentations),
+        plans_(participant, dds::topics::kTaskPlans) {
     if (!options.scene.empty()) default_scene_ = read_scene_description(options.scene);
     for (const auto& entry : options.scene_for) {
       const auto equals = entry.find('=');
@@ -269,7 +269,7 @@ int run(const ServiceOptions& options) {
   dds::Participant participant(domain);
   const ShutdownSignal shutdown;
   AnalysisService service(options, participant);
-  fmt::print("showme-analysis: analysing {} on domain {}\n", dds::topics::kElementPoses, domain);
+  fmt::print("showme-analysis: analysing {} on domain {}\n", dds::topics::kElementPoses.name, domain);
   std::fflush(stdout);
   while (!shutdown.requested()) service.step(std::chrono::milliseconds(100));
   service.report_unfinished();

@@ -97,11 +97,21 @@ std::string remote_exception_name(showme_v1_RemoteExceptionCode code) {
   return fmt::format("remote exception {}", static_cast<int>(code));
 }
 
-void receive_until_woken(WaitSet& waitset, const std::string& owner, const std::function<void()>& take) {
-  while (true) {
+void receive_until_stopped(WaitSet& waitset, const std::stop_token& stop, const std::string& owner,
+                           const std::function<void()>& take) {
+  // Runs in the thread that asks to stop, which must not see an exception; a wake that fails
+  // leaves the wait's timeout to notice.
+  const std::stop_callback wake(stop, [&waitset, &owner]() noexcept {
+    try {
+      waitset.wake();
+    } catch (const Error& error) {
+      spdlog::error("{}: cannot stop its receiver: {}", owner, error.what());
+    }
+  });
+  while (!stop.stop_requested()) {
     try {
       (void)waitset.wait(std::chrono::seconds(1));
-      if (waitset.woken()) return;
+      if (stop.stop_requested()) return;
       take();
     } catch (const Error& error) {
       spdlog::error("{}: {}", owner, error.what());

@@ -5,10 +5,11 @@
 
 namespace showme::dds {
 
-std::string topics::service_request(std::string_view service) { return fmt::format("showme/v1/{}/request", service); }
-std::string topics::service_reply(std::string_view service) { return fmt::format("showme/v1/{}/reply", service); }
-
 namespace detail {
+
+std::string service_topic_name(std::string_view service, std::string_view direction) {
+  return fmt::format("showme/v1/{}/{}", service, direction);
+}
 
 // Each reader and writer gets a topic entity of its own: Cyclone allows several per name, and a
 // content filter is set per topic entity.

@@ -133,11 +133,11 @@ int run(const ServiceOptions& options) {
   const auto domain =
       options.domain_id >= 0 ? static_cast<dds_domainid_t>(options.domain_id) : dds::domain_id_from_environment(0);
   dds::Participant participant(domain);
-  dds::Reader<TrajectoryCommand> trajectory_commands(participant, dds::topics::kTrajectoryCommands, dds::QosProfile::kCommand);
-  dds::Reader<GripperCommand> gripper_commands(participant, dds::topics::kGripperCommands, dds::QosProfile::kCommand);
-  dds::Writer<TrajectoryResult> results(participant, dds::topics::kTrajectoryResults, dds::QosProfile::kCommand);
-  dds::Writer<JointState> joint_states(participant, dds::topics::kJointStates, dds::QosProfile::kLive);
-  dds::Writer<FramePoses> element_poses(participant, dds::topics::kElementPoses, dds::QosProfile::kLive);
+  dds::Reader<TrajectoryCommand> trajectory_commands(participant, dds::topics::kTrajectoryCommands);
+  dds::Reader<GripperCommand> gripper_commands(participant, dds::topics::kGripperCommands);
+  dds::Writer<TrajectoryResult> results(participant, dds::topics::kTrajectoryResults);
+  dds::Writer<JointState> joint_states(participant, dds::topics::kJointStates);
+  dds::Writer<FramePoses> element_poses(participant, dds::topics::kLiveElementPoses);
   const ShutdownSignal shutdown;
   fmt::print("showme-controller: simulating '{}' with {} objects on domain {}\n", options.robot, workcell.objects.size(), domain);
   std::fflush(stdout);
@@ -246,7 +246,7 @@ int run(const ServiceOptions& options) {
   FramePoses end{options.world_name, frame, robot.time_s(), true, {}};
   element_poses.write(end);
   if (!results.wait_for_acknowledgments(seconds(2))) {
-    spdlog::warn("not every reader of {} acknowledged the last results within 2 s", dds::topics::kTrajectoryResults);
+    spdlog::warn("not every reader of {} acknowledged the last results within 2 s", dds::topics::kTrajectoryResults.name);
   }
   fmt::print("showme-controller: stopped by a signal after {:.3f} s simulated ({} late wake-ups, {} ticks stepped late)\n",
              robot.time_s(), clock.overruns(), clock.late_ticks());

@@ -54,10 +54,10 @@ bool DdsPlannerClient::wait_until_available(std::chrono::milliseconds timeout) {
 
 DdsRobotClient::DdsRobotClient(const dds::Participant& participant, std::string robot)
     : robot_(std::move(robot)),
-      trajectory_commands_(participant, dds::topics::kTrajectoryCommands, dds::QosProfile::kCommand),
-      gripper_commands_(participant, dds::topics::kGripperCommands, dds::QosProfile::kCommand),
-      results_(participant, dds::topics::kTrajectoryResults, dds::QosProfile::kCommand),
-      joint_states_(participant, dds::topics::kJointStates, dds::QosProfile::kLive),
+      trajectory_commands_(participant, dds::topics::kTrajectoryCommands),
+      gripper_commands_(participant, dds::topics::kGripperCommands),
+      results_(participant, dds::topics::kTrajectoryResults),
+      joint_states_(participant, dds::topics::kJointStates),
       next_id_(first_command_id()) {}
 
 std::optional<JointState> DdsRobotClient::joint_state(std::chrono::milliseconds timeout) {
@@ -70,7 +70,7 @@ CommandOutcome DdsRobotClient::send(dds::Writer<Command>& writer, const Command&
   const auto match = std::min(deadline, kMatchTimeout);
   if (!writer.wait_for_readers(1, match) || !results_.wait_for_writers(1, match)) {
     throw TimeoutError(fmt::format("no controller matched on {} and {} within {} ms", writer.topic_name(),
-                                   dds::topics::kTrajectoryResults, match.count()));
+                                   dds::topics::kTrajectoryResults.name, match.count()));
   }
   (void)results_.take();  // results of earlier commands
   (void)results_.take_liveliness_change();  // and losses before this command
@@ -114,7 +114,7 @@ CommandOutcome DdsRobotClient::move_gripper(GripperAction action, double width, 
 }
 
 DdsWorldObserver::DdsWorldObserver(const dds::Participant& participant, std::string world)
-    : world_(std::move(world)), poses_(participant, dds::topics::kElementPoses, dds::QosProfile::kLive) {}
+    : world_(std::move(world)), poses_(participant, dds::topics::kLiveElementPoses) {}
 
 std::optional<std::vector<ElementPose>> DdsWorldObserver::fresh_object_poses(std::chrono::milliseconds timeout) {
   auto poses = next_sample(poses_, [this](const FramePoses& frame) { return frame.demonstration == world_ && !frame.end_of_stream; },

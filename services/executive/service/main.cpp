@@ -57,7 +57,7 @@ TaskPlan plan_from_file(const std::string& path, const std::string& demonstratio
 // The latched plan of `demonstration`, however late this service joined.
 TaskPlan plan_from_topic(const dds::Participant& participant, const std::string& demonstration, double timeout_s,
                          const ShutdownSignal& shutdown) {
-  dds::Reader<TaskPlan> plans(participant, dds::topics::kTaskPlans, dds::QosProfile::kLatched);
+  dds::Reader<TaskPlan> plans(participant, dds::topics::kTaskPlans);
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
   while (!shutdown.requested() && std::chrono::steady_clock::now() < deadline) {
     for (auto& plan : plans.take()) {
@@ -66,7 +66,7 @@ TaskPlan plan_from_topic(const dds::Participant& participant, const std::string&
     (void)plans.wait_for_data(std::chrono::milliseconds(100));
   }
   if (shutdown.requested()) throw Error("stopped by a signal before the task plan arrived");
-  throw TimeoutError(fmt::format("no task plan of '{}' on {} within {} s", demonstration, dds::topics::kTaskPlans, timeout_s));
+  throw TimeoutError(fmt::format("no task plan of '{}' on {} within {} s", demonstration, dds::topics::kTaskPlans.name, timeout_s));
 }
 
 int run(const ServiceOptions& options) {
@@ -79,7 +79,7 @@ int run(const ServiceOptions& options) {
   executive::DdsPlannerClient planner(participant, options.planner_service);
   executive::DdsRobotClient robot(participant, options.robot);
   executive::DdsWorldObserver world(participant, options.world);
-  dds::Writer<NodeStatus> statuses(participant, dds::topics::kNodeStatuses, dds::QosProfile::kLatched);
+  dds::Writer<NodeStatus> statuses(participant, dds::topics::kNodeStatuses);
   const ShutdownSignal shutdown;
   fmt::print("showme-executive: waiting for the task plan of '{}' on domain {}\n", options.demonstration, domain);
   std::fflush(stdout);

@@ -55,10 +55,10 @@ int run(const ServiceOptions& options) {
   const auto domain =
       options.domain_id >= 0 ? static_cast<dds_domainid_t>(options.domain_id) : dds::domain_id_from_environment(0);
   dds::Participant participant(domain);
-  const auto profile = live ? dds::QosProfile::kLive : dds::QosProfile::kStream;
-  dds::Writer<FramePoses> writer(participant, dds::topics::kElementPoses, profile);
+  const auto& topic = live ? dds::topics::kLiveElementPoses : dds::topics::kElementPoses;
+  dds::Writer<FramePoses> writer(participant, topic);
   fmt::print("showme-perception: '{}' from {} on {} (domain {}, {} QoS)\n", perception_options.demonstration,
-             source.name(), dds::topics::kElementPoses, domain, dds::to_string(profile));
+             source.name(), topic.name, domain, dds::to_string(topic.profile));
   std::fflush(stdout);
 
   const ShutdownSignal shutdown;

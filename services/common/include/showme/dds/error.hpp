@@ -1,5 +1,5 @@
 // Errors of the DDS layer. C return codes of the Cyclone DDS C API become exceptions here, and
-// only here (check()); everything above sees showme::Error.
+// only here (check()); everything above sees showme::Error, and a timeout as TimeoutError.
 #pragma once
 
 #include <dds/dds.h>
@@ -26,7 +26,8 @@ class RemoteError : public Error {
   using Error::Error;
 };
 
-// Returns `code` when it is not an error, else throws DdsError naming `operation`.
+// Returns `code` when it is not an error. Else throws, naming `operation`: TimeoutError for
+// DDS_RETCODE_TIMEOUT, DdsError (which keeps the code) for any other error.
 dds_return_t check(dds_return_t code, std::string_view operation);
 
 }  // namespace showme::dds

@@ -2,7 +2,6 @@
 // and returns showme's C++ domain types. A sample that does not convert is dropped and counted.
 #pragma once
 
-#include <array>
 #include <atomic>
 #include <chrono>
 #include <cstdint>
@@ -12,10 +11,12 @@
 
 #include <spdlog/spdlog.h>
 
+#include "showme/dds/detail/loaned_samples.hpp"
 #include "showme/dds/entity.hpp"
 #include "showme/dds/error.hpp"
 #include "showme/dds/participant.hpp"
 #include "showme/dds/qos.hpp"
+#include "showme/dds/topic_names.hpp"
 #include "showme/dds/topic_traits.hpp"
 #include "showme/dds/waitset.hpp"
 #include "showme/dds/writer.hpp"
@@ -26,11 +27,13 @@ template <class T>
 class Reader {
  public:
   using Traits = TopicTraits<T>;
+  // The most samples one take() hands out.
+  static constexpr std::size_t kBatch = 64;
 
-  Reader(const Participant& participant, std::string_view topic_name, QosProfile profile)
-      : topic_name_(topic_name),
-        topic_(detail::create_topic(participant, Traits::descriptor(), topic_name)),
-        reader_(dds_create_reader(participant.handle(), topic_.handle(), Qos(profile).get(), nullptr),
+  Reader(const Participant& participant, const Topic<T>& topic)
+      : topic_name_(topic.name),
+        topic_(detail::create_topic(participant, Traits::descriptor(), topic.name)),
+        reader_(dds_create_reader(participant.handle(), topic_.handle(), Qos(topic.profile).get(), nullptr),
                 "create reader for " + topic_name_),
         read_condition_(dds_create_readcondition(reader_.handle(), DDS_ANY_STATE), "create read condition"),
         waitset_(participant) {
@@ -52,25 +55,28 @@ class Reader {
   }
 
   [[nodiscard]] std::vector<Received> take_with_writers() {
-    std::vector<Received> values;
-    std::array<void*, kBatch> samples{};
-    std::array<dds_sample_info_t, kBatch> infos{};
-    const dds_return_t count =
-        check(dds_take(reader_.handle(), samples.data(), infos.data(), kBatch, kBatch), "take from " + topic_name_);
-    for (dds_return_t i = 0; i < count; ++i) {
-      const dds_sample_info_t& info = infos[static_cast<std::size_t>(i)];
-      if (!info.valid_data) continue;
-      try {
-        Received received{T{}, info.publication_handle};
-        from_c(*static_cast<const typename Traits::CType*>(samples[static_cast<std::size_t>(i)]), received.value);
-        values.push_back(std::move(received));
-      } catch (const Error& error) {
-        ++dropped_;
-        spdlog::warn("dropped a sample on {}: {}", topic_name_, error.what());
-      }
+    return detail::take_converted<typename Traits::CType, kBatch>(
+        reader_.handle(), "take from " + topic_name_,
+        [](const typename Traits::CType& sample, const dds_sample_info_t& info) {
+          Received received{T{}, info.publication_handle};
+          from_c(sample, received.value);
+          return received;
+        },
+        [this](const Error& error) {
+          ++dropped_;
+          spdlog::warn("dropped a sample on {}: {}", topic_name_, error.what());
+        });
+  }
+
+  // Takes batches until the reader holds no more samples (a writer that keeps writing can keep
+  // this going), oldest first.
+  [[nodiscard]] std::vector<T> take_all() {
+    std::vector<T> values;
+    while (true) {
+      auto batch = take();
+      if (batch.empty()) return values;
+      for (auto& value : batch) values.push_back(std::move(value));
     }
-    if (count > 0) dds_return_loan(reader_.handle(), samples.data(), count);
-    return values;
   }
 
   // The writers whose liveliness lapsed since the last call (the last one's handle when several
@@ -115,7 +121,6 @@ class Reader {
   [[nodiscard]] dds_entity_t handle() const noexcept { return reader_.handle(); }
 
  private:
-  static constexpr std::size_t kBatch = 64;
   std::string topic_name_;
   Entity topic_;
   Entity reader_;

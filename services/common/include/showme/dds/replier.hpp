@@ -12,12 +12,14 @@
 #include <functional>
 #include <mutex>
 #include <optional>
+#include <stop_token>
 #include <string>
 #include <thread>
 #include <vector>
 
 #include <spdlog/spdlog.h>
 
+#include "showme/dds/detail/loaned_samples.hpp"
 #include "showme/dds/detail/owned_sample.hpp"
 #include "showme/dds/detail/rpc_support.hpp"
 #include "showme/dds/qos.hpp"
@@ -43,36 +45,29 @@ class Replier {
   Replier(const Participant& participant, Handler handler, ReplierOptions options = {})
       : options_(with_defaults(std::move(options))),
         handler_(std::move(handler)),
-        request_topic_(detail::create_topic(participant, Service::request_descriptor(),
-                                            topics::service_request(options_.service_name))),
+        topics_(options_.service_name),
+        request_topic_(detail::create_topic(participant, Service::request_descriptor(), topics_.request().name)),
         request_reader_(dds_create_reader(participant.handle(), request_topic_.handle(),
-                                          Qos(QosProfile::kCommand).get(), nullptr),
+                                          Qos(topics_.request().profile).get(), nullptr),
                         "create request reader of " + options_.service_name),
-        reply_topic_(detail::create_topic(participant, Service::reply_descriptor(),
-                                          topics::service_reply(options_.service_name))),
+        reply_topic_(detail::create_topic(participant, Service::reply_descriptor(), topics_.reply().name)),
         reply_writer_(dds_create_writer(participant.handle(), reply_topic_.handle(),
-                                        Qos(QosProfile::kCommand).get(), nullptr),
+                                        Qos(topics_.reply().profile).get(), nullptr),
                       "create reply writer of " + options_.service_name),
         read_condition_(dds_create_readcondition(request_reader_.handle(), DDS_ANY_STATE), "create read condition"),
         waitset_(participant) {
     waitset_.attach(read_condition_.handle());
-    for (std::size_t i = 0; i < options_.workers; ++i) workers_.emplace_back([this] { work(); });
-    receiver_ = std::thread([this] { receive_loop(); });
+    // The threads are the last members: a throw here stops and joins those already started.
+    for (std::size_t i = 0; i < options_.workers; ++i) {
+      workers_.emplace_back([this](const std::stop_token& stop) { work(stop); });
+    }
+    receiver_ = std::jthread([this](const std::stop_token& stop) { receive_loop(stop); });
   }
 
+  // Every thread is asked to stop at once; the jthread members then join them, first of all.
   ~Replier() {
-    {
-      std::lock_guard lock(mutex_);
-      stopping_ = true;
-    }
-    jobs_ready_.notify_all();
-    try {
-      waitset_.wake();
-    } catch (const Error& error) {
-      spdlog::error("replier of '{}': cannot stop its receiver: {}", options_.service_name, error.what());
-    }
-    if (receiver_.joinable()) receiver_.join();
-    for (auto& worker : workers_) worker.join();
+    receiver_.request_stop();
+    for (auto& worker : workers_) worker.request_stop();
   }
 
   Replier(const Replier&) = delete;
@@ -95,34 +90,31 @@ class Replier {
     return options;
   }
 
-  void receive_loop() {
-    detail::receive_until_woken(waitset_, "replier of '" + options_.service_name + "'", [this] { take_requests(); });
+  void receive_loop(const std::stop_token& stop) {
+    detail::receive_until_stopped(waitset_, stop, "replier of '" + options_.service_name + "'",
+                                  [this] { take_requests(); });
+  }
+
+  // A request that does not convert still makes a job: its client gets REMOTE_EX_INVALID_ARGUMENT.
+  static Job job_of(const typename Service::RequestMessage& message, const dds_sample_info_t& /*info*/) {
+    Job job;
+    std::copy(std::begin(message.header.request_id.writer_guid.value),
+              std::end(message.header.request_id.writer_guid.value), job.client.begin());
+    job.sequence = message.header.request_id.sequence_number;
+    try {
+      Request request;
+      from_c(message.body, request);
+      job.request = std::move(request);
+    } catch (const Error& error) {
+      job.problem = error.what();
+    }
+    return job;
   }
 
   void take_requests() {
     constexpr std::size_t kBatch = 32;
-    std::array<void*, kBatch> samples{};
-    std::array<dds_sample_info_t, kBatch> infos{};
-    const dds_return_t count = check(dds_take(request_reader_.handle(), samples.data(), infos.data(), kBatch, kBatch),
-                                     "take requests of " + options_.service_name);
-    std::vector<Job> jobs;
-    for (dds_return_t i = 0; i < count; ++i) {
-      if (!infos[static_cast<std::size_t>(i)].valid_data) continue;
-      const auto& message = *static_cast<const typename Service::RequestMessage*>(samples[static_cast<std::size_t>(i)]);
-      Job job;
-      std::copy(std::begin(message.header.request_id.writer_guid.value),
-                std::end(message.header.request_id.writer_guid.value), job.client.begin());
-      job.sequence = message.header.request_id.sequence_number;
-      try {
-        Request request;
-        from_c(message.body, request);
-        job.request = std::move(request);
-      } catch (const Error& error) {
-        job.problem = error.what();
-      }
-      jobs.push_back(std::move(job));
-    }
-    if (count > 0) dds_return_loan(request_reader_.handle(), samples.data(), count);
+    auto jobs = detail::take_converted<typename Service::RequestMessage, kBatch>(
+        request_reader_.handle(), "take requests of " + options_.service_name, &Replier::job_of);
     if (jobs.empty()) return;
     {
       std::lock_guard lock(mutex_);
@@ -131,13 +123,14 @@ class Replier {
     jobs_ready_.notify_all();
   }
 
-  void work() {
+  void work(const std::stop_token& stop) {
     while (true) {
       Job job;
       {
         std::unique_lock lock(mutex_);
-        jobs_ready_.wait(lock, [this] { return stopping_ || !jobs_.empty(); });
-        if (stopping_) return;
+        // A replier that stops drops the jobs still queued.
+        jobs_ready_.wait(lock, stop, [this] { return !jobs_.empty(); });
+        if (stop.stop_requested()) return;
         job = std::move(jobs_.front());
         jobs_.pop_front();
       }
@@ -184,6 +177,7 @@ class Replier {
 
   ReplierOptions options_;
   Handler handler_;
+  ServiceTopics<Service> topics_;
   Entity request_topic_;
   Entity request_reader_;
   Entity reply_topic_;
@@ -191,12 +185,12 @@ class Replier {
   Entity read_condition_;
   WaitSet waitset_;
   std::mutex mutex_;
-  std::condition_variable jobs_ready_;
+  std::condition_variable_any jobs_ready_;
   std::deque<Job> jobs_;
-  bool stopping_{false};
   std::atomic<std::uint64_t> served_{0};
-  std::vector<std::thread> workers_;
-  std::thread receiver_;
+  // Last, so that every other member exists before they start and outlives them.
+  std::vector<std::jthread> workers_;
+  std::jthread receiver_;
 };
 
 }  // namespace showme::dds

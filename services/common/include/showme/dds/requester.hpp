@@ -6,15 +6,19 @@
 #include <chrono>
 #include <cstring>
 #include <future>
+#include <exception>
 #include <mutex>
+#include <stop_token>
 #include <string>
 #include <thread>
 #include <unordered_map>
+#include <variant>
 
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
 #include "showme/dds/detail/c_sequence.hpp"
+#include "showme/dds/detail/loaned_samples.hpp"
 #include "showme/dds/detail/owned_sample.hpp"
 #include "showme/dds/detail/rpc_support.hpp"
 #include "showme/dds/qos.hpp"
@@ -32,30 +36,21 @@ class Requester {
 
   explicit Requester(const Participant& participant, std::string service_name = std::string(Service::kDefaultName))
       : service_name_(std::move(service_name)),
-        request_topic_(detail::create_topic(participant, Service::request_descriptor(),
-                                            topics::service_request(service_name_))),
+        topics_(service_name_),
+        request_topic_(detail::create_topic(participant, Service::request_descriptor(), topics_.request().name)),
         request_writer_(dds_create_writer(participant.handle(), request_topic_.handle(),
-                                          Qos(QosProfile::kCommand).get(), nullptr),
+                                          Qos(topics_.request().profile).get(), nullptr),
                         "create request writer of " + service_name_),
         guid_(detail::entity_guid(request_writer_.handle())),
         reply_topic_(detail::create_reply_topic(participant, Service::reply_descriptor(),
-                                                topics::service_reply(service_name_), &guid_)),
+                                                std::string(topics_.reply().name), &guid_)),
         reply_reader_(dds_create_reader(participant.handle(), reply_topic_.handle(),
-                                        Qos(QosProfile::kCommand).get(), nullptr),
+                                        Qos(topics_.reply().profile).get(), nullptr),
                       "create reply reader of " + service_name_),
         read_condition_(dds_create_readcondition(reply_reader_.handle(), DDS_ANY_STATE), "create read condition"),
         waitset_(participant) {
     waitset_.attach(read_condition_.handle());
-    receiver_ = std::thread([this] { receive_loop(); });
-  }
-
-  ~Requester() {
-    try {
-      waitset_.wake();
-    } catch (const Error& error) {
-      spdlog::error("requester of '{}': cannot stop its receiver: {}", service_name_, error.what());
-    }
-    if (receiver_.joinable()) receiver_.join();
+    receiver_ = std::jthread([this](const std::stop_token& stop) { receive_loop(stop); });
   }
 
   Requester(const Requester&) = delete;
@@ -105,44 +100,57 @@ class Requester {
     pending_.erase(sequence);
   }
 
-  void receive_loop() {
-    detail::receive_until_woken(waitset_, "requester of '" + service_name_ + "'", [this] { take_replies(); });
+  // A reply, or why its call fails: a remote exception, or a reply that did not convert.
+  struct Answer {
+    std::int64_t sequence{0};
+    std::variant<Reply, std::exception_ptr> outcome;
+  };
+
+  void receive_loop(const std::stop_token& stop) {
+    detail::receive_until_stopped(waitset_, stop, "requester of '" + service_name_ + "'", [this] { take_replies(); });
   }
 
   void take_replies() {
     constexpr std::size_t kBatch = 32;
-    std::array<void*, kBatch> samples{};
-    std::array<dds_sample_info_t, kBatch> infos{};
-    const dds_return_t count = check(dds_take(reply_reader_.handle(), samples.data(), infos.data(), kBatch, kBatch),
-                                     "take replies of " + service_name_);
-    for (dds_return_t i = 0; i < count; ++i) {
-      if (!infos[static_cast<std::size_t>(i)].valid_data) continue;
-      deliver(*static_cast<const typename Service::ReplyMessage*>(samples[static_cast<std::size_t>(i)]));
-    }
-    if (count > 0) dds_return_loan(reply_reader_.handle(), samples.data(), count);
+    auto answers = detail::take_converted<typename Service::ReplyMessage, kBatch>(
+        reply_reader_.handle(), "take replies of " + service_name_,
+        [this](const typename Service::ReplyMessage& message, const dds_sample_info_t& /*info*/) {
+          return answer_of(message);
+        });
+    for (auto& answer : answers) deliver(std::move(answer));
   }
 
-  void deliver(const typename Service::ReplyMessage& message) {
-    std::lock_guard lock(mutex_);
-    const auto found = pending_.find(message.header.related_request_id.sequence_number);
-    if (found == pending_.end()) return;  // its call timed out already
-    auto& promise = found->second;
+  [[nodiscard]] Answer answer_of(const typename Service::ReplyMessage& message) const {
+    Answer answer{message.header.related_request_id.sequence_number, std::exception_ptr()};
     if (message.header.remote_ex != showme_v1_REMOTE_EX_OK) {
-      promise.set_exception(std::make_exception_ptr(RemoteError(fmt::format(
-          "the '{}' service answered {}", service_name_, detail::remote_exception_name(message.header.remote_ex)))));
+      answer.outcome = std::make_exception_ptr(RemoteError(fmt::format(
+          "the '{}' service answered {}", service_name_, detail::remote_exception_name(message.header.remote_ex))));
+      return answer;
+    }
+    try {
+      Reply value;
+      from_c(message.body, value);
+      answer.outcome = std::move(value);
+    } catch (const Error&) {
+      answer.outcome = std::current_exception();
+    }
+    return answer;
+  }
+
+  void deliver(Answer answer) {
+    std::lock_guard lock(mutex_);
+    const auto found = pending_.find(answer.sequence);
+    if (found == pending_.end()) return;  // its call timed out already
+    if (auto* reply = std::get_if<Reply>(&answer.outcome)) {
+      found->second.set_value(std::move(*reply));
     } else {
-      try {
-        Reply value;
-        from_c(message.body, value);
-        promise.set_value(std::move(value));
-      } catch (const Error&) {
-        promise.set_exception(std::current_exception());
-      }
+      found->second.set_exception(std::get<std::exception_ptr>(answer.outcome));
     }
     pending_.erase(found);
   }
 
   std::string service_name_;
+  ServiceTopics<Service> topics_;
   Entity request_topic_;
   Entity request_writer_;
   detail::Guid guid_;
@@ -153,7 +161,8 @@ class Requester {
   std::mutex mutex_;
   std::unordered_map<std::int64_t, std::promise<Reply>> pending_;
   std::int64_t next_sequence_{1};
-  std::thread receiver_;
+  // Last: it starts once every other member exists, and is stopped and joined first.
+  std::jthread receiver_;
 };
 
 }  // namespace showme::dds

@@ -1,23 +1,71 @@
-// The names of showme's topics. Types evolve by a version in the name (v1), never in place.
+// showme's topics. Each descriptor binds a topic's name, its type and the QoS profile its
+// readers and writers use, as docs/topics.md lists them, so that a reader cannot pair a name
+// with the wrong type. Types evolve by a version in the name (v1), never in place.
 #pragma once
 
 #include <string>
 #include <string_view>
 
-namespace showme::dds::topics {
+#include "showme/core/element_poses.hpp"
+#include "showme/core/execution.hpp"
+#include "showme/core/scene_graph.hpp"
+#include "showme/core/segmentation.hpp"
+#include "showme/core/task_plan.hpp"
+#include "showme/core/trajectory.hpp"
+#include "showme/dds/qos.hpp"
 
-inline constexpr std::string_view kElementPoses = "showme/v1/element_poses";
-inline constexpr std::string_view kSceneGraphs = "showme/v1/scene_graphs";
-inline constexpr std::string_view kSegmentations = "showme/v1/segmentations";
-inline constexpr std::string_view kTaskPlans = "showme/v1/task_plans";
-inline constexpr std::string_view kTrajectoryCommands = "showme/v1/trajectory_commands";
-inline constexpr std::string_view kTrajectoryResults = "showme/v1/trajectory_results";
-inline constexpr std::string_view kJointStates = "showme/v1/joint_states";
-inline constexpr std::string_view kGripperCommands = "showme/v1/gripper_commands";
-inline constexpr std::string_view kNodeStatuses = "showme/v1/node_statuses";
+namespace showme::dds {
 
-// Request/reply topics of a service: showme/v1/<service>/request and .../reply.
-[[nodiscard]] std::string service_request(std::string_view service);
-[[nodiscard]] std::string service_reply(std::string_view service);
+// A topic whose samples are T's. The name is a view: a literal, or a string that outlives the
+// descriptor (readers and writers keep a copy of it).
+template <class T>
+struct Topic {
+  using Type = T;
+  std::string_view name;
+  QosProfile profile;
+};
 
-}  // namespace showme::dds::topics
+namespace topics {
+
+// From a file replayed (every sample arrives), and from a live source (a camera, the simulated
+// world: the latest sample wins). One topic: docs/topics.md gives it both profiles.
+inline constexpr Topic<FramePoses> kElementPoses{"showme/v1/element_poses", QosProfile::kStream};
+inline constexpr Topic<FramePoses> kLiveElementPoses{"showme/v1/element_poses", QosProfile::kLive};
+inline constexpr Topic<SceneGraph> kSceneGraphs{"showme/v1/scene_graphs", QosProfile::kStream};
+inline constexpr Topic<Segmentation> kSegmentations{"showme/v1/segmentations", QosProfile::kLatched};
+inline constexpr Topic<TaskPlan> kTaskPlans{"showme/v1/task_plans", QosProfile::kLatched};
+inline constexpr Topic<TrajectoryCommand> kTrajectoryCommands{"showme/v1/trajectory_commands", QosProfile::kCommand};
+inline constexpr Topic<TrajectoryResult> kTrajectoryResults{"showme/v1/trajectory_results", QosProfile::kCommand};
+inline constexpr Topic<JointState> kJointStates{"showme/v1/joint_states", QosProfile::kLive};
+inline constexpr Topic<GripperCommand> kGripperCommands{"showme/v1/gripper_commands", QosProfile::kCommand};
+inline constexpr Topic<NodeStatus> kNodeStatuses{"showme/v1/node_statuses", QosProfile::kLatched};
+
+}  // namespace topics
+
+namespace detail {
+// showme/v1/<service>/<direction>.
+[[nodiscard]] std::string service_topic_name(std::string_view service, std::string_view direction);
+}  // namespace detail
+
+// The request and reply topics of a request/reply Service under a name chosen at run time
+// (showme/v1/<service>/request and .../reply), with the command profile. Owns their names.
+template <class Service>
+class ServiceTopics {
+ public:
+  explicit ServiceTopics(std::string_view service_name)
+      : request_name_(detail::service_topic_name(service_name, "request")),
+        reply_name_(detail::service_topic_name(service_name, "reply")) {}
+
+  [[nodiscard]] Topic<typename Service::RequestMessage> request() const noexcept {
+    return {request_name_, QosProfile::kCommand};
+  }
+  [[nodiscard]] Topic<typename Service::ReplyMessage> reply() const noexcept {
+    return {reply_name_, QosProfile::kCommand};
+  }
+
+ private:
+  std::string request_name_;
+  std::string reply_name_;
+};
+
+}  // namespace showme::dds

@@ -12,6 +12,7 @@
 #include "showme/dds/error.hpp"
 #include "showme/dds/participant.hpp"
 #include "showme/dds/qos.hpp"
+#include "showme/dds/topic_names.hpp"
 #include "showme/dds/topic_traits.hpp"
 
 namespace showme::dds {
@@ -30,10 +31,10 @@ class Writer {
  public:
   using Traits = TopicTraits<T>;
 
-  Writer(const Participant& participant, std::string_view topic_name, QosProfile profile)
-      : topic_name_(topic_name),
-        topic_(detail::create_topic(participant, Traits::descriptor(), topic_name)),
-        writer_(dds_create_writer(participant.handle(), topic_.handle(), Qos(profile).get(), nullptr),
+  Writer(const Participant& participant, const Topic<T>& topic)
+      : topic_name_(topic.name),
+        topic_(detail::create_topic(participant, Traits::descriptor(), topic.name)),
+        writer_(dds_create_writer(participant.handle(), topic_.handle(), Qos(topic.profile).get(), nullptr),
                 "create writer for " + topic_name_) {}
 
   void write(const T& value) {
@@ -67,11 +68,13 @@ class Writer {
   // Blocks until every matched reliable reader acknowledged all samples written so far, so a
   // process may exit without losing its last samples; false when the timeout passed first.
   [[nodiscard]] bool wait_for_acknowledgments(std::chrono::milliseconds timeout) const {
-    const dds_return_t status =
-        dds_wait_for_acks(writer_.handle(), std::chrono::duration_cast<std::chrono::nanoseconds>(timeout).count());
-    if (status == DDS_RETCODE_TIMEOUT) return false;
-    check(status, "wait for acknowledgments on " + topic_name_);
-    return true;
+    try {
+      check(dds_wait_for_acks(writer_.handle(), std::chrono::duration_cast<std::chrono::nanoseconds>(timeout).count()),
+            "wait for acknowledgments on " + topic_name_);
+      return true;
+    } catch (const TimeoutError&) {
+      return false;
+    }
   }
   [[nodiscard]] dds_entity_t handle() const noexcept { return writer_.handle(); }
   [[nodiscard]] const std::string& topic_name() const noexcept { return topic_name_; }

@@ -8,6 +8,7 @@
 #include <chrono>
 #include <cstdint>
 #include <functional>
+#include <stop_token>
 #include <string>
 
 #include "showme/dds/entity.hpp"
@@ -38,7 +39,9 @@ void write_request_header(showme_v1_RequestHeader& header, const Guid& client, s
 [[nodiscard]] std::string remote_exception_name(showme_v1_RemoteExceptionCode code);
 
 // The receiving thread of a requester or replier: runs `take` whenever the waitset triggers,
-// until it is woken. An error is logged naming `owner`, and the thread goes on.
-void receive_until_woken(WaitSet& waitset, const std::string& owner, const std::function<void()>& take);
+// until `stop` is requested (which wakes the waitset). An error is logged naming `owner`, and
+// the thread goes on.
+void receive_until_stopped(WaitSet& waitset, const std::stop_token& stop, const std::string& owner,
+                           const std::function<void()>& take);
 
 }  // namespace showme::dds::detail
