@@ -32,3 +32,18 @@ showme_add_test(test_dds_security
   RUNS showme-planner showme-controller
   DEFINITIONS SHOWME_DDS_SECURITY_LIBDIR="${_security_libdir}"
   LABELS dds process)
+
+# Loaned batches and typed topics, in one process (domain 127).
+showme_add_test(test_dds_loaned_samples
+  SOURCES test_loaned_samples.cpp
+  DEPENDS showme::showme_dds
+  LABELS dds)
+
+# DDS timeouts as TimeoutError: dds::check, a write a stopped peer does not acknowledge (domain
+# 128), a reply that comes late (domain 126).
+showme_add_test(test_dds_timeouts
+  SOURCES test_timeouts.cpp
+  DEPENDS showme::showme_dds showme_test_support
+  RUNS dds_test_peer
+  DEFINITIONS SHOWME_DDS_TEST_PEER="$<TARGET_FILE:dds_test_peer>"
+  LABELS dds process)
