@@ -216,4 +216,10 @@ Workcell read_workcell(const std::filesystem::path& path, const SceneDescription
   return parse_workcell(read_text_file(path, "workcell file"), path.string(), scene);
 }
 
+Workcell read_workcell_with_scene(const std::filesystem::path& path, const std::string& scene_path) {
+  if (scene_path.empty()) return read_workcell(path);
+  const SceneDescription scene = read_scene_description(scene_path);
+  return read_workcell(path, &scene);
+}
+
 }  // namespace showme

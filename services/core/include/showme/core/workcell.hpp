@@ -59,5 +59,8 @@ struct Workcell {
 [[nodiscard]] Workcell parse_workcell(const std::string& yaml_text, const std::string& source_name,
                                       const SceneDescription* scene = nullptr);
 [[nodiscard]] Workcell read_workcell(const std::filesystem::path& path, const SceneDescription* scene = nullptr);
+// read_workcell with the scene of the file `scene_path` (a service's --scene), none when it is
+// empty; the scene's errors come first.
+[[nodiscard]] Workcell read_workcell_with_scene(const std::filesystem::path& path, const std::string& scene_path);
 
 }  // namespace showme
