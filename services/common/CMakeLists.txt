@@ -8,6 +8,7 @@ showme_add_library(showme_dds
     src/participant.cpp
     src/qos.cpp
     src/rpc_support.cpp
+    src/service_runtime.cpp
     src/topic.cpp
     src/waitset.cpp
   PUBLIC_DEPENDS showme::showme_core showme::showme_idl CycloneDDS::ddsc spdlog::spdlog fmt::fmt Threads::Threads)

@@ -34,3 +34,9 @@ add_dependencies(test_dds_security showme-planner showme-controller)
 showme_target_defaults(test_dds_security)
 gtest_discover_tests(test_dds_security
   PROPERTIES ENVIRONMENT "CYCLONEDDS_URI=file://${SHOWME_LOOPBACK_CONFIG}" TIMEOUT 300)
+
+# The --domain option and the domain it means (no participant).
+showme_add_test(test_dds_domain_option
+  SOURCES test_domain_option.cpp
+  DEPENDS showme::showme_dds CLI11::CLI11
+  LABELS unit)
