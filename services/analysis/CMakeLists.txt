@@ -4,6 +4,7 @@ showme_add_library(showme_analysis
   SOURCES
     src/analysis_outputs.cpp
     src/analysis_parameters.cpp
+    src/analysis_service.cpp
     src/demonstration_analysis.cpp
     src/noise_adaptation.cpp
     src/occlusion_bridging.cpp

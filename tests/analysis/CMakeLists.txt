@@ -59,3 +59,10 @@ add_test(NAME bench_soak_short
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(bench_soak_short PROPERTIES
   ENVIRONMENT "CYCLONEDDS_URI=file://${SHOWME_LOOPBACK_CONFIG}" TIMEOUT 300)
+
+# The analysis service's logic on in-memory ports: resume after a lost publisher, republish
+# after a restart, refusal of a stream without a scene.
+showme_add_test(test_analysis_service_logic
+  SOURCES test_analysis_service_logic.cpp
+  DEPENDS showme::showme_analysis fmt::fmt spdlog::spdlog
+  LABELS unit)
