@@ -31,3 +31,10 @@ add_dependencies(test_controller_service showme-controller)
 showme_target_defaults(test_controller_service)
 gtest_discover_tests(test_controller_service
   PROPERTIES ENVIRONMENT "CYCLONEDDS_URI=file://${SHOWME_LOOPBACK_CONFIG}" TIMEOUT 300)
+
+# The controller service's logic on in-memory ports and a stepped clock: the arm hold when the
+# commander's writer is lost, commands for other robots, shutdown.
+showme_add_test(test_controller_service_logic
+  SOURCES test_controller_service_logic.cpp
+  DEPENDS showme::showme_controller
+  LABELS unit)
