@@ -9,6 +9,7 @@ showme_add_library(showme_executive
     src/placement_check.cpp
     src/simulated_cell.cpp
     src/task_executor.cpp
+    src/task_plan_file.cpp
   PUBLIC_DEPENDS
     showme::showme_core
     showme::showme_controller

@@ -14,6 +14,7 @@ showme_add_library(showme_perception
     src/marker_detector.cpp
     src/perception_pipeline.cpp
     src/perception_drawing.cpp
+    src/pose_publication.cpp
     src/pose_filter.cpp
     src/video_source.cpp
     src/charuco_board.cpp

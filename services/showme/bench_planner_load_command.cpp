@@ -26,6 +26,7 @@
 #include "showme/core/error.hpp"
 #include "showme/core/planning.hpp"
 #include "showme/core/text_file.hpp"
+#include "showme/dds/domain_option.hpp"
 #include "showme/dds/participant.hpp"
 #include "showme/dds/planning_service.hpp"
 #include "showme/dds/requester.hpp"
@@ -248,7 +249,7 @@ int run_bench_planner_load(const PlannerLoadOptions& options) {
              requests.size(), options.problems, options.time_limit_s, options.timeout_s);
   std::fflush(stdout);
 
-  const auto domain = static_cast<dds_domainid_t>(options.domain_id);
+  const auto domain = dds::domain_of(options.domain_id);
   const Phase alone = run_phase(domain, 1, requests, timeout);
   fmt::print("  1 client: {} of {} answered in {:.1f} s\n", alone.answered(), alone.calls.size(), alone.wall_s);
   std::fflush(stdout);
@@ -311,7 +312,7 @@ void add_bench_planner_load_command(CLI::App& bench, Action& action) {
   command->add_option("--requests-per-client", options->requests_per_client, "Requests each client sends, one after the other")
       ->check(CLI::Range(1, 10000))
       ->capture_default_str();
-  command->add_option("--domain", options->domain_id, "A DDS domain of its own")->check(CLI::Range(0, 232))->capture_default_str();
+  dds::add_domain_option(*command, options->domain_id, "A DDS domain of its own");
   command->add_option("--problems", options->problems, "MotionBenchMaker problems: a directory of sceneNNNN/requestNNNN pairs, or of such directories")
       ->check(CLI::ExistingDirectory)
       ->capture_default_str();

@@ -35,6 +35,7 @@
 #include "showme/core/scene_description.hpp"
 #include "showme/core/scene_graph.hpp"
 #include "showme/core/text_file.hpp"
+#include "showme/dds/domain_option.hpp"
 #include "showme/dds/participant.hpp"
 #include "showme/dds/reader.hpp"
 #include "showme/dds/topic_names.hpp"
@@ -323,7 +324,7 @@ int run_bench_soak(const SoakOptions& options) {
              static_cast<double>(lag) / options.rate_hz);
   std::fflush(stdout);
 
-  const auto domain = static_cast<dds_domainid_t>(options.domain_id);
+  const auto domain = dds::domain_of(options.domain_id);
   dds::Participant participant(domain);
   dds::Reader<SceneGraph> graphs(participant, dds::topics::kSceneGraphs, dds::QosProfile::kStream);
   dds::Reader<TaskPlan> plans(participant, dds::topics::kTaskPlans, dds::QosProfile::kLatched);
@@ -592,7 +593,7 @@ void add_bench_soak_command(CLI::App& bench, Action& action) {
   command->add_option("--minutes", options->minutes, "How long new demonstrations are started (those running then are played to their end)")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
-  command->add_option("--domain", options->domain_id, "A DDS domain of its own")->check(CLI::Range(0, 232))->capture_default_str();
+  dds::add_domain_option(*command, options->domain_id, "A DDS domain of its own");
   command->add_option("--demonstration", options->demonstration, "Directory with poses.csv and scene.yaml, played over and over")
       ->check(CLI::ExistingDirectory)
       ->capture_default_str();

@@ -9,6 +9,7 @@
 #include <string>
 
 #include "commands.hpp"
+#include "showme/dds/domain_option.hpp"
 #include "showme/dds/planning_service.hpp"
 #include "showme/dds/reader.hpp"
 #include "showme/dds/replier.hpp"
@@ -19,15 +20,14 @@ namespace showme::cli {
 namespace {
 
 struct DdsCheckOptions {
-  int domain_id{-1};
+  int domain_id{dds::kDomainFromEnvironment};
   int timeout_ms{5000};
 };
 
 int run_dds_check(const DdsCheckOptions& options) {
   using namespace std::chrono;
   const char* uri = std::getenv("CYCLONEDDS_URI");
-  const auto domain =
-      options.domain_id >= 0 ? static_cast<dds_domainid_t>(options.domain_id) : dds::domain_id_from_environment(0);
+  const auto domain = dds::domain_of(options.domain_id);
   fmt::print("DDS check: domain {}, CYCLONEDDS_URI={}\n", domain, uri != nullptr ? uri : "(unset: Cyclone's default)");
   const milliseconds timeout(options.timeout_ms);
   const auto start = steady_clock::now();
@@ -68,7 +68,7 @@ int run_dds_check(const DdsCheckOptions& options) {
 void add_dds_check_command(CLI::App& app, Action& action) {
   auto options = std::make_shared<DdsCheckOptions>();
   CLI::App* command = app.add_subcommand("dds-check", "Check that DDS works here: pub/sub and request/reply in one process");
-  command->add_option("--domain", options->domain_id, "DDS domain id (default: SHOWME_DOMAIN_ID or 0)")->check(CLI::Range(0, 232));
+  dds::add_domain_option(*command, options->domain_id);
   command->add_option("--timeout-ms", options->timeout_ms, "How long each step may take")->check(CLI::PositiveNumber);
   command->callback([&action, options] { action = [options] { return run_dds_check(*options); }; });
 }

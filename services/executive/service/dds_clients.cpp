@@ -1,6 +1,7 @@
 #include "dds_clients.hpp"
 
 #include <fmt/format.h>
+#include <spdlog/spdlog.h>
 
 #include <algorithm>
 #include <optional>
@@ -38,7 +39,8 @@ std::optional<T> next_sample(dds::Reader<T>& reader, Keep keep, std::chrono::mil
 
 std::uint64_t first_command_id() {
   return static_cast<std::uint64_t>(
-      std::chrono::duration_cast<std::chrono::microseconds>(std::chrono::system_clock::now().time_since_epoch()).count());
+      std::chrono::duration_cast<std::chrono::microseconds>(std::chrono::system_clock::now().time_since_epoch())
+          .count());
 }
 
 }  // namespace
@@ -50,7 +52,9 @@ PlanReply DdsPlannerClient::plan(const PlanRequest& request, std::chrono::millis
   return requester_.call(request, deadline);
 }
 
-bool DdsPlannerClient::wait_until_available(std::chrono::milliseconds timeout) { return requester_.wait_for_service(timeout); }
+bool DdsPlannerClient::wait_until_available(std::chrono::milliseconds timeout) {
+  return requester_.wait_for_service(timeout);
+}
 
 DdsRobotClient::DdsRobotClient(const dds::Participant& participant, std::string robot)
     : robot_(std::move(robot)),
@@ -61,7 +65,8 @@ DdsRobotClient::DdsRobotClient(const dds::Participant& participant, std::string 
       next_id_(first_command_id()) {}
 
 std::optional<JointState> DdsRobotClient::joint_state(std::chrono::milliseconds timeout) {
-  return next_sample(joint_states_, [this](const JointState& state) { return state.robot == robot_; }, timeout);
+  return next_sample(
+      joint_states_, [this](const JointState& state) { return state.robot == robot_; }, timeout);
 }
 
 template <class Command>
@@ -72,7 +77,7 @@ CommandOutcome DdsRobotClient::send(dds::Writer<Command>& writer, const Command&
     throw TimeoutError(fmt::format("no controller matched on {} and {} within {} ms", writer.topic_name(),
                                    dds::topics::kTrajectoryResults, match.count()));
   }
-  (void)results_.take();  // results of earlier commands
+  (void)results_.take();                    // results of earlier commands
   (void)results_.take_liveliness_change();  // and losses before this command
   writer.write(command);
   const auto end = Clock::now() + deadline;
@@ -91,8 +96,8 @@ CommandOutcome DdsRobotClient::send(dds::Writer<Command>& writer, const Command&
     // The results writer's liveliness is leased (kCommand): a controller that died is known
     // within a second, not at the end of a long motion's deadline.
     const auto change = results_.take_liveliness_change();
-    if (controller &&
-        (change.alive_writers == 0 || std::find(change.lost.begin(), change.lost.end(), *controller) != change.lost.end())) {
+    if (controller && (change.alive_writers == 0 ||
+                       std::find(change.lost.begin(), change.lost.end(), *controller) != change.lost.end())) {
       throw TimeoutError(fmt::format("'{}' was lost during {} {} ({})", robot_, what, command.id,
                                      accepted ? "accepted, running" : "answered, not ended"));
     }
@@ -100,8 +105,9 @@ CommandOutcome DdsRobotClient::send(dds::Writer<Command>& writer, const Command&
     if (now >= end) break;
     (void)results_.wait_for_data(std::min<Clock::duration>(end - now, kLossCheckPeriod));
   }
-  throw TimeoutError(accepted ? fmt::format("the {} {} was accepted but did not end within {} ms", what, command.id, deadline.count())
-                              : fmt::format("no answer to {} {} from '{}' within {} ms", what, command.id, robot_, deadline.count()));
+  throw TimeoutError(
+      accepted ? fmt::format("the {} {} was accepted but did not end within {} ms", what, command.id, deadline.count())
+               : fmt::format("no answer to {} {} from '{}' within {} ms", what, command.id, robot_, deadline.count()));
 }
 
 CommandOutcome DdsRobotClient::execute(const JointTrajectory& trajectory, std::chrono::milliseconds deadline) {
@@ -110,17 +116,46 @@ CommandOutcome DdsRobotClient::execute(const JointTrajectory& trajectory, std::c
 
 CommandOutcome DdsRobotClient::move_gripper(GripperAction action, double width, double speed, double force,
                                             std::chrono::milliseconds deadline) {
-  return send(gripper_commands_, GripperCommand{robot_, next_id_++, action, width, speed, force}, "gripper command", deadline);
+  return send(gripper_commands_, GripperCommand{robot_, next_id_++, action, width, speed, force}, "gripper command",
+              deadline);
 }
 
 DdsWorldObserver::DdsWorldObserver(const dds::Participant& participant, std::string world)
     : world_(std::move(world)), poses_(participant, dds::topics::kElementPoses, dds::QosProfile::kLive) {}
 
 std::optional<std::vector<ElementPose>> DdsWorldObserver::fresh_object_poses(std::chrono::milliseconds timeout) {
-  auto poses = next_sample(poses_, [this](const FramePoses& frame) { return frame.demonstration == world_ && !frame.end_of_stream; },
-                           timeout);
+  auto poses = next_sample(
+      poses_, [this](const FramePoses& frame) { return frame.demonstration == world_ && !frame.end_of_stream; },
+      timeout);
   if (!poses) return std::nullopt;
   return std::move(poses->elements);
+}
+
+DdsExecutionPorts::DdsExecutionPorts(const dds::Participant& participant, const std::string& planner_service,
+                                     const std::string& robot_name, const std::string& world_name)
+    : planner(participant, planner_service),
+      robot(participant, robot_name),
+      world(participant, world_name),
+      statuses(participant, dds::topics::kNodeStatuses, dds::QosProfile::kLatched) {}
+
+void DdsExecutionPorts::wait_for_status_acknowledgments() const {
+  if (!statuses.wait_for_acknowledgments(std::chrono::seconds(2))) {
+    spdlog::warn("not every reader acknowledged the node statuses (they stay latched while this service runs)");
+  }
+}
+
+TaskPlan wait_for_task_plan(const dds::ServiceRuntime& runtime, const std::string& demonstration, double timeout_s) {
+  dds::Reader<TaskPlan> plans(runtime.participant(), dds::topics::kTaskPlans, dds::QosProfile::kLatched);
+  const auto deadline = Clock::now() + std::chrono::duration<double>(timeout_s);
+  while (!runtime.stop_requested() && Clock::now() < deadline) {
+    for (auto& plan : plans.take()) {
+      if (plan.demonstration == demonstration) return plan;
+    }
+    (void)plans.wait_for_data(std::chrono::milliseconds(100));
+  }
+  if (runtime.stop_requested()) throw Error("stopped by a signal before the task plan arrived");
+  throw TimeoutError(
+      fmt::format("no task plan of '{}' on {} within {} s", demonstration, dds::topics::kTaskPlans, timeout_s));
 }
 
 }  // namespace showme::executive

@@ -1,15 +1,17 @@
 // The executive's clients over DDS: the planner service by request/reply, the controller by its
 // command and result topics and joint states, the objects by element poses (from perception or
-// the simulated world alike).
+// the simulated world alike), and the task plan the analysis publishes.
 #pragma once
 
 #include <cstdint>
 #include <string>
 
+#include "showme/core/task_plan.hpp"
 #include "showme/dds/participant.hpp"
 #include "showme/dds/planning_service.hpp"
 #include "showme/dds/reader.hpp"
 #include "showme/dds/requester.hpp"
+#include "showme/dds/service_runtime.hpp"
 #include "showme/dds/writer.hpp"
 #include "showme/executive/execution_clients.hpp"
 
@@ -61,5 +63,24 @@ class DdsWorldObserver final : public WorldObserver {
   std::string world_;
   dds::Reader<FramePoses> poses_;
 };
+
+// Everything the executive service talks to, over one participant: the planner, the robot, the
+// objects' poses, and the latched node statuses it publishes.
+struct DdsExecutionPorts {
+  DdsExecutionPorts(const dds::Participant& participant, const std::string& planner_service, const std::string& robot,
+                    const std::string& world);
+  // Warns unless every reader acknowledged the node statuses within 2 s.
+  void wait_for_status_acknowledgments() const;
+
+  DdsPlannerClient planner;
+  DdsRobotClient robot;
+  DdsWorldObserver world;
+  dds::Writer<NodeStatus> statuses;
+};
+
+// The latched plan of `demonstration` on showme/v1/task_plans, however late this service joined.
+// Throws TimeoutError when none arrives within `timeout_s`, Error when a signal asks the service to stop first.
+[[nodiscard]] TaskPlan wait_for_task_plan(const dds::ServiceRuntime& runtime, const std::string& demonstration,
+                                          double timeout_s);
 
 }  // namespace showme::executive

@@ -97,4 +97,9 @@ void write_execution_progress(const std::filesystem::path& path, const Execution
   write_text_file(path, json.dump(1) + "\n", "execution progress");
 }
 
+std::filesystem::path progress_file_in(const std::filesystem::path& state_dir, const std::string& demonstration) {
+  std::filesystem::create_directories(state_dir);
+  return state_dir / (file_name_of(demonstration) + ".progress.json");
+}
+
 }  // namespace showme::executive

@@ -5,6 +5,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "showme/core/text_file.hpp"
+
 namespace showme::executive {
 namespace {
 
@@ -114,6 +116,15 @@ std::string placement_summary(const std::vector<PlacementError>& placements) {
                         placement.target, placement.position_error_m * 1000.0, placement.yaw_error_rad / kDegree);
   }
   return text;
+}
+
+void write_execution_report(const std::filesystem::path& path, const TaskPlan& plan, const ExecutionReport& report,
+                            const std::vector<PlacementError>& placements, const std::string& workcell_file,
+                            const Workcell& cell) {
+  auto record = to_json(plan, report, placements);
+  record["workcell"] = workcell_file;
+  record["cell"] = to_json(cell);
+  write_text_file(path, record.dump(2) + "\n", "execution report");
 }
 
 }  // namespace showme::executive

@@ -2,25 +2,25 @@
 // frame's element poses (showme_perception) and publishes them on showme/v1/element_poses, one
 // sample per frame with its frame counter. A file is replayed reliably, every frame delivered,
 // the last sample marked end_of_stream; a live camera publishes best effort, the latest frame wins.
-#include <CLI/CLI.hpp>
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
+#include <CLI/CLI.hpp>
 
 #include <chrono>
+#include <cstdint>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
-#include <optional>
 #include <string>
-#include <thread>
 
-#include "showme/core/error.hpp"
+#include "dds_ports.hpp"
 #include "showme/core/program_command_line.hpp"
 #include "showme/core/program_main.hpp"
-#include "showme/core/shutdown_signal.hpp"
-#include "showme/dds/participant.hpp"
+#include "showme/dds/domain_option.hpp"
+#include "showme/dds/service_runtime.hpp"
 #include "showme/dds/topic_names.hpp"
-#include "showme/dds/writer.hpp"
 #include "showme/perception/perception_pipeline.hpp"
+#include "showme/perception/pose_publication.hpp"
 
 namespace showme {
 namespace {
@@ -31,7 +31,7 @@ struct ServiceOptions {
   std::string calibration;
   std::string markers;
   std::string demonstration;
-  int domain_id{-1};
+  int domain_id{dds::kDomainFromEnvironment};
   int wait_for_subscribers{0};
   double subscriber_timeout_s{30.0};
   bool realtime{false};
@@ -42,66 +42,39 @@ struct ServiceOptions {
 int run(const ServiceOptions& options) {
   using namespace std::chrono;
   const bool live = !options.camera.empty();
-  auto source = live ? perception::VideoSource::open_camera(options.camera)
-                     : perception::VideoSource::open_file(options.video);
+  auto source =
+      live ? perception::VideoSource::open_camera(options.camera) : perception::VideoSource::open_file(options.video);
   perception::PerceptionOptions perception_options;
   perception_options.filter.enabled = options.filter;
   perception_options.demonstration =
-      !options.demonstration.empty() ? options.demonstration
-                                     : (live ? std::string("live") : std::filesystem::path(options.video).stem().string());
+      !options.demonstration.empty()
+          ? options.demonstration
+          : (live ? std::string("live") : std::filesystem::path(options.video).stem().string());
   perception::PerceptionPipeline pipeline(perception::read_camera_calibration(options.calibration),
                                           perception::read_marker_map(options.markers), perception_options);
 
-  const auto domain =
-      options.domain_id >= 0 ? static_cast<dds_domainid_t>(options.domain_id) : dds::domain_id_from_environment(0);
-  dds::Participant participant(domain);
+  const dds::ServiceRuntime runtime(options.domain_id);
   const auto profile = live ? dds::QosProfile::kLive : dds::QosProfile::kStream;
-  dds::Writer<FramePoses> writer(participant, dds::topics::kElementPoses, profile);
+  perception::DdsPosesSink sink(runtime.participant(), profile);
   fmt::print("showme-perception: '{}' from {} on {} (domain {}, {} QoS)\n", perception_options.demonstration,
-             source.name(), dds::topics::kElementPoses, domain, dds::to_string(profile));
+             source.name(), dds::topics::kElementPoses, runtime.domain(), dds::to_string(profile));
   std::fflush(stdout);
 
-  const ShutdownSignal shutdown;
-  if (options.wait_for_subscribers > 0) {
-    const auto deadline = steady_clock::now() + duration<double>(options.subscriber_timeout_s);
-    while (writer.matched_readers() < static_cast<std::uint32_t>(options.wait_for_subscribers)) {
-      if (shutdown.requested()) return EXIT_SUCCESS;
-      if (steady_clock::now() >= deadline) {
-        throw TimeoutError(fmt::format("{} of {} subscribers matched within {} s", writer.matched_readers(),
-                                       options.wait_for_subscribers, options.subscriber_timeout_s));
-      }
-      std::this_thread::sleep_for(milliseconds(10));
-    }
+  const auto stop_requested = [&runtime] { return runtime.stop_requested(); };
+  if (!sink.wait_for_subscribers(options.wait_for_subscribers, options.subscriber_timeout_s, stop_requested)) {
+    return EXIT_SUCCESS;
   }
-
-  const auto started = steady_clock::now();
-  std::uint64_t published = 0;
-  std::optional<FramePoses> last;
-  while (!shutdown.requested()) {
-    auto frame = source.next();
-    if (!frame) break;
-    if (options.realtime && !live) std::this_thread::sleep_until(started + duration<double>(frame->time_s));
-    FramePoses poses = pipeline.perceive(*frame);
-    writer.write(poses);
-    ++published;
-    last = std::move(poses);
-  }
-
-  // The end of a finite stream (or of a stopped live one): one more sample, no elements, after the
-  // last frame, so a subscriber knows it has everything.
-  FramePoses end;
-  end.demonstration = perception_options.demonstration;
-  end.frame = last ? last->frame + 1 : 0;
-  end.time_s = last ? last->time_s + 1.0 / source.fps() : 0.0;
-  end.end_of_stream = true;
-  writer.write(end);
-  if (!live && !writer.wait_for_acknowledgments(duration_cast<milliseconds>(duration<double>(options.acknowledgment_timeout_s)))) {
+  const std::uint64_t published = perception::publish_perceived(
+      source, pipeline, sink, {perception_options.demonstration, options.realtime && !live}, stop_requested);
+  if (!live &&
+      !sink.wait_for_acknowledgments(duration_cast<milliseconds>(duration<double>(options.acknowledgment_timeout_s)))) {
     spdlog::warn("not every subscriber acknowledged the stream within {} s", options.acknowledgment_timeout_s);
   }
 
   const auto report = pipeline.report();
-  fmt::print("showme-perception: published {} frames{} of '{}'{}\n", published, source.truncated() ? " (video truncated)" : "",
-             perception_options.demonstration, shutdown.requested() ? ", stopped by a signal" : "");
+  fmt::print("showme-perception: published {} frames{} of '{}'{}\n", published,
+             source.truncated() ? " (video truncated)" : "", perception_options.demonstration,
+             runtime.stop_requested() ? ", stopped by a signal" : "");
   for (const auto& [element, frames] : report.frames_per_element) {
     fmt::print("  {}: seen in {} of {} frames\n", element, frames, report.frames);
   }
@@ -125,9 +98,12 @@ int main(int argc, char** argv) {
   app.add_option("--calib", options.calibration, "Camera calibration YAML (OpenCV FileStorage layout)")
       ->required()
       ->check(CLI::ExistingFile);
-  app.add_option("--markers", options.markers, "Marker map YAML (marker id -> element)")->required()->check(CLI::ExistingFile);
-  app.add_option("--demonstration", options.demonstration, "Name of the stream (the DDS key; default: the video's stem)");
-  app.add_option("--domain", options.domain_id, "DDS domain id (default: SHOWME_DOMAIN_ID or 0)")->check(CLI::Range(0, 232));
+  app.add_option("--markers", options.markers, "Marker map YAML (marker id -> element)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  app.add_option("--demonstration", options.demonstration,
+                 "Name of the stream (the DDS key; default: the video's stem)");
+  showme::dds::add_domain_option(app, options.domain_id);
   app.add_option("--wait-for-subscribers", options.wait_for_subscribers,
                  "Start publishing only once this many subscribers matched")
       ->check(CLI::NonNegativeNumber);

@@ -33,4 +33,7 @@ struct ExecutionProgress {
 // Written beside the file and renamed into place.
 void write_execution_progress(const std::filesystem::path& path, const ExecutionProgress& progress);
 
+// The progress file of `demonstration`'s plan in a state directory, which it creates if missing.
+[[nodiscard]] std::filesystem::path progress_file_in(const std::filesystem::path& state_dir, const std::string& demonstration);
+
 }  // namespace showme::executive

@@ -6,6 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -18,6 +19,13 @@ namespace showme::executive {
 
 [[nodiscard]] nlohmann::ordered_json to_json(const TaskPlan& plan, const ExecutionReport& report,
                                              const std::vector<PlacementError>& placements);
+
+// The executive service's report (its --report): to_json of the run, with the workcell file's
+// name and its geometry so that `showme report --replica` can draw it. Throws what
+// write_text_file throws.
+void write_execution_report(const std::filesystem::path& path, const TaskPlan& plan, const ExecutionReport& report,
+                            const std::vector<PlacementError>& placements, const std::string& workcell_file,
+                            const Workcell& cell);
 
 // "cell": the robot's base, the table and the objects' sizes (table frame).
 [[nodiscard]] nlohmann::ordered_json to_json(const Workcell& cell);
