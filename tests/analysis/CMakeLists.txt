@@ -33,3 +33,10 @@ showme_add_test(test_analysis_service
 showme_add_command_test(bench_soak_short
   COMMAND showme bench soak --minutes 0.2 --demonstrations 2 --domain 178
   LABELS dds process)
+
+# The analysis service's logic on in-memory ports: resume after a lost publisher, republish
+# after a restart, refusal of a stream without a scene.
+showme_add_test(test_analysis_service_logic
+  SOURCES test_analysis_service_logic.cpp
+  DEPENDS showme::showme_analysis fmt::fmt spdlog::spdlog
+  LABELS unit)

@@ -22,3 +22,10 @@ showme_add_test(test_controller_service
   DEPENDS showme::showme_controller showme::showme_dds showme_test_support
   RUNS showme-controller
   LABELS dds process)
+
+# The controller service's logic on in-memory ports and a stepped clock: the arm hold when the
+# commander's writer is lost, commands for other robots, shutdown.
+showme_add_test(test_controller_service_logic
+  SOURCES test_controller_service_logic.cpp
+  DEPENDS showme::showme_controller
+  LABELS unit)

@@ -47,3 +47,9 @@ showme_add_test(test_dds_timeouts
   RUNS dds_test_peer
   DEFINITIONS SHOWME_DDS_TEST_PEER="$<TARGET_FILE:dds_test_peer>"
   LABELS dds process)
+
+# The --domain option and the domain it means (no participant).
+showme_add_test(test_dds_domain_option
+  SOURCES test_domain_option.cpp
+  DEPENDS showme::showme_dds CLI11::CLI11
+  LABELS unit)
