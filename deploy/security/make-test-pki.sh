@@ -12,7 +12,7 @@
 #                      (it signs governance and permissions); a real deployment may use two.
 #   governance.xml     the domain rule: only authenticated participants whose permissions let them
 #                      join, discovery and liveliness encrypted, every RTPS message signed, and for
-#                      the topics showme/v1/* read and write access control and encrypted data.
+#                      the topics showme/v2/* read and write access control and encrypted data.
 #   governance.p7s     governance.xml signed by the permissions CA (S/MIME), what Cyclone reads.
 #   NAME/key.pem       NAME's private key (EC prime256v1), for: perception, analysis, planner,
 #   NAME/cert.pem      controller, executive, observer, rogue_commander; its certificate, signed
@@ -52,17 +52,17 @@ not_before=$(date -u -d '1 day ago' +%Y-%m-%dT%H:%M:%S)
 not_after=$(date -u -d "$days days" +%Y-%m-%dT%H:%M:%S)
 
 # The topics (services/common/include/showme/dds/topic_names.hpp, docs/topics.md).
-readonly element_poses=showme/v1/element_poses
-readonly scene_graphs=showme/v1/scene_graphs
-readonly segmentations=showme/v1/segmentations
-readonly task_plans=showme/v1/task_plans
-readonly planner_request=showme/v1/planner/request
-readonly planner_reply=showme/v1/planner/reply
-readonly trajectory_commands=showme/v1/trajectory_commands
-readonly trajectory_results=showme/v1/trajectory_results
-readonly joint_states=showme/v1/joint_states
-readonly gripper_commands=showme/v1/gripper_commands
-readonly node_statuses=showme/v1/node_statuses
+readonly element_poses=showme/v2/element_poses
+readonly scene_graphs=showme/v2/scene_graphs
+readonly segmentations=showme/v2/segmentations
+readonly task_plans=showme/v2/task_plans
+readonly planner_request=showme/v2/planner/request
+readonly planner_reply=showme/v2/planner/reply
+readonly trajectory_commands=showme/v2/trajectory_commands
+readonly trajectory_results=showme/v2/trajectory_results
+readonly joint_states=showme/v2/joint_states
+readonly gripper_commands=showme/v2/gripper_commands
+readonly node_statuses=showme/v2/node_statuses
 
 # Per identity: what it publishes and what it subscribes. Nothing else: the grant's default is
 # DENY. (An explicit <deny_rule> for publishing would do as well for writers, but Cyclone 0.10 then
@@ -121,7 +121,7 @@ cat >"$out/governance.xml" <<EOF
       <rtps_protection_kind>SIGN</rtps_protection_kind>
       <topic_access_rules>
         <topic_rule>
-          <topic_expression>showme/v1/*</topic_expression>
+          <topic_expression>showme/v2/*</topic_expression>
           <enable_discovery_protection>true</enable_discovery_protection>
           <enable_liveliness_protection>true</enable_liveliness_protection>
           <enable_read_access_control>true</enable_read_access_control>

@@ -1,5 +1,5 @@
 // showme-planner: the planner service. Answers PlanRequests on DDS request/reply
-// (showme/v1/planner/request and .../reply) with collision-free, time-parameterized Panda
+// (showme/v2/planner/request and .../reply) with collision-free, time-parameterized Panda
 // trajectories from showme_planner, one planning context per request, several requests at once.
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
@@ -67,7 +67,7 @@ int main(int argc, char** argv) {
   CLI::App app{"showme-planner: collision-free Panda trajectories over DDS request/reply"};
   showme::ServiceOptions options;
   app.add_option("--domain", options.domain_id, "DDS domain id (default: SHOWME_DOMAIN_ID or 0)")->check(CLI::Range(0, 232));
-  app.add_option("--service", options.service_name, "Service name (topics showme/v1/<name>/request, .../reply)")
+  app.add_option("--service", options.service_name, "Service name (topics showme/v2/<name>/request, .../reply)")
       ->capture_default_str();
   app.add_option("--workers", options.workers, "Requests planned at once")->check(CLI::Range(1, 64))->capture_default_str();
   auto* urdf = app.add_option("--urdf", options.urdf, "Another arm's URDF (default: the project's Panda)")->check(CLI::ExistingFile);

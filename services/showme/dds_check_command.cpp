@@ -33,8 +33,8 @@ int run_dds_check(const DdsCheckOptions& options) {
   const auto start = steady_clock::now();
 
   dds::Participant participant(domain);
-  dds::Writer<FramePoses> writer(participant, "showme/v1/dds_check/element_poses", dds::QosProfile::kStream);
-  dds::Reader<FramePoses> reader(participant, "showme/v1/dds_check/element_poses", dds::QosProfile::kStream);
+  dds::Writer<FramePoses> writer(participant, "showme/v2/dds_check/element_poses", dds::QosProfile::kStream);
+  dds::Reader<FramePoses> reader(participant, "showme/v2/dds_check/element_poses", dds::QosProfile::kStream);
   if (!writer.wait_for_readers(1, timeout)) throw TimeoutError("DDS check: the writer matched no reader");
   FramePoses sent{.demonstration = "dds-check", .frame = 1, .time_s = 0.0, .end_of_stream = true, .elements = {}};
   sent.elements.push_back({.name = "hand", .pose = Pose{}});

@@ -65,7 +65,7 @@ class AnalysisService : public ::testing::Test {
   ChildProcess& start_service(std::vector<std::string> arguments) {
     arguments.insert(arguments.end(), {"--domain", std::to_string(domain_)});
     auto& service = services_.emplace_back(SHOWME_ANALYSIS_BINARY, arguments);
-    const std::string ready = "showme-analysis: analysing showme/v1/element_poses on domain " + std::to_string(domain_);
+    const std::string ready = "showme-analysis: analysing showme/v2/element_poses on domain " + std::to_string(domain_);
     EXPECT_TRUE(service.wait_for_line(ready, 60s)) << "the service did not say it was ready";
     return service;
   }

@@ -13,7 +13,7 @@
 
 namespace showme::testing {
 
-inline constexpr std::string_view kLatchedTopic = "showme/v1/test/latched_task_plans";
+inline constexpr std::string_view kLatchedTopic = "showme/v2/test/latched_task_plans";
 
 // typeid names differ between compilers, but both processes come from the same build; only
 // [A-Za-z0-9_] survive into the topic name.
@@ -23,7 +23,7 @@ std::string echo_topic() {
   for (const char c : std::string_view(typeid(T).name())) {
     if ((c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_') name += c;
   }
-  return "showme/v1/test/echo/" + name;
+  return "showme/v2/test/echo/" + name;
 }
 
 inline PlanRequest request_of(int client, int call) {

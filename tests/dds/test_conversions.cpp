@@ -29,9 +29,9 @@ TEST(Conversions, EveryTopicTypeSurvivesTheCStruct) {
 }
 
 TEST(Conversions, EnumValueOutOfRangeIsRefused) {
-  dds::detail::OwnedSample<showme_v1_SceneGraph> sample(&showme_v1_SceneGraph_desc);
+  dds::detail::OwnedSample<showme_v2_SceneGraph> sample(&showme_v2_SceneGraph_desc);
   dds::to_c(sample_scene_graph(), sample.get());
-  sample.get().topology = static_cast<showme_v1_Topology>(7);
+  sample.get().graph_topology = static_cast<showme_v2_Topology>(7);
   SceneGraph back;
   try {
     dds::from_c(sample.get(), back);
@@ -43,11 +43,11 @@ TEST(Conversions, EnumValueOutOfRangeIsRefused) {
 
 TEST(Conversions, EmptyBackgroundMeansNoBackground) {
   InteractionUnit unit{1, 2, UnitKind::kHO, "cup", {}, std::nullopt, OoType::kNone, false};
-  showme_v1_InteractionUnit c_unit{};
+  showme_v2_InteractionUnit c_unit{};
   dds::to_c(unit, c_unit);
   InteractionUnit back;
   dds::from_c(c_unit, back);
-  dds_sample_free(&c_unit, &showme_v1_InteractionUnit_desc, DDS_FREE_CONTENTS);
+  dds_sample_free(&c_unit, &showme_v2_InteractionUnit_desc, DDS_FREE_CONTENTS);
   EXPECT_EQ(back, unit);
 }
 

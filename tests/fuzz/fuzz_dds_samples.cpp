@@ -47,30 +47,30 @@ void convert(const void* sample) {
 
 void convert_plan_request(const void* sample) {
   showme::PlanRequest value;
-  showme::dds::from_c(static_cast<const showme_v1_PlanRequestMessage*>(sample)->body, value);
+  showme::dds::from_c(static_cast<const showme_v2_PlanRequestMessage*>(sample)->body, value);
 }
 
 void convert_plan_reply(const void* sample) {
   showme::PlanReply value;
-  showme::dds::from_c(static_cast<const showme_v1_PlanReplyMessage*>(sample)->body, value);
+  showme::dds::from_c(static_cast<const showme_v2_PlanReplyMessage*>(sample)->body, value);
 }
 
 #define SHOWME_FUZZ_TYPE(CType, Domain) \
   SampleType { &CType##_desc, "showme_fuzz_" #CType, sizeof(CType), &convert<CType, showme::Domain> }
 
 std::array<SampleType, 11> sample_types{{
-    SHOWME_FUZZ_TYPE(showme_v1_ElementPoses, FramePoses),
-    SHOWME_FUZZ_TYPE(showme_v1_SceneGraph, SceneGraph),
-    SHOWME_FUZZ_TYPE(showme_v1_Segmentation, Segmentation),
-    SHOWME_FUZZ_TYPE(showme_v1_TaskPlan, TaskPlan),
-    SHOWME_FUZZ_TYPE(showme_v1_TrajectoryCommand, TrajectoryCommand),
-    SHOWME_FUZZ_TYPE(showme_v1_TrajectoryResult, TrajectoryResult),
-    SHOWME_FUZZ_TYPE(showme_v1_JointState, JointState),
-    SHOWME_FUZZ_TYPE(showme_v1_GripperCommand, GripperCommand),
-    SHOWME_FUZZ_TYPE(showme_v1_NodeStatus, NodeStatus),
-    SampleType{&showme_v1_PlanRequestMessage_desc, "showme_fuzz_PlanRequestMessage", sizeof(showme_v1_PlanRequestMessage),
+    SHOWME_FUZZ_TYPE(showme_v2_ElementPoses, FramePoses),
+    SHOWME_FUZZ_TYPE(showme_v2_SceneGraph, SceneGraph),
+    SHOWME_FUZZ_TYPE(showme_v2_Segmentation, Segmentation),
+    SHOWME_FUZZ_TYPE(showme_v2_TaskPlan, TaskPlan),
+    SHOWME_FUZZ_TYPE(showme_v2_TrajectoryCommand, TrajectoryCommand),
+    SHOWME_FUZZ_TYPE(showme_v2_TrajectoryResult, TrajectoryResult),
+    SHOWME_FUZZ_TYPE(showme_v2_JointState, JointState),
+    SHOWME_FUZZ_TYPE(showme_v2_GripperCommand, GripperCommand),
+    SHOWME_FUZZ_TYPE(showme_v2_NodeStatus, NodeStatus),
+    SampleType{&showme_v2_PlanRequestMessage_desc, "showme_fuzz_PlanRequestMessage", sizeof(showme_v2_PlanRequestMessage),
                &convert_plan_request},
-    SampleType{&showme_v1_PlanReplyMessage_desc, "showme_fuzz_PlanReplyMessage", sizeof(showme_v1_PlanReplyMessage),
+    SampleType{&showme_v2_PlanReplyMessage_desc, "showme_fuzz_PlanReplyMessage", sizeof(showme_v2_PlanReplyMessage),
                &convert_plan_reply},
 }};
 

@@ -1,4 +1,4 @@
-// showme-analysis: the analysis service. Subscribes to showme/v1/element_poses, analyses every
+// showme-analysis: the analysis service. Subscribes to showme/v2/element_poses, analyses every
 // demonstration (the DDS key) at once with its own StreamingAnalysis, publishes each frame's scene
 // graphs as they become final, and at the end of a stream the segmentation and the task plan,
 // latched; with --state-dir those survive a restart of the service and are published again.

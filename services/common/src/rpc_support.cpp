@@ -20,7 +20,7 @@ constexpr std::size_t kGuidPrefixLength = 12;
 
 // Replies of both services start with their ReplyHeader (the first member of every *ReplyMessage).
 bool is_reply_to_client(const void* sample, void* client) {
-  const auto* header = static_cast<const showme_v1_ReplyHeader*>(sample);
+  const auto* header = static_cast<const showme_v2_ReplyHeader*>(sample);
   const auto* guid = static_cast<const Guid*>(client);
   return std::equal(guid->begin(), guid->end(), std::begin(header->related_request_id.writer_guid.value));
 }
@@ -44,7 +44,7 @@ std::string to_string(const Guid& guid) {
   return text;
 }
 
-void write_request_header(showme_v1_RequestHeader& header, const Guid& client, std::int64_t sequence,
+void write_request_header(showme_v2_RequestHeader& header, const Guid& client, std::int64_t sequence,
                           const std::string& service_name) {
   std::copy(client.begin(), client.end(), std::begin(header.request_id.writer_guid.value));
   header.request_id.sequence_number = sequence;
@@ -85,14 +85,14 @@ bool wait_for_client_reader(dds_entity_t writer, const Guid& client, std::chrono
   }
 }
 
-std::string remote_exception_name(showme_v1_RemoteExceptionCode code) {
+std::string remote_exception_name(showme_v2_RemoteExceptionCode code) {
   switch (code) {
-    case showme_v1_REMOTE_EX_OK: return "REMOTE_EX_OK";
-    case showme_v1_REMOTE_EX_UNSUPPORTED: return "REMOTE_EX_UNSUPPORTED";
-    case showme_v1_REMOTE_EX_INVALID_ARGUMENT: return "REMOTE_EX_INVALID_ARGUMENT (the request was refused as invalid)";
-    case showme_v1_REMOTE_EX_OUT_OF_RESOURCES: return "REMOTE_EX_OUT_OF_RESOURCES";
-    case showme_v1_REMOTE_EX_UNKNOWN_OPERATION: return "REMOTE_EX_UNKNOWN_OPERATION";
-    case showme_v1_REMOTE_EX_UNKNOWN_EXCEPTION: return "REMOTE_EX_UNKNOWN_EXCEPTION (the handler failed)";
+    case showme_v2_REMOTE_EX_OK: return "REMOTE_EX_OK";
+    case showme_v2_REMOTE_EX_UNSUPPORTED: return "REMOTE_EX_UNSUPPORTED";
+    case showme_v2_REMOTE_EX_INVALID_ARGUMENT: return "REMOTE_EX_INVALID_ARGUMENT (the request was refused as invalid)";
+    case showme_v2_REMOTE_EX_OUT_OF_RESOURCES: return "REMOTE_EX_OUT_OF_RESOURCES";
+    case showme_v2_REMOTE_EX_UNKNOWN_OPERATION: return "REMOTE_EX_UNKNOWN_OPERATION";
+    case showme_v2_REMOTE_EX_UNKNOWN_EXCEPTION: return "REMOTE_EX_UNKNOWN_EXCEPTION (the handler failed)";
   }
   return fmt::format("remote exception {}", static_cast<int>(code));
 }

@@ -5,8 +5,8 @@
 
 namespace showme::dds {
 
-std::string topics::service_request(std::string_view service) { return fmt::format("showme/v1/{}/request", service); }
-std::string topics::service_reply(std::string_view service) { return fmt::format("showme/v1/{}/reply", service); }
+std::string topics::service_request(std::string_view service) { return fmt::format("showme/v2/{}/request", service); }
+std::string topics::service_reply(std::string_view service) { return fmt::format("showme/v2/{}/reply", service); }
 
 namespace detail {
 

@@ -1,5 +1,5 @@
 // showme-executive: the executive service. Takes a demonstration's task plan (latched on
-// showme/v1/task_plans, or a task.xml), ticks its Behavior Tree against the planner service and the
+// showme/v2/task_plans, or a task.xml), ticks its Behavior Tree against the planner service and the
 // controller over DDS, publishes every node's status, and exits 0 when every node succeeded.
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>

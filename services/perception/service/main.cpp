@@ -1,5 +1,5 @@
 // showme-perception: the perception service. Reads a video file or a live camera, perceives each
-// frame's element poses (showme_perception) and publishes them on showme/v1/element_poses, one
+// frame's element poses (showme_perception) and publishes them on showme/v2/element_poses, one
 // sample per frame with its frame counter. A file is replayed reliably, every frame delivered,
 // the last sample marked end_of_stream; a live camera publishes best effort, the latest frame wins.
 #include <CLI/CLI.hpp>

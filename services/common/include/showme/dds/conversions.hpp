@@ -26,29 +26,29 @@ namespace showme::dds {
   void to_c(const Domain& value, CType& out);      \
   void from_c(const CType& value, Domain& out)
 
-SHOWME_DDS_CONVERSION(Pose, showme_v1_Pose);
-SHOWME_DDS_CONVERSION(ElementPose, showme_v1_ElementPose);
-SHOWME_DDS_CONVERSION(FramePoses, showme_v1_ElementPoses);
-SHOWME_DDS_CONVERSION(SceneNode, showme_v1_SceneNode);
-SHOWME_DDS_CONVERSION(HoEdge, showme_v1_HoEdge);
-SHOWME_DDS_CONVERSION(OoEdge, showme_v1_OoEdge);
-SHOWME_DDS_CONVERSION(SceneGraph, showme_v1_SceneGraph);
-SHOWME_DDS_CONVERSION(InteractionUnit, showme_v1_InteractionUnit);
-SHOWME_DDS_CONVERSION(Primitive, showme_v1_Primitive);
-SHOWME_DDS_CONVERSION(Activity, showme_v1_Activity);
-SHOWME_DDS_CONVERSION(Segmentation, showme_v1_Segmentation);
-SHOWME_DDS_CONVERSION(ActivityPlan, showme_v1_ActivityPlan);
-SHOWME_DDS_CONVERSION(TaskPlan, showme_v1_TaskPlan);
-SHOWME_DDS_CONVERSION(JointTrajectoryPoint, showme_v1_JointTrajectoryPoint);
-SHOWME_DDS_CONVERSION(JointTrajectory, showme_v1_JointTrajectory);
-SHOWME_DDS_CONVERSION(TrajectoryCommand, showme_v1_TrajectoryCommand);
-SHOWME_DDS_CONVERSION(TrajectoryResult, showme_v1_TrajectoryResult);
-SHOWME_DDS_CONVERSION(JointState, showme_v1_JointState);
-SHOWME_DDS_CONVERSION(GripperCommand, showme_v1_GripperCommand);
-SHOWME_DDS_CONVERSION(SceneObject, showme_v1_SceneObject);
-SHOWME_DDS_CONVERSION(PlanRequest, showme_v1_PlanRequest);
-SHOWME_DDS_CONVERSION(PlanReply, showme_v1_PlanReply);
-SHOWME_DDS_CONVERSION(NodeStatus, showme_v1_NodeStatus);
+SHOWME_DDS_CONVERSION(Pose, showme_v2_Pose);
+SHOWME_DDS_CONVERSION(ElementPose, showme_v2_ElementPose);
+SHOWME_DDS_CONVERSION(FramePoses, showme_v2_ElementPoses);
+SHOWME_DDS_CONVERSION(SceneNode, showme_v2_SceneNode);
+SHOWME_DDS_CONVERSION(HoEdge, showme_v2_HoEdge);
+SHOWME_DDS_CONVERSION(OoEdge, showme_v2_OoEdge);
+SHOWME_DDS_CONVERSION(SceneGraph, showme_v2_SceneGraph);
+SHOWME_DDS_CONVERSION(InteractionUnit, showme_v2_InteractionUnit);
+SHOWME_DDS_CONVERSION(Primitive, showme_v2_Primitive);
+SHOWME_DDS_CONVERSION(Activity, showme_v2_Activity);
+SHOWME_DDS_CONVERSION(Segmentation, showme_v2_Segmentation);
+SHOWME_DDS_CONVERSION(ActivityPlan, showme_v2_ActivityPlan);
+SHOWME_DDS_CONVERSION(TaskPlan, showme_v2_TaskPlan);
+SHOWME_DDS_CONVERSION(JointTrajectoryPoint, showme_v2_JointTrajectoryPoint);
+SHOWME_DDS_CONVERSION(JointTrajectory, showme_v2_JointTrajectory);
+SHOWME_DDS_CONVERSION(TrajectoryCommand, showme_v2_TrajectoryCommand);
+SHOWME_DDS_CONVERSION(TrajectoryResult, showme_v2_TrajectoryResult);
+SHOWME_DDS_CONVERSION(JointState, showme_v2_JointState);
+SHOWME_DDS_CONVERSION(GripperCommand, showme_v2_GripperCommand);
+SHOWME_DDS_CONVERSION(SceneObject, showme_v2_SceneObject);
+SHOWME_DDS_CONVERSION(PlanRequest, showme_v2_PlanRequest);
+SHOWME_DDS_CONVERSION(PlanReply, showme_v2_PlanReply);
+SHOWME_DDS_CONVERSION(NodeStatus, showme_v2_NodeStatus);
 
 #undef SHOWME_DDS_CONVERSION
 

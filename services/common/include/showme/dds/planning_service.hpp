@@ -13,11 +13,11 @@ namespace showme::dds {
 struct PlanningService {
   using Request = PlanRequest;
   using Reply = PlanReply;
-  using RequestMessage = showme_v1_PlanRequestMessage;
-  using ReplyMessage = showme_v1_PlanReplyMessage;
+  using RequestMessage = showme_v2_PlanRequestMessage;
+  using ReplyMessage = showme_v2_PlanReplyMessage;
   static constexpr std::string_view kDefaultName = "planner";
-  static const dds_topic_descriptor_t* request_descriptor() { return &showme_v1_PlanRequestMessage_desc; }
-  static const dds_topic_descriptor_t* reply_descriptor() { return &showme_v1_PlanReplyMessage_desc; }
+  static const dds_topic_descriptor_t* request_descriptor() { return &showme_v2_PlanRequestMessage_desc; }
+  static const dds_topic_descriptor_t* reply_descriptor() { return &showme_v2_PlanReplyMessage_desc; }
 };
 
 }  // namespace showme::dds

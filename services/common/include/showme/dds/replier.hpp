@@ -152,19 +152,19 @@ class Replier {
 
   void answer(const Job& job) {
     Reply reply{};
-    auto remote_ex = showme_v1_REMOTE_EX_OK;
+    auto remote_ex = showme_v2_REMOTE_EX_OK;
     if (!job.request) {
-      remote_ex = showme_v1_REMOTE_EX_INVALID_ARGUMENT;
+      remote_ex = showme_v2_REMOTE_EX_INVALID_ARGUMENT;
       spdlog::warn("replier of '{}': invalid request from {}: {}", options_.service_name,
                    detail::to_string(job.client), job.problem);
     } else {
       try {
         reply = handler_(*job.request);
       } catch (const InvalidInputError& error) {
-        remote_ex = showme_v1_REMOTE_EX_INVALID_ARGUMENT;
+        remote_ex = showme_v2_REMOTE_EX_INVALID_ARGUMENT;
         spdlog::warn("replier of '{}': invalid request: {}", options_.service_name, error.what());
       } catch (const std::exception& error) {
-        remote_ex = showme_v1_REMOTE_EX_UNKNOWN_EXCEPTION;
+        remote_ex = showme_v2_REMOTE_EX_UNKNOWN_EXCEPTION;
         spdlog::error("replier of '{}': handler failed: {}", options_.service_name, error.what());
       }
     }

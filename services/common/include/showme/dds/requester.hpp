@@ -127,7 +127,7 @@ class Requester {
     const auto found = pending_.find(message.header.related_request_id.sequence_number);
     if (found == pending_.end()) return;  // its call timed out already
     auto& promise = found->second;
-    if (message.header.remote_ex != showme_v1_REMOTE_EX_OK) {
+    if (message.header.remote_ex != showme_v2_REMOTE_EX_OK) {
       promise.set_exception(std::make_exception_ptr(RemoteError(fmt::format(
           "the '{}' service answered {}", service_name_, detail::remote_exception_name(message.header.remote_ex)))));
     } else {

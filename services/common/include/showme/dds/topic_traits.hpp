@@ -20,18 +20,18 @@ struct TopicTraits;  // undefined: only the types below travel as topics
     static const dds_topic_descriptor_t* descriptor() { return &CName##_desc; } \
   }
 
-SHOWME_DDS_TOPIC_TYPE(FramePoses, showme_v1_ElementPoses);
-SHOWME_DDS_TOPIC_TYPE(SceneGraph, showme_v1_SceneGraph);
-SHOWME_DDS_TOPIC_TYPE(Segmentation, showme_v1_Segmentation);
-SHOWME_DDS_TOPIC_TYPE(TaskPlan, showme_v1_TaskPlan);
-SHOWME_DDS_TOPIC_TYPE(TrajectoryCommand, showme_v1_TrajectoryCommand);
-SHOWME_DDS_TOPIC_TYPE(TrajectoryResult, showme_v1_TrajectoryResult);
-SHOWME_DDS_TOPIC_TYPE(JointState, showme_v1_JointState);
-SHOWME_DDS_TOPIC_TYPE(GripperCommand, showme_v1_GripperCommand);
-SHOWME_DDS_TOPIC_TYPE(NodeStatus, showme_v1_NodeStatus);
+SHOWME_DDS_TOPIC_TYPE(FramePoses, showme_v2_ElementPoses);
+SHOWME_DDS_TOPIC_TYPE(SceneGraph, showme_v2_SceneGraph);
+SHOWME_DDS_TOPIC_TYPE(Segmentation, showme_v2_Segmentation);
+SHOWME_DDS_TOPIC_TYPE(TaskPlan, showme_v2_TaskPlan);
+SHOWME_DDS_TOPIC_TYPE(TrajectoryCommand, showme_v2_TrajectoryCommand);
+SHOWME_DDS_TOPIC_TYPE(TrajectoryResult, showme_v2_TrajectoryResult);
+SHOWME_DDS_TOPIC_TYPE(JointState, showme_v2_JointState);
+SHOWME_DDS_TOPIC_TYPE(GripperCommand, showme_v2_GripperCommand);
+SHOWME_DDS_TOPIC_TYPE(NodeStatus, showme_v2_NodeStatus);
 // Keyless: they travel inside the planner service's messages, and alone for tools and tests.
-SHOWME_DDS_TOPIC_TYPE(PlanRequest, showme_v1_PlanRequest);
-SHOWME_DDS_TOPIC_TYPE(PlanReply, showme_v1_PlanReply);
+SHOWME_DDS_TOPIC_TYPE(PlanRequest, showme_v2_PlanRequest);
+SHOWME_DDS_TOPIC_TYPE(PlanReply, showme_v2_PlanReply);
 
 #undef SHOWME_DDS_TOPIC_TYPE
 

@@ -22,7 +22,7 @@ using Guid = std::array<std::uint8_t, 16>;
 [[nodiscard]] Guid entity_guid(dds_entity_t entity);
 [[nodiscard]] std::string to_string(const Guid& guid);
 
-void write_request_header(showme_v1_RequestHeader& header, const Guid& client, std::int64_t sequence,
+void write_request_header(showme_v2_RequestHeader& header, const Guid& client, std::int64_t sequence,
                           const std::string& service_name);
 
 // A topic entity for the reply topic whose filter lets through only replies to `client`, so each
@@ -35,7 +35,7 @@ void write_request_header(showme_v1_RequestHeader& header, const Guid& client, s
 // would be lost, since the reply topic is volatile.
 [[nodiscard]] bool wait_for_client_reader(dds_entity_t writer, const Guid& client, std::chrono::milliseconds timeout);
 
-[[nodiscard]] std::string remote_exception_name(showme_v1_RemoteExceptionCode code);
+[[nodiscard]] std::string remote_exception_name(showme_v2_RemoteExceptionCode code);
 
 // The receiving thread of a requester or replier: runs `take` whenever the waitset triggers,
 // until it is woken. An error is logged naming `owner`, and the thread goes on.
