@@ -10,6 +10,7 @@ std::string_view to_string(QosProfile profile) {
     case QosProfile::kLive: return "live";
     case QosProfile::kLatched: return "latched";
     case QosProfile::kCommand: return "command";
+    case QosProfile::kRequestReply: return "request_reply";
   }
   return "unknown";
 }
@@ -40,6 +41,13 @@ Qos::Qos(QosProfile profile) : qos_(dds_create_qos()) {
       // participant's 10 s: the controller holds the arm rather than finish a trajectory nobody
       // watches any more.
       dds_qset_liveliness(qos, DDS_LIVELINESS_AUTOMATIC, std::chrono::duration_cast<std::chrono::nanoseconds>(kCommandLivelinessLease).count());
+      break;
+    case QosProfile::kRequestReply:
+      // No lease: a reader asking for one matches only writers that offer it, and a client with
+      // another vendor's default QoS (an infinite lease) would never reach the service.
+      dds_qset_reliability(qos, DDS_RELIABILITY_RELIABLE, DDS_SECS(10));
+      dds_qset_history(qos, DDS_HISTORY_KEEP_ALL, 0);
+      dds_qset_durability(qos, DDS_DURABILITY_VOLATILE);
       break;
   }
 }

@@ -10,10 +10,11 @@
 namespace showme::dds {
 
 enum class QosProfile {
-  kStream,   // per-frame streams from a file: reliable, keep all, volatile; every sample arrives
-  kLive,     // live per-frame data: best effort, keep last 1; the latest sample wins
-  kLatched,  // state a late joiner needs: reliable, transient local, keep last 1 per instance
-  kCommand,  // commands and RPC: reliable, keep all, volatile; writers' liveliness leased
+  kStream,        // per-frame streams from a file: reliable, keep all, volatile; every sample arrives
+  kLive,          // live per-frame data: best effort, keep last 1; the latest sample wins
+  kLatched,       // state a late joiner needs: reliable, transient local, keep last 1 per instance
+  kCommand,       // arm and gripper commands, their results: reliable, keep all, volatile, leased
+  kRequestReply,  // request/reply: as kCommand with default liveliness, so that any client matches
 };
 
 // How long a command writer may be silent before its readers count it lost (automatic
