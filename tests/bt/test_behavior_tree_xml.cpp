@@ -53,6 +53,25 @@ TEST_F(WrittenXml, RootIsBtcppFormat4WithTheMainTree) {
   EXPECT_STREQ(root_->Attribute("main_tree_to_execute"), "cashier");
 }
 
+// BT.CPP's XSD makes every port without a default a required attribute: MoveTo's optional
+// `object` needs one, or every file that omits it fails validation.
+TEST_F(WrittenXml, DeclaresOnlyTheOptionalPortsWithAnEmptyDefault) {
+  const auto models = children_named(*root_, "TreeNodesModel");
+  ASSERT_EQ(models.size(), 1U);
+  std::set<std::string> with_default;
+  for (const auto* action = models[0]->FirstChildElement(); action != nullptr;
+       action = action->NextSiblingElement()) {
+    for (const auto* port = action->FirstChildElement(); port != nullptr;
+         port = port->NextSiblingElement()) {
+      if (const char* value = port->Attribute("default"); value != nullptr) {
+        EXPECT_STREQ(value, "");
+        with_default.insert(std::string(action->Attribute("ID")) + "." + port->Attribute("name"));
+      }
+    }
+  }
+  EXPECT_EQ(with_default, (std::set<std::string>{"MoveTo.object"}));
+}
+
 TEST_F(WrittenXml, HasExactlyOneTreeNodesModelDeclaringEveryNodeUsedAndItsPorts) {
   const auto models = children_named(*root_, "TreeNodesModel");
   ASSERT_EQ(models.size(), 1U);

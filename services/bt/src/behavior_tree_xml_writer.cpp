@@ -65,6 +65,7 @@ tinyxml2::XMLElement* write_nodes_model(tinyxml2::XMLDocument& document,
       auto* port_element = document.NewElement(kInputPort);
       port_element->SetAttribute(kNameAttribute, port.name.c_str());
       port_element->SetAttribute(kTypeAttribute, std::string(port_type_name(port.type)).c_str());
+      if (!port.required) port_element->SetAttribute(kDefaultAttribute, "");
       port_element->SetText(port.description.c_str());
       declaration->InsertEndChild(port_element);
     }

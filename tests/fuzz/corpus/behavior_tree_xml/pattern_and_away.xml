@@ -9,7 +9,7 @@
     <TreeNodesModel>
         <Action ID="MoveTo">
             <input_port name="target" type="std::string">Object to move to (the reference of relative_pose)</input_port>
-            <input_port name="object" type="std::string">Object held while moving; omitted when approaching a grasp</input_port>
+            <input_port name="object" type="std::string" default="">Object held while moving; omitted when approaching a grasp</input_port>
             <input_port name="relative_pose" type="showme::Pose">Demonstrated transform x;y;z;qx;qy;qz;qw: hand w.r.t. target for a grasp, held object w.r.t. target for a placement</input_port>
         </Action>
         <Action ID="Grasp">

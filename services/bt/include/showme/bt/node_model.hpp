@@ -20,7 +20,8 @@ enum class PortType { kObjectName, kPose, kPoseList };
 // The member of showme::Primitive a port carries.
 enum class PrimitiveField { kObject, kTarget, kRelativePose, kPattern };
 
-// A required port must be present and non-empty; an optional one is omitted when empty.
+// A required port must be present and non-empty; an optional one is omitted when empty, and
+// <TreeNodesModel> declares it with an empty default (BT.CPP's XSD requires every port without one).
 struct PortModel {
   std::string name;
   PortType type{PortType::kObjectName};

@@ -14,5 +14,6 @@ inline constexpr const char* kInputPort = "input_port";
 inline constexpr const char* kIdAttribute = "ID";
 inline constexpr const char* kNameAttribute = "name";
 inline constexpr const char* kTypeAttribute = "type";
+inline constexpr const char* kDefaultAttribute = "default";
 
 }  // namespace showme::bt::detail::xml_vocabulary
