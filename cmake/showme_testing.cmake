@@ -10,14 +10,15 @@
 #     [DEFINITIONS <NAME=value>...] further compile definitions
 #     [LABELS <label>...]          unit (default), dds, process, netns
 #     [TIMEOUT <seconds>]          60 for unit tests, 300 otherwise, unless given
-#     [ENVIRONMENT <NAME=value>...])
+#     [ENVIRONMENT <NAME=value>...]
+#     [TEST_PREFIX <prefix>])       before each discovered test's name, for ctest -R
 #
 # A test labelled dds, process or netns runs on the loopback-only Cyclone configuration: nothing
 # in the suite may use Cyclone's built-in default (every interface, multicast).
 set(SHOWME_TEST_LABELS unit dds process netns)
 
 function(showme_add_test name)
-  cmake_parse_arguments(ARG "" "TIMEOUT" "SOURCES;DEPENDS;RUNS;DEFINITIONS;LABELS;ENVIRONMENT" ${ARGN})
+  cmake_parse_arguments(ARG "" "TIMEOUT;TEST_PREFIX" "SOURCES;DEPENDS;RUNS;DEFINITIONS;LABELS;ENVIRONMENT" ${ARGN})
   if(NOT ARG_SOURCES)
     message(FATAL_ERROR "showme_add_test(${name}): no SOURCES")
   endif()
@@ -64,7 +65,7 @@ function(showme_add_test name)
     list(APPEND _properties ENVIRONMENT "${_environment}")
   endif()
   # Discovery runs the binary at test time, so a slow-starting binary never fails the build.
-  gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST PROPERTIES ${_properties})
+  gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST TEST_PREFIX "${ARG_TEST_PREFIX}" PROPERTIES ${_properties})
 endfunction()
 
 # A test that is a command rather than a GoogleTest binary (a bench's short run, a script).

@@ -20,6 +20,9 @@ packages=(
   clang libclang-rt-14-dev
   # deploy/security/make-test-pki.sh (and its test) make and sign the DDS Security documents.
   openssl
+  # tests/interop: another vendor (Fast DDS and its IDL compiler) reads showme's topics and calls
+  # the planner, so the IDL and the QoS stay readable beyond Cyclone.
+  libfastrtps-dev fastddsgen
 )
 
 sudo=()

@@ -18,6 +18,16 @@ add_subdirectory(controller)
 add_subdirectory(executive)
 add_subdirectory(pipeline)
 add_subdirectory(report)
+# Another vendor's DDS (Fast DDS and fastddsgen, which deploy/install-deps.sh installs) against
+# showme's IDL and services.
+find_package(fastrtps QUIET)
+find_program(SHOWME_FASTDDSGEN fastddsgen)
+if(fastrtps_FOUND AND SHOWME_FASTDDSGEN)
+  add_subdirectory(interop)
+else()
+  message(STATUS "tests/interop is not built: it needs Fast DDS (libfastrtps-dev) and fastddsgen; "
+                 "deploy/install-deps.sh installs both")
+endif()
 if(SHOWME_FUZZ)
   add_subdirectory(fuzz)
 endif()
