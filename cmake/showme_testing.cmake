@@ -65,7 +65,11 @@ function(showme_add_test name)
     list(APPEND _properties ENVIRONMENT "${_environment}")
   endif()
   # Discovery runs the binary at test time, so a slow-starting binary never fails the build.
-  gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST TEST_PREFIX "${ARG_TEST_PREFIX}" PROPERTIES ${_properties})
+  set(_discover DISCOVERY_MODE PRE_TEST)
+  if(ARG_TEST_PREFIX)
+    list(APPEND _discover TEST_PREFIX "${ARG_TEST_PREFIX}")
+  endif()
+  gtest_discover_tests(${name} ${_discover} PROPERTIES ${_properties})
 endfunction()
 
 # A test that is a command rather than a GoogleTest binary (a bench's short run, a script).
