@@ -12,14 +12,15 @@
 #                                  long: replicas, pick and place), dds (a DDS participant),
 #                                  process (starts processes), netns (network namespaces)
 #     [TIMEOUT <seconds>]          120 for unit tests, 300 otherwise, unless given
-#     [ENVIRONMENT <NAME=value>...])
+#     [ENVIRONMENT <NAME=value>...]
+#     [TEST_PREFIX <prefix>])       before each discovered test's name, for ctest -R
 #
 # A test labelled dds, process or netns runs on the loopback-only Cyclone configuration: nothing
 # in the suite may use Cyclone's built-in default (every interface, multicast).
 set(SHOWME_TEST_LABELS unit slow dds process netns)
 
 function(showme_add_test name)
-  cmake_parse_arguments(ARG "" "TIMEOUT" "SOURCES;DEPENDS;RUNS;DEFINITIONS;LABELS;ENVIRONMENT" ${ARGN})
+  cmake_parse_arguments(ARG "" "TIMEOUT;TEST_PREFIX" "SOURCES;DEPENDS;RUNS;DEFINITIONS;LABELS;ENVIRONMENT" ${ARGN})
   if(NOT ARG_SOURCES)
     message(FATAL_ERROR "showme_add_test(${name}): no SOURCES")
   endif()
@@ -64,7 +65,11 @@ function(showme_add_test name)
   # Discovery runs the binary at test time, so a slow-starting binary never fails the build.
   # gtest_discover_tests flattens list-valued PROPERTIES (two labels, two variables), so the
   # properties are set by a script of our own that CTest includes after the discovered tests.
-  gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST TEST_LIST ${name}_TESTS)
+  set(_discover DISCOVERY_MODE PRE_TEST TEST_LIST ${name}_TESTS)
+  if(ARG_TEST_PREFIX)
+    list(APPEND _discover TEST_PREFIX "${ARG_TEST_PREFIX}")
+  endif()
+  gtest_discover_tests(${name} ${_discover})
   set(_script "${CMAKE_CURRENT_BINARY_DIR}/${name}_properties.cmake")
   set(_content "if(${name}_TESTS)\n  set_tests_properties(\${${name}_TESTS} PROPERTIES\n")
   string(APPEND _content "    LABELS [==[${ARG_LABELS}]==]\n    TIMEOUT ${ARG_TIMEOUT}\n")

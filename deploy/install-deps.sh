@@ -22,6 +22,9 @@ packages=(
   openssl
   # deploy/check-format.sh (CI) and deploy/tidy.sh: the layout of .clang-format, the checks of .clang-tidy.
   clang-format-14 clang-tidy-14
+  # tests/interop: another vendor (Fast DDS and its IDL compiler) reads showme's topics and calls
+  # the planner, so the IDL and the QoS stay readable beyond Cyclone.
+  libfastrtps-dev fastddsgen
 )
 
 sudo=()

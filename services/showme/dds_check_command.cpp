@@ -33,7 +33,7 @@ int run_dds_check(const DdsCheckOptions& options) {
   const auto start = steady_clock::now();
 
   dds::Participant participant(domain);
-  constexpr dds::Topic<FramePoses> kCheckPoses{"showme/v1/dds_check/element_poses", dds::QosProfile::kStream};
+  constexpr dds::Topic<FramePoses> kCheckPoses{"showme/v2/dds_check/element_poses", dds::QosProfile::kStream};
   dds::Writer<FramePoses> writer(participant, kCheckPoses);
   dds::Reader<FramePoses> reader(participant, kCheckPoses);
   if (!writer.wait_for_readers(1, timeout)) throw TimeoutError("DDS check: the writer matched no reader");

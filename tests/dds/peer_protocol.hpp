@@ -14,7 +14,7 @@
 
 namespace showme::testing {
 
-inline constexpr dds::Topic<TaskPlan> kLatchedPlans{"showme/v1/test/latched_task_plans", dds::QosProfile::kLatched};
+inline constexpr dds::Topic<TaskPlan> kLatchedPlans{"showme/v2/test/latched_task_plans", dds::QosProfile::kLatched};
 
 // typeid names differ between compilers, but both processes come from the same build; only
 // [A-Za-z0-9_] survive into the topic name.
@@ -24,7 +24,7 @@ std::string echo_topic() {
   for (const char c : std::string_view(typeid(T).name())) {
     if ((c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_') name += c;
   }
-  return "showme/v1/test/echo/" + name;
+  return "showme/v2/test/echo/" + name;
 }
 
 // The echo peer's topics of type T: it reads <echo_topic>/in and writes <echo_topic>/out.

@@ -23,7 +23,7 @@ namespace {
 // topics named after its test.
 constexpr dds_domainid_t kDomain = 127;
 constexpr std::size_t kBatch = dds::Reader<JointState>::kBatch;
-using Batch = dds::detail::LoanedSamples<showme_v1_JointState, kBatch>;
+using Batch = dds::detail::LoanedSamples<showme_v2_JointState, kBatch>;
 
 // A topic can only be read and written as its own type.
 static_assert(
@@ -37,7 +37,7 @@ static_assert(!std::is_copy_constructible_v<Batch> && std::is_nothrow_move_const
 class LoanedSamplesTest : public ::testing::Test {
  protected:
   LoanedSamplesTest()
-      : name_("showme/v1/test/loans/" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name())),
+      : name_("showme/v2/test/loans/" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name())),
         participant_(kDomain),
         writer_(participant_, topic()),
         reader_(participant_, topic()) {}
@@ -109,9 +109,9 @@ TEST_F(LoanedSamplesTest, LoanIsReturnedWhenAConversionFails) {
   const void* lent = next_buffer();
   write(3);
   int dropped = 0;
-  const auto times = dds::detail::take_converted<showme_v1_JointState, kBatch>(
+  const auto times = dds::detail::take_converted<showme_v2_JointState, kBatch>(
       reader_.handle(), "take three",
-      [](const showme_v1_JointState& sample, const dds_sample_info_t& /*info*/) {
+      [](const showme_v2_JointState& sample, const dds_sample_info_t& /*info*/) {
         if (sample.time_s > 0.005 && sample.time_s < 0.015) throw InvalidInputError("the second sample is refused");
         return sample.time_s;
       },
@@ -127,8 +127,8 @@ TEST_F(LoanedSamplesTest, LoanIsReturnedWhenAConversionFails) {
 
 TEST_F(LoanedSamplesTest, LoanIsReturnedWhenAConversionThrows) {
   const auto take_throwing = [this](auto error) {
-    return dds::detail::take_converted<showme_v1_JointState, kBatch>(
-        reader_.handle(), "take", [&](const showme_v1_JointState&, const dds_sample_info_t&) -> int { throw error; });
+    return dds::detail::take_converted<showme_v2_JointState, kBatch>(
+        reader_.handle(), "take", [&](const showme_v2_JointState&, const dds_sample_info_t&) -> int { throw error; });
   };
   const void* lent = next_buffer();
   write(2);

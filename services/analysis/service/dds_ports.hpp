@@ -1,4 +1,4 @@
-// The analysis service's ports over DDS: frames from showme/v1/element_poses with their writer's
+// The analysis service's ports over DDS: frames from showme/v2/element_poses with their writer's
 // publication handle as the source, and scene graphs, segmentations and task plans written to
 // their topics (the last two latched).
 #pragma once

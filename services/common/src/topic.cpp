@@ -8,7 +8,7 @@ namespace showme::dds {
 namespace detail {
 
 std::string service_topic_name(std::string_view service, std::string_view direction) {
-  return fmt::format("showme/v1/{}/{}", service, direction);
+  return fmt::format("showme/v2/{}/{}", service, direction);
 }
 
 // Each reader and writer gets a topic entity of its own: Cyclone allows several per name, and a

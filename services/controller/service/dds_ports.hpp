@@ -1,6 +1,6 @@
 // The controller service's ports over DDS: trajectory and gripper commands with their writers'
 // publication handles as sources (the kCommand profile's lease tells when one is lost), results on
-// showme/v1/trajectory_results, joint states, and the objects' poses on perception's topic.
+// showme/v2/trajectory_results, joint states, and the objects' poses on perception's topic.
 #pragma once
 
 #include <chrono>

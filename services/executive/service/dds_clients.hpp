@@ -78,7 +78,7 @@ struct DdsExecutionPorts {
   dds::Writer<NodeStatus> statuses;
 };
 
-// The latched plan of `demonstration` on showme/v1/task_plans, however late this service joined.
+// The latched plan of `demonstration` on showme/v2/task_plans, however late this service joined.
 // Throws TimeoutError when none arrives within `timeout_s`, Error when a signal asks the service to stop first.
 [[nodiscard]] TaskPlan wait_for_task_plan(const dds::ServiceRuntime& runtime, const std::string& demonstration,
                                           double timeout_s);

@@ -1,4 +1,4 @@
-// The perception service's port over DDS: its writer of showme/v1/element_poses (kStream for a
+// The perception service's port over DDS: its writer of showme/v2/element_poses (kStream for a
 // file, every frame delivered; kLive for a camera, the latest frame wins).
 #pragma once
 

@@ -122,7 +122,7 @@ class Requester {
 
   [[nodiscard]] Answer answer_of(const typename Service::ReplyMessage& message) const {
     Answer answer{message.header.related_request_id.sequence_number, std::exception_ptr()};
-    if (message.header.remote_ex != showme_v1_REMOTE_EX_OK) {
+    if (message.header.remote_ex != showme_v2_REMOTE_EX_OK) {
       answer.outcome = std::make_exception_ptr(RemoteError(fmt::format(
           "the '{}' service answered {}", service_name_, detail::remote_exception_name(message.header.remote_ex))));
       return answer;

@@ -29,26 +29,26 @@ namespace topics {
 
 // From a file replayed (every sample arrives), and from a live source (a camera, the simulated
 // world: the latest sample wins). One topic: docs/topics.md gives it both profiles.
-inline constexpr Topic<FramePoses> kElementPoses{"showme/v1/element_poses", QosProfile::kStream};
-inline constexpr Topic<FramePoses> kLiveElementPoses{"showme/v1/element_poses", QosProfile::kLive};
-inline constexpr Topic<SceneGraph> kSceneGraphs{"showme/v1/scene_graphs", QosProfile::kStream};
-inline constexpr Topic<Segmentation> kSegmentations{"showme/v1/segmentations", QosProfile::kLatched};
-inline constexpr Topic<TaskPlan> kTaskPlans{"showme/v1/task_plans", QosProfile::kLatched};
-inline constexpr Topic<TrajectoryCommand> kTrajectoryCommands{"showme/v1/trajectory_commands", QosProfile::kCommand};
-inline constexpr Topic<TrajectoryResult> kTrajectoryResults{"showme/v1/trajectory_results", QosProfile::kCommand};
-inline constexpr Topic<JointState> kJointStates{"showme/v1/joint_states", QosProfile::kLive};
-inline constexpr Topic<GripperCommand> kGripperCommands{"showme/v1/gripper_commands", QosProfile::kCommand};
-inline constexpr Topic<NodeStatus> kNodeStatuses{"showme/v1/node_statuses", QosProfile::kLatched};
+inline constexpr Topic<FramePoses> kElementPoses{"showme/v2/element_poses", QosProfile::kStream};
+inline constexpr Topic<FramePoses> kLiveElementPoses{"showme/v2/element_poses", QosProfile::kLive};
+inline constexpr Topic<SceneGraph> kSceneGraphs{"showme/v2/scene_graphs", QosProfile::kStream};
+inline constexpr Topic<Segmentation> kSegmentations{"showme/v2/segmentations", QosProfile::kLatched};
+inline constexpr Topic<TaskPlan> kTaskPlans{"showme/v2/task_plans", QosProfile::kLatched};
+inline constexpr Topic<TrajectoryCommand> kTrajectoryCommands{"showme/v2/trajectory_commands", QosProfile::kCommand};
+inline constexpr Topic<TrajectoryResult> kTrajectoryResults{"showme/v2/trajectory_results", QosProfile::kCommand};
+inline constexpr Topic<JointState> kJointStates{"showme/v2/joint_states", QosProfile::kLive};
+inline constexpr Topic<GripperCommand> kGripperCommands{"showme/v2/gripper_commands", QosProfile::kCommand};
+inline constexpr Topic<NodeStatus> kNodeStatuses{"showme/v2/node_statuses", QosProfile::kLatched};
 
 }  // namespace topics
 
 namespace detail {
-// showme/v1/<service>/<direction>.
+// showme/v2/<service>/<direction>.
 [[nodiscard]] std::string service_topic_name(std::string_view service, std::string_view direction);
 }  // namespace detail
 
 // The request and reply topics of a request/reply Service under a name chosen at run time
-// (showme/v1/<service>/request and .../reply), with the command profile. Owns their names.
+// (showme/v2/<service>/request and .../reply), with the request/reply profile. Owns their names.
 template <class Service>
 class ServiceTopics {
  public:
@@ -57,10 +57,10 @@ class ServiceTopics {
         reply_name_(detail::service_topic_name(service_name, "reply")) {}
 
   [[nodiscard]] Topic<typename Service::RequestMessage> request() const noexcept {
-    return {request_name_, QosProfile::kCommand};
+    return {request_name_, QosProfile::kRequestReply};
   }
   [[nodiscard]] Topic<typename Service::ReplyMessage> reply() const noexcept {
-    return {reply_name_, QosProfile::kCommand};
+    return {reply_name_, QosProfile::kRequestReply};
   }
 
  private:
