@@ -9,14 +9,18 @@ showme_add_library(showme_planner
   SOURCES
     src/allowed_collisions.cpp
     src/cartesian_path.cpp
+    src/collision_queries.cpp
+    src/collision_shapes.cpp
     src/collision_world.cpp
     src/inverse_kinematics.cpp
     src/motion_bench_maker.cpp
+    src/motion_certificate.cpp
     src/motion_planner.cpp
     src/planning_context.cpp
     src/primitive_planner.cpp
     src/request_support.cpp
     src/robot_model.cpp
+    src/self_collision_model.cpp
     src/time_parameterization.cpp
     src/trajectory_timing.cpp
   PUBLIC_DEPENDS

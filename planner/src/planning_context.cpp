@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cmath>
 #include <exception>
+#include <utility>
 
 #include "request_support.hpp"
 #include "showme/core/error.hpp"
@@ -41,13 +42,27 @@ std::string goal_problem(const RobotModel& model, const PlanRequest& request) {
 
 }  // namespace
 
-PlanReply plan_request(const RobotModel& model, const PlanRequest& request) {
-  if (request.goal_kind == GoalKind::kPrimitive) return plan_primitive(model, request);
+PlanningContext::PlanningContext(RobotModel model) : model_(std::move(model)), self_collision_(model_) {}
+
+PlanningContext::PlanningContext(RobotModel model, SelfCollisionModel self_collision)
+    : model_(std::move(model)), self_collision_(std::move(self_collision)) {
+  if (!self_collision_.fits(model_)) {
+    throw InvalidInputError("planning context: the self-collision model was sampled for another robot model");
+  }
+}
+
+CollisionWorld PlanningContext::collision_world(CollisionWorldOptions options) const {
+  return CollisionWorld(model_, self_collision_, std::move(options));
+}
+
+PlanReply plan_request(const PlanningContext& context, const PlanRequest& request) {
+  const RobotModel& model = context.model();
+  if (request.goal_kind == GoalKind::kPrimitive) return plan_primitive(context, request);
   std::string problem = detail::common_problem(model, request);
   if (problem.empty()) problem = goal_problem(model, request);
   if (!problem.empty()) return refused(PlanStatus::kInvalidRequest, problem);
   try {
-    CollisionWorld world(model);
+    CollisionWorld world = context.collision_world();
     detail::populate_world(world, request.scene, request.attached_object, request.allowed_contacts);
     const double width = request.start_gripper_width;
     const StateValidity valid = world.validity_function(width);

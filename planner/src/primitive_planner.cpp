@@ -24,7 +24,6 @@
 namespace showme::planner {
 namespace {
 
-using detail::kMaxGripperWidth;
 using detail::refused;
 
 // A held object deeper than this (m) in something at its place pose is in collision there, not
@@ -76,11 +75,13 @@ struct Approach {
 
 class PrimitivePlanner {
  public:
-  PrimitivePlanner(const RobotModel& model, const PlanRequest& request)
-      : model_(model),
+  PrimitivePlanner(const PlanningContext& context, const PlanRequest& request)
+      : context_(context),
+        model_(context.model()),
+        max_opening_(model_.hand().max_opening()),
         request_(request),
         primitive_(request.goal_primitive),
-        ik_(model),
+        ik_(model_),
         started_(std::chrono::steady_clock::now()),
         current_(detail::to_vector(request.start_positions)),
         width_(request.start_gripper_width),
@@ -181,7 +182,7 @@ class PrimitivePlanner {
   // --- worlds and segments ------------------------------------------------------------------
 
   CollisionWorld& world(const WorldSetup& setup) {
-    CollisionWorld& made = worlds_.emplace_back(model_);
+    CollisionWorld& made = worlds_.emplace_back(model_, context_.self_collision());
     std::vector<std::string> held_contacts = request_.allowed_contacts;
     held_contacts.insert(held_contacts.end(), setup.held_contacts.begin(), setup.held_contacts.end());
     detail::populate_world(made, scene(), setup.held ? held_ : std::nullopt, held_contacts);
@@ -295,7 +296,7 @@ class PrimitivePlanner {
 
   // The scene objects the held object would collide with at `pose` (base frame).
   [[nodiscard]] std::vector<std::string> touched_by_held(const Eigen::Isometry3d& pose) {
-    CollisionWorld probe(model_);
+    CollisionWorld probe = context_.collision_world();
     probe.set_objects(scene());
     // Any arm state carries the object to `pose` when it sits at tip^-1 pose in the tip frame;
     // the arm's own contacts are left out below.
@@ -343,7 +344,7 @@ class PrimitivePlanner {
   void approach_grasp(const std::string& name) {
     require_empty_hand();
     const SceneObject& object = in_scene(name);
-    width_ = kMaxGripperWidth;
+    width_ = max_opening_;
     CollisionWorld& free = world({.held = false, .hand_contacts = {}, .held_contacts = {}});
     check_start(free);
     CollisionWorld& descent = world({.held = false, .hand_contacts = {name}, .held_contacts = {}});
@@ -353,7 +354,7 @@ class PrimitivePlanner {
     if (first.norm() < 0.1) first = axes.col(1) - axes.col(1).dot(kUp) * kUp;  // x nearly vertical
     first.normalize();
     const Eigen::Vector3d second = kUp.cross(first);
-    const double opening = kMaxGripperWidth - kFingerMargin;
+    const double opening = max_opening_ - kFingerMargin;
     const double height = 2.0 * half_extent(object, kUp);
     const double top = object.pose.position.z() + 0.5 * height;
     const Eigen::Vector3d grasp_point(object.pose.position.x(), object.pose.position.y(), top - std::min(kGraspDepth, 0.5 * height));
@@ -397,9 +398,9 @@ class PrimitivePlanner {
                                 object.name, object.name));
     }
     const double across = 2.0 * half_extent(object, hand.linear().col(1));
-    if (across > kMaxGripperWidth + 1e-9) {
+    if (across > max_opening_ + 1e-9) {
       throw refusal(PlanStatus::kInvalidRequest, fmt::format("{}: '{}' is {:.3f} m across the fingers, wider than their {:.3f} m opening",
-                                                             notation(), object.name, across, kMaxGripperWidth));
+                                                             notation(), object.name, across, max_opening_));
     }
     width_ = across;
     CollisionWorld& holding = world({.held = false, .hand_contacts = {object.name}, .held_contacts = {}});
@@ -408,7 +409,7 @@ class PrimitivePlanner {
     gripper_note_ = fmt::format("fingers close to {:.3f} m across '{}'", width_, object.name);
   }
 
-  // release(o): the fingers open as far as they fit (up to 0.08 m), then a straight retreat along
+  // release(o): the fingers open as far as they fit (up to the hand's opening), then a straight retreat along
   // -hand z; o stays where it is, as a scene object.
   void release() {
     const std::string& name = primitive_.object;
@@ -424,7 +425,7 @@ class PrimitivePlanner {
     held_.reset();
     CollisionWorld& open = world({.held = false, .hand_contacts = {name}, .held_contacts = {}});
     check_start(open);
-    for (double width = kMaxGripperWidth; width > width_; width -= kOpeningStep) {
+    for (double width = max_opening_; width > width_; width -= kOpeningStep) {
       if (!open.in_collision(current_, width)) {
         width_ = width;
         break;
@@ -587,7 +588,9 @@ class PrimitivePlanner {
     return reply;
   }
 
+  const PlanningContext& context_;
   const RobotModel& model_;
+  const double max_opening_;  // the hand's, m
   const PlanRequest& request_;
   const Primitive& primitive_;
   InverseKinematics ik_;
@@ -613,8 +616,8 @@ Eigen::VectorXd ready_positions() {
   return q;
 }
 
-PlanReply plan_primitive(const RobotModel& model, const PlanRequest& request) {
-  if (const auto problem = detail::common_problem(model, request); !problem.empty()) {
+PlanReply plan_primitive(const PlanningContext& context, const PlanRequest& request) {
+  if (const auto problem = detail::common_problem(context.model(), request); !problem.empty()) {
     return refused(PlanStatus::kInvalidRequest, problem);
   }
   const auto start = std::chrono::steady_clock::now();
@@ -622,7 +625,7 @@ PlanReply plan_primitive(const RobotModel& model, const PlanRequest& request) {
   try {
     for (int attempts = 1;; ++attempts) {
       try {
-        PrimitivePlanner planner(model, attempt);
+        PrimitivePlanner planner(context, attempt);
         return planner.plan();
       } catch (const Refusal& why) {
         // The time-optimal path between checked states may bend into an obstacle the samples

@@ -43,8 +43,8 @@ std::string common_problem(const RobotModel& model, const PlanRequest& request) 
     return "start_positions holds a value that is not finite";
   }
   if (!std::isfinite(request.start_gripper_width) || request.start_gripper_width < 0.0 ||
-      request.start_gripper_width > kMaxGripperWidth + 1e-9) {
-    return fmt::format("start_gripper_width {} is outside 0 ... {} m", request.start_gripper_width, kMaxGripperWidth);
+      request.start_gripper_width > model.hand().max_opening() + 1e-9) {
+    return fmt::format("start_gripper_width {} is outside 0 ... {} m", request.start_gripper_width, model.hand().max_opening());
   }
   const auto names = planner_names();
   if (std::find(names.begin(), names.end(), request.planner) == names.end()) {

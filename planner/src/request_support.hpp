@@ -17,8 +17,6 @@
 
 namespace showme::planner::detail {
 
-inline constexpr double kMaxGripperWidth = 0.08;
-
 [[nodiscard]] PlanReply refused(PlanStatus status, std::string message);
 [[nodiscard]] bool finite(const Pose& pose);
 // Finite, with a quaternion of unit length (within 1e-3): a pose the planner can take as a rigid

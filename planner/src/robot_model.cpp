@@ -195,6 +195,7 @@ struct RobotModel::Impl {
   Eigen::Isometry3d tip_offset{Eigen::Isometry3d::Identity()};  // last moving joint's child -> tip
   std::vector<Attachment> attachments;      // off the chain, parent before child
   std::vector<std::vector<double>> reach;   // see joint_reach()
+  Hand hand;
 
   void compute_reach();
 
@@ -341,7 +342,10 @@ RobotModel::RobotModel(const std::filesystem::path& urdf, const std::string& bas
   }
   m.tip_offset = pending;
 
-  // The links hanging off the chain, parents before children.
+  // The links hanging off the chain, parents before children; the prismatic ones are the fingers.
+  std::vector<std::string> fingers;
+  double opening = std::numeric_limits<double>::infinity();
+  double speed = std::numeric_limits<double>::infinity();
   for (std::size_t parent = 0; parent < m.links.size(); ++parent) {
     const urdf::LinkConstSharedPtr link = model->getLink(m.links[parent].name);
     for (const auto& joint : link->child_joints) {
@@ -362,8 +366,14 @@ RobotModel::RobotModel(const std::filesystem::path& urdf, const std::string& bas
       }
       attachment.child = add_link(*model->getLink(joint->child_link_name));
       m.attachments.push_back(attachment);
+      if (attachment.motion == Motion::kPrismatic) {
+        fingers.push_back(joint->name);
+        opening = std::min(opening, 2.0 * attachment.upper);
+        speed = std::min(speed, 2.0 * (joint->limits ? joint->limits->velocity : 0.0));
+      }
     }
   }
+  if (!fingers.empty()) m.hand = Hand(std::move(fingers), opening, speed);
   m.compute_reach();
 
   // Accelerations and jerks.
@@ -424,6 +434,7 @@ std::size_t RobotModel::dof() const { return impl_->joint_names.size(); }
 const std::vector<std::string>& RobotModel::joint_names() const { return impl_->joint_names; }
 const std::vector<JointLimits>& RobotModel::limits() const { return impl_->limits; }
 const std::vector<Link>& RobotModel::links() const { return impl_->links; }
+const Hand& RobotModel::hand() const { return impl_->hand; }
 const std::string& RobotModel::base_link() const { return impl_->base_link; }
 const std::string& RobotModel::tip_link() const { return impl_->tip_link; }
 const std::filesystem::path& RobotModel::urdf_path() const { return impl_->urdf_path; }
@@ -434,9 +445,9 @@ std::optional<std::size_t> RobotModel::link_index(const std::string& name) const
   return found->second;
 }
 
-std::vector<Eigen::Isometry3d> RobotModel::link_poses(const Eigen::VectorXd& q, double gripper_width) const {
+std::vector<Eigen::Isometry3d> RobotModel::link_poses(const Eigen::VectorXd& q, std::optional<double> gripper_width) const {
   std::vector<Eigen::Isometry3d> poses;
-  link_poses(q, gripper_width, poses);
+  link_poses(q, gripper_width.value_or(impl_->hand.max_opening()), poses);
   return poses;
 }
 

@@ -34,17 +34,18 @@ struct ServiceOptions {
 };
 
 int run(const ServiceOptions& options) {
-  const planner::RobotModel model = options.urdf.empty()
-                                        ? planner::RobotModel::panda()
-                                        : planner::RobotModel(options.urdf, options.base_link, options.tip_link, options.limits);
+  // The robot and its self-collision model, built once and shared (read-only) by every worker.
+  const planner::PlanningContext context(options.urdf.empty() ? planner::RobotModel::panda()
+                                                              : planner::RobotModel(options.urdf, options.base_link,
+                                                                                    options.tip_link, options.limits));
   const auto domain =
       options.domain_id >= 0 ? static_cast<dds_domainid_t>(options.domain_id) : dds::domain_id_from_environment(0);
   dds::Participant participant(domain);
   const ShutdownSignal shutdown;
   dds::Replier<dds::PlanningService> replier(
       participant,
-      [&model](const PlanRequest& request) {
-        const auto reply = planner::plan_request(model, request);
+      [&context](const PlanRequest& request) {
+        const auto reply = planner::plan_request(context, request);
         spdlog::info("request ({} goal, {}): {}{}", request.goal_kind == GoalKind::kJoints ? "joint" : "pose", request.planner,
                      reply.status == PlanStatus::kSuccess ? "success, " : "refused: ", reply.message);
         return reply;
@@ -53,7 +54,7 @@ int run(const ServiceOptions& options) {
                           .workers = static_cast<std::size_t>(options.workers),
                           .reply_match_timeout = std::chrono::milliseconds(2000)});
   fmt::print("showme-planner: serving '{}' on domain {} with {} workers ({} joints)\n", options.service_name, domain,
-             options.workers, model.dof());
+             options.workers, context.model().dof());
   std::fflush(stdout);
   while (!shutdown.requested()) std::this_thread::sleep_for(std::chrono::milliseconds(50));
   fmt::print("showme-planner: stopped by a signal\n");

@@ -23,6 +23,7 @@
 #include "showme/planner/motion_bench_maker.hpp"
 #include "showme/planner/motion_planner.hpp"
 #include "showme/planner/robot_model.hpp"
+#include "showme/planner/self_collision_model.hpp"
 #include "showme/planner/trajectory_timing.hpp"
 
 namespace showme::cli {
@@ -31,7 +32,6 @@ namespace {
 namespace pl = showme::planner;
 
 constexpr double kDenseStepRad = 0.005;
-constexpr double kOpenGripper = 0.08;
 // Finite differences of 1 kHz samples and the parameterization's own rounding may exceed a limit
 // by this fraction without the trajectory breaking it.
 constexpr double kLimitTolerance = 1e-3;
@@ -163,6 +163,7 @@ nlohmann::ordered_json to_json(const MethodRun& run, std::size_t valid) {
 
 int run_bench_planner(const BenchPlannerOptions& options) {
   const pl::RobotModel model = pl::RobotModel::panda();
+  const pl::SelfCollisionModel self_collision(model);
   pl::MotionPlanningOptions project;
   project.planner = options.planner;
   project.time_limit_s = options.time_limit_s;
@@ -191,11 +192,10 @@ int run_bench_planner(const BenchPlannerOptions& options) {
     scenario.name = directory.filename().string();
     for (const auto& problem : problems) {
       ++scenario.problems;
-      pl::CollisionWorldOptions world_options;
-      pl::CollisionWorld world(model, world_options);
+      pl::CollisionWorld world(model, self_collision);
       world.set_objects(problem.scene.objects);
       world.allow(problem.scene.allowed_collisions);
-      const double width = std::clamp(problem.request.start_gripper_width, 0.0, kOpenGripper);
+      const double width = std::clamp(problem.request.start_gripper_width, 0.0, model.hand().max_opening());
       const auto valid = world.validity_function(width);
       const auto invalid = [&](const Eigen::VectorXd& q, const char* which) -> std::optional<std::string> {
         if (!model.within_limits(q, 1e-9)) return fmt::format("{} outside the joint limits", which);

@@ -32,6 +32,7 @@
 #include "showme/planner/collision_world.hpp"
 #include "showme/planner/motion_bench_maker.hpp"
 #include "showme/planner/robot_model.hpp"
+#include "showme/planner/self_collision_model.hpp"
 
 namespace showme::cli {
 namespace {
@@ -41,7 +42,6 @@ namespace pl = showme::planner;
 using Clock = std::chrono::steady_clock;
 
 constexpr std::chrono::seconds kStartTimeout{60};
-constexpr double kOpenGripper = 0.08;
 
 struct PlannerLoadOptions {
   int clients{16};
@@ -77,6 +77,7 @@ std::vector<fs::path> scenario_directories(const fs::path& root) {
 // immediate refusal); the list repeats when there are fewer.
 std::vector<PlanRequest> requests_of(const PlannerLoadOptions& options, std::size_t count) {
   const pl::RobotModel model = pl::RobotModel::panda();
+  const pl::SelfCollisionModel self_collision(model);
   std::vector<std::vector<pl::BenchmarkProblem>> scenarios;
   std::size_t longest = 0;
   for (const auto& directory : scenario_directories(options.problems)) {
@@ -88,9 +89,9 @@ std::vector<PlanRequest> requests_of(const PlannerLoadOptions& options, std::siz
     for (const auto& scenario : scenarios) {
       if (k >= scenario.size() || requests.size() >= count) continue;
       const pl::BenchmarkProblem& problem = scenario[k];
-      const double width = std::clamp(problem.request.start_gripper_width, 0.0, kOpenGripper);
+      const double width = std::clamp(problem.request.start_gripper_width, 0.0, model.hand().max_opening());
       // As the service populates its world: the objects, and the base link allowed to touch them.
-      pl::CollisionWorld world(model);
+      pl::CollisionWorld world(model, self_collision);
       world.set_objects(problem.scene.objects);
       for (const auto& object : problem.scene.objects) world.allow(model.links().front().name, object.name);
       const auto free = [&](const Eigen::VectorXd& q) { return model.within_limits(q, 1e-9) && !world.first_collision(q, width); };

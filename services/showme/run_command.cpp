@@ -22,6 +22,7 @@
 #include "showme/executive/placement_check.hpp"
 #include "showme/executive/simulated_cell.hpp"
 #include "showme/executive/task_executor.hpp"
+#include "showme/planner/planning_context.hpp"
 #include "showme/report/analysis_report.hpp"
 #include "video_perception.hpp"
 
@@ -71,12 +72,13 @@ int run_main_job(const RunOptions& options) {
   }
   const fs::path report_path = options.report.empty() ? out / "report.html" : fs::path(options.report);
 
-  const planner::RobotModel model = planner::RobotModel::panda();
+  const planner::PlanningContext planning(planner::RobotModel::panda());
+  const planner::RobotModel& model = planning.model();
   std::optional<executive::SimulatedCell> simulation;
   executive::ExecutionReport report;
   try {
     simulation.emplace(model, cell);
-    executive::LocalPlanner planner(model);
+    executive::LocalPlanner planner(planning);
     executive::TaskExecutor executor(model, cell, planner, *simulation, *simulation);
     report = executor.run(result.task_plan);
   } catch (const Error& error) {

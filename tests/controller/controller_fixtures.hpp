@@ -1,5 +1,6 @@
-// What the controller tests share: the project's Panda loaded once, its ready pose, a trajectory
-// from the real planner (a joint goal from the ready pose) and trajectories timed under any limits.
+// What the controller tests share: the project's Panda and its planning context built once, its
+// ready pose, the hand fully open, a trajectory from the real planner (a joint goal from the ready
+// pose) and trajectories timed under any limits.
 #pragma once
 
 #include <Eigen/Core>
@@ -19,6 +20,14 @@ inline const planner::RobotModel& panda() {
   static const planner::RobotModel model = planner::RobotModel::panda();
   return model;
 }
+
+inline const planner::PlanningContext& panda_context() {
+  static const planner::PlanningContext context(panda());
+  return context;
+}
+
+// The fingers fully open, as the URDF's limits give them.
+inline double open_hand() { return panda().hand().max_opening(); }
 
 // (0, -pi/4, 0, -3pi/4, 0, pi/2, pi/4).
 inline Eigen::VectorXd ready() { return planner::ready_positions(); }
@@ -41,7 +50,7 @@ inline JointTrajectory planned(const Eigen::VectorXd& start, const Eigen::Vector
   request.start_positions.assign(start.data(), start.data() + start.size());
   request.goal_positions.assign(goal.data(), goal.data() + goal.size());
   request.time_limit_s = 5.0;
-  const PlanReply reply = planner::plan_request(panda(), request);
+  const PlanReply reply = planner::plan_request(panda_context(), request);
   if (reply.status != PlanStatus::kSuccess) throw std::runtime_error("test set-up: planning failed: " + reply.message);
   return reply.trajectory;
 }

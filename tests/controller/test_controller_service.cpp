@@ -45,7 +45,9 @@ namespace {
 using namespace std::chrono_literals;
 using std::numbers::pi;
 using ::showme::testing::ChildProcess;
+using testing::open_hand;
 using testing::panda;
+using testing::panda_context;
 using testing::ready;
 using testing::to_vector;
 
@@ -301,7 +303,7 @@ TEST_F(ControllerService, PickAndPlaceThroughItsTopicsLeavesTheCupOnTheTrayAtThe
   EXPECT_EQ(rest->state.names, panda().joint_names());
   EXPECT_EQ(to_vector(rest->state.positions), ready());
   EXPECT_EQ(to_vector(rest->state.velocities), Eigen::VectorXd::Zero(7));
-  EXPECT_EQ(rest->state.gripper_width, kMaxGripperWidth);
+  EXPECT_EQ(rest->state.gripper_width, open_hand());
   EXPECT_FALSE(rest->frame.end_of_stream);
   ASSERT_EQ(rest->frame.elements.size(), cell.objects.size());
   for (const auto& object : cell.objects) {
@@ -316,7 +318,7 @@ TEST_F(ControllerService, PickAndPlaceThroughItsTopicsLeavesTheCupOnTheTrayAtThe
   std::uint64_t next_id = 1;
   // Plans `primitive` from what the topics showed at rest, runs it and observes the world at rest again.
   const auto step = [&](const Primitive& primitive, const std::string& held, bool grasp) -> std::string {
-    const PlanReply reply = planner::plan_primitive(panda(), request(cell, rest->state, rest->frame, primitive, held));
+    const PlanReply reply = planner::plan_primitive(panda_context(), request(cell, rest->state, rest->frame, primitive, held));
     if (auto problem = run(link, reply, grasp, rest->state.gripper_width, next_id); !problem.empty()) return problem;
     rest = link.at_rest();
     if (!rest) return "the arm did not come to rest";
@@ -479,7 +481,7 @@ TEST_F(ControllerService, RefusesBadCommandsWithTheirReasonsAndIgnoresOtherRobot
   const auto after = link.settled_state();
   ASSERT_TRUE(after);
   EXPECT_EQ(after->positions, good.points.back().positions) << "only the good trajectory moved the arm";
-  EXPECT_EQ(after->gripper_width, kMaxGripperWidth) << "the other robot's gripper command did not move the fingers";
+  EXPECT_EQ(after->gripper_width, open_hand()) << "the other robot's gripper command did not move the fingers";
 }
 
 TEST_F(ControllerService, ASignalAbortsTheRunningTrajectoryEndsThePoseStreamAndExitsZero) {

@@ -19,7 +19,9 @@ namespace {
 
 using std::numbers::pi;
 using testing::far_goal;
+using testing::open_hand;
 using testing::panda;
+using testing::panda_context;
 using testing::planned_from_ready;
 using testing::ready;
 using testing::to_vector;
@@ -77,7 +79,7 @@ TEST(SimulatedPanda, ThePlannersTrajectoryRunsToItsEndSampleBySample) {
   EXPECT_EQ(state.names, panda().joint_names());
   EXPECT_EQ(to_vector(state.positions), robot.positions());
   EXPECT_NEAR(state.time_s, static_cast<double>(ticks) * kControlPeriod, 1e-12);
-  EXPECT_DOUBLE_EQ(state.gripper_width, kMaxGripperWidth);
+  EXPECT_DOUBLE_EQ(state.gripper_width, open_hand());
 
   // And back: planned from where the arm is now.
   const JointTrajectory back = testing::planned(robot.positions(), ready());
@@ -231,7 +233,7 @@ TEST(SimulatedPanda, TheFingersStopOnAnObjectAndLetItGo) {
   EXPECT_EQ(results[0].outcome, TrajectoryOutcome::kAborted);
   EXPECT_NE(results[0].message.find("expected 0.0500"), std::string::npos) << results[0].message;
   // Opening lets it go in the air: it drops onto the table (top at z = 0), straight down.
-  ASSERT_EQ(robot.move_gripper({"panda", 3, GripperAction::kMove, 0.08, 0.1, 20.0}).outcome, TrajectoryOutcome::kAccepted);
+  ASSERT_EQ(robot.move_gripper({"panda", 3, GripperAction::kMove, open_hand(), 0.1, 20.0}).outcome, TrajectoryOutcome::kAccepted);
   run_until_idle(robot);
   EXPECT_FALSE(robot.world().held());
   const Pose dropped = robot.world().object("cube").pose;
@@ -271,7 +273,7 @@ PlanReply plan(const SimulatedPanda& robot, const Primitive& primitive) {
   request.scene.insert(request.scene.begin(), table());
   request.attached_object = robot.world().held_in_tip();
   request.time_limit_s = 5.0;
-  return planner::plan_request(panda(), request);
+  return planner::plan_request(panda_context(), request);
 }
 
 // As the executive does it: the fingers to the reply's width first (a grasp for grasp(o), a move

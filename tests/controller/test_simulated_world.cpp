@@ -7,6 +7,7 @@
 
 #include "showme/controller/simulated_world.hpp"
 #include "showme/core/error.hpp"
+#include "showme/core/trajectory.hpp"
 
 namespace showme::controller {
 namespace {
@@ -37,26 +38,26 @@ Eigen::Isometry3d cup_grasp() { return top_grasp(Eigen::Vector3d(0.45, 0.15, 0.0
 
 TEST(SimulatedWorld, TheFingersMeetTheObjectBetweenThemNearTheToolCentre) {
   const SimulatedWorld world = table_world();
-  const auto contact = world.contact(cup_grasp(), 0.08);
+  const auto contact = world.contact(cup_grasp(), kHandFullOpening);
   ASSERT_TRUE(contact);
   EXPECT_EQ(contact->name, "cup");
   EXPECT_NEAR(contact->width, 0.05, 1e-12);
   // Across the cup's narrow side.
-  const auto narrow = world.contact(top_grasp(Eigen::Vector3d(0.45, 0.15, 0.06), 0.3 + M_PI / 2), 0.08);
+  const auto narrow = world.contact(top_grasp(Eigen::Vector3d(0.45, 0.15, 0.06), 0.3 + M_PI / 2), kHandFullOpening);
   ASSERT_TRUE(narrow);
   EXPECT_NEAR(narrow->width, 0.03, 1e-12);
   // Fingers opened narrower than the cup: they would land on it, not close on it.
   EXPECT_FALSE(world.contact(cup_grasp(), 0.045));
   // The tool 2 cm above the cup's top: out of reach (1 cm).
-  EXPECT_FALSE(world.contact(top_grasp(Eigen::Vector3d(0.45, 0.15, 0.10), 0.3), 0.08));
+  EXPECT_FALSE(world.contact(top_grasp(Eigen::Vector3d(0.45, 0.15, 0.10), 0.3), kHandFullOpening));
   // 1.5 cm off along the fingers: the cup's 5 cm no longer fits the 8 cm span's half on one side.
   Eigen::Isometry3d off = cup_grasp();
   off.translation() += 0.016 * off.linear().col(1);
-  EXPECT_FALSE(world.contact(off, 0.08));
+  EXPECT_FALSE(world.contact(off, kHandFullOpening));
   // Within the span, off by 1 cm: still met.
   off = cup_grasp();
   off.translation() += 0.01 * off.linear().col(1);
-  EXPECT_TRUE(world.contact(off, 0.08));
+  EXPECT_TRUE(world.contact(off, kHandFullOpening));
 }
 
 TEST(SimulatedWorld, AGrippedObjectIsCentredAndMovesWithTheHand) {
@@ -70,7 +71,7 @@ TEST(SimulatedWorld, AGrippedObjectIsCentredAndMovesWithTheHand) {
   EXPECT_NEAR(held->pose.position.y(), 0.0, 1e-12) << "centred between the fingers";
   EXPECT_NEAR(held->pose.position.x(), 0.0, 1e-12);
   EXPECT_NEAR(held->pose.position.z(), 0.02, 1e-12) << "2 cm along the hand's z below the tool";
-  EXPECT_FALSE(world.contact(tip, 0.08)) << "nothing more to meet while holding";
+  EXPECT_FALSE(world.contact(tip, kHandFullOpening)) << "nothing more to meet while holding";
   EXPECT_EQ(world.free_objects().size(), 2u);
   EXPECT_EQ(world.objects().size(), 3u);
 

@@ -13,6 +13,7 @@
 namespace showme::controller {
 namespace {
 
+using testing::open_hand;
 using testing::panda;
 using testing::ready;
 
@@ -62,7 +63,7 @@ TEST(SimulationState, ARestoredSimulationHoldsTheCubeAndLetsItGoWhenTheFingersOp
   EXPECT_EQ(robot.gripper_width(), before.gripper_width());
   EXPECT_EQ(robot.world().held(), "cube");
   EXPECT_EQ(robot.world().object_poses(), before.world().object_poses());
-  ASSERT_EQ(robot.move_gripper({"panda", 2, GripperAction::kMove, 0.08, 0.1, 20.0}).outcome, TrajectoryOutcome::kAccepted);
+  ASSERT_EQ(robot.move_gripper({"panda", 2, GripperAction::kMove, open_hand(), 0.1, 20.0}).outcome, TrajectoryOutcome::kAccepted);
   run_until_idle(robot);
   EXPECT_FALSE(robot.world().held()) << "the fingers were on the cube: opening lets it go";
   EXPECT_NEAR(robot.world().object("cube").pose.position.z(), 0.015, 1e-12) << "dropped onto the table";

@@ -16,6 +16,7 @@
 #include "showme/executive/execution_progress.hpp"
 #include "showme/executive/placement_check.hpp"
 #include "showme/executive/simulated_cell.hpp"
+#include "showme/planner/planning_context.hpp"
 #include "showme/executive/task_executor.hpp"
 #include "temporary_directory.hpp"
 
@@ -26,10 +27,13 @@ using namespace std::chrono_literals;
 
 const std::filesystem::path kDemonstration = std::filesystem::path(SHOWME_EXAMPLES_DIR) / "cups_on_tray";
 
-const planner::RobotModel& panda() {
-  static const planner::RobotModel model = planner::RobotModel::panda();
-  return model;
+// The robot and its self-collision model, built once per test program.
+const planner::PlanningContext& planning() {
+  static const planner::PlanningContext context(planner::RobotModel::panda());
+  return context;
 }
+
+const planner::RobotModel& panda() { return planning().model(); }
 
 const TaskPlan& cups_on_tray_plan() {
   static const TaskPlan plan = [] {
@@ -49,7 +53,7 @@ Workcell tray_moved() {
 // for good; wait_until_available() says whether it is back by then.
 class InterruptedPlanner final : public PlannerClient {
  public:
-  InterruptedPlanner(int first_lost, int lost_for) : planner_(panda()), first_lost_(first_lost), lost_for_(lost_for) {}
+  InterruptedPlanner(int first_lost, int lost_for) : planner_(planning()), first_lost_(first_lost), lost_for_(lost_for) {}
 
   PlanReply plan(const PlanRequest& request, std::chrono::milliseconds deadline) override {
     ++requests_;
@@ -130,7 +134,7 @@ TEST(ExecutiveRecovery, AGraspWhoseFingersClosedBeforeTheControllerWasLostIsNotR
   const Workcell cell = tray_moved();
   SimulatedCell simulation(panda(), cell);
   InterruptedRobot robot(simulation, 2);  // grasp(cup_1)'s one-point trajectory, after the fingers closed
-  LocalPlanner planner(panda());
+  LocalPlanner planner(planning());
   TaskExecutor executive(panda(), cell, planner, robot, simulation);
   std::vector<NodeStatus> statuses;
   const ExecutionReport report = executive.run(cups_on_tray_plan(), [&](const NodeStatus& status) { statuses.push_back(status); });
@@ -175,7 +179,7 @@ TEST(ExecutiveRecovery, ARestartedExecutiveCarriesOnFromTheProgressWithTheCupInH
   EXPECT_EQ(progress->initial_object_poses.size(), cell.objects.size());
 
   // A new one, on the same cell (the cup is still between the fingers), carries on.
-  LocalPlanner planner(panda());
+  LocalPlanner planner(planning());
   TaskExecutor second(panda(), cell, planner, simulation, simulation, options);
   std::vector<NodeStatus> statuses;
   const ExecutionReport report = second.run(cups_on_tray_plan(), [&](const NodeStatus& status) { statuses.push_back(status); });
@@ -199,7 +203,7 @@ TEST(ExecutiveRecovery, TheProgressOfAnotherPlanIsNotCarriedOnAndAMalformedOneIs
   options.progress_file = dir.path() / "progress.json";
   write_execution_progress(options.progress_file, {"cups_on_tray", "0123456789abcdef", {2, 3, 4, 5}, std::nullopt, std::nullopt, {}, {}});
   SimulatedCell simulation(panda(), cell);
-  LocalPlanner planner(panda());
+  LocalPlanner planner(planning());
   TaskExecutor executive(panda(), cell, planner, simulation, simulation, options);
   std::vector<NodeStatus> statuses;
   ASSERT_TRUE(executive.run(cups_on_tray_plan(), [&](const NodeStatus& status) { statuses.push_back(status); }).succeeded);

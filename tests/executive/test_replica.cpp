@@ -15,6 +15,7 @@
 #include "showme/dataset/demonstration_generator.hpp"
 #include "showme/executive/placement_check.hpp"
 #include "showme/executive/simulated_cell.hpp"
+#include "showme/planner/planning_context.hpp"
 #include "showme/executive/task_executor.hpp"
 
 namespace showme::executive {
@@ -23,10 +24,13 @@ namespace {
 const std::filesystem::path kDemonstration = std::filesystem::path(SHOWME_EXAMPLES_DIR) / "cups_on_tray";
 constexpr double kDegree = std::numbers::pi / 180.0;
 
-const planner::RobotModel& panda() {
-  static const planner::RobotModel model = planner::RobotModel::panda();
-  return model;
+// The robot and its self-collision model, built once per test program.
+const planner::PlanningContext& planning() {
+  static const planner::PlanningContext context(planner::RobotModel::panda());
+  return context;
 }
+
+const planner::RobotModel& panda() { return planning().model(); }
 
 TaskPlan cups_on_tray_plan() {
   const SceneDescription scene = read_scene_description(kDemonstration / "scene.yaml");
@@ -51,7 +55,7 @@ TEST_P(Replica, CupsEndOnTheTrayAsDemonstrated) {
   const Workcell cell = read_workcell(kDemonstration / "workcells" / (GetParam() + ".yaml"), &scene);
 
   SimulatedCell simulation(panda(), cell);
-  LocalPlanner planner(panda());
+  LocalPlanner planner(planning());
   TaskExecutor executive(panda(), cell, planner, simulation, simulation);
   std::vector<NodeStatus> statuses;
   const ExecutionReport report = executive.run(plan, [&](const NodeStatus& status) { statuses.push_back(status); });
@@ -99,7 +103,7 @@ TEST(Executive, RefusesAPlanWhoseObjectsTheWorkcellLacks) {
   Workcell cell = read_workcell(kDemonstration / "workcells" / "tray_moved.yaml", &scene);
   std::erase_if(cell.objects, [](const SceneObject& object) { return object.name == "cup_2"; });
   SimulatedCell simulation(panda(), cell);
-  LocalPlanner planner(panda());
+  LocalPlanner planner(planning());
   TaskExecutor executive(panda(), cell, planner, simulation, simulation);
   try {
     (void)executive.run(plan);
@@ -148,7 +152,7 @@ TEST(Replica, WeighAndBoxSucceedsWithoutAProfileItOnlyPassedBy) {
                            Pose{Eigen::Vector3d(middle.x(), middle.y(), -0.02), Eigen::Quaterniond::Identity()}};
 
   SimulatedCell simulation(panda(), cell);
-  LocalPlanner planner(panda());
+  LocalPlanner planner(planning());
   TaskExecutor executive(panda(), cell, planner, simulation, simulation);
   const ExecutionReport report = executive.run(plan);
   ASSERT_TRUE(report.succeeded) << report.failure;

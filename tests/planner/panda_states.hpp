@@ -1,5 +1,5 @@
-// What the planner tests share: the project's Panda loaded once, its ready pose and uniform random
-// states within a model's limits.
+// What the planner tests share: the project's Panda and its planning context built once, its ready
+// pose and uniform random states within a model's limits.
 #pragma once
 
 #include <Eigen/Core>
@@ -7,6 +7,7 @@
 #include <numbers>
 #include <random>
 
+#include "showme/planner/planning_context.hpp"
 #include "showme/planner/robot_model.hpp"
 
 namespace showme::planner::testing {
@@ -16,6 +17,14 @@ inline const RobotModel& panda() {
   static const RobotModel model = RobotModel::panda();
   return model;
 }
+
+// Its planning context (the model and its sampled self-collision model), built once per test program.
+inline const PlanningContext& panda_context() {
+  static const PlanningContext context(panda());
+  return context;
+}
+
+inline const SelfCollisionModel& panda_self_collision() { return panda_context().self_collision(); }
 
 // (0, -pi/4, 0, -3pi/4, 0, pi/2, pi/4): the start state of every MotionBenchMaker problem.
 inline Eigen::VectorXd ready() {

@@ -18,6 +18,7 @@ namespace {
 using testing::ready;
 
 using testing::panda;
+using testing::panda_self_collision;
 
 const InverseKinematics& ik() {
   static const InverseKinematics solver(panda());
@@ -45,7 +46,7 @@ double distance_to_segment(const Eigen::Vector3d& p, const Eigen::Vector3d& a, c
 }
 
 TEST(CartesianPath, StraightDescentStaysOnTheLineAtEveryTimedSample) {
-  const CollisionWorld world(panda());
+  const CollisionWorld world(panda(), panda_self_collision());
   const StateValidity valid = world.validity_function();
   const Eigen::Vector3d top(0.5, 0.1, 0.35);
   const Eigen::Vector3d bottom(0.5, 0.1, 0.15);
@@ -81,7 +82,7 @@ TEST(CartesianPath, StraightDescentStaysOnTheLineAtEveryTimedSample) {
 }
 
 TEST(CartesianPath, RotationStepsAreAtMostTwoDegrees) {
-  const CollisionWorld world(panda());
+  const CollisionWorld world(panda(), panda_self_collision());
   const Eigen::Isometry3d from = hand_down({0.45, -0.1, 0.3});
   Eigen::Isometry3d to = from;
   to.linear() = Eigen::AngleAxisd(std::numbers::pi / 2, Eigen::Vector3d::UnitZ()).toRotationMatrix() * from.linear();
@@ -97,7 +98,7 @@ TEST(CartesianPath, RotationStepsAreAtMostTwoDegrees) {
 }
 
 TEST(CartesianPath, TargetOutOfReachFailsPartWay) {
-  const CollisionWorld world(panda());
+  const CollisionWorld world(panda(), panda_self_collision());
   const Eigen::VectorXd start = state_at(hand_down({0.5, 0.0, 0.3}));
   const CartesianPath path = plan_cartesian_path(ik(), world.validity_function(), start, hand_down({1.4, 0.0, 0.3}));
   EXPECT_EQ(path.status, CartesianPathStatus::kUnreachable) << path.message;
@@ -109,7 +110,7 @@ TEST(CartesianPath, TargetOutOfReachFailsPartWay) {
 }
 
 TEST(CartesianPath, BoxInTheWayFailsNamingIt) {
-  CollisionWorld world(panda());
+  CollisionWorld world(panda(), panda_self_collision());
   world.set_objects({{"obstacle", ShapeType::kBox, {0.1, 0.1, 0.02}, Pose{Eigen::Vector3d(0.5, 0.0, 0.2), Eigen::Quaterniond::Identity()}}});
   const Eigen::VectorXd start = state_at(hand_down({0.5, 0.0, 0.35}));
   const CartesianPath path = plan_cartesian_path(
@@ -126,7 +127,7 @@ TEST(CartesianPath, BoxInTheWayFailsNamingIt) {
 }
 
 TEST(CartesianPath, JointJumpBeyondTheThresholdIsRefused) {
-  const CollisionWorld world(panda());
+  const CollisionWorld world(panda(), panda_self_collision());
   CartesianPathOptions options;
   options.max_joint_jump_rad = 1e-4;  // every 5 mm step moves some joint more than this
   const Eigen::VectorXd start = state_at(hand_down({0.5, 0.0, 0.3}));
@@ -136,7 +137,7 @@ TEST(CartesianPath, JointJumpBeyondTheThresholdIsRefused) {
 }
 
 TEST(CartesianPath, StartInCollisionAndBadInput) {
-  CollisionWorld world(panda());
+  CollisionWorld world(panda(), panda_self_collision());
   const Eigen::VectorXd start = state_at(hand_down({0.5, 0.0, 0.3}));
   world.set_objects({{"block", ShapeType::kBox, {0.2, 0.2, 0.2}, Pose{Eigen::Vector3d(0.5, 0.0, 0.3), Eigen::Quaterniond::Identity()}}});
   const CartesianPath path = plan_cartesian_path(ik(), world.validity_function(), start, hand_down({0.5, 0.0, 0.2}));

@@ -29,6 +29,7 @@ using std::numbers::pi;
 using testing::ready;
 
 using testing::panda;
+using testing::panda_self_collision;
 
 // The elbow bent fully (joint 4 at -3) folds the forearm down along the upper arm; joint 6 at
 // 1.25 then turns the hand into the shoulder (link 1).
@@ -69,7 +70,7 @@ CollisionWorld world_without_self_checks() {
 }
 
 TEST(CollisionWorld, ReadyPoseIsFreeAndFoldedPoseCollidesWithItself) {
-  const CollisionWorld world(panda());
+  const CollisionWorld world(panda(), panda_self_collision());
   EXPECT_GT(world.checked_self_pairs(), 0u);
   EXPECT_FALSE(world.in_collision(ready()));
   EXPECT_FALSE(world.first_collision(ready()).has_value());
@@ -104,8 +105,28 @@ TEST(CollisionWorld, SampledExclusionsHoldAdjacentLinksAndAreDeterministic) {
   EXPECT_FALSE(excluded.allowed("panda_hand", "panda_link2"));
 }
 
+TEST(CollisionWorld, SelfCollisionModelHoldsTheDefaultSamplingAndFitsOnlyItsRobot) {
+  const SelfCollisionModel& held = panda_self_collision();
+  const auto sampled = sample_self_collision_exclusions(panda());
+  ASSERT_EQ(held.exclusions().size(), sampled.size());
+  ASSERT_EQ(held.pairs().size(), sampled.size());
+  for (std::size_t i = 0; i < sampled.size(); ++i) {
+    EXPECT_EQ(held.pairs()[i], NamePair(sampled[i].first, sampled[i].second));
+    EXPECT_EQ(held.exclusions()[i].reason, sampled[i].reason);
+  }
+  const CollisionWorld world(panda(), held);
+  EXPECT_EQ(world.self_collision_exclusions().pairs(), AllowedCollisions(held.pairs()).pairs());
+
+  EXPECT_TRUE(held.fits(RobotModel::panda())) << "another load of the same URDF";
+  const auto directory = panda().urdf_path().parent_path();
+  const RobotModel shorter(panda().urdf_path(), "panda_link0", "panda_link6", directory / "panda_limits.yaml");
+  EXPECT_FALSE(held.fits(shorter));
+  EXPECT_THROW(CollisionWorld(shorter, held), InvalidInputError);
+  EXPECT_THROW(CollisionWorld(panda(), CollisionWorldOptions{}), InvalidInputError) << "no exclusions at all";
+}
+
 TEST(CollisionWorld, AllowedPairIsIgnored) {
-  CollisionWorld world(panda());
+  CollisionWorld world(panda(), panda_self_collision());
   std::set<std::string> seen;
   // Allow every pair the folded pose reports until it is free: each allow removes that pair.
   for (int round = 0; round < 20; ++round) {
@@ -147,7 +168,7 @@ SceneObject box_beside_link4(double gap) {
 }
 
 TEST(CollisionWorld, LinkAgainstBoxTouchingAndOneMillimetreApart) {
-  CollisionWorld world(panda());
+  CollisionWorld world(panda(), panda_self_collision());
   world.set_objects({box_beside_link4(-0.0002)});
   const auto pair = world.first_collision(ready());
   ASSERT_TRUE(pair.has_value());
@@ -185,7 +206,7 @@ Shelf held_cube_over_shelf(double gap) {
 }
 
 TEST(CollisionWorld, AttachedObjectAgainstShelf) {
-  CollisionWorld world(panda());
+  CollisionWorld world(panda(), panda_self_collision());
   const Shelf touching = held_cube_over_shelf(-0.002);
   world.set_objects({touching.board});
   EXPECT_FALSE(world.in_collision(ready())) << "the fingers stay 1 cm clear of the board";
@@ -208,7 +229,7 @@ TEST(CollisionWorld, AttachedObjectAgainstShelf) {
 }
 
 TEST(CollisionWorld, AttachedObjectIgnoresTheHandButNotTheArm) {
-  CollisionWorld world(panda());
+  CollisionWorld world(panda(), panda_self_collision());
   // A cube overlapping the hand and fingers: not a collision.
   world.attach(box("cube", {0.06, 0.06, 0.08}, Eigen::Isometry3d(Eigen::Translation3d(0.0, 0.0, -0.03))));
   EXPECT_FALSE(world.in_collision(ready()));
@@ -323,7 +344,7 @@ TEST(CollisionWorld, BroadPhaseAgreesWithBruteForceOnRandomScenes) {
 }
 
 TEST(CollisionWorld, ObjectsAreAddedAndRemovedByName) {
-  CollisionWorld world(panda());
+  CollisionWorld world(panda(), panda_self_collision());
   const SceneObject probe = box_beside_link4(-0.0002);
   world.add_object(probe);
   EXPECT_TRUE(world.has_object("probe"));
@@ -346,7 +367,7 @@ TEST(CollisionWorld, ObjectsAreAddedAndRemovedByName) {
 }
 
 TEST(CollisionWorld, ValidityFunctionChecksLimitsAndCollisions) {
-  CollisionWorld world(panda());
+  CollisionWorld world(panda(), panda_self_collision());
   const auto valid = world.validity_function();
   EXPECT_TRUE(valid(ready()));
   EXPECT_FALSE(valid(folded()));
@@ -361,7 +382,7 @@ TEST(CollisionWorld, ValidityFunctionChecksLimitsAndCollisions) {
 }
 
 TEST(CollisionWorld, ConcurrentQueriesAgreeWithSerialOnes) {
-  CollisionWorld world(panda());
+  CollisionWorld world(panda(), panda_self_collision());
   std::mt19937_64 random(11);
   world.set_objects(random_scene(random, 10));
   std::vector<Eigen::VectorXd> states;
@@ -382,7 +403,7 @@ TEST(CollisionWorld, ConcurrentQueriesAgreeWithSerialOnes) {
 // The rate the planner sees: random states, ten boxes around the arm. Printed for the record; the
 // floor is loose enough for sanitizer and debug builds.
 TEST(CollisionWorld, ChecksPerSecondWithTenBoxes) {
-  CollisionWorld world(panda());
+  CollisionWorld world(panda(), panda_self_collision());
   std::mt19937_64 random(3);
   std::vector<SceneObject> boxes;
   std::uniform_real_distribution<double> position(-0.7, 0.7);

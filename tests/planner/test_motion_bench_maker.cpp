@@ -140,10 +140,11 @@ TEST(MotionBenchMaker, MalformedFilesNameTheFileAndLine) {
 
 // How many shipped start and goal states are free under the project's Panda: the scene's objects
 // and allowed collision matrix on top of the sampled self-collision exclusions, the fingers at
-// the Panda's 0.08 m opening (the files say 0.065 m each, beyond the hand's travel).
+// the Panda's full opening (the files say 0.065 m each, beyond the hand's travel).
 TEST(MotionBenchMaker, StartAndGoalStatesAreValidUnderTheProjectsModel) {
   SKIP_WITHOUT_PROBLEMS();
   const RobotModel panda = RobotModel::panda();
+  const SelfCollisionModel self_collision(panda);
   std::size_t total = 0;
   std::size_t valid_total = 0;
   std::map<std::string, int> culprits;
@@ -151,10 +152,10 @@ TEST(MotionBenchMaker, StartAndGoalStatesAreValidUnderTheProjectsModel) {
     std::size_t valid = 0;
     std::size_t states = 0;
     for (const auto& problem : read_benchmark_scenario(kProblems / scenario)) {
-      CollisionWorld world(panda);
+      CollisionWorld world(panda, self_collision);
       world.set_objects(problem.scene.objects);
       world.allow(problem.scene.allowed_collisions);
-      const double width = std::min(problem.request.start_gripper_width, 0.08);
+      const double width = std::min(problem.request.start_gripper_width, panda.hand().max_opening());
       for (const auto* q : {&problem.request.start, &problem.request.goal}) {
         ++states;
         const bool limits = panda.within_limits(*q, 1e-6);

@@ -21,6 +21,7 @@ using testing::ready;
 const fs::path kProblems = fs::path(SHOWME_BENCHMARKS_DIR) / "motionbenchmaker-panda";
 
 using testing::panda;
+using testing::panda_self_collision;
 
 // The corners of a shape's bounding cube in its own frame: points at most its bounding radius
 // from its origin, as the levers assume.
@@ -40,7 +41,7 @@ TEST(MotionCertificate, ClearanceWithinAgreesWithFclsDistancesAndNeverExceedsThe
   double worst_below = 0.0;
   for (const char* scenario : {"box_panda", "table_pick_panda", "bookshelf_small_panda"}) {
     const auto problems = read_benchmark_scenario(kProblems / scenario);
-    CollisionWorld world(panda());
+    CollisionWorld world(panda(), panda_self_collision());
     world.set_objects(problems.front().scene.objects);
     world.allow(problems.front().scene.allowed_collisions);
     for (int trial = 0; trial < 3000; ++trial) {
@@ -59,7 +60,7 @@ TEST(MotionCertificate, ClearanceWithinAgreesWithFclsDistancesAndNeverExceedsThe
 }
 
 TEST(MotionCertificate, BoundCoversEveryShapePointRelativeToTheBaseAndEveryLink) {
-  const CollisionWorld world(panda());
+  const CollisionWorld world(panda(), panda_self_collision());
   std::mt19937_64 rng(7);
   std::uniform_real_distribution<double> step(-0.3, 0.3);
   const auto& links = panda().links();
@@ -68,7 +69,7 @@ TEST(MotionCertificate, BoundCoversEveryShapePointRelativeToTheBaseAndEveryLink)
     const Eigen::VectorXd a = random_state(panda(), rng);
     Eigen::VectorXd b = a;
     for (Eigen::Index j = 0; j < b.size(); ++j) b[j] += step(rng);
-    const double width = std::uniform_real_distribution<double>(0.0, 0.08)(rng);
+    const double width = std::uniform_real_distribution<double>(0.0, panda().hand().max_opening())(rng);
     const auto pa = panda().link_poses(a, width);
     const auto pb = panda().link_poses(b, width);
     const double bound = world.motion_bound(a, b);
@@ -99,7 +100,7 @@ TEST(MotionCertificate, StatesInsideTheClearanceBallAreFreeOnMotionBenchMakerSce
     auto problems = read_benchmark_scenario(kProblems / scenario);
     problems.resize(4);
     for (const auto& problem : problems) {
-      CollisionWorld world(panda());
+      CollisionWorld world(panda(), panda_self_collision());
       world.set_objects(problem.scene.objects);
       world.allow(problem.scene.allowed_collisions);
       for (int trial = 0; trial < 300; ++trial) {
@@ -133,7 +134,7 @@ TEST(MotionCertificate, AcceptedMotionsHaveNoCollidingSampleAndObstaclesAreRefus
     auto problems = read_benchmark_scenario(kProblems / scenario);
     problems.resize(3);
     for (const auto& problem : problems) {
-      CollisionWorld world(panda());
+      CollisionWorld world(panda(), panda_self_collision());
       world.set_objects(problem.scene.objects);
       world.allow(problem.scene.allowed_collisions);
       const auto valid = world.validity_function(0.065);
@@ -156,7 +157,7 @@ TEST(MotionCertificate, AcceptedMotionsHaveNoCollidingSampleAndObstaclesAreRefus
 }
 
 TEST(MotionCertificate, MotionThroughABoxIsRefusedAndDenseSamplesAreCoveredCheaply) {
-  CollisionWorld world(panda());
+  CollisionWorld world(panda(), panda_self_collision());
   Eigen::VectorXd a = ready();
   Eigen::VectorXd b = ready();
   a[0] = -1.0;

@@ -25,8 +25,13 @@ using std::numbers::pi;
 using testing::ready;
 
 using testing::panda;
+using testing::panda_context;
+using testing::panda_self_collision;
 
 const std::vector<std::string> kHandLinks{"panda_hand", "panda_leftfinger", "panda_rightfinger"};
+
+// The fingers fully open, as the URDF's limits give them.
+double open_hand() { return panda().hand().max_opening(); }
 
 Eigen::Quaterniond yaw(double angle) { return Eigen::Quaterniond(Eigen::AngleAxisd(angle, Eigen::Vector3d::UnitZ())); }
 
@@ -103,7 +108,7 @@ struct Check {
 // Every 1 kHz sample and the motion between them at joint steps of at most 0.005 rad against a
 // fresh world with the primitive's allowed contacts; velocities and accelerations within limits.
 Check recheck(const PlanReply& reply, const PlanRequest& request, const Allowed& allowed) {
-  CollisionWorld world(panda());
+  CollisionWorld world(panda(), panda_self_collision());
   world.set_objects(request.scene);
   for (const auto& object : request.scene) world.allow("panda_link0", object.name);
   for (const auto& object : allowed.hand_contacts) {
@@ -238,10 +243,10 @@ TEST(PrimitivePlanner, PickAndPlaceOnRandomLayoutsReachesTheRelativePose) {
     };
 
     // Pick.
-    const PlanRequest approach = primitive_request({PrimitiveType::kMoveTo, "", object.name, std::nullopt, {}}, ready(), 0.08, scene);
-    const PlanReply approached = plan_request(panda(), approach);
+    const PlanRequest approach = primitive_request({PrimitiveType::kMoveTo, "", object.name, std::nullopt, {}}, ready(), open_hand(), scene);
+    const PlanReply approached = plan_request(panda_context(), approach);
     if (!checked(approached, approach, {{object.name}, {}}, "move_to(o)")) continue;
-    EXPECT_DOUBLE_EQ(approached.gripper_width, 0.08);
+    EXPECT_DOUBLE_EQ(approached.gripper_width, open_hand());
     const Eigen::Isometry3d grasp_tip = panda().tip_pose(last_state(approached));
     EXPECT_GT((-grasp_tip.linear().col(2)).z(), 1.0 - 1e-6) << "the hand points down";
     const double descent_off = worst_off_line(approached, grasp_tip.translation() + Eigen::Vector3d(0, 0, kApproachDistance),
@@ -252,10 +257,10 @@ TEST(PrimitivePlanner, PickAndPlaceOnRandomLayoutsReachesTheRelativePose) {
 
     const PlanRequest close = primitive_request({PrimitiveType::kGrasp, object.name, "", std::nullopt, {}}, last_state(approached),
                                                 approached.gripper_width, scene);
-    const PlanReply closed = plan_request(panda(), close);
+    const PlanReply closed = plan_request(panda_context(), close);
     if (!checked(closed, close, {{object.name}, {}}, "grasp(o)")) continue;
     EXPECT_GE(closed.gripper_width, std::min(object.dimensions[0], object.dimensions[1]) - 1e-9);
-    EXPECT_LE(closed.gripper_width, 0.08 - kFingerMargin + 1e-9);
+    EXPECT_LE(closed.gripper_width, open_hand() - kFingerMargin + 1e-9);
 
     SceneObject attached = object;
     attached.pose = Pose::from_isometry(panda().tip_pose(last_state(closed)).inverse() * object.pose.to_isometry());
@@ -284,7 +289,7 @@ TEST(PrimitivePlanner, PickAndPlaceOnRandomLayoutsReachesTheRelativePose) {
     const SceneObject& background = boxes[bg];
     const PlanRequest transfer = primitive_request({PrimitiveType::kMoveTo, object.name, background.name, relative, {}},
                                                    last_state(closed), closed.gripper_width, without_o, attached);
-    const PlanReply placed = plan_request(panda(), transfer);
+    const PlanReply placed = plan_request(panda_context(), transfer);
     if (!checked(placed, transfer, {{}, {background.name, "table"}}, "move_to(o, bg)")) continue;
     const Eigen::Isometry3d reached = panda().tip_pose(last_state(placed)) * attached.pose.to_isometry();
     const Eigen::Isometry3d asked = background.pose.to_isometry() * relative->to_isometry();
@@ -308,7 +313,7 @@ TEST(PrimitivePlanner, PickAndPlaceOnRandomLayoutsReachesTheRelativePose) {
     after.push_back(put);
     const PlanRequest open = primitive_request({PrimitiveType::kRelease, object.name, "", std::nullopt, {}}, last_state(placed),
                                                placed.gripper_width, after);
-    const PlanReply opened = plan_request(panda(), open);
+    const PlanReply opened = plan_request(panda_context(), open);
     if (!checked(opened, open, {{object.name}, {}}, "release(o)")) continue;
     EXPECT_GT(opened.gripper_width, closed.gripper_width);
     const Eigen::Vector3d retreat_end = panda().tip_pose(last_state(opened)).translation();
@@ -320,7 +325,7 @@ TEST(PrimitivePlanner, PickAndPlaceOnRandomLayoutsReachesTheRelativePose) {
 
     const PlanRequest away = primitive_request({PrimitiveType::kMoveAway, object.name, "", std::nullopt, {}}, last_state(opened),
                                                opened.gripper_width, after);
-    const PlanReply left = plan_request(panda(), away);
+    const PlanReply left = plan_request(panda_context(), away);
     if (!checked(left, away, {{object.name}, {}}, "move_away(o)")) continue;
     EXPECT_LT((last_state(left) - ready()).cwiseAbs().maxCoeff(), 1e-9);
     ++completed;
@@ -349,10 +354,10 @@ std::vector<SceneObject> two_boxes() {
 Held grasped_cup() {
   const auto scene = two_boxes();
   const PlanReply approached =
-      plan_request(panda(), primitive_request({PrimitiveType::kMoveTo, "", "cup", std::nullopt, {}}, ready(), 0.08, scene));
+      plan_request(panda_context(), primitive_request({PrimitiveType::kMoveTo, "", "cup", std::nullopt, {}}, ready(), open_hand(), scene));
   if (approached.status != PlanStatus::kSuccess) throw std::runtime_error("test set-up: " + approached.message);
   const PlanReply closed = plan_request(
-      panda(), primitive_request({PrimitiveType::kGrasp, "cup", "", std::nullopt, {}}, last_state(approached), 0.08, scene));
+      panda_context(), primitive_request({PrimitiveType::kGrasp, "cup", "", std::nullopt, {}}, last_state(approached), open_hand(), scene));
   if (closed.status != PlanStatus::kSuccess) throw std::runtime_error("test set-up: " + closed.message);
   Held held;
   held.state = last_state(closed);
@@ -367,7 +372,7 @@ TEST(PrimitivePlanner, UnreachablePlacementIsNoIkSolution) {
   const Held held = grasped_cup();
   const Pose far{Eigen::Vector3d(1.5, 0.0, 0.015), Eigen::Quaterniond::Identity()};
   const PlanReply reply = plan_request(
-      panda(), primitive_request({PrimitiveType::kMoveTo, "cup", "tray", far, {}}, held.state, held.width, held.scene, held.attached));
+      panda_context(), primitive_request({PrimitiveType::kMoveTo, "cup", "tray", far, {}}, held.state, held.width, held.scene, held.attached));
   EXPECT_EQ(reply.status, PlanStatus::kNoIkSolution) << reply.message;
   EXPECT_NE(reply.message.find("cup"), std::string::npos) << reply.message;
 }
@@ -375,7 +380,7 @@ TEST(PrimitivePlanner, UnreachablePlacementIsNoIkSolution) {
 TEST(PrimitivePlanner, PlaceWithoutHeldObjectIsInvalid) {
   const Pose beside{Eigen::Vector3d(0.12, 0.0, 0.015), Eigen::Quaterniond::Identity()};
   const PlanReply reply = plan_request(
-      panda(), primitive_request({PrimitiveType::kMoveTo, "cup", "tray", beside, {}}, ready(), 0.05, two_boxes()));
+      panda_context(), primitive_request({PrimitiveType::kMoveTo, "cup", "tray", beside, {}}, ready(), 0.05, two_boxes()));
   EXPECT_EQ(reply.status, PlanStatus::kInvalidRequest) << reply.message;
   EXPECT_NE(reply.message.find("attached_object"), std::string::npos) << reply.message;
 }
@@ -383,18 +388,18 @@ TEST(PrimitivePlanner, PlaceWithoutHeldObjectIsInvalid) {
 TEST(PrimitivePlanner, UnknownNamesAndNaNsAreInvalid) {
   const auto scene = two_boxes();
   const PlanReply unknown =
-      plan_request(panda(), primitive_request({PrimitiveType::kMoveTo, "", "saucer", std::nullopt, {}}, ready(), 0.08, scene));
+      plan_request(panda_context(), primitive_request({PrimitiveType::kMoveTo, "", "saucer", std::nullopt, {}}, ready(), open_hand(), scene));
   EXPECT_EQ(unknown.status, PlanStatus::kInvalidRequest);
   EXPECT_NE(unknown.message.find("'saucer'"), std::string::npos) << unknown.message;
 
   const Held held = grasped_cup();
   Pose nan_pose{Eigen::Vector3d(std::nan(""), 0.0, 0.0), Eigen::Quaterniond::Identity()};
   const PlanReply nan_relative = plan_request(
-      panda(), primitive_request({PrimitiveType::kMoveTo, "cup", "tray", nan_pose, {}}, held.state, held.width, held.scene, held.attached));
+      panda_context(), primitive_request({PrimitiveType::kMoveTo, "cup", "tray", nan_pose, {}}, held.state, held.width, held.scene, held.attached));
   EXPECT_EQ(nan_relative.status, PlanStatus::kInvalidRequest);
   EXPECT_NE(nan_relative.message.find("relative_pose"), std::string::npos) << nan_relative.message;
   const PlanReply nan_pattern = plan_request(
-      panda(), primitive_request({PrimitiveType::kMovePattern, "cup", "tray", std::nullopt, {Pose{}, nan_pose}}, held.state, held.width,
+      panda_context(), primitive_request({PrimitiveType::kMovePattern, "cup", "tray", std::nullopt, {Pose{}, nan_pose}}, held.state, held.width,
                                  held.scene, held.attached));
   EXPECT_EQ(nan_pattern.status, PlanStatus::kInvalidRequest);
   EXPECT_NE(nan_pattern.message.find("pattern pose 1"), std::string::npos) << nan_pattern.message;
@@ -403,14 +408,14 @@ TEST(PrimitivePlanner, UnknownNamesAndNaNsAreInvalid) {
 TEST(PrimitivePlanner, ObjectWiderThanTheFingersHasNoGrasp) {
   std::vector<SceneObject> scene{table(), {"crate", ShapeType::kBox, {0.09, 0.12, 0.06}, Pose{Eigen::Vector3d(0.5, 0.0, 0.03), yaw(0.4)}}};
   const PlanReply reply =
-      plan_request(panda(), primitive_request({PrimitiveType::kMoveTo, "", "crate", std::nullopt, {}}, ready(), 0.08, scene));
+      plan_request(panda_context(), primitive_request({PrimitiveType::kMoveTo, "", "crate", std::nullopt, {}}, ready(), open_hand(), scene));
   EXPECT_EQ(reply.status, PlanStatus::kNoIkSolution) << reply.message;
   EXPECT_NE(reply.message.find("no top grasp"), std::string::npos) << reply.message;
 }
 
 TEST(PrimitivePlanner, GraspAwayFromTheObjectIsInvalid) {
   const PlanReply reply =
-      plan_request(panda(), primitive_request({PrimitiveType::kGrasp, "cup", "", std::nullopt, {}}, ready(), 0.08, two_boxes()));
+      plan_request(panda_context(), primitive_request({PrimitiveType::kGrasp, "cup", "", std::nullopt, {}}, ready(), open_hand(), two_boxes()));
   EXPECT_EQ(reply.status, PlanStatus::kInvalidRequest) << reply.message;
 }
 
@@ -424,7 +429,7 @@ TEST(PrimitivePlanner, PatternOnTheTableFollowsTheStrokes) {
   }
   const PlanRequest request = primitive_request({PrimitiveType::kMovePattern, "cup", "table", std::nullopt, pattern}, held.state,
                                                 held.width, held.scene, held.attached);
-  const PlanReply reply = plan_request(panda(), request);
+  const PlanReply reply = plan_request(panda_context(), request);
   ASSERT_EQ(reply.status, PlanStatus::kSuccess) << reply.message;
   const Check check = recheck(reply, request, {{}, {"table"}});
   EXPECT_EQ(check.collisions, 0u) << check.first_problem;
@@ -450,7 +455,7 @@ TEST(PrimitivePlanner, MoveAwayWithAReleasePosePutsTheObjectDownThere) {
   const Pose release_pose{Eigen::Vector3d(0.35, 0.3, 0.04), yaw(0.5)};  // on the table's top
   const PlanRequest request = primitive_request({PrimitiveType::kMoveAway, "cup", "", release_pose, {}}, held.state, held.width,
                                                 held.scene, held.attached);
-  const PlanReply reply = plan_request(panda(), request);
+  const PlanReply reply = plan_request(panda_context(), request);
   ASSERT_EQ(reply.status, PlanStatus::kSuccess) << reply.message;
   const Check check = recheck(reply, request, {{}, {"table"}});
   EXPECT_EQ(check.collisions, 0u) << check.first_problem;
@@ -462,12 +467,12 @@ TEST(PrimitivePlanner, MoveAwayWithAReleasePosePutsTheObjectDownThere) {
   // A release pose inside the other box is refused as a goal in collision; one with nothing held
   // is an invalid request.
   const Pose inside_tray{Eigen::Vector3d(0.5, -0.15, 0.04), yaw(0.0)};
-  const PlanReply blocked = plan_request(panda(), primitive_request({PrimitiveType::kMoveAway, "cup", "", inside_tray, {}}, held.state,
+  const PlanReply blocked = plan_request(panda_context(), primitive_request({PrimitiveType::kMoveAway, "cup", "", inside_tray, {}}, held.state,
                                                                     held.width, held.scene, held.attached));
   EXPECT_EQ(blocked.status, PlanStatus::kGoalInCollision) << blocked.message;
   EXPECT_NE(blocked.message.find("tray"), std::string::npos) << blocked.message;
   const PlanReply empty_hand =
-      plan_request(panda(), primitive_request({PrimitiveType::kMoveAway, "cup", "", release_pose, {}}, ready(), 0.08, two_boxes()));
+      plan_request(panda_context(), primitive_request({PrimitiveType::kMoveAway, "cup", "", release_pose, {}}, ready(), open_hand(), two_boxes()));
   EXPECT_EQ(empty_hand.status, PlanStatus::kInvalidRequest) << empty_hand.message;
 }
 

@@ -3,6 +3,7 @@
 #include "showme/planner/robot_model.hpp"
 
 #include "showme/core/error.hpp"
+#include "showme/core/planning.hpp"
 #include "panda_states.hpp"
 
 #include <gtest/gtest.h>
@@ -169,6 +170,21 @@ TEST_F(PandaModel, FingersSitAtHalfTheGripperWidthWithinTheirTravel) {
   EXPECT_TRUE(link_position(0.065, "panda_leftfinger").isApprox(Eigen::Vector3d(0.0, 0.0325, 0.0584)));
   EXPECT_TRUE(link_position(0.065, "panda_rightfinger").isApprox(Eigen::Vector3d(0.0, -0.0325, 0.0584)));
   EXPECT_TRUE(link_position(0.5, "panda_leftfinger").isApprox(Eigen::Vector3d(0.0, 0.04, 0.0584)));
+}
+
+TEST_F(PandaModel, HandOpensAsFarAndAsFastAsItsFingerLimitsAllow) {
+  // panda.urdf: each finger joint 0-0.04 m at up to 0.2 m/s; the opening is both fingers together.
+  const Hand& hand = model_.hand();
+  EXPECT_EQ(hand.finger_joints(), (std::vector<std::string>{"panda_finger_joint1", "panda_finger_joint2"}));
+  EXPECT_DOUBLE_EQ(hand.max_opening(), 0.08);
+  EXPECT_DOUBLE_EQ(hand.max_speed(), 0.4);
+  // core's constant for the defaults of its messages is the same opening.
+  EXPECT_EQ(hand.max_opening(), kHandFullOpening);
+  EXPECT_EQ(PlanRequest{}.start_gripper_width, hand.max_opening());
+  // Unset, a width means fully open.
+  const auto open = model_.link_poses(ready());
+  const auto explicit_open = model_.link_poses(ready(), hand.max_opening());
+  for (std::size_t l = 0; l < open.size(); ++l) EXPECT_TRUE(open[l].matrix() == explicit_open[l].matrix()) << l;
 }
 
 TEST_F(PandaModel, JacobianMatchesFiniteDifferences) {

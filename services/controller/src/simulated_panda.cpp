@@ -25,7 +25,7 @@ Eigen::VectorXd to_vector(const std::vector<double>& values) {
 SimulatedPanda::SimulatedPanda(planner::RobotModel model, const Eigen::VectorXd& initial_positions, SimulatedWorld world,
                                SimulationOptions options)
     : validator_(std::move(model), options.tolerances), world_(std::move(world)), options_(std::move(options)),
-      q_(initial_positions), width_(options_.gripper_width) {
+      q_(initial_positions), width_(options_.gripper_width.value_or(validator_.model().hand().max_opening())) {
   const auto& arm = validator_.model();
   if (static_cast<std::size_t>(q_.size()) != arm.dof()) {
     throw InvalidInputError(fmt::format("simulated panda: {} initial positions for {} joints", q_.size(), arm.dof()));
@@ -33,8 +33,9 @@ SimulatedPanda::SimulatedPanda(planner::RobotModel model, const Eigen::VectorXd&
   if (!q_.allFinite() || !arm.within_limits(q_, options_.tolerances.position_limit)) {
     throw InvalidInputError("simulated panda: the initial positions are outside the joint limits");
   }
-  if (!std::isfinite(width_) || width_ < 0.0 || width_ > kMaxGripperWidth) {
-    throw InvalidInputError(fmt::format("simulated panda: gripper width {} m outside [0, {}] m", width_, kMaxGripperWidth));
+  const double max_width = arm.hand().max_opening();
+  if (!std::isfinite(width_) || width_ < 0.0 || width_ > max_width) {
+    throw InvalidInputError(fmt::format("simulated panda: gripper width {} m outside [0, {}] m", width_, max_width));
   }
   qdot_ = Eigen::VectorXd::Zero(q_.size());
   // A world that starts with an object held (a restored state) has the fingers closed on it.
@@ -85,12 +86,13 @@ GripperResult SimulatedPanda::move_gripper(const GripperCommand& command) {
     result.message = fmt::format("gripper command {} is for robot '{}', this is '{}'", command.id, command.robot, options_.robot);
     return result;
   }
-  if (!std::isfinite(command.width) || command.width < 0.0 || command.width > kMaxGripperWidth) {
-    result.message = fmt::format("gripper width {} m outside [0, {}] m", command.width, kMaxGripperWidth);
+  const planner::Hand& hand = model().hand();
+  if (!std::isfinite(command.width) || command.width < 0.0 || command.width > hand.max_opening()) {
+    result.message = fmt::format("gripper width {} m outside [0, {}] m", command.width, hand.max_opening());
     return result;
   }
-  if (!std::isfinite(command.speed) || command.speed <= 0.0 || command.speed > kMaxGripperSpeed) {
-    result.message = fmt::format("gripper speed {} m/s outside (0, {}] m/s", command.speed, kMaxGripperSpeed);
+  if (!std::isfinite(command.speed) || command.speed <= 0.0 || command.speed > hand.max_speed()) {
+    result.message = fmt::format("gripper speed {} m/s outside (0, {}] m/s", command.speed, hand.max_speed());
     return result;
   }
   abort_gripper(fmt::format("pre-empted by gripper command {}", command.id));

@@ -16,7 +16,7 @@ constexpr std::uint64_t kPathTicks = 10;
 
 PlanReply LocalPlanner::plan(const PlanRequest& request, std::chrono::milliseconds /*deadline*/) {
   // In one process the call returns when planning is done; the request's own time limit bounds it.
-  return planner::plan_request(model_, request);
+  return planner::plan_request(context_, request);
 }
 
 SimulatedCell::SimulatedCell(const planner::RobotModel& model, const Workcell& cell)

@@ -6,7 +6,6 @@
 
 #include <Eigen/Core>
 
-#include <cstdint>
 #include <functional>
 #include <limits>
 #include <memory>
@@ -17,6 +16,7 @@
 #include "showme/core/planning.hpp"
 #include "showme/planner/allowed_collisions.hpp"
 #include "showme/planner/robot_model.hpp"
+#include "showme/planner/self_collision_model.hpp"
 
 namespace showme::planner {
 
@@ -27,37 +27,9 @@ struct CollidingPair {
   friend bool operator==(const CollidingPair&, const CollidingPair&) = default;
 };
 
-// Why a pair of links is never checked, as MoveIt's setup assistant names it.
-// (Its "default state" rule is left out: the Panda's all-zero state folds the hand onto link 5,
-// a pair that must stay checked.)
-enum class ExclusionReason {
-  kAlways,  // in collision in at least `always_fraction` of the sampled states (adjacent links)
-  kNever    // in collision in none of the sampled states
-};
-
-struct SelfCollisionExclusion {
-  std::string first;
-  std::string second;
-  ExclusionReason reason{ExclusionReason::kNever};
-};
-
-struct SelfCollisionSampling {
-  std::size_t samples{10000};
-  std::uint64_t seed{20240611};
-  double always_fraction{0.95};
-  double max_gripper_width{0.08};  // the fingers are sampled in [0, max]
-};
-
-// The link pairs to leave out of self-collision checks, found as MoveIt's setup assistant does:
-// random states within the joint limits (and random finger openings), pairs always in collision
-// or never in collision disabled. Deterministic for a given seed; 0.1-0.3 s for the Panda.
-[[nodiscard]] std::vector<SelfCollisionExclusion> sample_self_collision_exclusions(
-    const RobotModel& model, const SelfCollisionSampling& sampling = {});
-
 struct CollisionWorldOptions {
-  // The self-collision pairs never checked. Unset: sample_self_collision_exclusions() with the
-  // default sampling (computed once per distinct robot model in the process and cached). A
-  // MotionBenchMaker/MoveIt allowed collision matrix may be given here instead, or added with
+  // The self-collision pairs never checked. Unset: the SelfCollisionModel the world is built with.
+  // A MotionBenchMaker/MoveIt allowed collision matrix may be given here instead, or added with
   // CollisionWorld::allow().
   std::optional<std::vector<NamePair>> self_collision_exclusions;
   // The links an attached object may touch (it is not checked against them). Names the model
@@ -68,10 +40,15 @@ struct CollisionWorldOptions {
 // The robot, the scene objects (poses in the base frame) and at most one attached object (pose in
 // the tool frame, the model's tip). The const queries are safe to call from several threads at
 // once (each call takes a scratch set of FCL objects from a small pool); the mutators must not
-// run concurrently with queries or with each other.
+// run concurrently with queries or with each other. A query's gripper_width is the finger
+// opening (m), each finger at half of it; unset: fully open (RobotModel::hand().max_opening()).
 class CollisionWorld {
  public:
-  explicit CollisionWorld(RobotModel model, CollisionWorldOptions options = {});
+  // The self-collision pairs from `self_collision` (unless the options give them). Throws
+  // InvalidInputError when `self_collision` was sampled for another robot model.
+  CollisionWorld(RobotModel model, const SelfCollisionModel& self_collision, CollisionWorldOptions options = {});
+  // The options must give the self-collision pairs (InvalidInputError otherwise).
+  CollisionWorld(RobotModel model, CollisionWorldOptions options);
   ~CollisionWorld();
   CollisionWorld(CollisionWorld&&) noexcept;
   CollisionWorld& operator=(CollisionWorld&&) noexcept;
@@ -105,27 +82,27 @@ class CollisionWorld {
   void allow_attached_contact(const std::string& object);
   void clear_attached_contacts();
   [[nodiscard]] const AllowedCollisions& allowed() const;
-  // The link pairs not checked for self-collision (from the options or the sampling).
+  // The link pairs not checked for self-collision (from the options or the SelfCollisionModel).
   [[nodiscard]] const AllowedCollisions& self_collision_exclusions() const;
   // How many link-shape pairs a query tests for self-collision.
   [[nodiscard]] std::size_t checked_self_pairs() const;
 
-  // q has model().dof() entries (else InvalidInputError); the fingers at half the width each.
-  [[nodiscard]] bool in_collision(const Eigen::VectorXd& q, double gripper_width = 0.08) const;
+  // q has model().dof() entries (else InvalidInputError).
+  [[nodiscard]] bool in_collision(const Eigen::VectorXd& q, std::optional<double> gripper_width = std::nullopt) const;
   // The first colliding pair found (self, attached, then scene), none when free.
   [[nodiscard]] std::optional<CollidingPair> first_collision(const Eigen::VectorXd& q,
-                                                             double gripper_width = 0.08) const;
+                                                             std::optional<double> gripper_width = std::nullopt) const;
   // Every colliding pair of bodies once (slower: narrow phase on every candidate).
-  [[nodiscard]] std::vector<CollidingPair> all_collisions(const Eigen::VectorXd& q, double gripper_width = 0.08) const;
+  [[nodiscard]] std::vector<CollidingPair> all_collisions(const Eigen::VectorXd& q, std::optional<double> gripper_width = std::nullopt) const;
   // The smallest distance (m) over every pair in_collision checks, by fcl::distance; 0 or negative
   // (minus a penetration depth) when some pair touches; +infinity when nothing is checked.
-  [[nodiscard]] double clearance(const Eigen::VectorXd& q, double gripper_width = 0.08) const;
+  [[nodiscard]] double clearance(const Eigen::VectorXd& q, std::optional<double> gripper_width = std::nullopt) const;
 
   // A lower bound (m) of how far any body may move, relative to the scene or to another link,
   // before a checked pair touches: the smallest distance of the checked pairs, at most `cap`
   // (pairs farther apart are not measured), less 0.1 mm for FCL's distance tolerance. 0 or less
   // when some pair touches or comes that close.
-  [[nodiscard]] double clearance_within(const Eigen::VectorXd& q, double cap, double gripper_width = 0.08) const;
+  [[nodiscard]] double clearance_within(const Eigen::VectorXd& q, double cap, std::optional<double> gripper_width = std::nullopt) const;
   // An upper bound (m) of how far any point of the arm or the attached object moves, relative to
   // the base and to every link, between the configurations a and b: the sum over the joints of
   // |b_j - a_j| times a bound of the distance from joint j's axis of every body it moves. So any
@@ -136,18 +113,18 @@ class CollisionWorld {
   // and collision-free: proven by covering the segment with such balls around checked states
   // (bisecting where two neighbours' balls do not meet), not by sampling, so no contact hides
   // between checked states. A contact within 0.1 mm (the distance tolerance) is refused.
-  [[nodiscard]] bool motion_free(const Eigen::VectorXd& a, const Eigen::VectorXd& b, double gripper_width = 0.08) const;
+  [[nodiscard]] bool motion_free(const Eigen::VectorXd& a, const Eigen::VectorXd& b, std::optional<double> gripper_width = std::nullopt) const;
   // motion_free for every segment of a waypoint path (a single state: that it is free; none: true).
   // A densely sampled path (a trajectory's 1 ms samples) costs a check every few samples only.
-  [[nodiscard]] bool path_free(const std::vector<Eigen::VectorXd>& path, double gripper_width = 0.08) const;
+  [[nodiscard]] bool path_free(const std::vector<Eigen::VectorXd>& path, std::optional<double> gripper_width = std::nullopt) const;
   // path_free as a function, for plan_joint_motion and time_path; it refers to this world, which
   // must outlive it.
   [[nodiscard]] std::function<bool(const std::vector<Eigen::VectorXd>&)> path_validity_function(
-      double gripper_width = 0.08) const;
+      std::optional<double> gripper_width = std::nullopt) const;
 
   // within_limits(q) && !in_collision(q, gripper_width), for an OMPL StateValidityChecker. The
   // function refers to this world, which must outlive it; a q of the wrong size is invalid.
-  [[nodiscard]] std::function<bool(const Eigen::VectorXd&)> validity_function(double gripper_width = 0.08) const;
+  [[nodiscard]] std::function<bool(const Eigen::VectorXd&)> validity_function(std::optional<double> gripper_width = std::nullopt) const;
 
  private:
   struct Impl;

@@ -6,7 +6,7 @@
 #include <Eigen/Core>
 
 #include "showme/core/planning.hpp"
-#include "showme/planner/robot_model.hpp"
+#include "showme/planner/planning_context.hpp"
 
 namespace showme::planner {
 
@@ -14,7 +14,7 @@ namespace showme::planner {
 inline constexpr double kApproachDistance = 0.10;
 // How far (m) below an object's top the tip grasps it, at most half the object's height.
 inline constexpr double kGraspDepth = 0.02;
-// What a top grasp leaves between the open fingers (0.08 m) and the object, m.
+// What a top grasp leaves between the open fingers (the hand's full opening) and the object, m.
 inline constexpr double kFingerMargin = 0.01;
 
 // The Panda's ready pose (0, -pi/4, 0, -3pi/4, 0, pi/2, pi/4), where move_away ends when it
@@ -27,6 +27,6 @@ inline constexpr double kFingerMargin = 0.01;
 // relative_pose or pattern, a placement without a held object; kNoIkSolution, kStartInCollision,
 // kGoalInCollision, kTimeout, kPlanningFailed with a message naming the object and the segment.
 // The reply's gripper_width is what the gripper moves to before the trajectory runs.
-[[nodiscard]] PlanReply plan_primitive(const RobotModel& model, const PlanRequest& request);
+[[nodiscard]] PlanReply plan_primitive(const PlanningContext& context, const PlanRequest& request);
 
 }  // namespace showme::planner

@@ -9,6 +9,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace showme::planner {
@@ -36,6 +37,26 @@ struct Link {
   std::vector<CollisionShape> shapes;
 };
 
+// The gripper as the URDF gives it: the prismatic joints hanging off the chain (the fingers), each
+// placed at half the gripper width. A model without such joints has a hand that does not open.
+class Hand {
+ public:
+  Hand() = default;
+  Hand(std::vector<std::string> finger_joints, double max_opening, double max_speed)
+      : finger_joints_(std::move(finger_joints)), max_opening_(max_opening), max_speed_(max_speed) {}
+
+  // The widest opening (m): twice the smallest upper limit of the finger joints.
+  [[nodiscard]] double max_opening() const { return max_opening_; }
+  // The fastest opening speed (m/s): twice the smallest velocity limit of the finger joints.
+  [[nodiscard]] double max_speed() const { return max_speed_; }
+  [[nodiscard]] const std::vector<std::string>& finger_joints() const { return finger_joints_; }
+
+ private:
+  std::vector<std::string> finger_joints_;
+  double max_opening_{0.0};
+  double max_speed_{0.0};
+};
+
 class RobotModel {
  public:
   // Throws InvalidInputError naming the file for a URDF urdfdom cannot parse, a base or tip link
@@ -55,10 +76,14 @@ class RobotModel {
   [[nodiscard]] const std::vector<JointLimits>& limits() const;
   // Every link of the chain and the links hanging off it (the hand's fingers), base first.
   [[nodiscard]] const std::vector<Link>& links() const;
+  // The fingers' limits, from their joints' <limit> elements.
+  [[nodiscard]] const Hand& hand() const;
 
   // T_base_link of every link of links(), in that order, at joint positions q (size dof()); the
-  // fingers' prismatic joints (not part of q) at half the gripper width each.
-  [[nodiscard]] std::vector<Eigen::Isometry3d> link_poses(const Eigen::VectorXd& q, double gripper_width = 0.08) const;
+  // fingers' prismatic joints (not part of q) at half the gripper width each; unset: fully open
+  // (hand().max_opening()).
+  [[nodiscard]] std::vector<Eigen::Isometry3d> link_poses(const Eigen::VectorXd& q,
+                                                          std::optional<double> gripper_width = std::nullopt) const;
   // The same into `poses` (resized to links().size()), so a caller's inner loop does not allocate.
   void link_poses(const Eigen::VectorXd& q, double gripper_width, std::vector<Eigen::Isometry3d>& poses) const;
   // reach[j][l]: an upper bound, over every configuration and finger opening, of the distance

@@ -20,10 +20,6 @@ namespace showme::controller {
 
 // The controller's period: 1 kHz (SPEC §6).
 inline constexpr double kControlPeriod = 0.001;
-// The Franka Hand's widest opening (m).
-inline constexpr double kMaxGripperWidth = 0.08;
-// Fastest finger opening speed accepted (m/s): both fingers at their URDF limit of 0.2 m/s each.
-inline constexpr double kMaxGripperSpeed = 0.4;
 // A grasp succeeds when the fingers stop within this (m) of the commanded width (libfranka's default epsilon).
 inline constexpr double kGraspEpsilon = 0.005;
 
@@ -45,14 +41,14 @@ struct GripperResult {
 
 struct SimulationOptions {
   std::string robot{"panda"};
-  double gripper_width{kMaxGripperWidth};  // m, at the start
+  std::optional<double> gripper_width;  // m, at the start; unset: fully open (the model's hand())
   ValidationTolerances tolerances;
 };
 
 class SimulatedPanda {
  public:
-  // Throws InvalidInputError for initial positions of the wrong size or outside the limits, or a
-  // gripper width outside [0, 0.08] m.
+  // The fingers' limits are the model's (RobotModel::hand()). Throws InvalidInputError for initial
+  // positions of the wrong size or outside the limits, or a gripper width outside [0, max_opening].
   SimulatedPanda(planner::RobotModel model, const Eigen::VectorXd& initial_positions, SimulatedWorld world = {},
                  SimulationOptions options = {});
 
@@ -69,7 +65,7 @@ class SimulatedPanda {
   // `speed`; closing onto an object stops them there (kAborted, the object held). kGrasp: they
   // close at `speed` until they meet an object between them, then hold it; kSucceeded when they
   // stopped within kGraspEpsilon of `width`, kAborted otherwise (nothing met, or the wrong width).
-  // kRejected for a width outside [0, 0.08] m or a speed outside (0, 0.4] m/s.
+  // kRejected for a width outside [0, max_opening] or a speed outside (0, max_speed] (the hand's).
   [[nodiscard]] GripperResult move_gripper(const GripperCommand& command);
 
   // Advances the simulation by `ticks` periods of 1 ms: the arm samples its trajectory at the
@@ -122,7 +118,7 @@ class SimulatedPanda {
   SimulationOptions options_;
   Eigen::VectorXd q_;
   Eigen::VectorXd qdot_;
-  double width_{kMaxGripperWidth};
+  double width_{0.0};
   std::uint64_t tick_{0};
   std::optional<ActiveTrajectory> active_;
   std::optional<ActiveGripper> gripper_;

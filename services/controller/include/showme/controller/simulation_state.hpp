@@ -13,13 +13,14 @@
 #include "showme/controller/simulated_panda.hpp"
 #include "showme/core/element_poses.hpp"
 #include "showme/core/pose.hpp"
+#include "showme/core/trajectory.hpp"
 
 namespace showme::controller {
 
 struct SimulationState {
   std::string robot;
   std::vector<double> positions;
-  double gripper_width{kMaxGripperWidth};
+  double gripper_width{kHandFullOpening};  // m
   std::vector<ElementPose> objects;  // base frame, the held one included
   std::optional<std::string> held;
   Pose held_in_tip;

@@ -29,7 +29,7 @@ enum class GoalKind { kJoints, kPose, kPrimitive };
 
 struct PlanRequest {
   std::vector<double> start_positions;
-  double start_gripper_width{0.08};
+  double start_gripper_width{kHandFullOpening};
   GoalKind goal_kind{GoalKind::kJoints};
   std::vector<double> goal_positions;
   Pose goal_pose;
@@ -65,7 +65,7 @@ struct PlanReply {
   // The finger opening (m) the gripper is to move to before the trajectory starts, and keep while
   // it runs: the trajectory was checked with the fingers there. The start width for joint and
   // pose goals; a primitive's own (open for a grasp approach, the object's width for grasp(o)).
-  double gripper_width{0.08};
+  double gripper_width{kHandFullOpening};
   double planning_time_s{0.0};
   double simplification_time_s{0.0};
   double parameterization_time_s{0.0};

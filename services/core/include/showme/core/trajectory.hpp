@@ -52,7 +52,12 @@ struct JointState {
 
 enum class GripperAction { kMove, kGrasp };
 
-// Width in metres (the Franka Hand opens to 0.08 m), speed in m/s, grasp force in N.
+// The Franka Hand's full opening (m), for the defaults of the messages core defines without a
+// robot model (a plan request's start width, a reply's width). Libraries that have the model read
+// it from the URDF (planner::RobotModel::hand()); test_robot_model checks that the two agree.
+inline constexpr double kHandFullOpening = 0.08;
+
+// Width in metres (0 to the hand's full opening), speed in m/s, grasp force in N.
 struct GripperCommand {
   std::string robot;
   std::uint64_t id{0};

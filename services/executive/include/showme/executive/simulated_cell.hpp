@@ -8,17 +8,19 @@
 #include "showme/core/workcell.hpp"
 #include "showme/executive/execution_clients.hpp"
 #include "showme/executive/motion_paths.hpp"
+#include "showme/planner/planning_context.hpp"
 #include "showme/planner/robot_model.hpp"
 
 namespace showme::executive {
 
 class LocalPlanner final : public PlannerClient {
  public:
-  explicit LocalPlanner(const planner::RobotModel& model) : model_(model) {}
+  // Plans with `context`, which must outlive it.
+  explicit LocalPlanner(const planner::PlanningContext& context) : context_(context) {}
   [[nodiscard]] PlanReply plan(const PlanRequest& request, std::chrono::milliseconds deadline) override;
 
  private:
-  const planner::RobotModel& model_;
+  const planner::PlanningContext& context_;
 };
 
 // The simulated Panda in the workcell's world, started from its initial joints (or the ready

@@ -1,0 +1,210 @@
+// CollisionWorld's queries: the collision checks (broad phase on tight boxes, narrow phase with
+// FCL) and the clearances, each on a scratch set from the pool so that threads can query at once.
+#include <fcl/narrowphase/distance.h>
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <limits>
+#include <utility>
+
+#include "detail/collision_world_impl.hpp"
+#include "showme/core/error.hpp"
+#include "showme/planner/collision_world.hpp"
+
+namespace showme::planner {
+namespace {
+
+using detail::capsule_box_distance;
+using detail::kDistanceTolerance;
+using detail::Kind;
+using detail::kTreeThreshold;
+using detail::SceneEntry;
+using detail::Scratch;
+using detail::signed_distance;
+using detail::tight_box;
+using detail::touching;
+
+bool gather_callback(fcl::CollisionObjectd* a, fcl::CollisionObjectd* b, void* data) {
+  auto& scratch = *static_cast<Scratch*>(data);
+  const fcl::CollisionObjectd* other = a == scratch.probe.get() ? b : a;
+  scratch.candidates.push_back(static_cast<const SceneEntry*>(other->getUserData()));
+  return false;
+}
+
+}  // namespace
+
+void CollisionWorld::Impl::place(Scratch& scratch, const Eigen::VectorXd& q, double gripper_width) const {
+  if (static_cast<std::size_t>(q.size()) != model.dof()) {
+    throw InvalidInputError(
+        fmt::format("collision query with {} joint positions for a {}-joint arm", q.size(), model.dof()));
+  }
+  model.link_poses(q, gripper_width, scratch.poses);
+  for (std::size_t s = 0; s < shapes.size(); ++s) {
+    scratch.transforms[s] = scratch.poses[shapes[s].link] * shapes[s].origin;
+    scratch.boxes[s] = tight_box(scratch.transforms[s], shapes[s].kind, shapes[s].size);
+    scratch.placed[s] = 0;
+  }
+  if (attached) {
+    const std::size_t a = shapes.size();
+    const Eigen::Isometry3d tip = tip_link ? scratch.poses[*tip_link] : model.tip_pose(q);
+    scratch.transforms[a] = tip * attached_origin;
+    scratch.boxes[a] = tight_box(scratch.transforms[a], attached_kind, attached_size);
+    scratch.placed[a] = 0;
+  }
+}
+
+void CollisionWorld::Impl::gather_candidates(Scratch& scratch, double margin) const {
+  scratch.candidates.clear();
+  if (scene.size() <= kTreeThreshold) {
+    for (const auto& entry : scene) scratch.candidates.push_back(entry.get());
+    return;
+  }
+  Box all = scratch.boxes[0];
+  for (std::size_t b = 1; b < body_count(); ++b) all.grow(scratch.boxes[b]);
+  all.lo.array() -= margin;
+  all.hi.array() += margin;
+  scratch.probe->place(Eigen::Isometry3d::Identity(), all);
+  manager.collide(scratch.probe.get(), &scratch, &gather_callback);
+}
+
+std::optional<CollidingPair> CollisionWorld::Impl::collide(Scratch& scratch, std::vector<CollidingPair>* all) const {
+  std::optional<CollidingPair> first;
+  const auto found = [&](CollidingPair pair) {
+    if (all != nullptr) all->push_back(pair);
+    if (!first) first = std::move(pair);
+    return all == nullptr;
+  };
+  for (const auto& pair : self_pairs) {
+    if (!scratch.boxes[pair.a].overlaps(scratch.boxes[pair.b])) continue;
+    if (touching(fcl_body(scratch, pair.a), fcl_body(scratch, pair.b)) && found(shape_pair_names(pair))) return first;
+  }
+  if (attached) {
+    const std::size_t a = shapes.size();
+    for (const auto s : attached_vs_shapes) {
+      if (!scratch.boxes[a].overlaps(scratch.boxes[s])) continue;
+      if (touching(fcl_body(scratch, a), fcl_body(scratch, s)) && found({attached->name, link_names[shapes[s].link]}))
+        return first;
+    }
+  }
+  if (scene.empty()) return first;
+  gather_candidates(scratch, 0.0);
+  if (scratch.candidates.empty()) return first;
+  for (const std::size_t b : scene_order) {
+    if (b == shapes.size() && !attached) continue;
+    const std::size_t owner = body_owner(b);
+    for (const SceneEntry* entry : scratch.candidates) {
+      if (entry->allowed_with[owner] != 0 || !scratch.boxes[b].overlaps(entry->box)) continue;
+      if (!touching(fcl_body(scratch, b), *entry->fcl_object)) continue;
+      if (found({body_name(b), entry->object.name})) return first;
+    }
+  }
+  return first;
+}
+
+double CollisionWorld::Impl::clearance(Scratch& scratch) const {
+  double best = std::numeric_limits<double>::infinity();
+  for (const auto& pair : self_pairs) {
+    best = std::min(best, signed_distance(fcl_body(scratch, pair.a), fcl_body(scratch, pair.b)));
+  }
+  const std::size_t a = shapes.size();
+  if (attached) {
+    for (const auto s : attached_vs_shapes)
+      best = std::min(best, signed_distance(fcl_body(scratch, a), fcl_body(scratch, s)));
+  }
+  for (const auto& entry : scene) {
+    for (std::size_t s = 0; s < shapes.size(); ++s) {
+      if (entry->allowed_with[shapes[s].link] != 0) continue;
+      best = std::min(best, signed_distance(fcl_body(scratch, s), *entry->fcl_object));
+    }
+    if (attached && entry->allowed_with[attached_body] == 0) {
+      best = std::min(best, signed_distance(fcl_body(scratch, a), *entry->fcl_object));
+    }
+  }
+  return best;
+}
+
+double CollisionWorld::Impl::clearance_within(Scratch& scratch, double cap) const {
+  double best = cap;
+  const auto consider = [&](std::size_t b, const fcl::CollisionObjectd& other, const Box& other_box,
+                            const SceneEntry* entry = nullptr) {
+    if (scratch.boxes[b].gap(other_box) >= best) return true;
+    double distance = 0.0;
+    if (entry != nullptr && entry->kind == Kind::kBox && b < shapes.size() && shapes[b].kind == Kind::kCapsule) {
+      distance =
+          capsule_box_distance(scratch.transforms[b], shapes[b].size[0], shapes[b].size[1], entry->pose, entry->size);
+    } else {
+      fcl::DistanceRequestd request;
+      fcl::DistanceResultd result;
+      distance = fcl::distance(&fcl_body(scratch, b), &other, request, result);
+    }
+    best = std::min(best, distance);
+    return best > kDistanceTolerance;
+  };
+  for (const auto& pair : self_pairs) {
+    if (!consider(pair.a, fcl_body(scratch, pair.b), scratch.boxes[pair.b])) return best - kDistanceTolerance;
+  }
+  const std::size_t a = shapes.size();
+  if (attached) {
+    for (const auto s : attached_vs_shapes) {
+      if (!consider(a, fcl_body(scratch, s), scratch.boxes[s])) return best - kDistanceTolerance;
+    }
+  }
+  if (!scene.empty()) {
+    gather_candidates(scratch, cap);
+    for (const std::size_t b : scene_order) {
+      if (b == shapes.size() && !attached) continue;
+      const std::size_t owner = body_owner(b);
+      for (const SceneEntry* entry : scratch.candidates) {
+        if (entry->allowed_with[owner] != 0) continue;
+        if (!consider(b, *entry->fcl_object, entry->box, entry)) return best - kDistanceTolerance;
+      }
+    }
+  }
+  return best - kDistanceTolerance;
+}
+
+bool CollisionWorld::in_collision(const Eigen::VectorXd& q, std::optional<double> gripper_width) const {
+  return first_collision(q, gripper_width).has_value();
+}
+
+std::optional<CollidingPair> CollisionWorld::first_collision(const Eigen::VectorXd& q,
+                                                             std::optional<double> gripper_width) const {
+  return impl_->with_scratch(q, impl_->width(gripper_width),
+                             [&](Scratch& scratch) { return impl_->collide(scratch, nullptr); });
+}
+
+std::vector<CollidingPair> CollisionWorld::all_collisions(const Eigen::VectorXd& q,
+                                                          std::optional<double> gripper_width) const {
+  return impl_->with_scratch(q, impl_->width(gripper_width), [&](Scratch& scratch) {
+    std::vector<CollidingPair> all;
+    (void)impl_->collide(scratch, &all);
+    // One entry per pair of bodies, however many of their shapes touch.
+    std::vector<CollidingPair> unique;
+    for (auto& pair : all) {
+      if (std::find(unique.begin(), unique.end(), pair) == unique.end()) unique.push_back(std::move(pair));
+    }
+    return unique;
+  });
+}
+
+double CollisionWorld::clearance(const Eigen::VectorXd& q, std::optional<double> gripper_width) const {
+  return impl_->with_scratch(q, impl_->width(gripper_width),
+                             [&](Scratch& scratch) { return impl_->clearance(scratch); });
+}
+
+double CollisionWorld::clearance_within(const Eigen::VectorXd& q, double cap,
+                                        std::optional<double> gripper_width) const {
+  return impl_->with_scratch(q, impl_->width(gripper_width),
+                             [&](Scratch& scratch) { return impl_->clearance_within(scratch, cap); });
+}
+
+std::function<bool(const Eigen::VectorXd&)> CollisionWorld::validity_function(std::optional<double> opening) const {
+  const Impl* impl = impl_.get();
+  return [impl, gripper_width = impl_->width(opening)](const Eigen::VectorXd& q) {
+    if (static_cast<std::size_t>(q.size()) != impl->model.dof() || !impl->model.within_limits(q)) return false;
+    return !impl->with_scratch(q, gripper_width, [&](Scratch& scratch) { return impl->collide(scratch, nullptr); })
+                .has_value();
+  };
+}
+
+}  // namespace showme::planner

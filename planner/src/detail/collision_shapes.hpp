@@ -1,0 +1,110 @@
+// The collision shapes as the world checks them: tight axis-aligned boxes for the broad phase, FCL
+// geometries and objects for the narrow phase, and the checks on the shapes a request gives.
+// Private to the library.
+#pragma once
+
+#include <fcl/narrowphase/collision_object.h>
+
+#include <Eigen/Geometry>
+
+#include <algorithm>
+#include <cmath>
+#include <memory>
+
+#include "showme/core/planning.hpp"
+#include "showme/planner/robot_model.hpp"
+
+namespace showme::planner::detail {
+
+using Kind = CollisionShape::Kind;
+
+// An axis-aligned box, tested inline: FCL's AABB overlap is an out-of-line call, and the broad
+// phase of one query runs a few hundred of them.
+struct Box {
+  Eigen::Vector3d lo{Eigen::Vector3d::Zero()};
+  Eigen::Vector3d hi{Eigen::Vector3d::Zero()};
+  [[nodiscard]] bool overlaps(const Box& other) const {
+    return (lo.array() <= other.hi.array()).all() && (other.lo.array() <= hi.array()).all();
+  }
+  // The distance between the boxes (0 when they overlap): a lower bound of the shapes' distance.
+  [[nodiscard]] double gap(const Box& other) const {
+    return (other.lo - hi).cwiseMax(lo - other.hi).cwiseMax(0.0).norm();
+  }
+  void grow(const Box& other) {
+    lo = lo.cwiseMin(other.lo);
+    hi = hi.cwiseMax(other.hi);
+  }
+};
+
+// The tight box of a shape at a pose, instead of FCL's bounding cube of the shape's bounding
+// sphere (a long capsule's cube would overlap half the arm).
+inline Box tight_box(const Eigen::Isometry3d& pose, Kind kind, const Eigen::Vector3d& size) {
+  const Eigen::Matrix3d& r = pose.linear();
+  Eigen::Vector3d half = Eigen::Vector3d::Zero();
+  switch (kind) {
+    case Kind::kBox:
+      half = r.cwiseAbs() * (0.5 * size);
+      break;
+    case Kind::kSphere:
+      half = Eigen::Vector3d::Constant(size[0]);
+      break;
+    case Kind::kCapsule:
+      half = r.col(2).cwiseAbs() * (0.5 * size[1]) + Eigen::Vector3d::Constant(size[0]);
+      break;
+    case Kind::kCylinder: {
+      const Eigen::Vector3d axis = r.col(2);
+      for (int i = 0; i < 3; ++i) {
+        half[i] = std::abs(axis[i]) * 0.5 * size[1] + size[0] * std::sqrt(std::max(0.0, 1.0 - axis[i] * axis[i]));
+      }
+      break;
+    }
+  }
+  const Eigen::Vector3d centre = pose.translation();
+  return {centre - half, centre + half};
+}
+
+// A collision object placed with the tight box as its AABB (what the dynamic AABB tree and the
+// narrow phase read).
+class BoundedObject : public fcl::CollisionObjectd {
+ public:
+  using fcl::CollisionObjectd::CollisionObjectd;
+  void place(const Eigen::Isometry3d& pose, const Box& box) {
+    setTransform(pose);
+    aabb = fcl::AABBd(box.lo, box.hi);
+  }
+  void place(const Eigen::Isometry3d& pose, Kind kind, const Eigen::Vector3d& size) {
+    place(pose, tight_box(pose, kind, size));
+  }
+};
+
+// A lower bound, within 1e-7 m, of the distance between a capsule (radius, length along its z
+// axis) and a box (full sizes): FCL takes this pair through GJK, the certificate's costliest
+// query. The distance from the box of a point moving along the capsule's segment is convex and
+// (segment length)-Lipschitz in the segment parameter, so a golden-section search brackets its
+// minimum and the bracket's width bounds what the search may have missed.
+[[nodiscard]] double capsule_box_distance(const Eigen::Isometry3d& capsule, double radius, double length,
+                                          const Eigen::Isometry3d& box, const Eigen::Vector3d& size);
+
+// The largest distance of a point of the shape from its frame's origin.
+[[nodiscard]] double bounding_radius(Kind kind, const Eigen::Vector3d& size);
+
+[[nodiscard]] std::shared_ptr<fcl::CollisionGeometryd> make_geometry(Kind kind, const Eigen::Vector3d& size);
+
+// Whether the two placed objects intersect (FCL's narrow phase).
+[[nodiscard]] bool touching(const fcl::CollisionObjectd& a, const fcl::CollisionObjectd& b);
+
+// The distance between two shapes, minus the penetration depth when they intersect. The unsigned
+// query first: exact for the pairs FCL solves in closed form (sphere-box, sphere-capsule, ...),
+// where the signed one goes through GJK/EPA (1e-4 m off); it answers -1 for intersecting pairs.
+[[nodiscard]] double signed_distance(const fcl::CollisionObjectd& a, const fcl::CollisionObjectd& b);
+
+[[nodiscard]] Kind shape_kind(ShapeType type);
+
+// Checked and normalized copy of a scene or attached object: InvalidInputError naming `what` for
+// an empty name, a dimension that is not a positive finite number or a non-finite pose.
+[[nodiscard]] SceneObject validated(const SceneObject& object, const char* what);
+
+// The object's dimensions as a shape size (box: dx dy dz; cylinder: radius, length; sphere: radius).
+[[nodiscard]] Eigen::Vector3d shape_size(const SceneObject& object);
+
+}  // namespace showme::planner::detail
