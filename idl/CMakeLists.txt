@@ -8,7 +8,8 @@ set(SHOWME_IDL_FILES
   showme_task_plan.idl
   showme_control.idl
   showme_planning.idl
-  showme_execution.idl)
+  showme_execution.idl
+  showme_bench.idl)
 
 idlc_generate(TARGET showme_idl_generated
   FILES ${SHOWME_IDL_FILES}

@@ -26,6 +26,9 @@ TEST(Conversions, EveryTopicTypeSurvivesTheCStruct) {
   EXPECT_EQ(through_c(sample_task_plan()), sample_task_plan());
   EXPECT_EQ(through_c(sample_plan_request()), sample_plan_request());
   EXPECT_EQ(through_c(sample_plan_reply()), sample_plan_reply());
+  const dds::Ping ping{3, 41, {0, 1, 0xee, 0xff}};
+  EXPECT_EQ(through_c(ping), ping);
+  EXPECT_EQ(through_c(dds::Ping{}), dds::Ping{});
 }
 
 TEST(Conversions, EnumValueOutOfRangeIsRefused) {

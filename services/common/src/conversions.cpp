@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include <cstring>
+
 #include "showme/core/error.hpp"
 #include "showme/dds/detail/c_sequence.hpp"
 
@@ -416,6 +418,30 @@ void from_c(const showme_v1_NodeStatus& value, NodeStatus& out) {
   out.state = enum_from_c<NodeState>(value.state, 4, "NodeState");
   out.reason = read_string(value.reason);
   out.time_s = value.time_s;
+}
+
+// One memcpy each way: a per-element loop over 64 KiB of octets would be the conversion's cost.
+void to_c(const Ping& value, showme_v1_Ping& out) {
+  out.stream = value.stream;
+  out.counter = value.counter;
+  const auto length = static_cast<std::uint32_t>(value.payload.size());
+  out.payload._maximum = length;
+  out.payload._length = length;
+  out.payload._release = true;
+  out.payload._buffer = nullptr;
+  if (length == 0) return;
+  out.payload._buffer = static_cast<std::uint8_t*>(dds_alloc(length));
+  std::memcpy(out.payload._buffer, value.payload.data(), length);
+}
+
+void from_c(const showme_v1_Ping& value, Ping& out) {
+  out.stream = value.stream;
+  out.counter = value.counter;
+  if (value.payload._length == 0) {
+    out.payload.clear();
+  } else {
+    out.payload.assign(value.payload._buffer, value.payload._buffer + value.payload._length);
+  }
 }
 
 }  // namespace showme::dds

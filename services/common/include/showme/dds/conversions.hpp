@@ -13,6 +13,8 @@
 #include "showme/core/task_plan.hpp"
 #include "showme/core/trajectory.hpp"
 
+#include "showme/dds/ping.hpp"
+#include "showme_bench.h"
 #include "showme_execution.h"
 #include "showme_perception.h"
 #include "showme_planning.h"
@@ -49,6 +51,7 @@ SHOWME_DDS_CONVERSION(SceneObject, showme_v1_SceneObject);
 SHOWME_DDS_CONVERSION(PlanRequest, showme_v1_PlanRequest);
 SHOWME_DDS_CONVERSION(PlanReply, showme_v1_PlanReply);
 SHOWME_DDS_CONVERSION(NodeStatus, showme_v1_NodeStatus);
+SHOWME_DDS_CONVERSION(Ping, showme_v1_Ping);
 
 #undef SHOWME_DDS_CONVERSION
 

@@ -32,6 +32,8 @@ SHOWME_DDS_TOPIC_TYPE(NodeStatus, showme_v1_NodeStatus);
 // Keyless: they travel inside the planner service's messages, and alone for tools and tests.
 SHOWME_DDS_TOPIC_TYPE(PlanRequest, showme_v1_PlanRequest);
 SHOWME_DDS_TOPIC_TYPE(PlanReply, showme_v1_PlanReply);
+// The probe of `showme bench dds`.
+SHOWME_DDS_TOPIC_TYPE(Ping, showme_v1_Ping);
 
 #undef SHOWME_DDS_TOPIC_TYPE
 
