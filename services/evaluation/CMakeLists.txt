@@ -12,5 +12,5 @@ showme_add_library(showme_evaluation
     src/velocity_segmenter.cpp
   PUBLIC_DEPENDS showme::showme_core showme::showme_analysis showme::showme_segmentation
                  showme::showme_dataset nlohmann_json::nlohmann_json
-  PRIVATE_DEPENDS showme::showme_infotheory showme::showme_scene showme::showme_perception showme::showme_video_synthesis
+  PRIVATE_DEPENDS showme::showme_bench showme::showme_infotheory showme::showme_scene showme::showme_perception showme::showme_video_synthesis
                   fmt::fmt spdlog::spdlog Threads::Threads)

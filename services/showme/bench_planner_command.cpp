@@ -11,12 +11,14 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <limits>
 #include <map>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "commands.hpp"
+#include "showme/bench/percentile.hpp"
 #include "showme/core/error.hpp"
 #include "showme/core/text_file.hpp"
 #include "showme/planner/collision_world.hpp"
@@ -67,12 +69,8 @@ struct ScenarioRun {
   MethodRun baseline;
 };
 
-double percentile(std::vector<double> values, double p) {
-  if (values.empty()) return std::nan("");
-  std::sort(values.begin(), values.end());
-  const auto rank = static_cast<std::size_t>(std::ceil(p / 100.0 * static_cast<double>(values.size())));
-  return values[std::clamp<std::size_t>(rank, 1, values.size()) - 1];
-}
+// An empty series prints "nan" and is written as null, as before percentiles were optional.
+constexpr double kNone = std::numeric_limits<double>::quiet_NaN();
 
 // True when every 1 kHz sample is within the limits (finite differences of positions included).
 bool within_limits(const JointTrajectory& trajectory, const std::vector<pl::JointLimits>& limits) {
@@ -146,13 +144,13 @@ nlohmann::ordered_json to_json(const MethodRun& run, std::size_t valid) {
   const auto number = [](double value) { return std::isnan(value) ? nlohmann::ordered_json() : nlohmann::ordered_json(value); };
   return {{"solved", run.solved},
           {"solved_fraction_of_valid", valid == 0 ? 0.0 : static_cast<double>(run.solved) / static_cast<double>(valid)},
-          {"planning_s_median", number(percentile(run.planning_s, 50))},
-          {"planning_s_p95", number(percentile(run.planning_s, 95))},
-          {"simplification_s_median", number(percentile(run.simplification_s, 50))},
-          {"simplification_s_p95", number(percentile(run.simplification_s, 95))},
-          {"total_s_median", number(percentile(run.total_s, 50))},
-          {"total_s_p95", number(percentile(run.total_s, 95))},
-          {"path_length_rad_median", number(percentile(run.length_rad, 50))},
+          {"planning_s_median", number(bench::percentile(run.planning_s, 50).value_or(kNone))},
+          {"planning_s_p95", number(bench::percentile(run.planning_s, 95).value_or(kNone))},
+          {"simplification_s_median", number(bench::percentile(run.simplification_s, 50).value_or(kNone))},
+          {"simplification_s_p95", number(bench::percentile(run.simplification_s, 95).value_or(kNone))},
+          {"total_s_median", number(bench::percentile(run.total_s, 50).value_or(kNone))},
+          {"total_s_p95", number(bench::percentile(run.total_s, 95).value_or(kNone))},
+          {"path_length_rad_median", number(bench::percentile(run.length_rad, 50).value_or(kNone))},
           {"dense_recheck_collisions", run.dense_collisions},
           {"executed_trajectory_collisions", run.executed_collisions},
           {"limit_violations", run.limit_violations},
@@ -218,13 +216,13 @@ int run_bench_planner(const BenchPlannerOptions& options) {
     fmt::print("  showme   solved {}/{}  planning median {:.1f} ms p95 {:.1f} ms  simplification median {:.1f} ms p95 {:.1f} ms  "
                "total median {:.1f} ms p95 {:.1f} ms  path {:.2f} rad  dense re-check collisions {} (timed: {})  limit violations {}  "
                "stopped at corners {}  timed not proven {}\n",
-               p.solved, scenario.valid, 1e3 * percentile(p.planning_s, 50), 1e3 * percentile(p.planning_s, 95),
-               1e3 * percentile(p.simplification_s, 50), 1e3 * percentile(p.simplification_s, 95),
-               1e3 * percentile(p.total_s, 50), 1e3 * percentile(p.total_s, 95), percentile(p.length_rad, 50), p.dense_collisions,
+               p.solved, scenario.valid, 1e3 * bench::percentile(p.planning_s, 50).value_or(kNone), 1e3 * bench::percentile(p.planning_s, 95).value_or(kNone),
+               1e3 * bench::percentile(p.simplification_s, 50).value_or(kNone), 1e3 * bench::percentile(p.simplification_s, 95).value_or(kNone),
+               1e3 * bench::percentile(p.total_s, 50).value_or(kNone), 1e3 * bench::percentile(p.total_s, 95).value_or(kNone), bench::percentile(p.length_rad, 50).value_or(kNone), p.dense_collisions,
                p.executed_collisions, p.limit_violations, p.stopped_at_corners, p.timed_not_proven);
     fmt::print("  baseline solved {}/{}  planning median {:.1f} ms p95 {:.1f} ms  path {:.2f} rad  dense re-check collisions {}\n",
-               b.solved, scenario.valid, 1e3 * percentile(b.planning_s, 50), 1e3 * percentile(b.planning_s, 95),
-               percentile(b.length_rad, 50), b.dense_collisions);
+               b.solved, scenario.valid, 1e3 * bench::percentile(b.planning_s, 50).value_or(kNone), 1e3 * bench::percentile(b.planning_s, 95).value_or(kNone),
+               bench::percentile(b.length_rad, 50).value_or(kNone), b.dense_collisions);
     for (const auto& [why, count] : scenario.invalid_reasons) fmt::print("  invalid x{}: {}\n", count, why);
     std::fflush(stdout);
     scenarios.push_back(std::move(scenario));

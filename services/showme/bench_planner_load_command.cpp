@@ -13,6 +13,7 @@
 #include <exception>
 #include <filesystem>
 #include <latch>
+#include <limits>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -23,6 +24,7 @@
 
 #include "commands.hpp"
 #include "service_process.hpp"
+#include "showme/bench/percentile.hpp"
 #include "showme/core/error.hpp"
 #include "showme/core/planning.hpp"
 #include "showme/core/text_file.hpp"
@@ -138,12 +140,8 @@ struct Phase {
   [[nodiscard]] double requests_per_s() const { return static_cast<double>(answered()) / wall_s; }
 };
 
-double percentile(std::vector<double> values, double p) {
-  if (values.empty()) return std::nan("");
-  std::sort(values.begin(), values.end());
-  const auto rank = static_cast<std::size_t>(std::ceil(p / 100.0 * static_cast<double>(values.size())));
-  return values[std::clamp<std::size_t>(rank, 1, values.size()) - 1];
-}
+// An empty series prints "nan" and is written as null, as before percentiles were optional.
+constexpr double kNone = std::numeric_limits<double>::quiet_NaN();
 
 // `clients` threads, each with its own participant and Requester, share `requests` (client c
 // sends requests c, c + clients, ...), one call after the other; the clock runs from the moment
@@ -211,9 +209,9 @@ nlohmann::json to_json(const Phase& phase) {
           {"statuses", statuses},
           {"wall_s", phase.wall_s},
           {"requests_per_s", phase.requests_per_s()},
-          {"latency_ms_median", number(1e3 * percentile(latencies, 50))},
-          {"latency_ms_p95", number(1e3 * percentile(latencies, 95))},
-          {"latency_ms_max", number(1e3 * percentile(latencies, 100))},
+          {"latency_ms_median", number(1e3 * bench::percentile(latencies, 50).value_or(kNone))},
+          {"latency_ms_p95", number(1e3 * bench::percentile(latencies, 95).value_or(kNone))},
+          {"latency_ms_max", number(1e3 * bench::percentile(latencies, 100).value_or(kNone))},
           {"client_failures", phase.client_failures}};
 }
 
@@ -222,7 +220,7 @@ void print_row(const Phase& phase) {
   const std::size_t succeeded = phase.with(PlanStatus::kSuccess);
   fmt::print("  | {} | {} | {} | {} | {} | {} | {:.1f} | {:.2f} | {:.0f} | {:.0f} | {:.0f} |\n", phase.clients, phase.calls.size(),
              phase.answered(), succeeded, phase.answered() - succeeded, phase.calls.size() - phase.answered(), phase.wall_s,
-             phase.requests_per_s(), 1e3 * percentile(latencies, 50), 1e3 * percentile(latencies, 95), 1e3 * percentile(latencies, 100));
+             phase.requests_per_s(), 1e3 * bench::percentile(latencies, 50).value_or(kNone), 1e3 * bench::percentile(latencies, 95).value_or(kNone), 1e3 * bench::percentile(latencies, 100).value_or(kNone));
 }
 
 int run_bench_planner_load(const PlannerLoadOptions& options) {
@@ -263,8 +261,8 @@ int run_bench_planner_load(const PlannerLoadOptions& options) {
   print_row(crowd);
   const auto a = alone.latencies(), c = crowd.latencies();
   fmt::print("  {} / 1 clients: throughput {:.2f}x, median latency {:.2f}x, p95 {:.2f}x, max {:.2f}x\n\n", options.clients,
-             crowd.requests_per_s() / alone.requests_per_s(), percentile(c, 50) / percentile(a, 50), percentile(c, 95) / percentile(a, 95),
-             percentile(c, 100) / percentile(a, 100));
+             crowd.requests_per_s() / alone.requests_per_s(), bench::percentile(c, 50).value_or(kNone) / bench::percentile(a, 50).value_or(kNone), bench::percentile(c, 95).value_or(kNone) / bench::percentile(a, 95).value_or(kNone),
+             bench::percentile(c, 100).value_or(kNone) / bench::percentile(a, 100).value_or(kNone));
   std::size_t unanswered = 0;
   for (const Phase* phase : {&alone, &crowd}) {
     std::map<std::string, std::size_t> refusals;

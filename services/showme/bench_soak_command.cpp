@@ -29,6 +29,7 @@
 #include "showme/analysis/analysis_parameters.hpp"
 #include "showme/analysis/demonstration_analysis.hpp"
 #include "showme/analysis/streaming_analysis.hpp"
+#include "showme/bench/percentile.hpp"
 #include "showme/core/element_poses.hpp"
 #include "showme/core/error.hpp"
 #include "showme/core/pose_stream.hpp"
@@ -225,12 +226,8 @@ void take_all(dds::Reader<T>& reader, Use use) {
   }
 }
 
-double percentile(std::vector<double> values, double p) {
-  if (values.empty()) return std::nan("");
-  std::sort(values.begin(), values.end());
-  const auto rank = static_cast<std::size_t>(std::ceil(p / 100.0 * static_cast<double>(values.size())));
-  return values[std::clamp<std::size_t>(rank, 1, values.size()) - 1];
-}
+// An empty series prints "nan" and is written as null, as before percentiles were optional.
+constexpr double kNone = std::numeric_limits<double>::quiet_NaN();
 
 struct Window {
   double begin_s{0.0};
@@ -263,11 +260,11 @@ struct Window {
             {"frames_per_s", frames_per_s()},
             {"graphs_per_s", graphs_per_s()},
             {"graphs_measured", latency_s.size()},
-            {"latency_beyond_lag_ms_median", number(1e3 * percentile(latency_beyond_lag_s, 50))},
-            {"latency_beyond_lag_ms_p95", number(1e3 * percentile(latency_beyond_lag_s, 95))},
-            {"latency_beyond_lag_ms_max", number(1e3 * percentile(latency_beyond_lag_s, 100))},
-            {"latency_ms_median", number(1e3 * percentile(latency_s, 50))},
-            {"latency_ms_p95", number(1e3 * percentile(latency_s, 95))},
+            {"latency_beyond_lag_ms_median", number(1e3 * bench::percentile(latency_beyond_lag_s, 50).value_or(kNone))},
+            {"latency_beyond_lag_ms_p95", number(1e3 * bench::percentile(latency_beyond_lag_s, 95).value_or(kNone))},
+            {"latency_beyond_lag_ms_max", number(1e3 * bench::percentile(latency_beyond_lag_s, 100).value_or(kNone))},
+            {"latency_ms_median", number(1e3 * bench::percentile(latency_s, 50).value_or(kNone))},
+            {"latency_ms_p95", number(1e3 * bench::percentile(latency_s, 95).value_or(kNone))},
             {"rss_mb_mean", number(rss_mean() / 1e6)},
             {"cpu_share", number(cpu_share())}};
   }
@@ -487,8 +484,8 @@ int run_bench_soak(const SoakOptions& options) {
     return d.ended && d.sent_s.back() >= middle_first_s && d.sent_s.back() < middle_last_s;
   }));
   const double kb_per_demonstration = ended_between > 0 ? (last.rss_mean() - first.rss_mean()) / ended_between / 1e3 : std::nan("");
-  const double first_median = percentile(first.latency_beyond_lag_s, 50);
-  const double last_median = percentile(last.latency_beyond_lag_s, 50);
+  const double first_median = bench::percentile(first.latency_beyond_lag_s, 50).value_or(kNone);
+  const double last_median = bench::percentile(last.latency_beyond_lag_s, 50).value_or(kNone);
   const double behind_bound = kBehindRatio * std::max(first_median, 1.0 / options.rate_hz);
   const bool lost = graphs_missing > 0 || plans_missing > 0;
   const bool wrong = graphs_differing > 0 || plans_differing > 0;
@@ -508,8 +505,8 @@ int run_bench_soak(const SoakOptions& options) {
              plans_missing, plans_differing);
   fmt::print("  latency of a graph from the send of the frame that let the service finalize it (its own + {} frames, or the end "
              "of stream), whole run: median {:.1f} ms, p95 {:.1f} ms, max {:.1f} ms; from its own frame: median {:.0f} ms\n",
-             lag, ms(percentile(all_beyond_lag, 50)), ms(percentile(all_beyond_lag, 95)), ms(percentile(all_beyond_lag, 100)),
-             ms(percentile(all_latency, 50)));
+             lag, ms(bench::percentile(all_beyond_lag, 50).value_or(kNone)), ms(bench::percentile(all_beyond_lag, 95).value_or(kNone)), ms(bench::percentile(all_beyond_lag, 100).value_or(kNone)),
+             ms(bench::percentile(all_latency, 50).value_or(kNone)));
   fmt::print("\n  | measure | first window {:.0f}-{:.0f} s | last window {:.0f}-{:.0f} s | last / first |\n", first.begin_s, first.end_s,
              last.begin_s, last.end_s);
   fmt::print("  | --- | ---: | ---: | ---: |\n");
@@ -518,11 +515,11 @@ int run_bench_soak(const SoakOptions& options) {
   fmt::print("  | scene graphs received /s | {:.1f} | {:.1f} | {:.2f} |\n", first.graphs_per_s(), last.graphs_per_s(),
              ratio(last.graphs_per_s(), first.graphs_per_s()));
   for (const auto& [label, p] : {std::pair{"median", 50.0}, std::pair{"p95", 95.0}, std::pair{"max", 100.0}}) {
-    const double a = percentile(first.latency_beyond_lag_s, p), b = percentile(last.latency_beyond_lag_s, p);
+    const double a = bench::percentile(first.latency_beyond_lag_s, p).value_or(kNone), b = bench::percentile(last.latency_beyond_lag_s, p).value_or(kNone);
     fmt::print("  | latency beyond the lag, {} (ms) | {:.1f} | {:.1f} | {:.2f} |\n", label, ms(a), ms(b), ratio(b, a));
   }
   {
-    const double a = percentile(first.latency_s, 50), b = percentile(last.latency_s, 50);
+    const double a = bench::percentile(first.latency_s, 50).value_or(kNone), b = bench::percentile(last.latency_s, 50).value_or(kNone);
     fmt::print("  | latency from the graph's own frame, median (ms) | {:.0f} | {:.0f} | {:.2f} |\n", ms(a), ms(b), ratio(b, a));
   }
   fmt::print("  | analysis CPU (share of one core) | {:.3f} | {:.3f} | {:.2f} |\n", first.cpu_share(), last.cpu_share(),

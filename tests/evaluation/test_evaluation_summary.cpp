@@ -1,4 +1,4 @@
-// Aggregation per task, context and overall; percentiles; a failing analysis is a failure, not an
+// Aggregation per task, context and overall; a failing analysis is a failure, not an
 // abort; results keep input order whatever the threads do.
 #include <gtest/gtest.h>
 
@@ -27,15 +27,6 @@ DemonstrationOutcome demonstration(std::string id, std::string task, int order, 
   result.showme = outcome(showme_success, {1, 3}, showme_success ? "" : "activity count: expected 1, got 0");
   result.velocity = outcome(velocity_success, {10, 20});
   return result;
-}
-
-TEST(EvaluationSummary, NearestRankPercentiles) {
-  EXPECT_EQ(percentile({}, 50.0), std::nullopt);
-  EXPECT_EQ(percentile({7}, 95.0), 7.0);
-  EXPECT_EQ(percentile({5, 1, 4, 2, 3}, 50.0), 3.0);
-  std::vector<std::uint64_t> hundred;
-  for (std::uint64_t i = 1; i <= 100; ++i) hundred.push_back(i);
-  EXPECT_EQ(percentile(hundred, 95.0), 95.0);
 }
 
 TEST(EvaluationSummary, GroupsByTaskContextAndTheThreeToFiveSubset) {

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <map>
 
+#include "showme/bench/percentile.hpp"
+
 namespace showme::evaluation {
 namespace {
 
@@ -43,14 +45,11 @@ double MethodSummary::success_rate() const {
   return demonstrations == 0 ? 0.0 : static_cast<double>(successes) / static_cast<double>(demonstrations);
 }
 
-std::optional<double> MethodSummary::boundary_error_median() const { return percentile(boundary_errors_frames, 50.0); }
-std::optional<double> MethodSummary::boundary_error_p95() const { return percentile(boundary_errors_frames, 95.0); }
-
-std::optional<double> percentile(std::vector<std::uint64_t> values, double p) {
-  if (values.empty()) return std::nullopt;
-  std::sort(values.begin(), values.end());
-  const auto rank = static_cast<std::size_t>(std::ceil(p / 100.0 * static_cast<double>(values.size())));
-  return static_cast<double>(values[std::clamp<std::size_t>(rank, 1, values.size()) - 1]);
+std::optional<double> MethodSummary::boundary_error_median() const {
+  return bench::percentile(std::vector<double>(boundary_errors_frames.begin(), boundary_errors_frames.end()), 50.0);
+}
+std::optional<double> MethodSummary::boundary_error_p95() const {
+  return bench::percentile(std::vector<double>(boundary_errors_frames.begin(), boundary_errors_frames.end()), 95.0);
 }
 
 NoiseLevelSummary summarize(double noise_sigma_m, double dropout_rate, std::vector<DemonstrationOutcome> demonstrations) {

@@ -66,7 +66,4 @@ struct NoiseLevelSummary {
 [[nodiscard]] NoiseLevelSummary summarize(double noise_sigma_m, double dropout_rate,
                                           std::vector<DemonstrationOutcome> demonstrations);
 
-// Nearest-rank percentile (0 < p <= 100) of unsorted values; nullopt for none.
-[[nodiscard]] std::optional<double> percentile(std::vector<std::uint64_t> values, double p);
-
 }  // namespace showme::evaluation
