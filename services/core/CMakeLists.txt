@@ -15,6 +15,7 @@ showme_add_library(showme_core
     src/segmentation.cpp
     src/segmentation_json.cpp
     src/shutdown_signal.cpp
+    src/subprocess.cpp
     src/text_file.cpp
     src/workcell.cpp
     ${CMAKE_CURRENT_BINARY_DIR}/version.cpp

@@ -4,3 +4,6 @@ foreach(_unit pose_stream scene_description workcell)
   showme_target_defaults(test_core_${_unit})
   gtest_discover_tests(test_core_${_unit})
 endforeach()
+
+# Subprocess and run_command start /bin/sh: no DDS, but processes.
+showme_add_test(test_core_subprocess SOURCES test_subprocess.cpp DEPENDS showme::showme_core LABELS process)

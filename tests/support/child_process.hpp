@@ -1,6 +1,6 @@
-// A child process owned by a test: started with fork/exec, its stdout readable line by line,
+// A child process owned by a test: core's Subprocess with its stdout readable line by line,
 // killed (SIGTERM, then SIGKILL) and reaped on destruction, and killed by the kernel too if the
-// test itself dies (PR_SET_PDEATHSIG), so no test leaves a process behind.
+// test itself dies, so no test leaves a process behind.
 #pragma once
 
 #include <sys/types.h>
@@ -9,6 +9,8 @@
 #include <optional>
 #include <string>
 #include <vector>
+
+#include "showme/core/subprocess.hpp"
 
 namespace showme::testing {
 
@@ -29,15 +31,13 @@ class ChildProcess {
   [[nodiscard]] std::optional<int> wait_for_exit(std::chrono::milliseconds timeout);
   void terminate();
 
-  [[nodiscard]] pid_t pid() const noexcept { return pid_; }
+  [[nodiscard]] pid_t pid() const noexcept { return process_.pid(); }
   [[nodiscard]] const std::vector<std::string>& lines() const noexcept { return lines_; }
 
  private:
-  pid_t pid_{-1};
-  int stdout_fd_{-1};
+  Subprocess process_;
   std::string buffer_;
   std::vector<std::string> lines_;
-  std::optional<int> exit_status_;
 };
 
 // Processes whose parent is this process (to check that a test left none behind).
