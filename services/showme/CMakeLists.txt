@@ -8,6 +8,8 @@ showme_add_executable(showme
     bench_report_command.cpp
     bench_soak_command.cpp
     bench_planner_load_command.cpp
+    bench_dds_command.cpp
+    dds_round_trip.cpp
     service_process.cpp
     dds_check_command.cpp
     generate_command.cpp

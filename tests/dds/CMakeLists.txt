@@ -34,3 +34,11 @@ add_dependencies(test_dds_security showme-planner showme-controller)
 showme_target_defaults(test_dds_security)
 gtest_discover_tests(test_dds_security
   PROPERTIES ENVIRONMENT "CYCLONEDDS_URI=file://${SHOWME_LOOPBACK_CONFIG}" TIMEOUT 300)
+
+# `showme bench dds` for a second per size and side: the typed layer's round trip and ddsperf's
+# both run and their ratios are printed (a bench asserts no timing). Domain 205 is no other test's.
+showme_add_command_test(bench_dds_short
+  COMMAND showme bench dds --seconds 1 --rounds 1 --domain 205
+  LABELS process
+  TIMEOUT 120)
+set_tests_properties(bench_dds_short PROPERTIES PASS_REGULAR_EXPRESSION "64 KiB \\|[^\n]*x[^\n]*x[^\n]*x\n  goal: ")

@@ -1,0 +1,179 @@
+#include "dds_round_trip.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <charconv>
+#include <regex>
+#include <thread>
+
+#include "service_process.hpp"
+#include "showme/bench/percentile.hpp"
+#include "showme/core/command_runner.hpp"
+#include "showme/core/error.hpp"
+#include "showme/core/shutdown_signal.hpp"
+#include "showme/dds/participant.hpp"
+#include "showme/dds/ping.hpp"
+#include "showme/dds/reader.hpp"
+#include "showme/dds/writer.hpp"
+
+namespace showme::cli {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+constexpr std::string_view kPingTopic = "showme/v1/bench/ping";
+constexpr std::string_view kPongTopic = "showme/v1/bench/pong";
+constexpr std::chrono::seconds kStartTimeout{20};
+constexpr std::chrono::seconds kReplyTimeout{5};
+constexpr std::chrono::seconds kWarmup{1};
+constexpr std::size_t kFixedBytes = 12;  // key, counter, sequence length
+
+double median_of(const std::vector<RoundTripWindow>& windows, double RoundTripWindow::*field) {
+  std::vector<double> values;
+  values.reserve(windows.size());
+  for (const auto& window : windows) values.push_back(window.*field);
+  return bench::percentile(std::move(values), 50.0).value_or(0.0);
+}
+
+RoundTripWindow window_of(std::vector<double> round_trips_us) {
+  RoundTripWindow window;
+  window.round_trips = round_trips_us.size();
+  window.median_us = bench::percentile(round_trips_us, 50.0).value_or(0.0);
+  window.p90_us = bench::percentile(round_trips_us, 90.0).value_or(0.0);
+  window.p95_us = bench::percentile(round_trips_us, 95.0).value_or(0.0);
+  window.p99_us = bench::percentile(std::move(round_trips_us), 99.0).value_or(0.0);
+  return window;
+}
+
+double parse_double(const std::string& text) {
+  double value = 0.0;
+  const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
+  if (error != std::errc() || end != text.data() + text.size())
+    throw Error(fmt::format("ddsperf printed '{}' where a number belongs", text));
+  return value;
+}
+
+}  // namespace
+
+RoundTripFigures summarize(std::vector<RoundTripWindow> windows) {
+  RoundTripFigures figures;
+  for (const auto& window : windows) figures.round_trips += window.round_trips;
+  figures.median_us = median_of(windows, &RoundTripWindow::median_us);
+  figures.p90_us = median_of(windows, &RoundTripWindow::p90_us);
+  figures.p95_us = median_of(windows, &RoundTripWindow::p95_us);
+  figures.p99_us = median_of(windows, &RoundTripWindow::p99_us);
+  figures.windows = std::move(windows);
+  return figures;
+}
+
+std::vector<RoundTripWindow> typed_layer_round_trips(const std::string& showme_binary,
+                                                     const RoundTripSettings& settings) {
+  const auto domain = static_cast<dds_domainid_t>(settings.domain_id);
+  dds::Participant participant(domain);
+  dds::Writer<dds::Ping> pings(participant, kPingTopic, settings.profile);
+  dds::Reader<dds::Ping> pongs(participant, kPongTopic, settings.profile);
+
+  ServiceProcess pong(showme_binary, {"bench", "dds", "--pong", "--domain", std::to_string(settings.domain_id),
+                                      "--profile", std::string(dds::to_string(settings.profile))});
+  if (!pong.wait_for_line_starting("pong: ready", kStartTimeout)) {
+    throw Error(fmt::format("showme bench dds --pong did not start within {} s (exit status {}): {}",
+                            kStartTimeout.count(), pong.exit_status().value_or(-1), pong.last_lines()));
+  }
+  if (!pings.wait_for_readers(1, kStartTimeout) || !pongs.wait_for_writers(1, kStartTimeout)) {
+    throw TimeoutError(
+        fmt::format("bench dds: the pong process's endpoints did not match within {} s", kStartTimeout.count()));
+  }
+
+  dds::Ping ping;
+  ping.payload.assign(settings.size_bytes > kFixedBytes ? settings.size_bytes - kFixedBytes : 0, std::uint8_t{0xee});
+  const auto round_trip = [&] {
+    ++ping.counter;
+    const auto start = Clock::now();
+    pings.write(ping);
+    const auto deadline = start + kReplyTimeout;
+    // Wait, then take, as ddsperf's waitset mode does: no take is spent before the reply is there.
+    for (;;) {
+      const auto now = Clock::now();
+      if (now >= deadline || !pongs.wait_for_data(deadline - now)) {
+        throw TimeoutError(
+            fmt::format("bench dds: no reply to ping {} within {} s", ping.counter, kReplyTimeout.count()));
+      }
+      bool answered = false;
+      for (const auto& reply : pongs.take()) answered = answered || reply.counter == ping.counter;
+      if (answered) return std::chrono::duration<double, std::micro>(Clock::now() - start).count();
+    }
+  };
+
+  const auto warmup_end = Clock::now() + kWarmup;
+  while (Clock::now() < warmup_end) (void)round_trip();
+  std::vector<RoundTripWindow> windows;
+  const auto start = Clock::now();
+  for (std::int64_t second = 1; second <= settings.duration.count(); ++second) {
+    const auto window_end = start + std::chrono::seconds(second);
+    std::vector<double> round_trips_us;
+    while (Clock::now() < window_end) round_trips_us.push_back(round_trip());
+    windows.push_back(window_of(std::move(round_trips_us)));
+  }
+  return windows;
+}
+
+int serve_typed_layer_pongs(int domain_id, dds::QosProfile profile) {
+  const ShutdownSignal shutdown;
+  dds::Participant participant(static_cast<dds_domainid_t>(domain_id));
+  dds::Reader<dds::Ping> pings(participant, kPingTopic, profile);
+  dds::Writer<dds::Ping> pongs(participant, kPongTopic, profile);
+  fmt::print("pong: ready on domain {}\n", domain_id);
+  std::fflush(stdout);
+  while (!shutdown.requested()) {
+    if (!pings.wait_for_data(std::chrono::milliseconds(100))) continue;
+    for (const auto& ping : pings.take()) pongs.write(ping);
+  }
+  return EXIT_SUCCESS;
+}
+
+std::vector<RoundTripWindow> ddsperf_round_trips(const std::string& ddsperf, const RoundTripSettings& settings,
+                                                 std::string_view trigger) {
+  const std::string domain = std::to_string(settings.domain_id);
+  const std::string mode(trigger);
+  ServiceProcess pong(ddsperf, {"-i", domain, "-T", "KS", "pong", mode});
+  if (!pong.wait_for_line_starting(fmt::format("[{}] participant", pong.pid()), kStartTimeout)) {
+    throw Error(fmt::format("{} pong did not start within {} s (exit status {}): {}", ddsperf, kStartTimeout.count(),
+                            pong.exit_status().value_or(-1), pong.last_lines()));
+  }
+  // minmatch and initwait: ping only once the pong is there. ddsperf pings from its first second
+  // on and prints a line per second: the first, left out, is the warm-up, and -D counts both.
+  const auto seconds = settings.duration + std::chrono::seconds(1) + kWarmup;
+  const CommandResult ping = run_command(
+      ddsperf,
+      {"-i", domain, "-T", "KS", "-Q", "minmatch:1", "-Q", fmt::format("initwait:{}", kStartTimeout.count()), "-D",
+       std::to_string(seconds.count()), "ping", "size", std::to_string(settings.size_bytes), mode},
+      seconds + kStartTimeout + kReplyTimeout);
+  if (ping.exit_status != 0) {
+    throw Error(fmt::format("{} ping exited with status {}: {}{}", ddsperf, ping.exit_status,
+                            ping.standard_output.substr(0, 600), ping.standard_error.substr(0, 400)));
+  }
+  auto windows = parse_ddsperf_ping_output(ping.standard_output);
+  if (windows.empty())
+    throw Error(fmt::format("{} ping printed no round trips: {}", ddsperf, ping.standard_output.substr(0, 600)));
+  return windows;
+}
+
+std::vector<RoundTripWindow> parse_ddsperf_ping_output(std::string_view output) {
+  static const std::regex kLine(
+      R"( size \d+ mean [0-9.]+us min [0-9.]+us 50% ([0-9.]+)us 90% ([0-9.]+)us 99% ([0-9.]+)us max [0-9.]+us cnt (\d+))");
+  std::vector<RoundTripWindow> windows;
+  const std::string text(output);
+  for (auto match = std::sregex_iterator(text.begin(), text.end(), kLine); match != std::sregex_iterator(); ++match) {
+    RoundTripWindow window;
+    window.median_us = 2.0 * parse_double((*match)[1].str());
+    window.p90_us = 2.0 * parse_double((*match)[2].str());
+    window.p99_us = 2.0 * parse_double((*match)[3].str());
+    window.round_trips = static_cast<std::size_t>(parse_double((*match)[4].str()));
+    windows.push_back(window);
+  }
+  if (windows.size() > 1) windows.erase(windows.begin());
+  return windows;
+}
+
+}  // namespace showme::cli
