@@ -8,6 +8,8 @@ showme_add_executable(showme
     bench_report_command.cpp
     bench_soak_command.cpp
     bench_planner_load_command.cpp
+    bench_dds_command.cpp
+    dds_round_trip.cpp
     service_process.cpp
     dds_check_command.cpp
     generate_command.cpp
@@ -18,4 +20,4 @@ showme_add_executable(showme
     board_options.cpp
     calibrate_command.cpp
     markers_command.cpp
-  DEPENDS showme::showme_analysis showme::showme_dataset showme::showme_dds showme::showme_evaluation showme::showme_executive showme::showme_report showme::showme_video_synthesis showme::showme_perception showme::showme_planner CLI11::CLI11)
+  DEPENDS showme::showme_analysis showme::showme_bench showme::showme_dataset showme::showme_dds showme::showme_evaluation showme::showme_executive showme::showme_report showme::showme_video_synthesis showme::showme_perception showme::showme_planner CLI11::CLI11)

@@ -53,3 +53,11 @@ showme_add_test(test_dds_domain_option
   SOURCES test_domain_option.cpp
   DEPENDS showme::showme_dds CLI11::CLI11
   LABELS unit)
+
+# `showme bench dds` for a second per size and side: the typed layer's round trip and ddsperf's
+# both run and their ratios are printed (a bench asserts no timing). Domain 205 is no other test's.
+showme_add_command_test(bench_dds_short
+  COMMAND showme bench dds --seconds 1 --rounds 1 --domain 205
+  LABELS process
+  TIMEOUT 120)
+set_tests_properties(bench_dds_short PROPERTIES PASS_REGULAR_EXPRESSION "64 KiB \\|[^\n]*x[^\n]*x[^\n]*x\n  goal: ")

@@ -32,6 +32,8 @@ SHOWME_DDS_TOPIC_TYPE(NodeStatus, showme_v2_NodeStatus);
 // Keyless: they travel inside the planner service's messages, and alone for tools and tests.
 SHOWME_DDS_TOPIC_TYPE(PlanRequest, showme_v2_PlanRequest);
 SHOWME_DDS_TOPIC_TYPE(PlanReply, showme_v2_PlanReply);
+// The probe of `showme bench dds`.
+SHOWME_DDS_TOPIC_TYPE(Ping, showme_v2_Ping);
 
 #undef SHOWME_DDS_TOPIC_TYPE
 
