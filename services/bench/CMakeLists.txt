@@ -3,5 +3,12 @@
 # demonstrations. No DDS: the benches hand it their endpoints as functions.
 showme_add_library(showme_bench
   SOURCES
+    src/demonstration_player.cpp
+    src/latency_window.cpp
     src/percentile.cpp
-  PUBLIC_DEPENDS showme::showme_core)
+    src/process_usage.cpp
+    src/service_process.cpp
+    src/soak_tally.cpp
+    src/synthetic_demonstration.cpp
+  # fmt and threads are public: the load sender is a template in its header.
+  PUBLIC_DEPENDS showme::showme_core showme::showme_infotheory Eigen3::Eigen fmt::fmt Threads::Threads)

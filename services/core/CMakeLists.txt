@@ -8,6 +8,7 @@ showme_add_library(showme_core
     src/pose.cpp
     src/pose_json.cpp
     src/pose_stream.cpp
+    src/pose_stream_frames.cpp
     src/program_main.cpp
     src/scene_description.cpp
     src/scene_graph.cpp

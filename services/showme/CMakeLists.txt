@@ -8,7 +8,6 @@ showme_add_executable(showme
     bench_report_command.cpp
     bench_soak_command.cpp
     bench_planner_load_command.cpp
-    service_process.cpp
     dds_check_command.cpp
     generate_command.cpp
     eval_command.cpp

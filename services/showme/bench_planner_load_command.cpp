@@ -12,7 +12,6 @@
 #include <cstdlib>
 #include <exception>
 #include <filesystem>
-#include <latch>
 #include <limits>
 #include <map>
 #include <memory>
@@ -23,7 +22,9 @@
 #include <vector>
 
 #include "commands.hpp"
-#include "service_process.hpp"
+#include "showme/bench/process_usage.hpp"
+#include "showme/bench/service_process.hpp"
+#include "showme/bench/closed_loop_load.hpp"
 #include "showme/bench/percentile.hpp"
 #include "showme/core/error.hpp"
 #include "showme/core/planning.hpp"
@@ -112,33 +113,12 @@ std::vector<PlanRequest> requests_of(const PlannerLoadOptions& options, std::siz
   return requests;
 }
 
-struct Call {
-  double latency_s{0.0};
-  std::optional<PlanStatus> status;  // nothing: no reply
-  std::string failure;               // why there was no plan reply
-};
+using Phase = bench::LoadPhase<PlanStatus>;
 
-struct Phase {
-  int clients{0};
-  double wall_s{0.0};
-  std::vector<Call> calls;
-  std::vector<std::string> client_failures;
-
-  [[nodiscard]] std::size_t answered() const {
-    return static_cast<std::size_t>(std::count_if(calls.begin(), calls.end(), [](const Call& c) { return c.status.has_value(); }));
-  }
-  [[nodiscard]] std::size_t with(PlanStatus status) const {
-    return static_cast<std::size_t>(std::count_if(calls.begin(), calls.end(), [status](const Call& c) { return c.status == status; }));
-  }
-  [[nodiscard]] std::vector<double> latencies() const {
-    std::vector<double> values;
-    for (const auto& call : calls) {
-      if (call.status) values.push_back(call.latency_s);
-    }
-    return values;
-  }
-  [[nodiscard]] double requests_per_s() const { return static_cast<double>(answered()) / wall_s; }
-};
+std::size_t with(const Phase& phase, PlanStatus status) {
+  return static_cast<std::size_t>(
+      std::count_if(phase.calls.begin(), phase.calls.end(), [status](const auto& c) { return c.outcome == status; }));
+}
 
 // An empty series prints "nan" and is written as null, as before percentiles were optional.
 constexpr double kNone = std::numeric_limits<double>::quiet_NaN();
@@ -146,63 +126,29 @@ constexpr double kNone = std::numeric_limits<double>::quiet_NaN();
 // `clients` threads, each with its own participant and Requester, share `requests` (client c
 // sends requests c, c + clients, ...), one call after the other; the clock runs from the moment
 // every client has matched the service to the last reply.
+// One client's own participant and Requester: the requester goes first, its entities being the
+// participant's children.
+struct PlannerConnection {
+  explicit PlannerConnection(dds_domainid_t domain) : participant(domain), requester(participant) {}
+  dds::Participant participant;
+  dds::Requester<dds::PlanningService> requester;
+};
+
 Phase run_phase(dds_domainid_t domain, int clients, const std::vector<PlanRequest>& requests, std::chrono::seconds timeout) {
-  Phase phase;
-  phase.clients = clients;
-  phase.calls.resize(requests.size());
-  std::mutex mutex;
-  std::latch ready(clients);
-  std::latch go(1);
-  std::vector<std::jthread> threads;
-  for (int client = 0; client < clients; ++client) {
-    threads.emplace_back([&, client] {
-      std::optional<dds::Participant> participant;
-      std::optional<dds::Requester<dds::PlanningService>> requester;
-      std::string problem;
-      try {
-        participant.emplace(domain);
-        requester.emplace(*participant);
-        if (!requester->wait_for_service(kStartTimeout)) problem = fmt::format("no 'planner' service matched within {} s", kStartTimeout.count());
-      } catch (const std::exception& error) {
-        problem = error.what();
-      }
-      ready.count_down();
-      go.wait();
-      for (auto i = static_cast<std::size_t>(client); i < requests.size(); i += static_cast<std::size_t>(clients)) {
-        Call& call = phase.calls[i];
-        if (!problem.empty()) {
-          call.failure = problem;
-          continue;
-        }
-        const auto started = Clock::now();
-        try {
-          call.status = requester->call(requests[i], timeout).status;
-        } catch (const TimeoutError& error) {
-          call.failure = error.what();
-        } catch (const std::exception& error) {
-          call.failure = error.what();  // an answer, but no plan reply (a remote exception)
-        }
-        call.latency_s = std::chrono::duration<double>(Clock::now() - started).count();
-      }
-      if (!problem.empty()) {
-        std::lock_guard lock(mutex);
-        phase.client_failures.push_back(fmt::format("client {}: {}", client + 1, problem));
-      }
-    });
-  }
-  ready.wait();
-  const auto start = Clock::now();
-  go.count_down();
-  for (auto& thread : threads) thread.join();
-  phase.wall_s = std::chrono::duration<double>(Clock::now() - start).count();
-  return phase;
+  return bench::run_closed_loop<PlanStatus>(clients, requests.size(), [&](int) -> bench::LoadClient<PlanStatus> {
+    auto connection = std::make_shared<PlannerConnection>(domain);
+    if (!connection->requester.wait_for_service(kStartTimeout)) {
+      throw TimeoutError(fmt::format("no 'planner' service matched within {} s", kStartTimeout.count()));
+    }
+    return [connection, &requests, timeout](std::size_t i) { return connection->requester.call(requests[i], timeout).status; };
+  });
 }
 
 nlohmann::json to_json(const Phase& phase) {
   const auto latencies = phase.latencies();
   const auto number = [](double value) { return std::isfinite(value) ? nlohmann::json(value) : nlohmann::json(); };
   std::map<std::string, std::size_t> statuses;
-  for (const auto& call : phase.calls) ++statuses[call.status ? std::string(to_string(*call.status)) : std::string("no reply")];
+  for (const auto& call : phase.calls) ++statuses[call.outcome ? std::string(to_string(*call.outcome)) : std::string("no reply")];
   return {{"clients", phase.clients},
           {"requests", phase.calls.size()},
           {"answered", phase.answered()},
@@ -217,22 +163,22 @@ nlohmann::json to_json(const Phase& phase) {
 
 void print_row(const Phase& phase) {
   const auto latencies = phase.latencies();
-  const std::size_t succeeded = phase.with(PlanStatus::kSuccess);
+  const std::size_t succeeded = with(phase, PlanStatus::kSuccess);
   fmt::print("  | {} | {} | {} | {} | {} | {} | {:.1f} | {:.2f} | {:.0f} | {:.0f} | {:.0f} |\n", phase.clients, phase.calls.size(),
              phase.answered(), succeeded, phase.answered() - succeeded, phase.calls.size() - phase.answered(), phase.wall_s,
              phase.requests_per_s(), 1e3 * bench::percentile(latencies, 50).value_or(kNone), 1e3 * bench::percentile(latencies, 95).value_or(kNone), 1e3 * bench::percentile(latencies, 100).value_or(kNone));
 }
 
 int run_bench_planner_load(const PlannerLoadOptions& options) {
-  const std::string uri = use_dds_configuration();
-  const std::string planner_binary = sibling_executable("showme-planner");
+  const std::string uri = bench::use_dds_configuration();
+  const std::string planner_binary = bench::sibling_executable("showme-planner");
   const auto total = static_cast<std::size_t>(options.clients) * static_cast<std::size_t>(options.requests_per_client);
   const std::vector<PlanRequest> requests = requests_of(options, total);
   const std::chrono::seconds timeout(options.timeout_s);
 
   std::vector<std::string> arguments{"--domain", std::to_string(options.domain_id)};
   if (options.workers > 0) arguments.insert(arguments.end(), {"--workers", std::to_string(options.workers)});
-  ServiceProcess service(planner_binary, arguments);
+  bench::ServiceProcess service(planner_binary, arguments);
   if (!service.wait_for_line_starting("showme-planner: serving", kStartTimeout)) {
     throw Error(fmt::format("showme-planner did not say it was ready within {} s (exit status {}): {}", kStartTimeout.count(),
                             service.exit_status().value_or(-1), service.last_lines()));
@@ -240,7 +186,7 @@ int run_bench_planner_load(const PlannerLoadOptions& options) {
   fmt::print("showme bench planner-load: {} clients x {} requests to {} on domain {}\n", options.clients, options.requests_per_client,
              planner_binary, options.domain_id);
   fmt::print("  the service: {}\n", service.last_lines());
-  fmt::print("  CYCLONEDDS_URI={}; CPU: {} x{}\n", uri, cpu_model_name(), std::thread::hardware_concurrency());
+  fmt::print("  CYCLONEDDS_URI={}; CPU: {} x{}\n", uri, bench::cpu_model_name(), std::thread::hardware_concurrency());
   fmt::print("  requests: {} MotionBenchMaker joint goals from {} (start and goal free, scene objects as boxes and cylinders), "
              "time limit {:g} s each, a reply awaited up to {} s\n",
              requests.size(), options.problems, options.time_limit_s, options.timeout_s);
@@ -267,11 +213,11 @@ int run_bench_planner_load(const PlannerLoadOptions& options) {
   for (const Phase* phase : {&alone, &crowd}) {
     std::map<std::string, std::size_t> refusals;
     for (const auto& call : phase->calls) {
-      if (!call.status) {
+      if (!call.outcome) {
         ++unanswered;
         ++refusals["no reply: " + call.failure];
-      } else if (*call.status != PlanStatus::kSuccess) {
-        ++refusals[std::string(to_string(*call.status))];
+      } else if (*call.outcome != PlanStatus::kSuccess) {
+        ++refusals[std::string(to_string(*call.outcome))];
       }
     }
     for (const auto& [why, count] : refusals) fmt::print("  {} client(s): x{} {}\n", phase->clients, count, why);
@@ -285,7 +231,7 @@ int run_bench_planner_load(const PlannerLoadOptions& options) {
                                    {"requests_per_client", options.requests_per_client},
                                    {"domain", options.domain_id},
                                    {"cyclonedds_uri", uri},
-                                   {"cpu", cpu_model_name()},
+                                   {"cpu", bench::cpu_model_name()},
                                    {"service", service.last_lines()},
                                    {"problems", options.problems},
                                    {"time_limit_s", options.time_limit_s},

@@ -10,31 +10,16 @@
 
 #include "showme/core/element_poses.hpp"
 #include "showme/core/pose_stream.hpp"
+#include "showme/core/pose_stream_frames.hpp"
 #include "showme/core/scene_graph.hpp"
 
 namespace showme::testing {
 
 inline const std::filesystem::path kExampleDirectory = std::filesystem::path(SHOWME_SOURCE_DIR) / "examples/cups_on_tray";
 
+// The stream as the service receives it: core's frames_of, at 30 Hz unless told.
 inline std::vector<FramePoses> frames_of(const PoseStream& poses, const std::string& demonstration, double fps = 30.0) {
-  std::vector<FramePoses> frames(static_cast<std::size_t>(poses.frame_count()));
-  for (std::size_t i = 0; i < frames.size(); ++i) {
-    frames[i].demonstration = demonstration;
-    frames[i].frame = i;
-    frames[i].time_s = static_cast<double>(i) / fps;
-  }
-  for (const auto& sample : poses.samples) {
-    auto& frame = frames[static_cast<std::size_t>(sample.frame)];
-    frame.time_s = sample.time_s;
-    frame.elements.push_back({sample.element, sample.pose});
-  }
-  FramePoses end;
-  end.demonstration = demonstration;
-  end.frame = frames.size();
-  end.time_s = static_cast<double>(frames.size()) / fps;
-  end.end_of_stream = true;
-  frames.push_back(end);
-  return frames;
+  return showme::frames_of(poses, demonstration, fps);
 }
 
 // Equal but for the last bits of MI_ho: a context analysed from a later frame slides its

@@ -5,5 +5,7 @@ foreach(_unit pose_stream scene_description workcell)
   gtest_discover_tests(test_core_${_unit})
 endforeach()
 
+showme_add_test(test_core_pose_stream_frames SOURCES test_pose_stream_frames.cpp DEPENDS showme::showme_core LABELS unit)
+
 # Subprocess and run_command start /bin/sh: no DDS, but processes.
 showme_add_test(test_core_subprocess SOURCES test_subprocess.cpp DEPENDS showme::showme_core LABELS process)

@@ -1,8 +1,9 @@
 // A showme service run by a benchmark as a child process: the real binary, found beside the
-// `showme` binary, on the benchmark's DDS configuration. The child is stopped (SIGTERM, then
-// SIGKILL) and reaped on every way out of its owner, and killed by the kernel if this process
-// dies first, so a benchmark never leaves a service running. Its stdout and stderr (its log) are
-// read by the owner, so that the benchmark's output stays its own and a failure can quote them.
+// `showme` binary, on the benchmark's DDS configuration. It is a core Subprocess, so it is stopped
+// (SIGTERM, then SIGKILL) and reaped on every way out of its owner, and killed by the kernel if
+// this process dies first: a benchmark never leaves a service running. Its stdout and stderr (its
+// log) are read by the owner, so that the benchmark's output stays its own and a failure can
+// quote them.
 #pragma once
 
 #include <sys/types.h>
@@ -17,7 +18,9 @@
 #include <thread>
 #include <vector>
 
-namespace showme::cli {
+#include "showme/core/subprocess.hpp"
+
+namespace showme::bench {
 
 class ServiceProcess {
  public:
@@ -38,17 +41,14 @@ class ServiceProcess {
   // The child's last lines of output, for a message when it failed.
   [[nodiscard]] std::string last_lines() const;
 
-  [[nodiscard]] pid_t pid() const noexcept { return pid_; }
+  [[nodiscard]] pid_t pid() const noexcept { return process_.pid(); }
   [[nodiscard]] const std::string& name() const noexcept { return name_; }
 
  private:
   void drain();
-  void stop() noexcept;
 
   std::string name_;
-  pid_t pid_{-1};
-  int stdout_fd_{-1};
-  std::optional<int> exit_status_;
+  Subprocess process_;
   // The child's stdout is read all the time by `reader_`: a service that logs to a pipe nobody
   // empties blocks once the pipe is full, and would be measured stalled.
   mutable std::mutex mutex_;
@@ -56,7 +56,7 @@ class ServiceProcess {
   std::deque<std::string> lines_;  // the last kKeptLines lines
   std::size_t lines_seen_{0};
   bool closed_{false};
-  std::thread reader_;
+  std::jthread reader_;
 };
 
 // `name` in the directory of the running `showme` binary, where the build and the install put
@@ -69,14 +69,4 @@ class ServiceProcess {
 // throws InvalidInputError when no loopback file is found.
 std::string use_dds_configuration();
 
-// Resident memory of a process in bytes (VmRSS of /proc/PID/status); nothing once it is gone.
-[[nodiscard]] std::optional<double> resident_bytes(pid_t pid);
-
-// CPU time a process has used so far, user and system, in seconds (/proc/PID/stat); nothing once
-// it is gone.
-[[nodiscard]] std::optional<double> cpu_seconds(pid_t pid);
-
-// The CPU's model name from /proc/cpuinfo, for the record of a benchmark.
-[[nodiscard]] std::string cpu_model_name();
-
-}  // namespace showme::cli
+}  // namespace showme::bench
