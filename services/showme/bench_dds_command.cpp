@@ -14,7 +14,7 @@
 
 #include "commands.hpp"
 #include "dds_round_trip.hpp"
-#include "service_process.hpp"
+#include "showme/bench/service_process.hpp"
 #include "showme/core/error.hpp"
 #include "showme/core/text_file.hpp"
 #include "showme/dds/qos.hpp"
@@ -92,13 +92,13 @@ std::string size_name(std::size_t bytes) {
 
 int run_bench_dds(const BenchDdsOptions& options) {
   const dds::QosProfile profile = profile_of(options.profile_name);
-  const std::string uri = use_dds_configuration();
-  const std::string showme_binary = sibling_executable("showme");
+  const std::string uri = bench::use_dds_configuration();
+  const std::string showme_binary = bench::sibling_executable("showme");
   fmt::print(
       "showme bench dds: round trips between two processes on domain {}, {} s x {} rounds per size and side, "
       "alternating\n",
       options.domain_id, options.seconds, options.rounds);
-  fmt::print("  CYCLONEDDS_URI={}; CPU: {} x{}\n", uri, cpu_model_name(), std::thread::hardware_concurrency());
+  fmt::print("  CYCLONEDDS_URI={}; CPU: {} x{}\n", uri, bench::cpu_model_name(), std::thread::hardware_concurrency());
   fmt::print("  showme: dds::Writer<Ping> -> dds::Reader<Ping> -> Writer back, QoS profile {} ({}), waitset\n",
              dds::to_string(profile), profile_description(profile));
   fmt::print("  ddsperf: {} -T KS ping / pong {} (reliable, keep last 1); it prints half round trips, doubled here\n",
@@ -154,7 +154,7 @@ int run_bench_dds(const BenchDdsOptions& options) {
     const nlohmann::json json = {{"benchmark", "dds"},
                                  {"domain", options.domain_id},
                                  {"cyclonedds_uri", uri},
-                                 {"cpu", cpu_model_name()},
+                                 {"cpu", bench::cpu_model_name()},
                                  {"threads", std::thread::hardware_concurrency()},
                                  {"seconds", options.seconds},
                                  {"rounds", options.rounds},

@@ -7,7 +7,7 @@
 #include <regex>
 #include <thread>
 
-#include "service_process.hpp"
+#include "showme/bench/service_process.hpp"
 #include "showme/bench/percentile.hpp"
 #include "showme/core/command_runner.hpp"
 #include "showme/core/error.hpp"
@@ -74,7 +74,7 @@ std::vector<RoundTripWindow> typed_layer_round_trips(const std::string& showme_b
   dds::Writer<dds::Ping> pings(participant, kPingTopic, settings.profile);
   dds::Reader<dds::Ping> pongs(participant, kPongTopic, settings.profile);
 
-  ServiceProcess pong(showme_binary, {"bench", "dds", "--pong", "--domain", std::to_string(settings.domain_id),
+  bench::ServiceProcess pong(showme_binary, {"bench", "dds", "--pong", "--domain", std::to_string(settings.domain_id),
                                       "--profile", std::string(dds::to_string(settings.profile))});
   if (!pong.wait_for_line_starting("pong: ready", kStartTimeout)) {
     throw Error(fmt::format("showme bench dds --pong did not start within {} s (exit status {}): {}",
@@ -136,7 +136,7 @@ std::vector<RoundTripWindow> ddsperf_round_trips(const std::string& ddsperf, con
                                                  std::string_view trigger) {
   const std::string domain = std::to_string(settings.domain_id);
   const std::string mode(trigger);
-  ServiceProcess pong(ddsperf, {"-i", domain, "-T", "KS", "pong", mode});
+  bench::ServiceProcess pong(ddsperf, {"-i", domain, "-T", "KS", "pong", mode});
   if (!pong.wait_for_line_starting(fmt::format("[{}] participant", pong.pid()), kStartTimeout)) {
     throw Error(fmt::format("{} pong did not start within {} s (exit status {}): {}", ddsperf, kStartTimeout.count(),
                             pong.exit_status().value_or(-1), pong.last_lines()));
