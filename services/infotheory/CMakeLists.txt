@@ -1,5 +1,5 @@
-# showme_infotheory: the SPEC §3 information measures (entropy, MI, co-information, distances,
-# trends) over pose tracks. Pure computation: no DDS, no I/O.
+# showme_infotheory: the information measures (entropy, MI, co-information, distances, trends)
+# over pose tracks (docs/algorithm.md, "Measures"). Pure computation: no DDS, no I/O.
 showme_add_library(showme_infotheory
   SOURCES
     src/co_information.cpp
@@ -8,6 +8,7 @@ showme_add_library(showme_infotheory
     src/entropy.cpp
     src/gap_filler.cpp
     src/information_parameters.cpp
+    src/mutual_information.cpp
     src/pair_signal_stream.cpp
     src/pair_window.cpp
     src/quantization.cpp
@@ -16,6 +17,6 @@ showme_add_library(showme_infotheory
     src/trend.cpp
   PUBLIC_DEPENDS showme::showme_core Eigen3::Eigen)
 
-# SPEC §3 fixes the arithmetic ("computed in IEEE double exactly so"): a fused multiply-add
+# The measures fix their arithmetic (docs/algorithm.md, "Pose tracks and gaps"): a fused multiply-add
 # would change interpolated positions and, through floor(v / q), the bins.
 target_compile_options(showme_infotheory PRIVATE -ffp-contract=off)

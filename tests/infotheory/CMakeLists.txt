@@ -1,4 +1,4 @@
-# Unit tests of showme_infotheory (SPEC §3). The parent has done include(GoogleTest) and
+# Unit tests of showme_infotheory (docs/algorithm.md, "Measures"). The parent has done include(GoogleTest) and
 # find_package(GTest).
 
 # The golden files live in shared/ beside the clone (here and in CI).
@@ -18,3 +18,7 @@ endforeach()
 target_link_libraries(test_infotheory_golden_signals PRIVATE yaml-cpp)
 target_compile_definitions(test_infotheory_golden_signals PRIVATE
   SHOWME_GOLDEN_DIR="${SHOWME_GOLDEN_DIR}")
+
+showme_add_test(test_infotheory_mutual_information
+  SOURCES test_mutual_information.cpp
+  DEPENDS showme::showme_infotheory)

@@ -1,4 +1,4 @@
-// Co-information (SPEC §3) on triples whose value is known by hand.
+// Co-information (docs/algorithm.md, "Co-information") on triples whose value is known by hand.
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -8,6 +8,7 @@
 #include "showme/core/error.hpp"
 #include "showme/infotheory/co_information.hpp"
 #include "showme/infotheory/entropy.hpp"
+#include "showme/infotheory/mutual_information.hpp"
 
 namespace showme::infotheory {
 namespace {

@@ -1,4 +1,5 @@
-// Hand-worked entropies and mutual informations (SPEC §3), from scratch and sliding.
+// Hand-worked entropies (docs/algorithm.md, "Entropy"), from scratch and sliding; the mutual
+// informations built on them are in test_mutual_information.cpp.
 #include <cmath>
 #include <numeric>
 #include <vector>
@@ -61,55 +62,6 @@ TEST(Entropy, SlidingRemovalRestoresEarlierValue) {
   // {1, 3}: one bit.
   EXPECT_NEAR(entropy.entropy_bits(), 1.0, kTolerance);
   EXPECT_THROW(entropy.remove(2), InvalidInputError);
-}
-
-TEST(MutualInformation, OfASignalWithItselfIsItsEntropy) {
-  const std::vector<Bin> signal{0, 0, 1, 2, 2, 2, 3, -1, -1, 4};
-  EXPECT_NEAR(mutual_information_bits(signal, signal), entropy_bits(signal), kTolerance);
-  EXPECT_GT(entropy_bits(signal), 1.0);
-}
-
-TEST(MutualInformation, KnownJointCounts) {
-  // Eight samples with joint counts (0,0):3, (0,1):1, (1,0):1, (1,1):3.
-  // H(X) = H(Y) = 1 bit (4 and 4). H(X,Y) = -2 * 3/8 log2(3/8) - 2 * 1/8 log2(1/8)
-  //        = 3/4 * (3 - log2 3) + 3/4 = 3 - 3/4 log2 3.
-  // MI = 2 - (3 - 3/4 log2 3) = 3/4 log2 3 - 1 = 0.188721875540867 bits.
-  const std::vector<Bin> x{0, 0, 0, 0, 1, 1, 1, 1};
-  const std::vector<Bin> y{0, 0, 0, 1, 0, 1, 1, 1};
-  const double expected = 0.75 * std::log2(3.0) - 1.0;
-  EXPECT_NEAR(expected, 0.188721875540867, 1e-14);
-  EXPECT_NEAR(mutual_information_bits(x, y), expected, kTolerance);
-
-  SlidingEntropy sx;
-  SlidingEntropy sy;
-  SlidingJointEntropy sxy;
-  for (std::size_t i = 0; i < x.size(); ++i) {
-    sx.add(x[i]);
-    sy.add(y[i]);
-    sxy.add(x[i], y[i]);
-  }
-  EXPECT_NEAR(sx.entropy_bits() + sy.entropy_bits() - sxy.entropy_bits(), expected, kTolerance);
-}
-
-TEST(MutualInformation, IndependentCountsGiveExactlyZero) {
-  // Y constant: H(Y) = 0 and H(X,Y) has X's counts, so MI is 0 to the bit, not just nearly.
-  const std::vector<Bin> x{3, 1, 4, 1, 5, 9, 2, 6};
-  const std::vector<Bin> y(8, 0);
-  EXPECT_EQ(mutual_information_bits(x, y), 0.0);
-}
-
-TEST(MutualInformation, OfElementsSumsOverTheAxes) {
-  // a moves along x through four bins while b copies the x bin, y constant for both:
-  // MI over {x, y} = (2 + 2 - 2) + (0 + 0 - 0) = 2 bits. With z, which a varies independently
-  // of a constant b, nothing is added.
-  const std::vector<Eigen::Vector3d> a{{0.005, 0.5, 0.0}, {0.015, 0.5, 0.3}, {0.025, 0.5, 0.0},
-                                       {0.035, 0.5, 0.3}};
-  const std::vector<Eigen::Vector3d> b{{-0.105, -0.2, 0.1}, {-0.095, -0.2, 0.1},
-                                       {-0.085, -0.2, 0.1}, {-0.075, -0.2, 0.1}};
-  InformationParameters parameters;
-  EXPECT_NEAR(mutual_information_bits(a, b, parameters), 2.0, kTolerance);
-  parameters.axes = {Axis::kX, Axis::kY, Axis::kZ};
-  EXPECT_NEAR(mutual_information_bits(a, b, parameters), 2.0, kTolerance);
 }
 
 TEST(AverageDistance, UsesOnlyTheConfiguredAxes) {

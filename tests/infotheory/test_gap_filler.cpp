@@ -1,5 +1,6 @@
-// Gap filling (SPEC §3): up to max_gap = 10 missing frames between detections are interpolated
-// exactly as p1 + (p2 - p1) * ((j - f1) / (f2 - f1)); 11 are not; nothing is extrapolated.
+// Gap filling (docs/algorithm.md, "Pose tracks and gaps"): up to max_gap = 10 missing frames
+// between detections are interpolated exactly as p1 + (p2 - p1) * ((j - f1) / (f2 - f1)); 11 are
+// not; nothing is extrapolated.
 #include <cmath>
 #include <limits>
 #include <optional>
@@ -38,7 +39,7 @@ TEST(GapFiller, TenMissingFramesAreInterpolatedWithTheExactFormula) {
     ASSERT_TRUE(filled[static_cast<std::size_t>(j)].has_value()) << "frame " << j;
     const double fraction = static_cast<double>(j - 3) / static_cast<double>(14 - 3);
     for (int axis = 0; axis < 3; ++axis) {
-      // Bit-exact: the SPEC fixes the arithmetic, not just the value.
+      // Bit-exact: the method fixes the arithmetic, not just the value.
       const double expected =
           p1.position[axis] + (p2.position[axis] - p1.position[axis]) * fraction;
       EXPECT_EQ(filled[static_cast<std::size_t>(j)]->position[axis], expected)

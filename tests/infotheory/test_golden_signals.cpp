@@ -1,5 +1,6 @@
-// Acceptance test of SPEC §3: the golden stream in shared/golden must give the golden
-// signals.csv — the same rows, in the same order, each value within 1e-9.
+// Acceptance test of the measures (docs/algorithm.md, "Measures"): the golden stream in
+// shared/golden must give the golden signals.csv — the same rows, in the same order, each value
+// within 1e-9.
 #include <algorithm>
 #include <cmath>
 #include <filesystem>

@@ -1,4 +1,4 @@
-// Bins of SPEC §3, floor(v / q) in IEEE double: the expected values are what double division
+// Bins (docs/algorithm.md, "Quantisation"), floor(v / q) in IEEE double: the expected values are what double division
 // gives, including where it differs from the decimal intuition.
 #include <cmath>
 #include <limits>

@@ -11,6 +11,7 @@
 #include "random_tracks.hpp"
 #include "showme/infotheory/element_measures.hpp"
 #include "showme/infotheory/entropy.hpp"
+#include "showme/infotheory/mutual_information.hpp"
 #include "showme/infotheory/pair_window.hpp"
 #include "showme/infotheory/sliding_entropy.hpp"
 

@@ -1,4 +1,4 @@
-// Trend of a signal (SPEC §3) over its last 20 values, with and without missing values.
+// Trend of a signal (docs/algorithm.md, "Trends") over its last 20 values, with and without missing values.
 #include <limits>
 #include <optional>
 #include <vector>

@@ -4,7 +4,6 @@
 #include <string>
 
 #include "showme/core/error.hpp"
-#include "showme/infotheory/entropy.hpp"
 
 namespace showme::infotheory {
 
@@ -40,19 +39,6 @@ double axis_distance(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
     squared += difference * difference;
   }
   return std::sqrt(squared);
-}
-
-double mutual_information_bits(std::span<const Eigen::Vector3d> a,
-                               std::span<const Eigen::Vector3d> b,
-                               const InformationParameters& parameters) {
-  require_same_length(a, b, "mutual information");
-  double sum = 0.0;
-  for (const Axis axis : parameters.axes) {
-    const std::vector<Bin> a_bins = axis_bins(a, axis, parameters.quantum);
-    const std::vector<Bin> b_bins = axis_bins(b, axis, parameters.quantum);
-    sum += mutual_information_bits(a_bins, b_bins);
-  }
-  return sum;
 }
 
 double average_distance(std::span<const Eigen::Vector3d> a, std::span<const Eigen::Vector3d> b,

@@ -77,8 +77,4 @@ double joint_entropy_bits(std::span<const std::span<const Bin>> variables) {
   return entropy_of_counts(counts_of(histogram), length);
 }
 
-double mutual_information_bits(std::span<const Bin> first, std::span<const Bin> second) {
-  return entropy_bits(first) + entropy_bits(second) - joint_entropy_bits(first, second);
-}
-
 }  // namespace showme::infotheory

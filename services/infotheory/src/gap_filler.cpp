@@ -18,7 +18,7 @@ void require_finite(const Pose& pose, Frame frame) {
 
 Pose interpolate_pose(const Pose& first, Frame first_frame, const Pose& second,
                       Frame second_frame, Frame frame) {
-  // The fraction first, as SPEC §3 writes it: p1 + (p2 - p1) * t differs in the last bit from
+  // The fraction first (docs/algorithm.md, "Pose tracks and gaps"): p1 + (p2 - p1) * t differs in the last bit from
   // p1 * (1 - t) + p2 * t, and floor(v / q) can turn that bit into a different bin.
   const double fraction = static_cast<double>(frame - first_frame) /
                           static_cast<double>(second_frame - first_frame);

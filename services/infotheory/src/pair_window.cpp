@@ -1,6 +1,7 @@
 #include "showme/infotheory/pair_window.hpp"
 
 #include "showme/infotheory/element_measures.hpp"
+#include "showme/infotheory/mutual_information.hpp"
 
 namespace showme::infotheory {
 
@@ -53,7 +54,7 @@ std::optional<WindowMeasures> JointWindow::measures(const ElementWindow& a, cons
   for (const SlidingJointEntropy& entropy : axis_entropies_) joint += entropy.entropy_bits(parameters_.estimator);
   // Both elements exist in every frame of a complete joint window, so their own windows hold
   // exactly these frames and their entropies are the marginals of this pair.
-  measures.mutual_information_bits = a.entropy_sum_bits() + b.entropy_sum_bits() - joint;
+  measures.mutual_information_bits = mutual_information_of_entropies(a.entropy_sum_bits(), b.entropy_sum_bits(), joint);
   // Summed afresh, oldest frame first, rather than kept as a running sum: a running sum drifts
   // by ulps, and an ulp across a bin edge would change h_d (measured: a compensated running sum
   // is no faster here). The oldest frame sits where the next push will go; walking the ring from

@@ -9,6 +9,7 @@
 #include "showme/core/error.hpp"
 #include "showme/infotheory/element_measures.hpp"
 #include "showme/infotheory/entropy.hpp"
+#include "showme/infotheory/mutual_information.hpp"
 
 namespace showme::infotheory {
 
@@ -171,7 +172,7 @@ std::vector<SignalRow> compute_signals_direct(std::span<const NamedTrack> hands,
                                               const InformationParameters& parameters) {
   parameters.validate();
   if (parameters.estimator != EntropyEstimator::kPlugIn) {
-    throw InvalidInputError("signals: the direct recomputation is the plug-in reference (SPEC §3) only");
+    throw InvalidInputError("signals: the direct recomputation is the plug-in estimate only");
   }
   const auto frames = static_cast<Frame>(frame_count(hands, objects));
   const Frame before = parameters.window_before;

@@ -1,5 +1,6 @@
-// Co-information of n >= 3 variables (SPEC §3): the alternating inclusion-exclusion sum of joint
-// entropies, used to decide whether three or more objects move as one unity.
+// Co-information of n >= 3 variables (docs/algorithm.md, "Co-information"): the alternating
+// inclusion-exclusion sum of joint entropies, used to decide whether three or more objects move as
+// one unity.
 #pragma once
 
 #include <span>

@@ -1,5 +1,6 @@
-// SPEC §3 measures of two elements over one window, computed from scratch from their positions:
-// the reference for the sliding PairWindow and the tool for one-off questions.
+// Bins and distances of two elements over one window, computed from scratch from their positions
+// (docs/algorithm.md, "Quantisation", "Distances"): the reference for the sliding PairWindow and
+// the tool for one-off questions.
 #pragma once
 
 #include <span>
@@ -19,11 +20,6 @@ namespace showme::infotheory {
 // Euclidean distance over the given axes only (the table plane by default).
 [[nodiscard]] double axis_distance(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
                                    std::span<const Axis> axes);
-
-// MI_ab = sum over axes of [H(a_axis) + H(b_axis) - H(a_axis, b_axis)]; spans of equal length.
-[[nodiscard]] double mutual_information_bits(std::span<const Eigen::Vector3d> a,
-                                             std::span<const Eigen::Vector3d> b,
-                                             const InformationParameters& parameters);
 
 // Mean of axis_distance over the window, summed oldest frame first (the order PairWindow uses,
 // so both give the same bits and hence the same h_d bins).

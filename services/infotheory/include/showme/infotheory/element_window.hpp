@@ -1,5 +1,6 @@
-// The sliding window of one element's positions (SPEC §3): its coordinates quantized once per
-// frame and its per-axis entropies, shared by every pair the element is part of.
+// The sliding window of one element's positions (docs/algorithm.md, "Sliding windows"): its
+// coordinates quantized once per frame and its per-axis entropies, shared by every pair the
+// element is part of.
 #pragma once
 
 #include <array>

@@ -1,5 +1,5 @@
 // Plug-in (maximum-likelihood histogram) entropies in bits, computed from scratch over a window
-// of bins: the reference against which the sliding versions are checked (SPEC §3).
+// of bins: the reference against which the sliding versions are checked (docs/algorithm.md, "Entropy").
 #pragma once
 
 #include <span>
@@ -16,9 +16,5 @@ namespace showme::infotheory {
 
 // Entropy of the tuples (variables[0][i], variables[1][i], ...); all spans the same length.
 [[nodiscard]] double joint_entropy_bits(std::span<const std::span<const Bin>> variables);
-
-// I(X;Y) = H(X) + H(Y) - H(X,Y).
-[[nodiscard]] double mutual_information_bits(std::span<const Bin> first,
-                                             std::span<const Bin> second);
 
 }  // namespace showme::infotheory

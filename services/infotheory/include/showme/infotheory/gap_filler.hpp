@@ -1,5 +1,6 @@
-// Gap filling of a per-element track (SPEC §3): up to max_gap missing frames between two
-// detections are interpolated, longer gaps stay missing, nothing is extrapolated.
+// Gap filling of a per-element track (docs/algorithm.md, "Pose tracks and gaps"): up to max_gap
+// missing frames between two detections are interpolated, longer gaps stay missing, nothing is
+// extrapolated.
 #pragma once
 
 #include <optional>

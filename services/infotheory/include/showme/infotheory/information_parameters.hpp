@@ -1,5 +1,6 @@
-// The one place where the parameters of the SPEC §3 information measures live, with the SPEC's
-// defaults: bin width, window geometry, gap filling, axes and trend length.
+// The one place where the parameters of the information measures live, with their defaults:
+// bin width, window geometry, gap filling, axes and trend length (docs/algorithm.md,
+// "Parameters").
 #pragma once
 
 #include <cstdint>
@@ -12,9 +13,10 @@ using Frame = std::int64_t;
 
 enum class Axis : std::uint8_t { kX = 0, kY = 1, kZ = 2 };
 
-// kPlugIn is SPEC §3's maximum-likelihood estimate; kMillerMadow adds (K - 1) / (2 N ln 2) for K
-// occupied bins of N samples, removing most of the plug-in's downward bias, which otherwise makes
-// two independent jittering signals look like they share information (the robust mode).
+// kPlugIn is the maximum-likelihood estimate of docs/algorithm.md, "Entropy"; kMillerMadow adds
+// (K - 1) / (2 N ln 2) for K occupied bins of N samples, removing most of the plug-in's downward
+// bias, which otherwise makes two independent jittering signals look like they share information
+// (the robust mode).
 enum class EntropyEstimator : std::uint8_t { kPlugIn, kMillerMadow };
 
 inline constexpr double kDefaultQuantum = 0.01;

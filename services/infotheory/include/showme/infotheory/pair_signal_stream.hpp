@@ -1,4 +1,5 @@
-// Streaming computation of one pair's signals.csv values (SPEC §3: d_avg, MI, h_d per frame),
+// Streaming computation of one pair's signals.csv values (d_avg, MI, h_d per frame: docs/algorithm.md,
+// "Distances"),
 // for consumers that see the pose stream frame by frame, in order.
 #pragma once
 

@@ -1,7 +1,7 @@
-// Sliding windows of two elements' positions (SPEC §3): per frame pushed, O(1) updates of the
-// per-axis joint entropies and the distances, so MI_ab and d_avg_ab of the window's centre frame
-// are ready at once. The elements' own entropies come from their ElementWindows, which several
-// pairs share.
+// Sliding windows of two elements' positions (docs/algorithm.md, "Sliding windows"): per frame
+// pushed, O(1) updates of the per-axis joint entropies and the distances, so MI_ab and d_avg_ab of
+// the window's centre frame are ready at once. The elements' own entropies come from their
+// ElementWindows, which several pairs share.
 #pragma once
 
 #include <array>

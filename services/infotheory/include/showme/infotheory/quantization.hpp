@@ -1,5 +1,7 @@
-// Quantization of coordinates and distances into histogram bins (SPEC §3): bin = floor(v / q),
-// evaluated in IEEE double exactly as written, so that every implementation finds the same bins.
+// Quantization of coordinates and distances into histogram bins
+// (docs/algorithm.md, "Quantisation"): bin = floor(v / q),
+// evaluated in IEEE double exactly as written, so that every implementation finds the same
+// bins.
 #pragma once
 
 #include <cmath>

@@ -1,5 +1,6 @@
-// The rows of signals.csv (SPEC §2, §3) for a whole stream: d_avg, MI and h_d of every
-// hand–object (HO) and object–object (OO) pair at every frame whose window is complete.
+// The rows of signals.csv (docs/formats.md; docs/algorithm.md, "Distances") for a whole stream:
+// d_avg, MI and h_d of every hand–object (HO) and object–object (OO) pair at every frame whose
+// window is complete.
 #pragma once
 
 #include <cstdint>

@@ -1,5 +1,6 @@
-// Entropies of a sliding window updated in O(1) as samples enter and leave (SPEC §3), for the
-// per-frame MI and h_d of every pair; they agree with entropy.hpp's direct values to ~1e-14.
+// Entropies of a sliding window updated in O(1) as samples enter and leave (docs/algorithm.md,
+// "Sliding windows"), for the per-frame MI and h_d of every pair; tests check them against
+// entropy.hpp's direct values.
 #pragma once
 
 #include <cstddef>

@@ -1,5 +1,6 @@
-// Trend of a per-frame signal (SPEC §3): whether MI_ho or h_d has mostly been falling or rising
-// over its last 20 values, for the contact-only and significant-OO decisions of §4.
+// Trend of a per-frame signal (docs/algorithm.md, "Trends"): whether MI_ho or h_d has mostly
+// been falling or rising over its last 20 values, for the contact-only and significant-OO
+// decisions of the scene graph.
 #pragma once
 
 #include <cstdint>
