@@ -1,5 +1,5 @@
-// SPEC §4 on scripted demonstrations, one per case. Positions in metres on the table plane; the
-// hand marker rides 8 cm above what it holds.
+// The scene-graph rules (docs/algorithm.md, "Scene graphs") on scripted demonstrations, one per
+// case. Positions in metres on the table plane; the hand marker rides 8 cm above what it holds.
 #include <gtest/gtest.h>
 
 #include "scene_graph_runs.hpp"

@@ -1,5 +1,5 @@
-// Everything the scene-graph decisions of SPEC §4 look at, for one whole demonstration: the
-// SPEC §3 measures of every pair at every frame, their trends, the objects' displacements over
+// Everything the scene-graph decisions look at (docs/algorithm.md, "Scene graphs"), for one whole
+// demonstration: the measures of every pair at every frame, their trends, the objects' displacements over
 // the window's second half, co-information of several objects, and every element's pose.
 #pragma once
 
@@ -39,7 +39,8 @@ class InteractionSignals {
 
   [[nodiscard]] const std::optional<PairMeasures>& hand_object(std::size_t hand, std::size_t object, Frame frame) const;
   [[nodiscard]] const std::optional<PairMeasures>& object_object(std::size_t a, std::size_t b, Frame frame) const;
-  // Trend of MI_ho and of h_d_oo at `frame` over the last trend_length values (SPEC §3).
+  // Trend of MI_ho and of h_d_oo at `frame` over the last trend_length values
+  // (docs/algorithm.md, "Trends").
   [[nodiscard]] Trend hand_object_mi_trend(std::size_t hand, std::size_t object, Frame frame) const;
   [[nodiscard]] Trend object_object_distance_entropy_trend(std::size_t a, std::size_t b, Frame frame) const;
 

@@ -1,6 +1,7 @@
-// SPEC §4: the scene graph of every frame for one hand — the HO (manipulation or contact-only),
-// the moving unity of objects carried together (dynamic OO) and the background object the held
-// object or unity is close to (static OO, significant or temporary).
+// The scene graph of every frame for one hand (docs/algorithm.md, "Scene graphs"): the HO
+// (manipulation or contact-only), the moving unity of objects carried together (dynamic OO) and
+// the background object the held object or unity is close to (static OO, significant or
+// temporary).
 #pragma once
 
 #include <array>

@@ -1,4 +1,5 @@
-// The thresholds of the SPEC §4 interaction decisions, with the SPEC's defaults.
+// The thresholds of the scene graph's interaction decisions, with their defaults
+// (docs/algorithm.md, "Parameters").
 #pragma once
 
 namespace showme::scene {
@@ -9,7 +10,7 @@ struct SceneGraphParameters {
   double object_object_distance{0.20};    // d_oo, metres
   double same_direction_degrees{30.0};    // dynamic OO: displacements within this angle
   double minimum_displacement{0.01};      // "moving": displacement longer than this (= q)
-  double frame_rate_hz{30.0};             // sample rate of the pose stream (SPEC §3)
+  double frame_rate_hz{30.0};             // sample rate of the pose stream
   // Robust mode: of the objects the hand manipulates and is over (box footprint grown by
   // footprint_margin), the largest is the one it holds — a tray rather than the cup on it that
   // happens to be nearer. Needs object sizes; off in the paper's mode.
