@@ -8,11 +8,11 @@ showme_add_library(showme_core
     src/pose.cpp
     src/pose_json.cpp
     src/pose_stream.cpp
+    src/primitive.cpp
     src/program_main.cpp
     src/scene_description.cpp
     src/scene_graph.cpp
     src/scene_object_geometry.cpp
-    src/segmentation.cpp
     src/segmentation_json.cpp
     src/shutdown_signal.cpp
     src/text_file.cpp

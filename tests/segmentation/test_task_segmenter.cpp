@@ -1,5 +1,5 @@
-// SPEC §5 on the paper's worked examples, scripted: each test asserts the full primitive list of
-// every activity, in order.
+// Segmentation and primitives (docs/algorithm.md, "Segmentation") on the paper's worked examples,
+// scripted: each test asserts the full primitive list of every activity, in order.
 #include <gtest/gtest.h>
 
 #include <fmt/format.h>

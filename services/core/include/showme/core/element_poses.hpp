@@ -1,4 +1,4 @@
-// One frame of the pose stream (SPEC §2): the 6D poses of the elements detected in that frame.
+// One frame of the pose stream (docs/formats.md): the 6D poses of the elements detected in that frame.
 #pragma once
 
 #include <cstdint>

@@ -1,4 +1,4 @@
-// The pose stream of SPEC §2: CSV rows `frame,time_s,element,x,y,z,qx,qy,qz,qw`, one per detected
+// The pose stream (docs/formats.md): CSV rows `frame,time_s,element,x,y,z,qx,qy,qz,qw`, one per detected
 // element per frame, read with strict checks (bad input names file, line and problem) and written
 // so that another tool reads back exactly the same numbers.
 #pragma once

@@ -1,4 +1,4 @@
-// The scene file of SPEC §2 (YAML): which elements of a pose stream are hands and which are
+// The scene file (YAML, docs/formats.md): which elements of a pose stream are hands and which are
 // objects, with an optional box size per object.
 #pragma once
 

@@ -1,5 +1,6 @@
-// The scene graph of one frame for one hand (SPEC §4): the held object or moving unity, an optional
-// background object, and the HO and OO edges with their interaction types.
+// The scene graph of one frame for one hand (docs/algorithm.md, "Scene graphs"): the held object
+// or moving unity, an optional background object, and the HO and OO edges with their interaction
+// types.
 #pragma once
 
 #include <cstdint>

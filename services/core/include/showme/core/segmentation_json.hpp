@@ -1,4 +1,4 @@
-// The segmentation.json schema of SPEC §2 in both directions: showme analyze's segmentation.json
+// The segmentation.json schema (docs/formats.md) in both directions: showme analyze's segmentation.json
 // and a generated ground_truth.json are written by it and read back the same way.
 #pragma once
 

@@ -1,4 +1,5 @@
-// The parameters of SPEC §5 that the SPEC leaves to the implementation.
+// The parameters of the segmentation and its primitives, with their defaults (docs/algorithm.md,
+// "Parameters").
 #pragma once
 
 namespace showme::segmentation {

@@ -1,6 +1,6 @@
-// SPEC §5: the scene graphs of a demonstration cut into interaction units (filtered of passing
-// OOs), units grouped into activities, and each activity mapped to its primitives from the
-// differences of consecutive representative graphs.
+// The scene graphs of a demonstration cut into interaction units (filtered of passing OOs), units
+// grouped into activities, and each activity mapped to its primitives from the differences of
+// consecutive representative graphs (docs/algorithm.md, "Segmentation").
 #pragma once
 
 #include <functional>

@@ -1,4 +1,4 @@
-#include "showme/core/segmentation.hpp"
+#include "showme/core/primitive.hpp"
 
 #include <fmt/format.h>
 
