@@ -435,7 +435,7 @@ class PrimitivePlanner {
     gripper_note_ = fmt::format("fingers open to {:.3f} m", width_);
   }
 
-  // move_away(o): with a release pose (SPEC §5: the held object put down away from any other
+  // move_away(o): with a release pose (docs/algorithm.md, "Primitives": the held object put down away from any other
   // object, its pose in the base frame), a placement there, as move_to(o, bg) does. Without one,
   // a straight retreat along -hand z when the hand is still at o, then a joint motion to the
   // ready pose.

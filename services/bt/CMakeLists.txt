@@ -1,6 +1,6 @@
-# showme_bt: the Behavior Tree of a task plan (SPEC §5) as BehaviorTree.CPP v4 XML, and the loader
-# that reads and validates such a file. BehaviorTree.CPP itself is not needed: tinyxml2 (which it
-# uses) writes and parses the XML.
+# showme_bt: the Behavior Tree of a task plan (docs/algorithm.md, "Behavior Tree") as
+# BehaviorTree.CPP v4 XML, and the loader that reads and validates such a file. BehaviorTree.CPP
+# itself is not needed: tinyxml2 (which it uses) writes and parses the XML.
 # GLOBAL: showme_bt is static, so its consumers in other directories link tinyxml2 too and must
 # see the imported target.
 find_package(tinyxml2 REQUIRED GLOBAL)

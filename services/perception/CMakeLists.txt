@@ -1,4 +1,4 @@
-# showme_perception: ArUco video to the pose stream of SPEC §2 — the camera calibration and
+# showme_perception: ArUco video to the pose stream of docs/formats.md — the camera calibration and
 # marker map files, marker detection and pose estimation, and the set-up tools.
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs videoio aruco calib3d)
 # cairo draws the marker sheets: PDF pages in exact physical units, and the same drawing rasterized for PNG.

@@ -1,4 +1,4 @@
-// `showme analyze`: a pose stream and its scene file in, the outputs of SPEC §2 out.
+// `showme analyze`: a pose stream and its scene file in, the outputs of docs/formats.md out.
 #include <fmt/format.h>
 #include <unistd.h>
 #include <spdlog/spdlog.h>
@@ -73,14 +73,14 @@ analysis::AnalysisParameters analysis_parameters_of(const AnalysisOptions& optio
 
 void add_analysis_options(CLI::App& command, AnalysisOptions& options) {
   command.add_option("--config", options.config, "YAML file overriding analysis parameters")->check(CLI::ExistingFile);
-  command.add_option("--mode", options.mode, "Interaction detection: paper (SPEC §3-§4 as the paper) or robust")
+  command.add_option("--mode", options.mode, "Interaction detection: paper (docs/algorithm.md exactly as the paper) or robust")
       ->check(CLI::IsMember({"paper", "robust"}));
   command.add_flag("--strict", options.strict, "Treat pose-stream elements missing from the scene as an error");
 }
 
 void add_analyze_command(CLI::App& app, Action& action) {
   auto options = std::make_shared<AnalyzeOptions>();
-  CLI::App* command = app.add_subcommand("analyze", "Segment a demonstration and write its Behavior Tree (SPEC §2)");
+  CLI::App* command = app.add_subcommand("analyze", "Segment a demonstration and write its Behavior Tree (docs/formats.md)");
   command->add_option("--poses", options->poses, "Pose stream CSV (frame,time_s,element,x,y,z,qx,qy,qz,qw)")
       ->required()
       ->check(CLI::ExistingFile);

@@ -1,4 +1,4 @@
-// `showme bench analysis`: frames per second of the SPEC §3 signals of every pair, computed
+// `showme bench analysis`: frames per second of the signals (docs/algorithm.md, "Measures") of every pair, computed
 // incrementally (SignalComputer fed frame by frame, as the live analysis does) and recomputed
 // from scratch (compute_signals_direct), timed in the same run on the same synthetic
 // demonstration, so that the ratio means something on whatever machine runs it.
@@ -541,7 +541,7 @@ void add_bench_command(CLI::App& app, Action& action) {
 
   auto options = std::make_shared<BenchAnalysisOptions>();
   CLI::App* analysis =
-      bench->add_subcommand("analysis", "Frames/s of the incremental SPEC §3 signals of all pairs vs. recomputation");
+      bench->add_subcommand("analysis", "Frames/s of the incremental signals of all pairs vs. recomputation");
   analysis->add_option("--frames", options->frames, "Frames of the synthetic stream at 30 Hz")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();

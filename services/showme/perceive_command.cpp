@@ -1,5 +1,5 @@
 // `showme perceive`: a video file or a V4L2 camera, its calibration and marker map in, the pose
-// stream of SPEC §2 out. The CSV appears whole or not at all (written beside, renamed at the end);
+// stream (docs/formats.md) out. The CSV appears whole or not at all (written beside, renamed at the end);
 // a truncated video or Ctrl-C ends the stream early, and what was perceived until then is written.
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
@@ -233,7 +233,7 @@ int run_perceive(const PerceiveOptions& options) {
 
 void add_perceive_command(CLI::App& app, Action& action) {
   auto options = std::make_shared<PerceiveOptions>();
-  CLI::App* command = app.add_subcommand("perceive", "Turn an ArUco video or a camera into a pose stream (SPEC §2)");
+  CLI::App* command = app.add_subcommand("perceive", "Turn an ArUco video or a camera into a pose stream (docs/formats.md)");
   auto* video = command->add_option("--video", options->inputs.video, "Video file (mp4, avi, anything FFmpeg reads)");
   auto* camera = command->add_option("--camera", options->inputs.camera, "V4L2 camera, e.g. /dev/video0");
   video->excludes(camera);

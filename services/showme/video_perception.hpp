@@ -46,7 +46,7 @@ struct PerceivedStream {
 // not JSON.
 [[nodiscard]] nlohmann::ordered_json read_replica_record(const std::filesystem::path& path);
 
-// The pose stream CSV (SPEC §2), written beside `path` and renamed into place.
+// The pose stream CSV (docs/formats.md), written beside `path` and renamed into place.
 void write_pose_stream_file(const PoseStream& stream, const std::filesystem::path& path);
 
 }  // namespace showme::cli

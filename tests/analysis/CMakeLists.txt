@@ -1,4 +1,4 @@
-# End-to-end tests of `showme analyze` (SPEC §2): the real binary, run as a child process, judged by
+# End-to-end tests of `showme analyze` (docs/formats.md): the real binary, run as a child process, judged by
 # its exit status, its stderr and the files it leaves. The parent has done include(GoogleTest) and
 # find_package(GTest).
 

@@ -1,4 +1,4 @@
-// End-to-end tests of `showme analyze` (SPEC §2), run as the real binary: what it prints on which
+// End-to-end tests of `showme analyze` (docs/formats.md), run as the real binary: what it prints on which
 // stream, its exit status, and the files it leaves — complete outputs on success, nothing at all on
 // bad input (no output directory, no staging directory beside it, earlier outputs untouched).
 #include <gtest/gtest.h>
@@ -178,7 +178,7 @@ std::string describe(const CommandResult& result) {
          "--- stdout ---\n" + result.standard_output;
 }
 
-// What a rejection of bad input must say: SPEC §2, "one clear line on stderr naming the file, line
+// What a rejection of bad input must say (docs/formats.md): "one clear line on stderr naming the file, line
 // and problem".
 struct Rejection {
   std::string file_name;
@@ -293,7 +293,7 @@ TEST_F(AnalyzeCommandTest, SucceedsOnTheUnbrokenInputs) {
 }
 
 // ---------------------------------------------------------------------------------------------
-// Bad input (SPEC §2): non-zero exit, one line on stderr naming file, line and problem, no outputs.
+// Bad input (docs/formats.md): non-zero exit, one line on stderr naming file, line and problem, no outputs.
 
 TEST_F(AnalyzeCommandTest, RejectsHeaderWithMissingColumn) {
   auto lines = demonstration_lines();
@@ -397,7 +397,7 @@ TEST_F(AnalyzeCommandTest, LeavesNoStagingWhenTheOutputPathIsAFile) {
 }
 
 // ---------------------------------------------------------------------------------------------
-// Elements of the pose stream that the scene does not list (SPEC §2: ignored with a warning).
+// Elements of the pose stream that the scene does not list (docs/formats.md: ignored with a warning).
 
 class AnalyzeUnknownElementTest : public AnalyzeCommandTest {
  protected:
@@ -440,7 +440,7 @@ TEST_F(AnalyzeUnknownElementTest, IsRejectedWithStrict) {
   expect_rejected_without_outputs({"--strict"}, {"poses.csv", std::nullopt, {"ghost"}});
 }
 
-// Apart from the test above: the element has a line, and SPEC §2 wants it named.
+// Apart from the test above: the element has a line, and docs/formats.md wants it named.
 TEST_F(AnalyzeUnknownElementTest, IsRejectedWithStrictNamingItsLine) {
   expect_rejected_without_outputs({"--strict"}, {"poses.csv", first_ghost_line_, {"ghost"}});
 }
@@ -490,7 +490,7 @@ TEST_F(AnalyzeCommandTest, FailingRunLeavesEarlierOutputsUnchanged) {
 }
 
 // ---------------------------------------------------------------------------------------------
-// Golden values (SPEC §3 through the command): signals.csv equals shared/golden/signals.csv.
+// Golden values (docs/algorithm.md, "Measures", through the command): signals.csv equals shared/golden/signals.csv.
 
 using SignalKey = std::tuple<std::int64_t, std::string, std::string>;
 struct SignalValues {
@@ -581,7 +581,7 @@ TEST_F(AnalyzeCommandTest, GoldenSignals) {
 }
 
 // ---------------------------------------------------------------------------------------------
-// The outputs are complete, in the shapes of SPEC §2.
+// The outputs are complete, in the shapes of docs/formats.md.
 
 void expect_string(const nlohmann::json& object, const char* key, const std::string& where) {
   ASSERT_TRUE(object.contains(key)) << where << ": no '" << key << "' in " << object.dump();
@@ -629,7 +629,7 @@ void expect_primitive_shape(const nlohmann::json& primitive, const std::string& 
   } else {
     ADD_FAILURE() << where << ": unknown primitive type in " << primitive.dump();
   }
-  // SPEC §5: move_to embeds the demonstrated relative transform, move_away the release pose.
+  // docs/algorithm.md, "Behavior Tree": move_to embeds the demonstrated relative transform, move_away the release pose.
   if (type == "move_to" || type == "move_away") {
     EXPECT_TRUE(primitive.contains("relative_pose")) << where << ": no pose in " << primitive.dump();
   }
@@ -664,7 +664,7 @@ TEST_F(AnalyzeCommandTest, WritesCompleteSegmentation) {
   ASSERT_TRUE(activity.contains("primitives") && activity["primitives"].is_array()) << activity.dump(2);
   const auto& primitives = activity["primitives"];
   for (std::size_t i = 0; i < primitives.size(); ++i) expect_primitive_shape(primitives[i], "primitive " + std::to_string(i));
-  // SPEC §5: an HO that starts gives move_to(o), grasp(o); one that ends, release(o).
+  // docs/algorithm.md, "Primitives": an HO that starts gives move_to(o), grasp(o); one that ends, release(o).
   ASSERT_GE(primitives.size(), 3U) << primitives.dump(2);
   EXPECT_EQ(primitives[0].value("type", ""), "move_to");
   EXPECT_EQ(primitives[0].value("target", ""), "cup");

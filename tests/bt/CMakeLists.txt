@@ -1,4 +1,4 @@
-# Unit tests of showme_bt (SPEC §2 task.xml, §5 Behavior Tree). The parent has done
+# Unit tests of showme_bt (task.xml: docs/formats.md; docs/algorithm.md, "Behavior Tree"). The parent has done
 # include(GoogleTest) and find_package(GTest). tinyxml2 is found here as well because the XML
 # test walks the written file independently of the library's own loader.
 find_package(tinyxml2 REQUIRED)

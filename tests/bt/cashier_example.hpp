@@ -1,5 +1,6 @@
-// The plans the showme_bt tests share: SPEC §5's cashier (scan a bottle, bag it) and a second
-// activity with the primitives the cashier lacks, with poses whose decimal text is not exact.
+// The plans the showme_bt tests share: the paper's cashier (scan a bottle, bag it: docs/algorithm.md,
+// "Primitives") and a second activity with the primitives the cashier lacks, with poses whose
+// decimal text is not exact.
 #pragma once
 
 #include <Eigen/Geometry>

@@ -1,4 +1,4 @@
-// The controller's gate (SPEC §6): the planner's trajectories pass; every kind of bad trajectory
+// The controller's gate (docs/controller.md): the planner's trajectories pass; every kind of bad trajectory
 // is refused with its own fault and a message naming the sample and the joint — trajectories that
 // really break a limit (timed under raised limits), ones whose declared velocities or
 // accelerations lie about their positions, a start away from the arm or moving, NaNs, names.

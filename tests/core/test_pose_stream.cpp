@@ -1,4 +1,4 @@
-// The pose-stream CSV of SPEC §2: what it accepts, and one clear line for each kind of bad input.
+// The pose-stream CSV of docs/formats.md: what it accepts, and one clear line for each kind of bad input.
 #include <gtest/gtest.h>
 
 #include <sstream>

@@ -1,4 +1,4 @@
-// The scene YAML of SPEC §2.
+// The scene YAML of docs/formats.md.
 #include <gtest/gtest.h>
 
 #include "showme/core/error.hpp"

@@ -1,4 +1,4 @@
-// libFuzzer harness for the pose-stream CSV reader (SPEC §2): arbitrary bytes as a CSV file. A
+// libFuzzer harness for the pose-stream CSV reader (docs/formats.md): arbitrary bytes as a CSV file. A
 // rejection is a showme::Error; anything else escaping, a crash or a sanitizer report is a finding.
 #include <cstddef>
 #include <cstdint>

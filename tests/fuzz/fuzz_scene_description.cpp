@@ -1,4 +1,4 @@
-// libFuzzer harness for the scene YAML loader (SPEC §2): arbitrary bytes as a scene file. A
+// libFuzzer harness for the scene YAML loader (docs/formats.md): arbitrary bytes as a scene file. A
 // rejection is a showme::Error; anything else escaping, a crash or a sanitizer report is a finding.
 #include <cstddef>
 #include <cstdint>

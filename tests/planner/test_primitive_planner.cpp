@@ -445,7 +445,7 @@ TEST(PrimitivePlanner, PatternOnTheTableFollowsTheStrokes) {
 }
 
 TEST(PrimitivePlanner, MoveAwayWithAReleasePosePutsTheObjectDownThere) {
-  // SPEC §5: move_away(o) carries the release pose of an object put down away from any other.
+  // docs/algorithm.md, "Primitives": move_away(o) carries the release pose of an object put down away from any other.
   const Held held = grasped_cup();
   const Pose release_pose{Eigen::Vector3d(0.35, 0.3, 0.04), yaw(0.5)};  // on the table's top
   const PlanRequest request = primitive_request({PrimitiveType::kMoveAway, "cup", "", release_pose, {}}, held.state, held.width,

@@ -65,8 +65,8 @@ AnalysisResult detect_interactions(const PoseStream& poses, const std::string& s
   const scene::InteractionSignals signals(hand_tracks, object_tracks, parameters.information);
   result.signals = signals.rows();
 
-  // The decisions look at the SPEC's signals (paper mode) or at signals of tracks adapted to
-  // their jitter (robust mode); signals.csv is the SPEC's either way.
+  // The decisions look at the paper's signals (paper mode) or at signals of tracks adapted to
+  // their jitter (robust mode); signals.csv is the paper's either way.
   std::optional<scene::InteractionSignals> adapted;
   auto segmentation_parameters = parameters.segmentation;
   auto scene_graph_parameters = parameters.scene_graph;

@@ -54,7 +54,7 @@ Kinematics kinematics_of(std::string name, const infotheory::Track& detections, 
   return element;
 }
 
-// What frame k-1 decided for the hand (the velocity mirror of the SPEC §4 builder's state).
+// What frame k-1 decided for the hand (the velocity mirror of the scene-graph builder's state).
 struct HandState {
   std::optional<std::size_t> held;
   HoType ho_type{HoType::kManipulation};

@@ -19,7 +19,7 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-// The built-in control node the trees of SPEC §5 are made of.
+// The built-in control node the trees are made of (docs/algorithm.md, "Behavior Tree").
 constexpr std::string_view kSequence = "Sequence";
 // A finger width change smaller than this (m) is no motion worth commanding.
 constexpr double kWidthTolerance = 1e-4;

@@ -89,7 +89,7 @@ std::vector<ChartSpan> spans_of(std::uint64_t from, std::uint64_t to, LabelOf la
   return spans;
 }
 
-// Where a pair has no measurement (one of them was not seen, so SPEC §3 has no row): said under
+// Where a pair has no measurement (one of them was not seen, so signals.csv has no row): said under
 // the chart, so a gap in a curve is not taken for a drawing fault.
 std::string gaps_note(const ChartSeries& series, const std::string& a, const std::string& b) {
   std::vector<std::string> runs;

@@ -1,6 +1,7 @@
-// SPEC §5's primitives (move_to a grasp or a placement, grasp, release, move_away, move_pattern)
-// planned as one trajectory each: grasp and place poses from the scene's objects, joint-space
-// motions between them, straight Cartesian approaches and retreats, all timed for the controller.
+// The primitives of docs/algorithm.md, "Primitives" (move_to a grasp or a placement, grasp,
+// release, move_away, move_pattern) planned as one trajectory each: grasp and place poses from the
+// scene's objects, joint-space motions between them, straight Cartesian approaches and retreats,
+// all timed for the controller.
 #pragma once
 
 #include <Eigen/Core>

@@ -1,4 +1,4 @@
-// The files of `showme analyze` (SPEC §2): segmentation.json, task.xml, scene_graphs.jsonl and
+// The files of `showme analyze` (docs/formats.md): segmentation.json, task.xml, scene_graphs.jsonl and
 // signals.csv, written so that they appear complete or not at all.
 #pragma once
 

@@ -1,4 +1,4 @@
-// Every parameter of the analysis (SPEC §3–§5) in one place, with the SPEC's defaults; a YAML file
+// Every parameter of the analysis (docs/algorithm.md, "Parameters") in one place, with its default; a YAML file
 // overrides any of them, and the values in force are written into every output.
 #pragma once
 
@@ -15,7 +15,7 @@
 
 namespace showme::analysis {
 
-// kPaper decides with SPEC §3's measures exactly as the paper does; kRobust decides on tracks
+// kPaper decides with the measures of docs/algorithm.md exactly as the paper does; kRobust decides on tracks
 // smoothed to their measured jitter, with bins widened to match and bias-corrected (Miller–Madow)
 // entropies, and lets an OO count only where the held object settles (docs/analysis.md).
 enum class DetectionMode { kPaper, kRobust };

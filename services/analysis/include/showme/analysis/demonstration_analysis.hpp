@@ -1,4 +1,4 @@
-// The whole analysis of one demonstration in one call: pose stream and scene in, the SPEC §3
+// The whole analysis of one demonstration in one call: pose stream and scene in, the
 // signals, the scene graph of every frame, the segmentation and the Behavior Tree out.
 #pragma once
 
@@ -24,7 +24,7 @@ struct AnalysisResult {
   SceneDescription scene;
   AnalysisParameters parameters;
   std::vector<std::string> ignored_elements;          // in the pose stream, not in the scene
-  std::vector<infotheory::SignalRow> signals;         // signals.csv: SPEC §3, whatever the mode
+  std::vector<infotheory::SignalRow> signals;         // signals.csv: the paper's measures, whatever the mode
   std::optional<NoiseAdaptation> noise_adaptation;    // robust mode: what it estimated and chose
   std::vector<OcclusionBridge> occlusion_bridges;     // robust mode: held objects hidden by the hand
   std::vector<SceneGraph> scene_graphs;               // frames with a graph, by frame then hand

@@ -1,6 +1,7 @@
 // The robust mode's answer to tracking jitter: estimate each element's jitter from its track,
 // smooth the tracks just enough, and widen the bins to what is left, so that the decisions of
-// SPEC §4 see motion rather than noise. signals.csv keeps the SPEC §3 values regardless.
+// docs/algorithm.md, "Scene graphs", see motion rather than noise. signals.csv keeps the paper's
+// measures regardless.
 #pragma once
 
 #include <vector>

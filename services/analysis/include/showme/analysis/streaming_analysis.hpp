@@ -39,7 +39,7 @@ class StreamingAnalysis {
   [[nodiscard]] bool ended() const noexcept { return ended_; }
   // The graphs of every frame below this one have been returned by add().
   [[nodiscard]] std::uint64_t final_frames() const noexcept { return final_frames_; }
-  // Frames a graph waits for after its own before add() returns it (SPEC §3's h_d at k needs
+  // Frames a graph waits for after its own before add() returns it (docs/algorithm.md, "Distances": h_d at k needs
   // d_avg up to k + window_after, which needs poses up to k + 2 window_after; a detection gap
   // of up to max_gap may still be filled; robust mode smooths over up to
   // max_smoothing_half_width frames more).

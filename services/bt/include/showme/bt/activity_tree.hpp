@@ -1,5 +1,6 @@
-// The Behavior Tree of a task plan (SPEC §5): a root Sequence of one Sequence per activity, one
-// action node per primitive in order; and the activities recovered from such a tree.
+// The Behavior Tree of a task plan (docs/algorithm.md, "Behavior Tree"): a root Sequence of one
+// Sequence per activity, one action node per primitive in order; and the activities recovered from
+// such a tree.
 #pragma once
 
 #include <cstddef>

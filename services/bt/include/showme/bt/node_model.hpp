@@ -44,11 +44,11 @@ struct NodeModel {
 };
 
 // A model whose builder and reader map each port to its PrimitiveField, and name the node after
-// the primitive as SPEC §5 writes it, e.g. "move_pattern(bottle, scanner)".
+// the primitive in the paper's notation (primitive_notation), e.g. "move_pattern(bottle, scanner)".
 [[nodiscard]] NodeModel make_primitive_node_model(std::string id, PrimitiveType primitive,
                                                   std::vector<PortModel> ports);
 
-// "move_to", "grasp", ... as SPEC §2 spells the primitive types.
+// "move_to", "grasp", ... as segmentation.json spells the primitive types (docs/formats.md).
 [[nodiscard]] std::string_view primitive_type_name(PrimitiveType type);
 
 }  // namespace showme::bt

@@ -27,7 +27,7 @@ class NodeRegistry {
   std::vector<NodeModel> models_;
 };
 
-// MoveTo, Grasp, Release, MovePattern, MoveAway with their SPEC §5 ports.
+// MoveTo, Grasp, Release, MovePattern, MoveAway with their ports (docs/algorithm.md, "Behavior Tree").
 [[nodiscard]] const NodeRegistry& default_node_registry();
 
 }  // namespace showme::bt

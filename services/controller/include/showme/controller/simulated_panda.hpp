@@ -18,7 +18,7 @@
 
 namespace showme::controller {
 
-// The controller's period: 1 kHz (SPEC §6).
+// The controller's period: 1 kHz (docs/controller.md).
 inline constexpr double kControlPeriod = 0.001;
 // The Franka Hand's widest opening (m).
 inline constexpr double kMaxGripperWidth = 0.08;

@@ -1,4 +1,4 @@
-// The controller's gate (SPEC §6): a joint trajectory runs only if it fits the model's joints, starts
+// The controller's gate (docs/controller.md): a joint trajectory runs only if it fits the model's joints, starts
 // at rest at the current state, keeps to the position, velocity and acceleration limits (declared and
 // between its samples) and ends at rest. A refusal names the sample and the joint.
 #pragma once

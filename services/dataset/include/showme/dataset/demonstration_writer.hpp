@@ -1,5 +1,5 @@
 // A generated demonstration on disk, as `showme analyze` and `showme eval` read it: poses.csv
-// (SPEC §2 pose stream), scene.yaml (SPEC §2 scene file), ground_truth.json (segmentation.json schema).
+// (pose stream), scene.yaml (scene file, both docs/formats.md), ground_truth.json (segmentation.json schema).
 #pragma once
 
 #include <filesystem>

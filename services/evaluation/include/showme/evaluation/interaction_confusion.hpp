@@ -16,7 +16,7 @@ namespace showme::evaluation {
 
 // The class of a frame:
 // - kHOO: inside an HOO unit of an activity (a hand holds an object near a background object
-//   that matters — after SPEC §5 filtering every remaining HOO unit has a significant OO);
+//   that matters — after the filtering of interaction units every remaining HOO unit has a significant OO);
 // - kHO: inside an activity but not in an HOO unit (grasping, carrying, releasing in free space);
 // - kIdle: in no activity.
 // Where an activity lists no units (the generator's ground truth records only activities and

@@ -1,6 +1,6 @@
 // The paper's point of comparison (§V.A): interactions from velocities instead of information, as
-// SPEC §4 scene graphs with velocity tests in place of MI and h_d, segmented by the same SPEC §5
-// code so that its primitives compare one to one with showme's.
+// scene graphs (docs/algorithm.md, "Scene graphs") with velocity tests in place of MI and h_d,
+// segmented by the same code so that its primitives compare one to one with showme's.
 #pragma once
 
 #include <cstddef>
@@ -19,7 +19,7 @@ namespace showme::evaluation {
 // once, on the tuning benchmark only, never on the evaluation set, by the grid search
 //   showme eval --tune-velocity --benchmark examples/benchmark/tuning.yaml --noise 0,0.01,0.03,0.05
 // (most successes over the four noise levels: 66.3% mean there; docs/evaluation.md). d_ho, d_oo
-// are the SPEC's, as showme's.
+// are showme's defaults.
 struct VelocityParameters {
   // Positions are box-averaged over frames k-n ... k+n, and the velocity at k is the central
   // difference of the averages at k+n and k-n over 2n frames: the noise of a raw difference over
@@ -31,12 +31,12 @@ struct VelocityParameters {
   double hand_object_distance{0.15};    // d_ho, m, between the averaged positions
   double object_object_distance{0.20};  // d_oo, m
   // The held object slows near the background object: its speed decreasing over the last
-  // trend_length values (SPEC §3's trend rule applied to speed).
+  // trend_length values (the trend rule of docs/algorithm.md, "Trends", applied to speed).
   int trend_length{20};
   // Interaction complexity (move_pattern): the held object's speed rises more than this above
   // its lowest value so far in an HOO unit (m/s). Passed to the segmentation as its tolerance.
   double complexity_tolerance{0.02};
-  int max_gap{10};  // gap filling as SPEC §3, so both methods see the same detections
+  int max_gap{10};  // gap filling as showme's, so both methods see the same detections
   double frame_rate_hz{30.0};
 
   // Throws showme::InvalidInputError naming the first unusable parameter.

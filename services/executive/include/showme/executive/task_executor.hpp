@@ -1,6 +1,7 @@
-// The executive: ticks a task plan's Behavior Tree (Sequences of SPEC §5 action nodes) and runs
-// each action node as plan-then-move — the current object poses into a planning request, the
-// planner's trajectory and finger width to the robot — reporting every node's status.
+// The executive: ticks a task plan's Behavior Tree (Sequences of action nodes: docs/algorithm.md,
+// "Behavior Tree") and runs each action node as plan-then-move — the current object poses into a
+// planning request, the planner's trajectory and finger width to the robot — reporting every node's
+// status.
 #pragma once
 
 #include <chrono>

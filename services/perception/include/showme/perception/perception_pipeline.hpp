@@ -1,4 +1,4 @@
-// Perception as one object: video frames in, the pose stream's FramePoses out (SPEC §2), with a
+// Perception as one object: video frames in, the pose stream's FramePoses out (docs/formats.md), with a
 // report of what was seen. `showme perceive` and the DDS perception service both run it.
 //
 //   auto source = perception::VideoSource::open_file("demo.mp4");
