@@ -9,11 +9,11 @@ showme_add_library(showme_core
     src/pose_json.cpp
     src/pose_stream.cpp
     src/pose_stream_frames.cpp
+    src/primitive.cpp
     src/program_main.cpp
     src/scene_description.cpp
     src/scene_graph.cpp
     src/scene_object_geometry.cpp
-    src/segmentation.cpp
     src/segmentation_json.cpp
     src/shutdown_signal.cpp
     src/subprocess.cpp

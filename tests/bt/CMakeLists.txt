@@ -1,5 +1,6 @@
-# Unit tests of showme_bt (task.xml and the Behavior Tree). tinyxml2 is found here as well because
-# the XML test walks the written file independently of the library's own loader.
+# Unit tests of showme_bt (task.xml: docs/formats.md; the tree: docs/algorithm.md, "Behavior
+# Tree"). tinyxml2 is found here as well because the XML test walks the written file
+# independently of the library's own loader.
 find_package(tinyxml2 REQUIRED)
 
 foreach(_unit pose_text node_registry activity_tree behavior_tree_loader)

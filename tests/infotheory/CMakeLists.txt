@@ -1,4 +1,5 @@
-# Unit tests of showme_infotheory: hand-worked values, and the golden signals of shared/golden.
+# Unit tests of showme_infotheory (docs/algorithm.md, "Measures"): hand-worked values, and the
+# golden signals of shared/golden.
 
 # The golden files live in shared/ beside the clone (here and in CI).
 if(NOT DEFINED SHOWME_GOLDEN_DIR)
@@ -13,3 +14,7 @@ showme_add_test(test_infotheory_golden_signals
   SOURCES test_golden_signals.cpp
   DEPENDS showme::showme_infotheory yaml-cpp
   DEFINITIONS SHOWME_GOLDEN_DIR="${SHOWME_GOLDEN_DIR}")
+
+showme_add_test(test_infotheory_mutual_information
+  SOURCES test_mutual_information.cpp
+  DEPENDS showme::showme_infotheory)

@@ -18,7 +18,7 @@
 
 namespace showme::controller {
 
-// The controller's period: 1 kHz (SPEC §6).
+// The controller's period: 1 kHz (docs/controller.md).
 inline constexpr double kControlPeriod = 0.001;
 // A grasp succeeds when the fingers stop within this (m) of the commanded width (libfranka's default epsilon).
 inline constexpr double kGraspEpsilon = 0.005;
