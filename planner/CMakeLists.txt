@@ -41,3 +41,6 @@ target_compile_definitions(showme_planner PRIVATE
 target_include_directories(showme_planner SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
 target_link_libraries(showme_planner PRIVATE ${OMPL_LIBRARIES})
 install(DIRECTORY urdf/ DESTINATION ${CMAKE_INSTALL_DATADIR}/showme/planner)
+
+# The planner service: showme_planner over DDS request/reply.
+add_subdirectory(service)

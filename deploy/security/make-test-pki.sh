@@ -51,7 +51,7 @@ readonly days=3650
 not_before=$(date -u -d '1 day ago' +%Y-%m-%dT%H:%M:%S)
 not_after=$(date -u -d "$days days" +%Y-%m-%dT%H:%M:%S)
 
-# The topics (services/common/include/showme/dds/topic_names.hpp, docs/topics.md).
+# The topics (services/dds/include/showme/dds/topic_names.hpp, docs/topics.md).
 readonly element_poses=showme/v2/element_poses
 readonly scene_graphs=showme/v2/scene_graphs
 readonly segmentations=showme/v2/segmentations
