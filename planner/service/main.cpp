@@ -34,9 +34,9 @@ struct ServiceOptions {
 
 int run(const ServiceOptions& options) {
   // The robot and its self-collision model, built once and shared (read-only) by every worker.
-  const planner::PlanningContext context(options.urdf.empty() ? planner::RobotModel::panda()
-                                                              : planner::RobotModel(options.urdf, options.base_link,
-                                                                                    options.tip_link, options.limits));
+  const planner::PlanningContext context(
+      options.urdf.empty() ? planner::RobotModel::panda()
+                           : planner::RobotModel(options.urdf, options.base_link, options.tip_link, options.limits));
   const dds::ServiceRuntime runtime(options.domain_id);
   dds::Replier<dds::PlanningService> replier(
       runtime.participant(),

@@ -12,7 +12,9 @@ namespace showme::planner {
 namespace {
 
 // Percent of the line reached, for messages: whole percents, but never 100 before the end.
-int percent(double fraction) { return fraction >= 1.0 ? 100 : std::min(99, static_cast<int>(std::floor(fraction * 100.0))); }
+int percent(double fraction) {
+  return fraction >= 1.0 ? 100 : std::min(99, static_cast<int>(std::floor(fraction * 100.0)));
+}
 
 Eigen::Isometry3d interpolated(const Eigen::Isometry3d& from, const Eigen::Quaterniond& from_rotation,
                                const Eigen::Isometry3d& to, const Eigen::Quaterniond& to_rotation, double t) {
@@ -26,10 +28,14 @@ Eigen::Isometry3d interpolated(const Eigen::Isometry3d& from, const Eigen::Quate
 
 const char* to_string(CartesianPathStatus status) {
   switch (status) {
-    case CartesianPathStatus::kSuccess: return "success";
-    case CartesianPathStatus::kUnreachable: return "unreachable";
-    case CartesianPathStatus::kCollision: return "collision";
-    case CartesianPathStatus::kJointJump: return "joint jump";
+    case CartesianPathStatus::kSuccess:
+      return "success";
+    case CartesianPathStatus::kUnreachable:
+      return "unreachable";
+    case CartesianPathStatus::kCollision:
+      return "collision";
+    case CartesianPathStatus::kJointJump:
+      return "joint jump";
   }
   return "unknown";
 }
@@ -39,11 +45,13 @@ CartesianPath plan_cartesian_path(const InverseKinematics& ik, const StateValidi
                                   const InvalidityExplanation& explain) {
   const RobotModel& model = ik.model();
   if (static_cast<std::size_t>(start.size()) != model.dof()) {
-    throw InvalidInputError(fmt::format("Cartesian path: a start of {} joint positions for {} joints", start.size(), model.dof()));
+    throw InvalidInputError(
+        fmt::format("Cartesian path: a start of {} joint positions for {} joints", start.size(), model.dof()));
   }
-  if (!start.allFinite() || !target.matrix().allFinite()) throw InvalidInputError("Cartesian path: a non-finite start or target");
-  if (!(options.max_position_step_m > 0.0) || !(options.max_rotation_step_rad > 0.0) || !(options.check_step_rad > 0.0) ||
-      !(options.max_joint_jump_rad > 0.0) || !(options.max_line_deviation_m > 0.0)) {
+  if (!start.allFinite() || !target.matrix().allFinite())
+    throw InvalidInputError("Cartesian path: a non-finite start or target");
+  if (!(options.max_position_step_m > 0.0) || !(options.max_rotation_step_rad > 0.0) ||
+      !(options.check_step_rad > 0.0) || !(options.max_joint_jump_rad > 0.0) || !(options.max_line_deviation_m > 0.0)) {
     throw InvalidInputError("Cartesian path: steps, jump threshold and deviation must be positive");
   }
   CartesianPath path;
@@ -106,11 +114,12 @@ CartesianPath plan_cartesian_path(const InverseKinematics& ik, const StateValidi
     const double off_line = (model.tip_pose(0.5 * (previous + *q)).translation() - middle_target.translation()).norm();
     if (off_line > options.max_line_deviation_m) {
       return fail(CartesianPathStatus::kJointJump,
-                  fmt::format("the arm leaves the line by {:.1f} mm between steps at {} % of the line", off_line * 1000.0,
-                              percent(reached)));
+                  fmt::format("the arm leaves the line by {:.1f} mm between steps at {} % of the line",
+                              off_line * 1000.0, percent(reached)));
     }
     if (const auto invalid = first_invalid_state({previous, *q}, valid, options.check_step_rad)) {
-      return fail(CartesianPathStatus::kCollision, fmt::format("collision at {} % of the line{}", percent(reached), why(*invalid)));
+      return fail(CartesianPathStatus::kCollision,
+                  fmt::format("collision at {} % of the line{}", percent(reached), why(*invalid)));
     }
     path.waypoints.push_back(*q);
   }

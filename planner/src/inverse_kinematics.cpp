@@ -57,7 +57,8 @@ struct Descent {
   Jacobian reduced_jacobian;
 
   [[nodiscard]] bool converged(const Vector6& error) const {
-    return error.head<3>().norm() <= options.position_tolerance && error.tail<3>().norm() <= options.orientation_tolerance;
+    return error.head<3>().norm() <= options.position_tolerance &&
+           error.tail<3>().norm() <= options.orientation_tolerance;
   }
 
   // The damped least-squares step. A joint at a limit that the step would push beyond it is

@@ -63,7 +63,8 @@ class Reader {
 
   [[nodiscard]] std::vector<double> numbers(const YAML::Node& node, const std::string& what, std::size_t count) const {
     if (!node.IsSequence() || (count > 0 && node.size() != count)) {
-      fail(node, count > 0 ? fmt::format("{} must be a list of {} numbers", what, count) : fmt::format("{} must be a list of numbers", what));
+      fail(node, count > 0 ? fmt::format("{} must be a list of {} numbers", what, count)
+                           : fmt::format("{} must be a list of numbers", what));
     }
     std::vector<double> values;
     for (const auto& entry : node) values.push_back(number(entry, what));
@@ -78,9 +79,9 @@ class Reader {
   [[nodiscard]] bool boolean(const YAML::Node& node, const std::string& what) const {
     try {
       if (node.IsScalar()) return node.as<bool>();
-    } catch (const YAML::Exception&) {
-    }
-    fail(node, fmt::format("{} must be true or false, not '{}'", what, node.IsScalar() ? node.Scalar() : "a collection"));
+    } catch (const YAML::Exception&) {}
+    fail(node,
+         fmt::format("{} must be true or false, not '{}'", what, node.IsScalar() ? node.Scalar() : "a collection"));
   }
 
   [[nodiscard]] Pose pose(const YAML::Node& node, const std::string& what) const {
@@ -157,7 +158,8 @@ SceneObject primitive(const Reader& reader, const YAML::Node& node, const std::s
 }  // namespace
 
 std::vector<std::string> panda_arm_joint_names() {
-  return {"panda_joint1", "panda_joint2", "panda_joint3", "panda_joint4", "panda_joint5", "panda_joint6", "panda_joint7"};
+  return {"panda_joint1", "panda_joint2", "panda_joint3", "panda_joint4",
+          "panda_joint5", "panda_joint6", "panda_joint7"};
 }
 
 BenchmarkScene read_benchmark_scene(const std::filesystem::path& path) {
@@ -183,7 +185,8 @@ BenchmarkScene read_benchmark_scene(const std::filesystem::path& path) {
         const YAML::Node primitives = reader.sequence(object, "primitives", where.c_str());
         const YAML::Node poses = reader.sequence(object, "primitive_poses", where.c_str());
         if (primitives.size() != poses.size()) {
-          reader.fail(poses, fmt::format("{}: {} primitives but {} primitive poses", where, primitives.size(), poses.size()));
+          reader.fail(poses,
+                      fmt::format("{}: {} primitives but {} primitive poses", where, primitives.size(), poses.size()));
         }
         Pose frame;
         if (object["pose"].IsDefined()) frame = reader.pose(object["pose"], where + " pose");
@@ -220,12 +223,14 @@ BenchmarkScene read_benchmark_scene(const std::filesystem::path& path) {
     for (std::size_t i = 0; i < entry_names.size(); ++i) {
       for (std::size_t j = i + 1; j < entry_names.size(); ++j) {
         if (matrix[i][j] != matrix[j][i]) {
-          reader.fail(values[i], fmt::format("allowed_collision_matrix is not symmetric: ({}, {}) is {} but ({}, {}) is {}",
-                                             entry_names[i], entry_names[j], matrix[i][j], entry_names[j],
-                                             entry_names[i], matrix[j][i]));
+          reader.fail(
+              values[i],
+              fmt::format("allowed_collision_matrix is not symmetric: ({}, {}) is {} but ({}, {}) is {}",
+                          entry_names[i], entry_names[j], matrix[i][j], entry_names[j], entry_names[i], matrix[j][i]));
         }
-        if (matrix[i][j]) scene.allowed_collisions.emplace_back(std::min(entry_names[i], entry_names[j]),
-                                                                std::max(entry_names[i], entry_names[j]));
+        if (matrix[i][j])
+          scene.allowed_collisions.emplace_back(std::min(entry_names[i], entry_names[j]),
+                                                std::max(entry_names[i], entry_names[j]));
       }
     }
   }
@@ -268,7 +273,8 @@ BenchmarkRequest read_benchmark_request(const std::filesystem::path& path, const
     if (std::find(arm_joints.begin(), arm_joints.end(), name) == arm_joints.end()) {
       reader.fail(constraint, fmt::format("joint goal for '{}', which is not one of the arm's joints", name));
     }
-    if (!goal.emplace(name, position).second) reader.fail(constraint, fmt::format("joint goal for {} given twice", name));
+    if (!goal.emplace(name, position).second)
+      reader.fail(constraint, fmt::format("joint goal for {} given twice", name));
   }
   request.goal.resize(dof);
   for (Eigen::Index i = 0; i < dof; ++i) {
@@ -297,15 +303,16 @@ std::vector<BenchmarkProblem> read_benchmark_scenario(const std::filesystem::pat
   }
   if (files.empty()) throw InvalidInputError(fmt::format("{}: no sceneNNNN.yaml files", directory.string()));
   std::vector<BenchmarkProblem> problems;
-  const std::string scenario = directory.filename().empty() ? directory.parent_path().filename().string()
-                                                            : directory.filename().string();
+  const std::string scenario =
+      directory.filename().empty() ? directory.parent_path().filename().string() : directory.filename().string();
   for (const auto& [index, paths] : files) {
     if (paths.first.empty() || paths.second.empty()) {
       throw InvalidInputError(fmt::format("{}: problem {:04d} has a {} but no {}", directory.string(), index,
                                           paths.first.empty() ? "request" : "scene",
                                           paths.first.empty() ? "scene" : "request"));
     }
-    problems.push_back({scenario, index, read_benchmark_scene(paths.first), read_benchmark_request(paths.second, arm_joints)});
+    problems.push_back(
+        {scenario, index, read_benchmark_scene(paths.first), read_benchmark_request(paths.second, arm_joints)});
   }
   return problems;
 }

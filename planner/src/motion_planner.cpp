@@ -48,13 +48,20 @@ PlannerFactory factory() {
 
 const std::map<std::string, PlannerFactory>& planners() {
   static const std::map<std::string, PlannerFactory> kPlanners{
-      {"RRTConnect", factory<og::RRTConnect>()}, {"RRT", factory<og::RRT>()},
-      {"RRTstar", factory<og::RRTstar>()},       {"BiTRRT", factory<og::BiTRRT>()},
-      {"TRRT", factory<og::TRRT>()},             {"LazyRRT", factory<og::LazyRRT>()},
-      {"PRM", factory<og::PRM>()},               {"LazyPRM", factory<og::LazyPRM>()},
-      {"KPIECE1", factory<og::KPIECE1>()},       {"BKPIECE1", factory<og::BKPIECE1>()},
-      {"LBKPIECE1", factory<og::LBKPIECE1>()},   {"EST", factory<og::EST>()},
-      {"BiEST", factory<og::BiEST>()},           {"SBL", factory<og::SBL>()},
+      {"RRTConnect", factory<og::RRTConnect>()},
+      {"RRT", factory<og::RRT>()},
+      {"RRTstar", factory<og::RRTstar>()},
+      {"BiTRRT", factory<og::BiTRRT>()},
+      {"TRRT", factory<og::TRRT>()},
+      {"LazyRRT", factory<og::LazyRRT>()},
+      {"PRM", factory<og::PRM>()},
+      {"LazyPRM", factory<og::LazyPRM>()},
+      {"KPIECE1", factory<og::KPIECE1>()},
+      {"BKPIECE1", factory<og::BKPIECE1>()},
+      {"LBKPIECE1", factory<og::LBKPIECE1>()},
+      {"EST", factory<og::EST>()},
+      {"BiEST", factory<og::BiEST>()},
+      {"SBL", factory<og::SBL>()},
   };
   return kPlanners;
 }
@@ -88,7 +95,6 @@ constexpr double kSecondPassFraction = 0.25;
 // Rounds of vertex reduction and shortcutting at most (each tries as many shortcuts as the path has states).
 constexpr int kSimplificationRounds = 4;
 
-
 double seconds_since(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
@@ -110,12 +116,18 @@ void simplify(const ob::SpaceInformationPtr& si, og::PathGeometric& path, double
 
 const char* to_string(MotionPlanStatus status) {
   switch (status) {
-    case MotionPlanStatus::kSolved: return "solved";
-    case MotionPlanStatus::kStartInvalid: return "start in collision or outside the limits";
-    case MotionPlanStatus::kGoalInvalid: return "goal in collision or outside the limits";
-    case MotionPlanStatus::kTimeout: return "timeout";
-    case MotionPlanStatus::kUnknownPlanner: return "unknown planner";
-    case MotionPlanStatus::kInvalidInput: return "invalid input";
+    case MotionPlanStatus::kSolved:
+      return "solved";
+    case MotionPlanStatus::kStartInvalid:
+      return "start in collision or outside the limits";
+    case MotionPlanStatus::kGoalInvalid:
+      return "goal in collision or outside the limits";
+    case MotionPlanStatus::kTimeout:
+      return "timeout";
+    case MotionPlanStatus::kUnknownPlanner:
+      return "unknown planner";
+    case MotionPlanStatus::kInvalidInput:
+      return "invalid input";
   }
   return "unknown";
 }
@@ -127,12 +139,12 @@ std::vector<std::string> planner_names() {
 }
 
 MotionPlan plan_joint_motion(const std::vector<JointLimits>& limits, const StateValidity& valid,
-                             const Eigen::VectorXd& start, const Eigen::VectorXd& goal, const MotionPlanningOptions& options,
-                             const PathValidity& certified) {
+                             const Eigen::VectorXd& start, const Eigen::VectorXd& goal,
+                             const MotionPlanningOptions& options, const PathValidity& certified) {
   const std::size_t dof = limits.size();
   if (static_cast<std::size_t>(start.size()) != dof || static_cast<std::size_t>(goal.size()) != dof) {
-    throw InvalidInputError(fmt::format("start has {} and goal {} joint positions, the arm has {} joints", start.size(),
-                                        goal.size(), dof));
+    throw InvalidInputError(
+        fmt::format("start has {} and goal {} joint positions, the arm has {} joints", start.size(), goal.size(), dof));
   }
   MotionPlan plan;
   const auto refuse = [&plan](MotionPlanStatus status, std::string message) {
@@ -140,7 +152,8 @@ MotionPlan plan_joint_motion(const std::vector<JointLimits>& limits, const State
     plan.message = std::move(message);
     return plan;
   };
-  if (!start.allFinite() || !goal.allFinite()) return refuse(MotionPlanStatus::kInvalidInput, "a joint position is not finite");
+  if (!start.allFinite() || !goal.allFinite())
+    return refuse(MotionPlanStatus::kInvalidInput, "a joint position is not finite");
   if (!(options.time_limit_s > 0.0) || !(options.check_step_rad > 0.0) || !(options.certified_check_step_rad > 0.0) ||
       !(options.range_rad >= 0.0) || !(options.restart_after_s >= 0.0)) {
     return refuse(MotionPlanStatus::kInvalidInput,
@@ -150,8 +163,10 @@ MotionPlan plan_joint_motion(const std::vector<JointLimits>& limits, const State
   if (found == planners().end()) {
     return refuse(MotionPlanStatus::kUnknownPlanner, fmt::format("no OMPL planner named '{}'", options.planner));
   }
-  if (!valid(start)) return refuse(MotionPlanStatus::kStartInvalid, "the start state is in collision or outside the joint limits");
-  if (!valid(goal)) return refuse(MotionPlanStatus::kGoalInvalid, "the goal state is in collision or outside the joint limits");
+  if (!valid(start))
+    return refuse(MotionPlanStatus::kStartInvalid, "the start state is in collision or outside the joint limits");
+  if (!valid(goal))
+    return refuse(MotionPlanStatus::kGoalInvalid, "the goal state is in collision or outside the joint limits");
 
   quiet_ompl();
   auto space = std::make_shared<ob::RealVectorStateSpace>(static_cast<unsigned int>(dof));
@@ -257,7 +272,9 @@ std::optional<Eigen::VectorXd> first_invalid_state(const std::vector<Eigen::Vect
     for (long k = 1; k <= count; ++k) {
       const Eigen::VectorXd q =
           k == count ? path[i]
-                     : Eigen::VectorXd((path[i - 1] + step * (static_cast<double>(k) / static_cast<double>(count))).cwiseMax(low).cwiseMin(high));
+                     : Eigen::VectorXd((path[i - 1] + step * (static_cast<double>(k) / static_cast<double>(count)))
+                                           .cwiseMax(low)
+                                           .cwiseMin(high));
       if (!valid(q)) return q;
     }
   }

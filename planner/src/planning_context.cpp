@@ -30,12 +30,14 @@ std::string goal_problem(const RobotModel& model, const PlanRequest& request) {
     if (request.goal_positions.size() != dof) {
       return fmt::format("goal_positions has {} values, the arm has {} joints", request.goal_positions.size(), dof);
     }
-    if (!std::all_of(request.goal_positions.begin(), request.goal_positions.end(), [](double v) { return std::isfinite(v); })) {
+    if (!std::all_of(request.goal_positions.begin(), request.goal_positions.end(),
+                     [](double v) { return std::isfinite(v); })) {
       return "goal_positions holds a value that is not finite";
     }
   } else {
     if (!unit_pose(request.goal_pose)) return "goal_pose is not finite or its quaternion not of unit length";
-    if (std::abs(request.goal_pose.orientation.norm() - 1.0) > 1e-3) return "goal_pose's orientation is not a unit quaternion";
+    if (std::abs(request.goal_pose.orientation.norm() - 1.0) > 1e-3)
+      return "goal_pose's orientation is not a unit quaternion";
   }
   return "";
 }
@@ -74,9 +76,11 @@ PlanReply plan_request(const PlanningContext& context, const PlanRequest& reques
     Eigen::VectorXd goal;
     if (request.goal_kind == GoalKind::kJoints) {
       goal = to_vector(request.goal_positions);
-      if (!model.within_limits(goal, 1e-9)) return refused(PlanStatus::kGoalInCollision, "the goal state is outside the joint limits");
+      if (!model.within_limits(goal, 1e-9))
+        return refused(PlanStatus::kGoalInCollision, "the goal state is outside the joint limits");
       if (const auto pair = world.first_collision(goal, width)) {
-        return refused(PlanStatus::kGoalInCollision, fmt::format("the goal state collides: {} with {}", pair->first, pair->second));
+        return refused(PlanStatus::kGoalInCollision,
+                       fmt::format("the goal state collides: {} with {}", pair->first, pair->second));
       }
     } else {
       const InverseKinematics ik(model);
@@ -90,9 +94,11 @@ PlanReply plan_request(const PlanningContext& context, const PlanRequest& reques
     }
 
     const double spent = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-    const auto motion = detail::joint_motion(model, valid, start, goal, request.planner, request.time_limit_s - spent, certified);
+    const auto motion =
+        detail::joint_motion(model, valid, start, goal, request.planner, request.time_limit_s - spent, certified);
     if (motion.status != PlanStatus::kSuccess) {
-      return refused(motion.status == PlanStatus::kTimeout ? PlanStatus::kTimeout : PlanStatus::kPlanningFailed, motion.message);
+      return refused(motion.status == PlanStatus::kTimeout ? PlanStatus::kTimeout : PlanStatus::kPlanningFailed,
+                     motion.message);
     }
 
     const auto timing = std::chrono::steady_clock::now();

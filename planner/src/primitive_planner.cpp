@@ -51,8 +51,6 @@ constexpr int kMaxAttempts = 3;
 
 [[nodiscard]] Refusal refusal(PlanStatus status, std::string message) { return {status, std::move(message)}; }
 
-
-
 Eigen::Isometry3d shifted(const Eigen::Isometry3d& pose, const Eigen::Vector3d& by) {
   Eigen::Isometry3d moved = pose;
   moved.translation() += by;
@@ -61,9 +59,9 @@ Eigen::Isometry3d shifted(const Eigen::Isometry3d& pose, const Eigen::Vector3d& 
 
 // Which scene objects the world should let a body touch: for a world per segment.
 struct WorldSetup {
-  bool held{true};                              // the held object attached
-  std::vector<std::string> hand_contacts;       // objects the hand's links may touch
-  std::vector<std::string> held_contacts;       // objects the held object may touch
+  bool held{true};                         // the held object attached
+  std::vector<std::string> hand_contacts;  // objects the hand's links may touch
+  std::vector<std::string> held_contacts;  // objects the held object may touch
 };
 
 // A straight line down onto, or a joint motion to above, a goal: one way to approach it.
@@ -97,10 +95,18 @@ class PrimitivePlanner {
           place();
         }
         break;
-      case PrimitiveType::kGrasp: grasp(); break;
-      case PrimitiveType::kRelease: release(); break;
-      case PrimitiveType::kMoveAway: move_away(); break;
-      case PrimitiveType::kMovePattern: move_pattern(); break;
+      case PrimitiveType::kGrasp:
+        grasp();
+        break;
+      case PrimitiveType::kRelease:
+        release();
+        break;
+      case PrimitiveType::kMoveAway:
+        move_away();
+        break;
+      case PrimitiveType::kMovePattern:
+        move_pattern();
+        break;
     }
     return reply();
   }
@@ -111,7 +117,8 @@ class PrimitivePlanner {
   [[nodiscard]] std::string notation() const { return primitive_notation(primitive_); }
 
   [[nodiscard]] const SceneObject* scene_object(const std::string& name) const {
-    const auto found = std::find_if(request_.scene.begin(), request_.scene.end(), [&](const SceneObject& o) { return o.name == name; });
+    const auto found = std::find_if(request_.scene.begin(), request_.scene.end(),
+                                    [&](const SceneObject& o) { return o.name == name; });
     return found == request_.scene.end() ? nullptr : &*found;
   }
 
@@ -136,8 +143,9 @@ class PrimitivePlanner {
     }
     for (std::size_t i = 0; i < primitive_.pattern.size(); ++i) {
       if (!detail::unit_pose(primitive_.pattern[i])) {
-        throw refusal(PlanStatus::kInvalidRequest,
-                      fmt::format("{}: pattern pose {} is not finite or its quaternion not of unit length", notation(), i));
+        throw refusal(
+            PlanStatus::kInvalidRequest,
+            fmt::format("{}: pattern pose {} is not finite or its quaternion not of unit length", notation(), i));
       }
     }
   }
@@ -149,7 +157,8 @@ class PrimitivePlanner {
                     fmt::format("{} needs '{}' in the hand, and attached_object is empty", notation(), name));
     }
     if (held_->name != name) {
-      throw refusal(PlanStatus::kInvalidRequest, fmt::format("{}: the hand holds '{}', not '{}'", notation(), held_->name, name));
+      throw refusal(PlanStatus::kInvalidRequest,
+                    fmt::format("{}: the hand holds '{}', not '{}'", notation(), held_->name, name));
     }
     return *held_;
   }
@@ -210,10 +219,12 @@ class PrimitivePlanner {
     segment_names_.push_back(std::move(what));
   }
 
-  [[nodiscard]] CartesianPath line(const Eigen::VectorXd& from, const Eigen::Isometry3d& to, const CollisionWorld& world) const {
+  [[nodiscard]] CartesianPath line(const Eigen::VectorXd& from, const Eigen::Isometry3d& to,
+                                   const CollisionWorld& world) const {
     const double width = width_;
-    return plan_cartesian_path(ik_, world.validity_function(width), from, to, {},
-                               [&world, width](const Eigen::VectorXd& q) { return detail::collision_text(world, q, width); });
+    return plan_cartesian_path(
+        ik_, world.validity_function(width), from, to, {},
+        [&world, width](const Eigen::VectorXd& q) { return detail::collision_text(world, q, width); });
   }
 
   [[nodiscard]] static PlanStatus status_of(const CartesianPath& path) {
@@ -231,17 +242,20 @@ class PrimitivePlanner {
 
   void add_joint_motion(const Eigen::VectorXd& goal, const CollisionWorld& world, const std::string& what) {
     if ((goal - current_).cwiseAbs().maxCoeff() < 1e-9) return;
-    const auto motion = detail::joint_motion(model_, world.validity_function(width_), current_, goal, request_.planner, time_left());
+    const auto motion =
+        detail::joint_motion(model_, world.validity_function(width_), current_, goal, request_.planner, time_left());
     planning_time_s_ += motion.planning_time_s;
     simplification_time_s_ += motion.simplification_time_s;
-    if (motion.status != PlanStatus::kSuccess) throw refusal(motion.status, fmt::format("{}: {}: {}", notation(), what, motion.message));
+    if (motion.status != PlanStatus::kSuccess)
+      throw refusal(motion.status, fmt::format("{}: {}: {}", notation(), what, motion.message));
     add_segment(motion.path, world, what);
   }
 
   // A joint motion to above one of the approaches and the straight line down to it: of those whose
   // line can be followed, the one whose state above is nearest the current state. The refusal is
   // the one of the approach that got furthest.
-  void add_approach(const std::vector<Approach>& approaches, const CollisionWorld& free, const CollisionWorld& descent) {
+  void add_approach(const std::vector<Approach>& approaches, const CollisionWorld& free,
+                    const CollisionWorld& descent) {
     struct Option {
       double cost;
       Eigen::VectorXd above;
@@ -260,7 +274,8 @@ class PrimitivePlanner {
     for (const auto& approach : approaches) {
       const auto above = detail::goal_states(ik_, free, approach.above, current_, width_);
       if (above.status != PlanStatus::kSuccess) {
-        fail(0, above.status, fmt::format("{}: {:.2f} m above it, {}", approach.what, kApproachDistance, above.message));
+        fail(0, above.status,
+             fmt::format("{}: {:.2f} m above it, {}", approach.what, kApproachDistance, above.message));
         continue;
       }
       for (const auto& q : above.states) {
@@ -275,20 +290,25 @@ class PrimitivePlanner {
     std::stable_sort(options.begin(), options.end(), [](const Option& a, const Option& b) { return a.cost < b.cost; });
     for (const auto& option : options) {
       if (time_left() <= 0.0) {
-        fail(3, PlanStatus::kTimeout, fmt::format("{}: the time limit of {} s ran out", option.approach->what, request_.time_limit_s));
+        fail(3, PlanStatus::kTimeout,
+             fmt::format("{}: the time limit of {} s ran out", option.approach->what, request_.time_limit_s));
         break;
       }
-      const auto motion = detail::joint_motion(model_, free.validity_function(width_), current_, option.above, request_.planner, time_left());
+      const auto motion = detail::joint_motion(model_, free.validity_function(width_), current_, option.above,
+                                               request_.planner, time_left());
       planning_time_s_ += motion.planning_time_s;
       simplification_time_s_ += motion.simplification_time_s;
       if (motion.status != PlanStatus::kSuccess) {
-        fail(2, motion.status, fmt::format("{}: the joint motion to {:.2f} m above it: {}", option.approach->what, kApproachDistance, motion.message));
+        fail(2, motion.status,
+             fmt::format("{}: the joint motion to {:.2f} m above it: {}", option.approach->what, kApproachDistance,
+                         motion.message));
         continue;
       }
       if (!motion.path.empty() && (motion.path.back() - motion.path.front()).cwiseAbs().maxCoeff() > 1e-9) {
         add_segment(motion.path, free, fmt::format("joint motion to above the {}", option.approach->what));
       }
-      add_segment(option.down, descent, fmt::format("descent of {:.2f} m to the {}", kApproachDistance, option.approach->what));
+      add_segment(option.down, descent,
+                  fmt::format("descent of {:.2f} m to the {}", kApproachDistance, option.approach->what));
       return;
     }
     throw failure.value_or(refusal(PlanStatus::kPlanningFailed, fmt::format("{}: no approach to try", notation())));
@@ -305,7 +325,9 @@ class PrimitivePlanner {
     probe.attach(object);
     std::vector<std::string> touched;
     for (const auto& pair : probe.all_collisions(current_, width_)) {
-      const std::string* other = pair.first == object.name ? &pair.second : pair.second == object.name ? &pair.first : nullptr;
+      const std::string* other = pair.first == object.name    ? &pair.second
+                                 : pair.second == object.name ? &pair.first
+                                                              : nullptr;
       if (other != nullptr && probe.has_object(*other)) touched.push_back(*other);
     }
     return touched;
@@ -357,7 +379,8 @@ class PrimitivePlanner {
     const double opening = max_opening_ - kFingerMargin;
     const double height = 2.0 * half_extent(object, kUp);
     const double top = object.pose.position.z() + 0.5 * height;
-    const Eigen::Vector3d grasp_point(object.pose.position.x(), object.pose.position.y(), top - std::min(kGraspDepth, 0.5 * height));
+    const Eigen::Vector3d grasp_point(object.pose.position.x(), object.pose.position.y(),
+                                      top - std::min(kGraspDepth, 0.5 * height));
 
     std::vector<Approach> approaches;
     const std::pair<Eigen::Vector3d, const char*> across[] = {{first, "first"}, {second, "second"}};
@@ -372,15 +395,17 @@ class PrimitivePlanner {
         at.linear().col(2) = z;
         at.translation() = grasp_point;
         approaches.push_back({shifted(at, kApproachDistance * kUp), at,
-                              fmt::format("grasp of '{}' across its {} horizontal axis{}", name, label, sign > 0 ? "" : ", hand turned")});
+                              fmt::format("grasp of '{}' across its {} horizontal axis{}", name, label,
+                                          sign > 0 ? "" : ", hand turned")});
       }
     }
     if (approaches.empty()) {
-      throw refusal(PlanStatus::kNoIkSolution,
-                    fmt::format("{}: no top grasp: '{}' is {:.3f} m and {:.3f} m across its horizontal axes, wider than the "
-                                "{:.3f} m the open fingers take with a {:.3f} m margin",
-                                notation(), name, 2.0 * half_extent(object, first), 2.0 * half_extent(object, second), opening,
-                                kFingerMargin));
+      throw refusal(
+          PlanStatus::kNoIkSolution,
+          fmt::format("{}: no top grasp: '{}' is {:.3f} m and {:.3f} m across its horizontal axes, wider than the "
+                      "{:.3f} m the open fingers take with a {:.3f} m margin",
+                      notation(), name, 2.0 * half_extent(object, first), 2.0 * half_extent(object, second), opening,
+                      kFingerMargin));
     }
     add_approach(approaches, free, descent);
     gripper_note_ = fmt::format("fingers open to {:.3f} m", width_);
@@ -394,13 +419,14 @@ class PrimitivePlanner {
     const double away = outside_by(object, hand.translation());
     if (away > kGraspReach) {
       throw refusal(PlanStatus::kInvalidRequest,
-                    fmt::format("{}: the tip is {:.3f} m from '{}', not between the fingers; plan move_to({}) first", notation(), away,
-                                object.name, object.name));
+                    fmt::format("{}: the tip is {:.3f} m from '{}', not between the fingers; plan move_to({}) first",
+                                notation(), away, object.name, object.name));
     }
     const double across = 2.0 * half_extent(object, hand.linear().col(1));
     if (across > max_opening_ + 1e-9) {
-      throw refusal(PlanStatus::kInvalidRequest, fmt::format("{}: '{}' is {:.3f} m across the fingers, wider than their {:.3f} m opening",
-                                                             notation(), object.name, across, max_opening_));
+      throw refusal(PlanStatus::kInvalidRequest,
+                    fmt::format("{}: '{}' is {:.3f} m across the fingers, wider than their {:.3f} m opening",
+                                notation(), object.name, across, max_opening_));
     }
     width_ = across;
     CollisionWorld& holding = world({.held = false, .hand_contacts = {object.name}, .held_contacts = {}});
@@ -414,7 +440,8 @@ class PrimitivePlanner {
   void release() {
     const std::string& name = primitive_.object;
     if (held_ && held_->name != name) {
-      throw refusal(PlanStatus::kInvalidRequest, fmt::format("{}: the hand holds '{}', not '{}'", notation(), held_->name, name));
+      throw refusal(PlanStatus::kInvalidRequest,
+                    fmt::format("{}: the hand holds '{}', not '{}'", notation(), held_->name, name));
     }
     if (scene_object(name) == nullptr) {
       // Not passed as a scene object yet: it stays where the hand holds it.
@@ -443,7 +470,8 @@ class PrimitivePlanner {
   void move_away() {
     const std::string& name = primitive_.object.empty() ? primitive_.target : primitive_.object;
     if (held_ && held_->name != name) {
-      throw refusal(PlanStatus::kInvalidRequest, fmt::format("{}: the hand holds '{}', not '{}'", notation(), held_->name, name));
+      throw refusal(PlanStatus::kInvalidRequest,
+                    fmt::format("{}: the hand holds '{}', not '{}'", notation(), held_->name, name));
     }
     if (primitive_.relative_pose) {
       if (!held_) {
@@ -454,7 +482,8 @@ class PrimitivePlanner {
       return;
     }
     if (model_.dof() != 7) {
-      throw refusal(PlanStatus::kInvalidRequest, fmt::format("{}: the ready pose is the Panda's, for 7 joints, not {}", notation(), model_.dof()));
+      throw refusal(PlanStatus::kInvalidRequest,
+                    fmt::format("{}: the ready pose is the Panda's, for 7 joints, not {}", notation(), model_.dof()));
     }
     bool near = false;
     std::vector<std::string> resting;
@@ -498,7 +527,8 @@ class PrimitivePlanner {
     const std::string& name = primitive_.object;
     const SceneObject& object = held(name);
     if (primitive_.target == name) {
-      throw refusal(PlanStatus::kInvalidRequest, fmt::format("{}: an object cannot be placed relative to itself", notation()));
+      throw refusal(PlanStatus::kInvalidRequest,
+                    fmt::format("{}: an object cannot be placed relative to itself", notation()));
     }
     const SceneObject& target = in_scene(primitive_.target);
     Eigen::Isometry3d goal = Eigen::Isometry3d::Identity();
@@ -508,8 +538,7 @@ class PrimitivePlanner {
       goal.linear() = held_pose().linear();
       SceneObject oriented = object;
       oriented.pose.orientation = Eigen::Quaterniond(goal.linear());
-      goal.translation() = target.pose.position +
-                           (half_extent(target, kUp) + half_extent(oriented, kUp)) * kUp;
+      goal.translation() = target.pose.position + (half_extent(target, kUp) + half_extent(oriented, kUp)) * kUp;
     }
     place_at(goal, &target, fmt::format("place of '{}' at '{}'", name, target.name));
   }
@@ -542,7 +571,8 @@ class PrimitivePlanner {
     const std::string& name = primitive_.object;
     const SceneObject& object = held(name);
     const SceneObject& target = in_scene(primitive_.target);
-    if (primitive_.pattern.empty()) throw refusal(PlanStatus::kInvalidRequest, fmt::format("{}: the pattern has no pose", notation()));
+    if (primitive_.pattern.empty())
+      throw refusal(PlanStatus::kInvalidRequest, fmt::format("{}: the pattern has no pose", notation()));
     std::vector<Eigen::Isometry3d> tips;
     for (const auto& pose : primitive_.pattern) {
       tips.push_back(target.pose.to_isometry() * pose.to_isometry() * object.pose.to_isometry().inverse());
@@ -550,18 +580,21 @@ class PrimitivePlanner {
     lift_if_resting(name);
     CollisionWorld& free = world({.held = true, .hand_contacts = {}, .held_contacts = {}});
     CollisionWorld& contact = world({.held = true, .hand_contacts = {}, .held_contacts = {target.name}});
-    add_approach({{shifted(tips.front(), kApproachDistance * kUp), tips.front(), fmt::format("pattern on '{}'", target.name)}}, free,
-                 contact);
+    add_approach(
+        {{shifted(tips.front(), kApproachDistance * kUp), tips.front(), fmt::format("pattern on '{}'", target.name)}},
+        free, contact);
     // The strokes are one segment: their corners may be blended, the descent before them is not.
     std::vector<Eigen::VectorXd> strokes{current_};
     for (std::size_t i = 1; i < tips.size(); ++i) {
       const CartesianPath stroke = line(strokes.back(), tips[i], contact);
       if (stroke.status != CartesianPathStatus::kSuccess) {
-        throw refusal(status_of(stroke), fmt::format("{}: stroke {} of {}: {}", notation(), i, tips.size() - 1, stroke.message));
+        throw refusal(status_of(stroke),
+                      fmt::format("{}: stroke {} of {}: {}", notation(), i, tips.size() - 1, stroke.message));
       }
       strokes.insert(strokes.end(), stroke.waypoints.begin() + 1, stroke.waypoints.end());
     }
-    if (strokes.size() > 1) add_segment(strokes, contact, fmt::format("{} strokes on '{}'", tips.size() - 1, target.name));
+    if (strokes.size() > 1)
+      add_segment(strokes, contact, fmt::format("{} strokes on '{}'", tips.size() - 1, target.name));
     gripper_note_ = fmt::format("fingers stay at {:.3f} m", width_);
   }
 
@@ -572,7 +605,9 @@ class PrimitivePlanner {
     const auto timing = std::chrono::steady_clock::now();
     const TimedPath timed = time_segments(model_, segments_, request_.velocity_scaling, request_.acceleration_scaling);
     if (!timed.collision_free) {
-      Refusal why = refusal(PlanStatus::kPlanningFailed, fmt::format("{}: the timed path touches an obstacle between its checked states", notation()));
+      Refusal why =
+          refusal(PlanStatus::kPlanningFailed,
+                  fmt::format("{}: the timed path touches an obstacle between its checked states", notation()));
       why.worth_retrying = true;
       throw why;
     }
@@ -583,8 +618,8 @@ class PrimitivePlanner {
     reply.planning_time_s = planned - simplification_time_s_;
     reply.simplification_time_s = simplification_time_s_;
     reply.parameterization_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - timing).count();
-    reply.message = fmt::format("{}: {} first; {}; {:.3f} s of motion", notation(), gripper_note_, fmt::join(segment_names_, ", then "),
-                                timed.duration_s);
+    reply.message = fmt::format("{}: {} first; {}; {:.3f} s of motion", notation(), gripper_note_,
+                                fmt::join(segment_names_, ", then "), timed.duration_s);
     return reply;
   }
 
@@ -630,9 +665,12 @@ PlanReply plan_primitive(const PlanningContext& context, const PlanRequest& requ
       } catch (const Refusal& why) {
         // The time-optimal path between checked states may bend into an obstacle the samples
         // passed by; another sampling rarely does. The whole request keeps its time limit.
-        const double left = request.time_limit_s - std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        const double left =
+            request.time_limit_s - std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         if (!why.worth_retrying || attempts >= kMaxAttempts || left < 0.1 * request.time_limit_s) {
-          return refused(why.status, attempts == 1 ? why.message : fmt::format("{} (attempt {} of {})", why.message, attempts, kMaxAttempts));
+          return refused(why.status, attempts == 1
+                                         ? why.message
+                                         : fmt::format("{} (attempt {} of {})", why.message, attempts, kMaxAttempts));
         }
         attempt.time_limit_s = left;
       }

@@ -39,12 +39,14 @@ std::string common_problem(const RobotModel& model, const PlanRequest& request) 
   if (request.start_positions.size() != dof) {
     return fmt::format("start_positions has {} values, the arm has {} joints", request.start_positions.size(), dof);
   }
-  if (!std::all_of(request.start_positions.begin(), request.start_positions.end(), [](double v) { return std::isfinite(v); })) {
+  if (!std::all_of(request.start_positions.begin(), request.start_positions.end(),
+                   [](double v) { return std::isfinite(v); })) {
     return "start_positions holds a value that is not finite";
   }
   if (!std::isfinite(request.start_gripper_width) || request.start_gripper_width < 0.0 ||
       request.start_gripper_width > model.hand().max_opening() + 1e-9) {
-    return fmt::format("start_gripper_width {} is outside 0 ... {} m", request.start_gripper_width, model.hand().max_opening());
+    return fmt::format("start_gripper_width {} is outside 0 ... {} m", request.start_gripper_width,
+                       model.hand().max_opening());
   }
   const auto names = planner_names();
   if (std::find(names.begin(), names.end(), request.planner) == names.end()) {
@@ -58,14 +60,16 @@ std::string common_problem(const RobotModel& model, const PlanRequest& request) 
     return fmt::format("the scene has {} objects, more than the planner's {}", request.scene.size(), kMaxSceneObjects);
   }
   if (request.allowed_contacts.size() > kMaxAllowedContacts) {
-    return fmt::format("{} allowed contacts, more than the planner's {}", request.allowed_contacts.size(), kMaxAllowedContacts);
+    return fmt::format("{} allowed contacts, more than the planner's {}", request.allowed_contacts.size(),
+                       kMaxAllowedContacts);
   }
   for (const double scaling : {request.velocity_scaling, request.acceleration_scaling}) {
     if (!(scaling > 0.0 && scaling <= 1.0)) return fmt::format("scaling {} is outside (0, 1]", scaling);
   }
   for (const auto& object : request.scene) {
     if (!unit_pose(object.pose)) {
-      return fmt::format("scene object '{}' has a pose that is not finite or whose quaternion is not of unit length", object.name);
+      return fmt::format("scene object '{}' has a pose that is not finite or whose quaternion is not of unit length",
+                         object.name);
     }
   }
   if (request.attached_object && !unit_pose(request.attached_object->pose)) {
@@ -88,16 +92,19 @@ void populate_world(CollisionWorld& world, const std::vector<SceneObject>& scene
 
 std::string collision_text(const CollisionWorld& world, const Eigen::VectorXd& q, double gripper_width) {
   if (!world.model().within_limits(q, 1e-9)) return "outside the joint limits";
-  if (const auto pair = world.first_collision(q, gripper_width)) return fmt::format("{} with {}", pair->first, pair->second);
+  if (const auto pair = world.first_collision(q, gripper_width))
+    return fmt::format("{} with {}", pair->first, pair->second);
   return "no collision";
 }
 
-std::optional<PlanReply> start_refusal(const CollisionWorld& world, const Eigen::VectorXd& start, double gripper_width) {
+std::optional<PlanReply> start_refusal(const CollisionWorld& world, const Eigen::VectorXd& start,
+                                       double gripper_width) {
   if (!world.model().within_limits(start, 1e-9)) {
     return refused(PlanStatus::kStartInCollision, "the start state is outside the joint limits");
   }
   if (const auto pair = world.first_collision(start, gripper_width)) {
-    return refused(PlanStatus::kStartInCollision, fmt::format("the start state collides: {} with {}", pair->first, pair->second));
+    return refused(PlanStatus::kStartInCollision,
+                   fmt::format("the start state collides: {} with {}", pair->first, pair->second));
   }
   return std::nullopt;
 }
@@ -115,7 +122,8 @@ GoalStates goal_states(const InverseKinematics& ik, const CollisionWorld& world,
   if (goals.states.empty()) {
     const bool reachable = ik.solve(target, seed).has_value();
     goals.status = reachable ? PlanStatus::kGoalInCollision : PlanStatus::kNoIkSolution;
-    goals.message = reachable ? "every inverse kinematics solution collides" : "no joint state within the limits reaches it";
+    goals.message =
+        reachable ? "every inverse kinematics solution collides" : "no joint state within the limits reaches it";
   }
   return goals;
 }
@@ -131,12 +139,22 @@ JointMotion joint_motion(const RobotModel& model, const StateValidity& valid, co
   motion.planning_time_s = plan.planning_time_s;
   motion.simplification_time_s = plan.simplification_time_s;
   switch (plan.status) {
-    case MotionPlanStatus::kSolved: motion.path = std::move(plan.path); return motion;
-    case MotionPlanStatus::kTimeout: motion.status = PlanStatus::kTimeout; break;
-    case MotionPlanStatus::kStartInvalid: motion.status = PlanStatus::kStartInCollision; break;
-    case MotionPlanStatus::kGoalInvalid: motion.status = PlanStatus::kGoalInCollision; break;
+    case MotionPlanStatus::kSolved:
+      motion.path = std::move(plan.path);
+      return motion;
+    case MotionPlanStatus::kTimeout:
+      motion.status = PlanStatus::kTimeout;
+      break;
+    case MotionPlanStatus::kStartInvalid:
+      motion.status = PlanStatus::kStartInCollision;
+      break;
+    case MotionPlanStatus::kGoalInvalid:
+      motion.status = PlanStatus::kGoalInCollision;
+      break;
     case MotionPlanStatus::kUnknownPlanner:
-    case MotionPlanStatus::kInvalidInput: motion.status = PlanStatus::kInvalidRequest; break;
+    case MotionPlanStatus::kInvalidInput:
+      motion.status = PlanStatus::kInvalidRequest;
+      break;
   }
   motion.message = plan.message;
   return motion;

@@ -42,7 +42,7 @@ void populate_world(CollisionWorld& world, const std::vector<SceneObject>& scene
 
 struct GoalStates {
   PlanStatus status{PlanStatus::kSuccess};
-  std::string message;               // for anything but kSuccess
+  std::string message;                  // for anything but kSuccess
   std::vector<Eigen::VectorXd> states;  // best first
 };
 
@@ -50,8 +50,8 @@ struct GoalStates {
 // distance from the seed less a credit for clearance. kNoIkSolution when no state within the limits
 // reaches target, kGoalInCollision when every one collides.
 [[nodiscard]] GoalStates goal_states(const InverseKinematics& ik, const CollisionWorld& world,
-                                     const Eigen::Isometry3d& target, const Eigen::VectorXd& seed,
-                                     double gripper_width, std::size_t max_solutions = 4);
+                                     const Eigen::Isometry3d& target, const Eigen::VectorXd& seed, double gripper_width,
+                                     std::size_t max_solutions = 4);
 
 struct JointMotion {
   PlanStatus status{PlanStatus::kSuccess};
@@ -63,8 +63,9 @@ struct JointMotion {
 
 // plan_joint_motion with the request's planner and the time given (and the certificate, when
 // given, that proves the path), its outcome as a PlanStatus.
-[[nodiscard]] JointMotion joint_motion(const RobotModel& model, const StateValidity& valid, const Eigen::VectorXd& start,
-                                       const Eigen::VectorXd& goal, const std::string& planner, double time_limit_s,
+[[nodiscard]] JointMotion joint_motion(const RobotModel& model, const StateValidity& valid,
+                                       const Eigen::VectorXd& start, const Eigen::VectorXd& goal,
+                                       const std::string& planner, double time_limit_s,
                                        const PathValidity& certified = {});
 
 }  // namespace showme::planner::detail

@@ -92,8 +92,7 @@ void apply_motion(Eigen::Isometry3d& frame, Motion motion, const Eigen::Vector3d
 // urdfdom reports why it fails through console_bridge; this collects those lines for the error.
 class CollectingOutputHandler : public console_bridge::OutputHandler {
  public:
-  void log(const std::string& text, console_bridge::LogLevel level, const char* /*filename*/,
-           int /*line*/) override {
+  void log(const std::string& text, console_bridge::LogLevel level, const char* /*filename*/, int /*line*/) override {
     if (level >= console_bridge::CONSOLE_BRIDGE_LOG_ERROR) {
       if (!messages_.empty()) messages_ += "; ";
       messages_ += text;
@@ -128,13 +127,20 @@ urdf::ModelInterfaceSharedPtr parse_urdf(const std::filesystem::path& path) {
 
 std::string_view type_name(int type) {
   switch (type) {
-    case urdf::Joint::REVOLUTE: return "revolute";
-    case urdf::Joint::CONTINUOUS: return "continuous";
-    case urdf::Joint::PRISMATIC: return "prismatic";
-    case urdf::Joint::FLOATING: return "floating";
-    case urdf::Joint::PLANAR: return "planar";
-    case urdf::Joint::FIXED: return "fixed";
-    default: return "unknown";
+    case urdf::Joint::REVOLUTE:
+      return "revolute";
+    case urdf::Joint::CONTINUOUS:
+      return "continuous";
+    case urdf::Joint::PRISMATIC:
+      return "prismatic";
+    case urdf::Joint::FLOATING:
+      return "floating";
+    case urdf::Joint::PLANAR:
+      return "planar";
+    case urdf::Joint::FIXED:
+      return "fixed";
+    default:
+      return "unknown";
   }
 }
 
@@ -159,8 +165,8 @@ Link read_link(const urdf::Link& link, const std::filesystem::path& path) {
       }
       case urdf::Geometry::CYLINDER: {
         const auto& cylinder = dynamic_cast<const urdf::Cylinder&>(geometry);
-        shape.kind = ends_with(collision->name, "_capsule") ? CollisionShape::Kind::kCapsule
-                                                            : CollisionShape::Kind::kCylinder;
+        shape.kind =
+            ends_with(collision->name, "_capsule") ? CollisionShape::Kind::kCapsule : CollisionShape::Kind::kCylinder;
         shape.size = Eigen::Vector3d(cylinder.radius, cylinder.length, 0.0);
         break;
       }
@@ -190,11 +196,11 @@ struct RobotModel::Impl {
   std::vector<JointLimits> limits;
   std::vector<Link> links;
   std::unordered_map<std::string, std::size_t> link_indices;
-  std::vector<ChainJoint> chain;            // base to tip, fixed joints included
-  std::vector<MovingJoint> moving;          // one per element of q
+  std::vector<ChainJoint> chain;                                // base to tip, fixed joints included
+  std::vector<MovingJoint> moving;                              // one per element of q
   Eigen::Isometry3d tip_offset{Eigen::Isometry3d::Identity()};  // last moving joint's child -> tip
-  std::vector<Attachment> attachments;      // off the chain, parent before child
-  std::vector<std::vector<double>> reach;   // see joint_reach()
+  std::vector<Attachment> attachments;                          // off the chain, parent before child
+  std::vector<std::vector<double>> reach;                       // see joint_reach()
   Hand hand;
 
   void compute_reach();
@@ -360,9 +366,15 @@ RobotModel::RobotModel(const std::filesystem::path& urdf, const std::string& bas
         attachment.upper = joint->limits->upper;
       }
       switch (joint->type) {
-        case urdf::Joint::PRISMATIC: attachment.motion = Motion::kPrismatic; break;
-        case urdf::Joint::REVOLUTE: attachment.motion = Motion::kRevolute; break;
-        default: attachment.motion = Motion::kFixed; break;  // continuous at 0, floating and planar at origin
+        case urdf::Joint::PRISMATIC:
+          attachment.motion = Motion::kPrismatic;
+          break;
+        case urdf::Joint::REVOLUTE:
+          attachment.motion = Motion::kRevolute;
+          break;
+        default:
+          attachment.motion = Motion::kFixed;
+          break;  // continuous at 0, floating and planar at origin
       }
       attachment.child = add_link(*model->getLink(joint->child_link_name));
       m.attachments.push_back(attachment);
@@ -402,8 +414,7 @@ RobotModel::RobotModel(const std::filesystem::path& urdf, const std::string& bas
       throw InvalidInputError(fmt::format("{}: joint \"{}\": limit not a number: {}", limits_file, name, e.what()));
     }
     if (!(m.limits[i].acceleration > 0.0) || !std::isfinite(m.limits[i].acceleration) || !(m.limits[i].jerk >= 0.0)) {
-      throw InvalidInputError(
-          fmt::format("{}: joint \"{}\": limits must be positive and finite", limits_file, name));
+      throw InvalidInputError(fmt::format("{}: joint \"{}\": limits must be positive and finite", limits_file, name));
     }
   }
 }
@@ -445,7 +456,8 @@ std::optional<std::size_t> RobotModel::link_index(const std::string& name) const
   return found->second;
 }
 
-std::vector<Eigen::Isometry3d> RobotModel::link_poses(const Eigen::VectorXd& q, std::optional<double> gripper_width) const {
+std::vector<Eigen::Isometry3d> RobotModel::link_poses(const Eigen::VectorXd& q,
+                                                      std::optional<double> gripper_width) const {
   std::vector<Eigen::Isometry3d> poses;
   link_poses(q, gripper_width.value_or(impl_->hand.max_opening()), poses);
   return poses;
@@ -453,7 +465,8 @@ std::vector<Eigen::Isometry3d> RobotModel::link_poses(const Eigen::VectorXd& q, 
 
 const std::vector<std::vector<double>>& RobotModel::joint_reach() const { return impl_->reach; }
 
-void RobotModel::link_poses(const Eigen::VectorXd& q, double gripper_width, std::vector<Eigen::Isometry3d>& poses) const {
+void RobotModel::link_poses(const Eigen::VectorXd& q, double gripper_width,
+                            std::vector<Eigen::Isometry3d>& poses) const {
   const Impl& m = *impl_;
   m.check_size(q);
   poses.resize(m.links.size(), Eigen::Isometry3d::Identity());

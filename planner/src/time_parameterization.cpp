@@ -96,8 +96,8 @@ class Path {
       // it takes at most half of either line so neighbouring blends never overlap.
       const double half = 0.5 * angle;
       const double one_minus_cos = 2.0 * std::sin(0.5 * half) * std::sin(0.5 * half);
-      const double reach = std::min({0.5 * in_length, 0.5 * out_length,
-                                     max_deviation * std::sin(half) / one_minus_cos});
+      const double reach =
+          std::min({0.5 * in_length, 0.5 * out_length, max_deviation * std::sin(half) / one_minus_cos});
       const double radius = reach / std::tan(half);
       if (!(radius > 0.0)) {
         add_line(current, points[i]);
@@ -128,8 +128,7 @@ class Path {
   // The segment a step forward from s lies on.
   [[nodiscard]] std::size_t forward_index(double s) const {
     std::size_t k = last_starting_at_or_before(s);
-    while (k + 1 < segments_.size() &&
-           s >= segments_[k].start + segments_[k].length - kPositionTolerance) {
+    while (k + 1 < segments_.size() && s >= segments_[k].start + segments_[k].length - kPositionTolerance) {
       ++k;
     }
     return k;
@@ -207,9 +206,8 @@ class PhasePlane {
     double last_switch = -kInf;
     while (!forward()) {
       const double stop = profile_.back().s;
-      const auto next = std::find_if(switching.begin(), switching.end(), [&](const SwitchingPoint& p) {
-        return p.s >= stop - 1e-9 && p.s > last_switch;
-      });
+      const auto next = std::find_if(switching.begin(), switching.end(),
+                                     [&](const SwitchingPoint& p) { return p.s >= stop - 1e-9 && p.s > last_switch; });
       if (next == switching.end()) {
         break;
       }
@@ -298,8 +296,7 @@ class PhasePlane {
 
   // The constant s_ddot x that keeps every joint within its limits along the step from local0 (at
   // u0) to local0 + h (h < 0: backward), checked at five points: [lo, hi], false if empty.
-  [[nodiscard]] bool step_interval(const Segment& g, double local0, double u0, double h, double& lo,
-                                   double& hi) const {
+  [[nodiscard]] bool step_interval(const Segment& g, double local0, double u0, double h, double& lo, double& hi) const {
     lo = -kInf;
     hi = kInf;
     if (h > 0.0) {
@@ -411,8 +408,8 @@ class PhasePlane {
   // --- backward integration ---
 
   [[nodiscard]] double profile_u(double s) const {
-    const auto it = std::upper_bound(profile_.begin(), profile_.end(), s,
-                                     [](double value, const Node& n) { return value < n.s; });
+    const auto it =
+        std::upper_bound(profile_.begin(), profile_.end(), s, [](double value, const Node& n) { return value < n.s; });
     if (it == profile_.begin()) {
       return profile_.front().u;
     }
@@ -433,9 +430,7 @@ class PhasePlane {
     if (left.s > last.s) {
       return false;
     }
-    const auto back_u = [&](double s) {
-      return left.u + (right.u - left.u) * (s - left.s) / (right.s - left.s);
-    };
+    const auto back_u = [&](double s) { return left.u + (right.u - left.u) * (s - left.s) / (right.s - left.s); };
     double s_prev = std::min(right.s, last.s);
     double d_prev = back_u(s_prev) - profile_u(s_prev);
     if (d_prev >= 0.0) {
@@ -539,8 +534,7 @@ class PhasePlane {
         h *= 0.5;
         if (h < kMinStepFraction * g.radius) {
           std::ostringstream message;
-          message << "time parameterization: backward integration hit the limit curve at s = "
-                  << cur.s;
+          message << "time parameterization: backward integration hit the limit curve at s = " << cur.s;
           throw InternalFailure(message.str());
         }
       }
@@ -600,8 +594,7 @@ class PhasePlane {
   }
 
   template <typename Character>
-  void scan_arc(std::size_t k, Character character, bool on_alc,
-                std::vector<SwitchingPoint>& out) const {
+  void scan_arc(std::size_t k, Character character, bool on_alc, std::vector<SwitchingPoint>& out) const {
     const Segment& g = path_.segment(k);
     const double eps = kOneSided * g.radius;
     const int n = std::max(8, static_cast<int>(std::ceil(g.length / (kScanAngle * g.radius))));
@@ -658,10 +651,10 @@ class PhasePlane {
       if (!segments[k].arc) {
         continue;
       }
-      scan_arc(k, [this](std::size_t kk, double l, double& u) { return alc_character(kk, l, u); },
-               true, out);
-      scan_arc(k, [this](std::size_t kk, double l, double& u) { return vlc_character(kk, l, u); },
-               false, out);
+      scan_arc(
+          k, [this](std::size_t kk, double l, double& u) { return alc_character(kk, l, u); }, true, out);
+      scan_arc(
+          k, [this](std::size_t kk, double l, double& u) { return vlc_character(kk, l, u); }, false, out);
     }
     // Junctions, where f'' jumps: the ALC jumps (infinite on a line) and the VLC bends.
     for (std::size_t k = 1; k < segments.size(); ++k) {
@@ -693,16 +686,15 @@ class PhasePlane {
         u_vlc = vlc_at(k, 0.0);
       }
       const double u_alc = std::min(u_left, u_right);
-      if (std::isfinite(u_alc) && (u_left > u_right || alc_left < 0.0) &&
-          (u_left < u_right || alc_right >= 0.0) && u_alc <= u_vlc) {
+      if (std::isfinite(u_alc) && (u_left > u_right || alc_left < 0.0) && (u_left < u_right || alc_right >= 0.0) &&
+          u_alc <= u_vlc) {
         out.push_back(SwitchingPoint{s, u_alc});
       }
       if (vlc_left < 0.0 && vlc_right >= 0.0 && std::isfinite(u_vlc) && u_vlc <= u_alc) {
         out.push_back(SwitchingPoint{s, u_vlc});
       }
     }
-    std::sort(out.begin(), out.end(),
-              [](const SwitchingPoint& a, const SwitchingPoint& b) { return a.s < b.s; });
+    std::sort(out.begin(), out.end(), [](const SwitchingPoint& a, const SwitchingPoint& b) { return a.s < b.s; });
     return out;
   }
 
@@ -774,8 +766,7 @@ struct TimeOptimalTrajectory::Impl {
   double duration{0.0};
 };
 
-TimeOptimalTrajectory::TimeOptimalTrajectory(std::shared_ptr<const Impl> impl)
-    : impl_(std::move(impl)) {}
+TimeOptimalTrajectory::TimeOptimalTrajectory(std::shared_ptr<const Impl> impl) : impl_(std::move(impl)) {}
 
 double TimeOptimalTrajectory::duration() const { return impl_->duration; }
 
@@ -805,14 +796,13 @@ TrajectoryState TimeOptimalTrajectory::sample(double t) const {
     state.acceleration = d1 * p.s_ddot[i];
     return state;
   }
-  const auto part_it = std::upper_bound(
-      impl_->parts.begin(), impl_->parts.end(), t,
-      [](double value, const Part& p) { return value < p.start_time; });
+  const auto part_it = std::upper_bound(impl_->parts.begin(), impl_->parts.end(), t,
+                                        [](double value, const Part& p) { return value < p.start_time; });
   const Part& p = *(part_it - 1);
   const double tau = std::min(t - p.start_time, p.duration);
   const auto it = std::upper_bound(p.time.begin(), p.time.end(), tau);
-  const std::size_t i = std::min(static_cast<std::size_t>(std::max<std::ptrdiff_t>(it - p.time.begin() - 1, 0)),
-                                 p.time.size() - 2);
+  const std::size_t i =
+      std::min(static_cast<std::size_t>(std::max<std::ptrdiff_t>(it - p.time.begin() - 1, 0)), p.time.size() - 2);
   const double dt = tau - p.time[i];
   const double x = p.s_ddot[i];
   const double s = std::clamp(p.s[i] + p.s_dot[i] * dt + 0.5 * x * dt * dt, p.s[i], p.s[i + 1]);
@@ -844,9 +834,8 @@ TimeOptimalTrajectory parameterize_time_optimal(const std::vector<Eigen::VectorX
   const Eigen::Index n = waypoints.front().size();
   require(n > 0, "waypoints have no joints");
   for (std::size_t i = 0; i < waypoints.size(); ++i) {
-    require(waypoints[i].size() == n, "waypoint " + std::to_string(i) + " has " +
-                                          std::to_string(waypoints[i].size()) + " joints, not " +
-                                          std::to_string(n));
+    require(waypoints[i].size() == n, "waypoint " + std::to_string(i) + " has " + std::to_string(waypoints[i].size()) +
+                                          " joints, not " + std::to_string(n));
     require(waypoints[i].allFinite(), "waypoint " + std::to_string(i) + " is not finite");
   }
   require(max_velocity.size() == n && max_acceleration.size() == n,
@@ -855,8 +844,7 @@ TimeOptimalTrajectory parameterize_time_optimal(const std::vector<Eigen::VectorX
           "velocity limits must be positive and finite");
   require(max_acceleration.allFinite() && (max_acceleration.array() > 0.0).all(),
           "acceleration limits must be positive and finite");
-  require(options.velocity_scaling > 0.0 && options.velocity_scaling <= 1.0,
-          "velocity scaling must be in (0, 1]");
+  require(options.velocity_scaling > 0.0 && options.velocity_scaling <= 1.0, "velocity scaling must be in (0, 1]");
   require(options.acceleration_scaling > 0.0 && options.acceleration_scaling <= 1.0,
           "acceleration scaling must be in (0, 1]");
   require(std::isfinite(options.max_deviation) && options.max_deviation >= 0.0,
@@ -902,8 +890,7 @@ TimeOptimalTrajectory parameterize_time_optimal(const std::vector<Eigen::VectorX
 }
 
 JointTrajectory sample_joint_trajectory(const TimeOptimalTrajectory& trajectory,
-                                        const std::vector<std::string>& joint_names,
-                                        double period) {
+                                        const std::vector<std::string>& joint_names, double period) {
   require(static_cast<Eigen::Index>(joint_names.size()) == trajectory.dof(),
           "joint names (" + std::to_string(joint_names.size()) + ") do not match the " +
               std::to_string(trajectory.dof()) + " joints");
@@ -919,8 +906,7 @@ JointTrajectory sample_joint_trajectory(const TimeOptimalTrajectory& trajectory,
     point.time_from_start = t;
     point.positions.assign(state.position.data(), state.position.data() + state.position.size());
     point.velocities.assign(state.velocity.data(), state.velocity.data() + state.velocity.size());
-    point.accelerations.assign(state.acceleration.data(),
-                               state.acceleration.data() + state.acceleration.size());
+    point.accelerations.assign(state.acceleration.data(), state.acceleration.data() + state.acceleration.size());
     out.points.push_back(std::move(point));
   };
   for (std::size_t k = 0; k < count; ++k) {

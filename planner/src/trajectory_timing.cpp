@@ -27,9 +27,11 @@ TimedPath time_path(const RobotModel& model, const std::vector<Eigen::VectorXd>&
     std::vector<Eigen::VectorXd> executed;
     executed.reserve(timed.trajectory.points.size());
     for (const auto& point : timed.trajectory.points) {
-      executed.push_back(Eigen::Map<const Eigen::VectorXd>(point.positions.data(), static_cast<Eigen::Index>(point.positions.size())));
+      executed.push_back(
+          Eigen::Map<const Eigen::VectorXd>(point.positions.data(), static_cast<Eigen::Index>(point.positions.size())));
     }
-    timed.collision_free = certified ? certified(executed) : !first_invalid_state(executed, valid, check_step_rad).has_value();
+    timed.collision_free =
+        certified ? certified(executed) : !first_invalid_state(executed, valid, check_step_rad).has_value();
     if (timed.collision_free) break;
   }
   return timed;
@@ -42,7 +44,8 @@ TimedPath time_segments(const RobotModel& model, const std::vector<PathSegment>&
   joined.trajectory.joint_names = model.joint_names();
   for (const auto& segment : segments) {
     if (segment.path.empty()) throw InvalidInputError("time_segments: an empty segment");
-    TimedPath timed = time_path(model, segment.path, segment.valid, velocity_scaling, acceleration_scaling, check_step_rad);
+    TimedPath timed =
+        time_path(model, segment.path, segment.valid, velocity_scaling, acceleration_scaling, check_step_rad);
     const double offset = joined.duration_s;
     auto& points = timed.trajectory.points;
     // The first sample of a later segment is the last of the one before, both at rest.

@@ -1,7 +1,7 @@
 // `showme analyze`: a pose stream and its scene file in, the outputs of docs/formats.md out.
 #include <fmt/format.h>
-#include <unistd.h>
 #include <spdlog/spdlog.h>
+#include <unistd.h>
 
 #include <chrono>
 #include <cstdlib>
@@ -30,8 +30,8 @@ int run_analyze(const AnalyzeOptions& options) {
   const auto parameters = analysis_parameters_of(options.analysis);
   const auto scene = read_scene_description(options.scene);
   const auto poses = read_pose_stream(std::filesystem::path(options.poses));
-  spdlog::debug("{}: {} rows, {} frames; {} hands, {} objects", options.poses, poses.samples.size(), poses.frame_count(),
-               scene.hands.size(), scene.objects.size());
+  spdlog::debug("{}: {} rows, {} frames; {} hands, {} objects", options.poses, poses.samples.size(),
+                poses.frame_count(), scene.hands.size(), scene.objects.size());
   // A progress line only where a person watches a long run: never into a log or a test's pipe.
   constexpr std::int64_t kLongDemonstrationFrames = 9000;
   const bool show_progress = isatty(STDERR_FILENO) != 0 && poses.frame_count() >= kLongDemonstrationFrames;
@@ -65,7 +65,8 @@ int run_analyze(const AnalyzeOptions& options) {
 }  // namespace
 
 analysis::AnalysisParameters analysis_parameters_of(const AnalysisOptions& options) {
-  auto parameters = options.config.empty() ? analysis::AnalysisParameters{} : analysis::read_analysis_parameters(options.config);
+  auto parameters =
+      options.config.empty() ? analysis::AnalysisParameters{} : analysis::read_analysis_parameters(options.config);
   parameters.strict_elements = parameters.strict_elements || options.strict;
   if (!options.mode.empty()) parameters.mode = analysis::mode_from_name(options.mode);
   return parameters;
@@ -73,14 +74,17 @@ analysis::AnalysisParameters analysis_parameters_of(const AnalysisOptions& optio
 
 void add_analysis_options(CLI::App& command, AnalysisOptions& options) {
   command.add_option("--config", options.config, "YAML file overriding analysis parameters")->check(CLI::ExistingFile);
-  command.add_option("--mode", options.mode, "Interaction detection: paper (docs/algorithm.md exactly as the paper) or robust")
+  command
+      .add_option("--mode", options.mode,
+                  "Interaction detection: paper (docs/algorithm.md exactly as the paper) or robust")
       ->check(CLI::IsMember({"paper", "robust"}));
   command.add_flag("--strict", options.strict, "Treat pose-stream elements missing from the scene as an error");
 }
 
 void add_analyze_command(CLI::App& app, Action& action) {
   auto options = std::make_shared<AnalyzeOptions>();
-  CLI::App* command = app.add_subcommand("analyze", "Segment a demonstration and write its Behavior Tree (docs/formats.md)");
+  CLI::App* command =
+      app.add_subcommand("analyze", "Segment a demonstration and write its Behavior Tree (docs/formats.md)");
   command->add_option("--poses", options->poses, "Pose stream CSV (frame,time_s,element,x,y,z,qx,qy,qz,qw)")
       ->required()
       ->check(CLI::ExistingFile);

@@ -139,8 +139,9 @@ double check_same_rows(const std::vector<it::SignalRow>& incremental, const std:
     const it::SignalRow& x = incremental[i];
     const it::SignalRow& y = direct[i];
     if (x.frame != y.frame || x.a != y.a || x.b != y.b) {
-      throw BenchmarkMismatchError(fmt::format("bench analysis: row {} is frame {} {}-{} incrementally but frame {} {}-{} directly",
-                                               i, x.frame, x.a, x.b, y.frame, y.a, y.b));
+      throw BenchmarkMismatchError(
+          fmt::format("bench analysis: row {} is frame {} {}-{} incrementally but frame {} {}-{} directly", i, x.frame,
+                      x.a, x.b, y.frame, y.a, y.b));
     }
     const double differences[] = {std::abs(x.average_distance - y.average_distance),
                                   std::abs(x.mutual_information_bits - y.mutual_information_bits),
@@ -149,8 +150,8 @@ double check_same_rows(const std::vector<it::SignalRow>& incremental, const std:
     // Written so that a NaN on either side fails too.
     if (!(difference <= kTolerance)) {
       throw BenchmarkMismatchError(fmt::format(
-          "bench analysis: frame {} {}-{} differs by {:.3g} (> {:.0e}): d_avg {} / {}, MI {} / {}, h_d {} / {}", x.frame,
-          x.a, x.b, difference, kTolerance, x.average_distance, y.average_distance, x.mutual_information_bits,
+          "bench analysis: frame {} {}-{} differs by {:.3g} (> {:.0e}): d_avg {} / {}, MI {} / {}, h_d {} / {}",
+          x.frame, x.a, x.b, difference, kTolerance, x.average_distance, y.average_distance, x.mutual_information_bits,
           y.mutual_information_bits, x.distance_entropy_bits, y.distance_entropy_bits));
     }
     largest = std::max(largest, difference);
@@ -186,8 +187,8 @@ struct Rate {
 
 void validate(const BenchAnalysisOptions& options) {
   if (options.objects < 1 || (options.hands < 1 && options.objects < 2)) {
-    throw InvalidInputError(fmt::format("bench analysis: {} hands and {} objects make no pair", options.hands,
-                                        options.objects));
+    throw InvalidInputError(
+        fmt::format("bench analysis: {} hands and {} objects make no pair", options.hands, options.objects));
   }
 }
 
@@ -212,16 +213,17 @@ int run_bench_analysis(const BenchAnalysisOptions& options) {
              options.seed);
   fmt::print("  synthetic stream: {} detections missing, {} element-frames still absent after gap filling\n",
              demonstration.detections_missing, demonstration.frames_absent);
-  fmt::print("  one thread, std::chrono::steady_clock, best of {} repeats; CPU: {}\n", options.repeat, bench::cpu_model_name());
+  fmt::print("  one thread, std::chrono::steady_clock, best of {} repeats; CPU: {}\n", options.repeat,
+             bench::cpu_model_name());
 
   Rate incremental{frames};
   Rate direct{direct_frames};
   std::vector<it::SignalRow> incremental_rows;
   std::vector<it::SignalRow> direct_rows;
   for (int repeat = 0; repeat < options.repeat; ++repeat) {
-    incremental.best_seconds = std::min(
-        incremental.best_seconds,
-        seconds_of([&] { run_incremental(demonstration, positions, parameters, incremental_rows); }));
+    incremental.best_seconds =
+        std::min(incremental.best_seconds,
+                 seconds_of([&] { run_incremental(demonstration, positions, parameters, incremental_rows); }));
     direct.best_seconds = std::min(direct.best_seconds, seconds_of([&] {
                                      direct_rows = it::compute_signals_direct(direct_hands, direct_objects, parameters);
                                    }));
@@ -237,14 +239,16 @@ int run_bench_analysis(const BenchAnalysisOptions& options) {
   const double ratio = incremental.frames_per_second() / direct.frames_per_second();
   const bool rate_met = incremental.frames_per_second() >= kGoalFramesPerSecond;
   const bool ratio_met = ratio >= kGoalRatio;
-  fmt::print("  incremental (SignalComputer, frame by frame): {:>10.0f} frames/s  {:>8.1f} ns/frame/pair  ({:.3f} s, "
-             "{} frames, {} rows)\n",
-             incremental.frames_per_second(), incremental.ns_per_frame_pair(pairs), incremental.best_seconds, frames,
-             incremental_row_count);
-  fmt::print("  direct (compute_signals_direct):              {:>10.0f} frames/s  {:>8.1f} ns/frame/pair  ({:.3f} s, "
-             "{} frames{})\n",
-             direct.frames_per_second(), direct.ns_per_frame_pair(pairs), direct.best_seconds, direct_frames,
-             on_prefix ? ", a prefix of the stream" : "");
+  fmt::print(
+      "  incremental (SignalComputer, frame by frame): {:>10.0f} frames/s  {:>8.1f} ns/frame/pair  ({:.3f} s, "
+      "{} frames, {} rows)\n",
+      incremental.frames_per_second(), incremental.ns_per_frame_pair(pairs), incremental.best_seconds, frames,
+      incremental_row_count);
+  fmt::print(
+      "  direct (compute_signals_direct):              {:>10.0f} frames/s  {:>8.1f} ns/frame/pair  ({:.3f} s, "
+      "{} frames{})\n",
+      direct.frames_per_second(), direct.ns_per_frame_pair(pairs), direct.best_seconds, direct_frames,
+      on_prefix ? ", a prefix of the stream" : "");
   fmt::print("  ratio incremental/direct: {:.1f}x\n", ratio);
   fmt::print("  rows agree: {} rows{}, largest difference {:.3g} (tolerance {:.0e})\n", direct_rows.size(),
              on_prefix ? fmt::format(" of the first {} frames", direct_frames) : "", largest_difference, kTolerance);
@@ -297,8 +301,9 @@ void add_bench_command(CLI::App& app, Action& action) {
   analysis->add_option("--repeat", options->repeat, "Repeats; the best time of each computation counts")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
-  analysis->add_option("--direct-frames", options->direct_frames,
-                       "Frames the direct recomputation runs on, a prefix of the stream (0: all)")
+  analysis
+      ->add_option("--direct-frames", options->direct_frames,
+                   "Frames the direct recomputation runs on, a prefix of the stream (0: all)")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
   analysis->add_option("--json", options->json, "Also write the figures to this JSON file");

@@ -41,7 +41,8 @@ struct BenchPerceptionOptions {
 Pose flat_pose(double x, double y, double z, double yaw_deg) {
   Pose pose;
   pose.position = Eigen::Vector3d(x, y, z);
-  pose.orientation = Eigen::Quaterniond(Eigen::AngleAxisd(yaw_deg * std::numbers::pi / 180.0, Eigen::Vector3d::UnitZ()));
+  pose.orientation =
+      Eigen::Quaterniond(Eigen::AngleAxisd(yaw_deg * std::numbers::pi / 180.0, Eigen::Vector3d::UnitZ()));
   return pose;
 }
 
@@ -112,14 +113,17 @@ int run_bench_perception(const BenchPerceptionOptions& options) {
   const auto dictionary = cv::aruco::getPredefinedDictionary(perception::aruco_dictionary_id(map.dictionary));
   const std::size_t markers_in_view = map.markers.size() + (map.table_reference ? 1U : 0U);
 
-  fmt::print("showme bench perception: {} rendered frames of {}x{} (lighting, motion blur, noise), {} markers in view, seed {}\n",
-             images.size(), render_options.camera.image_size.width, render_options.camera.image_size.height, markers_in_view,
-             options.seed);
-  fmt::print("  detector: {} adaptive-threshold windows {}..{} step {}, min perimeter {:.2f} of the image, cv::aruco corner "
-             "refinement {}, edge fit {}; OpenCV threads {}; best of {} repeats\n",
-             map.dictionary, parameters->adaptiveThreshWinSizeMin, parameters->adaptiveThreshWinSizeMax,
-             parameters->adaptiveThreshWinSizeStep, parameters->minMarkerPerimeterRate, parameters->cornerRefinementMethod,
-             perception_options.detector.refine_edges ? "on" : "off", cv::getNumThreads(), options.repeat);
+  fmt::print(
+      "showme bench perception: {} rendered frames of {}x{} (lighting, motion blur, noise), {} markers in view, seed "
+      "{}\n",
+      images.size(), render_options.camera.image_size.width, render_options.camera.image_size.height, markers_in_view,
+      options.seed);
+  fmt::print(
+      "  detector: {} adaptive-threshold windows {}..{} step {}, min perimeter {:.2f} of the image, cv::aruco corner "
+      "refinement {}, edge fit {}; OpenCV threads {}; best of {} repeats\n",
+      map.dictionary, parameters->adaptiveThreshWinSizeMin, parameters->adaptiveThreshWinSizeMax,
+      parameters->adaptiveThreshWinSizeStep, parameters->minMarkerPerimeterRate, parameters->cornerRefinementMethod,
+      perception_options.detector.refine_edges ? "on" : "off", cv::getNumThreads(), options.repeat);
 
   Rate bare{images.size()};
   Rate pipeline_rate{images.size()};
@@ -128,40 +132,45 @@ int run_bench_perception(const BenchPerceptionOptions& options) {
     // Interleaved, so a neighbour's load on the shared machine falls on both alike.
     std::size_t markers = 0;
     bare.best_seconds = std::min(bare.best_seconds, seconds_of([&] {
-      std::vector<std::vector<cv::Point2f>> corners;
-      std::vector<int> ids;
-      for (const cv::Mat& image : images) {
-        cv::aruco::detectMarkers(image, dictionary, corners, ids, parameters);
-        markers += ids.size();
-      }
-    }));
+                                   std::vector<std::vector<cv::Point2f>> corners;
+                                   std::vector<int> ids;
+                                   for (const cv::Mat& image : images) {
+                                     cv::aruco::detectMarkers(image, dictionary, corners, ids, parameters);
+                                     markers += ids.size();
+                                   }
+                                 }));
     bare.markers = markers;
     markers = 0;
     std::size_t poses = 0;
-    pipeline_rate.best_seconds = std::min(pipeline_rate.best_seconds, seconds_of([&] {
-      perception::PerceptionPipeline pipeline(calibration, map, perception_options);
-      for (std::size_t i = 0; i < images.size(); ++i) {
-        const auto frame = static_cast<std::int64_t>(i);
-        const FramePoses perceived = pipeline.perceive({frame, static_cast<double>(frame) / kFps, images[i]});
-        markers += pipeline.last_detections().size();
-        poses += perceived.elements.size();
-      }
-    }));
+    pipeline_rate.best_seconds = std::min(
+        pipeline_rate.best_seconds, seconds_of([&] {
+          perception::PerceptionPipeline pipeline(calibration, map, perception_options);
+          for (std::size_t i = 0; i < images.size(); ++i) {
+            const auto frame = static_cast<std::int64_t>(i);
+            const FramePoses perceived = pipeline.perceive({frame, static_cast<double>(frame) / kFps, images[i]});
+            markers += pipeline.last_detections().size();
+            poses += perceived.elements.size();
+          }
+        }));
     pipeline_rate.markers = markers;
     element_poses = poses;
   }
   const double ratio = pipeline_rate.frames_per_second() / bare.frames_per_second();
   const bool rate_met = pipeline_rate.frames_per_second() >= kGoalFramesPerSecond;
   const bool ratio_met = ratio >= kGoalRatio;
-  const auto per_frame = [](const Rate& rate) { return static_cast<double>(rate.markers) / static_cast<double>(rate.frames); };
+  const auto per_frame = [](const Rate& rate) {
+    return static_cast<double>(rate.markers) / static_cast<double>(rate.frames);
+  };
   fmt::print("  bare cv::aruco::detectMarkers:   {:>7.1f} frames/s  {:>6.2f} ms/frame  {:.2f} markers/frame\n",
              bare.frames_per_second(), 1000.0 / bare.frames_per_second(), per_frame(bare));
-  fmt::print("  PerceptionPipeline::perceive:    {:>7.1f} frames/s  {:>6.2f} ms/frame  {:.2f} markers/frame, {:.2f} element poses/frame\n",
-             pipeline_rate.frames_per_second(), 1000.0 / pipeline_rate.frames_per_second(), per_frame(pipeline_rate),
-             static_cast<double>(element_poses) / static_cast<double>(images.size()));
+  fmt::print(
+      "  PerceptionPipeline::perceive:    {:>7.1f} frames/s  {:>6.2f} ms/frame  {:.2f} markers/frame, {:.2f} element "
+      "poses/frame\n",
+      pipeline_rate.frames_per_second(), 1000.0 / pipeline_rate.frames_per_second(), per_frame(pipeline_rate),
+      static_cast<double>(element_poses) / static_cast<double>(images.size()));
   fmt::print("  ratio pipeline/bare: {:.2f}x\n", ratio);
-  fmt::print("  goal >= {:.0f} frames/s: {}; goal >= {:.1f}x the bare detector: {}\n", kGoalFramesPerSecond, rate_met ? "met" : "NOT met",
-             kGoalRatio, ratio_met ? "met" : "NOT met");
+  fmt::print("  goal >= {:.0f} frames/s: {}; goal >= {:.1f}x the bare detector: {}\n", kGoalFramesPerSecond,
+             rate_met ? "met" : "NOT met", kGoalRatio, ratio_met ? "met" : "NOT met");
 
   if (!options.json.empty()) {
     const nlohmann::json report = {
@@ -191,7 +200,8 @@ int run_bench_perception(const BenchPerceptionOptions& options) {
 void add_bench_perception_command(CLI::App& bench, Action& action) {
   auto options = std::make_shared<BenchPerceptionOptions>();
   CLI::App* perception = bench.add_subcommand(
-      "perception", "Frames/s of the perception pipeline vs. the bare cv::aruco::detectMarkers on rendered 1280x720 frames");
+      "perception",
+      "Frames/s of the perception pipeline vs. the bare cv::aruco::detectMarkers on rendered 1280x720 frames");
   perception->add_option("--frames", options->frames, "Rendered frames held in memory (2.7 MB each)")
       ->check(CLI::Range(1, 600))
       ->capture_default_str();

@@ -52,9 +52,9 @@ struct MethodRun {
   std::vector<double> simplification_s;
   std::vector<double> total_s;
   std::vector<double> length_rad;
-  std::size_t dense_collisions{0};   // solved paths the dense re-check found a collision on
+  std::size_t dense_collisions{0};     // solved paths the dense re-check found a collision on
   std::size_t executed_collisions{0};  // timed trajectories (blends included) found in collision
-  std::size_t limit_violations{0};   // trajectories above a velocity or acceleration limit
+  std::size_t limit_violations{0};     // trajectories above a velocity or acceleration limit
   std::size_t not_parameterized{0};
   std::size_t stopped_at_corners{0};  // timed trajectories whose blends collided: they follow the path exactly
   std::size_t timed_not_proven{0};    // timed trajectories the certificate could not prove free
@@ -112,7 +112,8 @@ void run_method(const pl::RobotModel& model, const pl::StateValidity& valid, con
     // time_path's own check.
     std::vector<Eigen::VectorXd> executed;
     for (const auto& point : timed.trajectory.points) {
-      executed.push_back(Eigen::Map<const Eigen::VectorXd>(point.positions.data(), static_cast<Eigen::Index>(point.positions.size())));
+      executed.push_back(
+          Eigen::Map<const Eigen::VectorXd>(point.positions.data(), static_cast<Eigen::Index>(point.positions.size())));
     }
     if (pl::first_invalid_state(executed, valid, kDenseStepRad)) ++run.executed_collisions;
   } catch (const Error&) {
@@ -135,13 +136,16 @@ std::vector<std::filesystem::path> scenario_directories(const std::filesystem::p
   }
   std::sort(directories.begin(), directories.end());
   if (directories.empty()) {
-    throw InvalidInputError(fmt::format("{}: no sceneNNNN.yaml / requestNNNN.yaml pairs in it or its subdirectories", root.string()));
+    throw InvalidInputError(
+        fmt::format("{}: no sceneNNNN.yaml / requestNNNN.yaml pairs in it or its subdirectories", root.string()));
   }
   return directories;
 }
 
 nlohmann::ordered_json to_json(const MethodRun& run, std::size_t valid) {
-  const auto number = [](double value) { return std::isnan(value) ? nlohmann::ordered_json() : nlohmann::ordered_json(value); };
+  const auto number = [](double value) {
+    return std::isnan(value) ? nlohmann::ordered_json() : nlohmann::ordered_json(value);
+  };
   return {{"solved", run.solved},
           {"solved_fraction_of_valid", valid == 0 ? 0.0 : static_cast<double>(run.solved) / static_cast<double>(valid)},
           {"planning_s_median", number(bench::percentile(run.planning_s, 50).value_or(kNone))},
@@ -179,13 +183,15 @@ int run_bench_planner(const BenchPlannerOptions& options) {
   }
   const auto names = pl::planner_names();
   if (std::find(names.begin(), names.end(), options.planner) == names.end()) {
-    throw InvalidInputError(fmt::format("no OMPL planner named '{}' (have: {})", options.planner, fmt::join(names, ", ")));
+    throw InvalidInputError(
+        fmt::format("no OMPL planner named '{}' (have: {})", options.planner, fmt::join(names, ", ")));
   }
 
   std::vector<ScenarioRun> scenarios;
   for (const auto& directory : scenario_directories(options.problems)) {
     auto problems = pl::read_benchmark_scenario(directory);
-    if (options.limit > 0 && problems.size() > static_cast<std::size_t>(options.limit)) problems.resize(static_cast<std::size_t>(options.limit));
+    if (options.limit > 0 && problems.size() > static_cast<std::size_t>(options.limit))
+      problems.resize(static_cast<std::size_t>(options.limit));
     ScenarioRun scenario;
     scenario.name = directory.filename().string();
     for (const auto& problem : problems) {
@@ -197,7 +203,8 @@ int run_bench_planner(const BenchPlannerOptions& options) {
       const auto valid = world.validity_function(width);
       const auto invalid = [&](const Eigen::VectorXd& q, const char* which) -> std::optional<std::string> {
         if (!model.within_limits(q, 1e-9)) return fmt::format("{} outside the joint limits", which);
-        if (const auto pair = world.first_collision(q, width)) return fmt::format("{}: {} - {}", which, pair->first, pair->second);
+        if (const auto pair = world.first_collision(q, width))
+          return fmt::format("{}: {} - {}", which, pair->first, pair->second);
         return std::nullopt;
       };
       const auto reason = invalid(problem.request.start, "start");
@@ -212,25 +219,37 @@ int run_bench_planner(const BenchPlannerOptions& options) {
     }
     const auto& p = scenario.project;
     const auto& b = scenario.baseline;
-    fmt::print("{}: {} problems, {} valid under the project's collision model\n", scenario.name, scenario.problems, scenario.valid);
-    fmt::print("  showme   solved {}/{}  planning median {:.1f} ms p95 {:.1f} ms  simplification median {:.1f} ms p95 {:.1f} ms  "
-               "total median {:.1f} ms p95 {:.1f} ms  path {:.2f} rad  dense re-check collisions {} (timed: {})  limit violations {}  "
-               "stopped at corners {}  timed not proven {}\n",
-               p.solved, scenario.valid, 1e3 * bench::percentile(p.planning_s, 50).value_or(kNone), 1e3 * bench::percentile(p.planning_s, 95).value_or(kNone),
-               1e3 * bench::percentile(p.simplification_s, 50).value_or(kNone), 1e3 * bench::percentile(p.simplification_s, 95).value_or(kNone),
-               1e3 * bench::percentile(p.total_s, 50).value_or(kNone), 1e3 * bench::percentile(p.total_s, 95).value_or(kNone), bench::percentile(p.length_rad, 50).value_or(kNone), p.dense_collisions,
-               p.executed_collisions, p.limit_violations, p.stopped_at_corners, p.timed_not_proven);
-    fmt::print("  baseline solved {}/{}  planning median {:.1f} ms p95 {:.1f} ms  path {:.2f} rad  dense re-check collisions {}\n",
-               b.solved, scenario.valid, 1e3 * bench::percentile(b.planning_s, 50).value_or(kNone), 1e3 * bench::percentile(b.planning_s, 95).value_or(kNone),
-               bench::percentile(b.length_rad, 50).value_or(kNone), b.dense_collisions);
+    fmt::print("{}: {} problems, {} valid under the project's collision model\n", scenario.name, scenario.problems,
+               scenario.valid);
+    fmt::print(
+        "  showme   solved {}/{}  planning median {:.1f} ms p95 {:.1f} ms  simplification median {:.1f} ms p95 {:.1f} "
+        "ms  "
+        "total median {:.1f} ms p95 {:.1f} ms  path {:.2f} rad  dense re-check collisions {} (timed: {})  limit "
+        "violations {}  "
+        "stopped at corners {}  timed not proven {}\n",
+        p.solved, scenario.valid, 1e3 * bench::percentile(p.planning_s, 50).value_or(kNone),
+        1e3 * bench::percentile(p.planning_s, 95).value_or(kNone),
+        1e3 * bench::percentile(p.simplification_s, 50).value_or(kNone),
+        1e3 * bench::percentile(p.simplification_s, 95).value_or(kNone),
+        1e3 * bench::percentile(p.total_s, 50).value_or(kNone), 1e3 * bench::percentile(p.total_s, 95).value_or(kNone),
+        bench::percentile(p.length_rad, 50).value_or(kNone), p.dense_collisions, p.executed_collisions,
+        p.limit_violations, p.stopped_at_corners, p.timed_not_proven);
+    fmt::print(
+        "  baseline solved {}/{}  planning median {:.1f} ms p95 {:.1f} ms  path {:.2f} rad  dense re-check collisions "
+        "{}\n",
+        b.solved, scenario.valid, 1e3 * bench::percentile(b.planning_s, 50).value_or(kNone),
+        1e3 * bench::percentile(b.planning_s, 95).value_or(kNone), bench::percentile(b.length_rad, 50).value_or(kNone),
+        b.dense_collisions);
     for (const auto& [why, count] : scenario.invalid_reasons) fmt::print("  invalid x{}: {}\n", count, why);
     std::fflush(stdout);
     scenarios.push_back(std::move(scenario));
   }
 
   if (!options.json.empty()) {
-    nlohmann::ordered_json json{{"planner", options.planner}, {"time_limit_s", options.time_limit_s},
-                                {"dense_step_rad", kDenseStepRad}, {"scenarios", nlohmann::ordered_json::array()}};
+    nlohmann::ordered_json json{{"planner", options.planner},
+                                {"time_limit_s", options.time_limit_s},
+                                {"dense_step_rad", kDenseStepRad},
+                                {"scenarios", nlohmann::ordered_json::array()}};
     for (const auto& scenario : scenarios) {
       json["scenarios"].push_back({{"name", scenario.name},
                                    {"problems", scenario.problems},
@@ -242,8 +261,9 @@ int run_bench_planner(const BenchPlannerOptions& options) {
     write_text_file(options.json, json.dump(2) + "\n", "bench planner report");
   }
   bool clean = true;
-  for (const auto& scenario : scenarios) clean = clean && scenario.project.dense_collisions == 0 && scenario.project.executed_collisions == 0 &&
-                                            scenario.project.limit_violations == 0 && scenario.project.timed_not_proven == 0;
+  for (const auto& scenario : scenarios)
+    clean = clean && scenario.project.dense_collisions == 0 && scenario.project.executed_collisions == 0 &&
+            scenario.project.limit_violations == 0 && scenario.project.timed_not_proven == 0;
   return clean ? EXIT_SUCCESS : EXIT_FAILURE;
 }
 
@@ -252,10 +272,12 @@ int run_bench_planner(const BenchPlannerOptions& options) {
 void add_bench_planner_command(CLI::App& bench, Action& action) {
   auto options = std::make_shared<BenchPlannerOptions>();
   CLI::App* command = bench.add_subcommand(
-      "planner", "MotionBenchMaker Panda problems: solved, planning and simplification time, path length, dense re-check, "
-                 "next to plain OMPL defaults");
-  command->add_option("--problems", options->problems,
-                      "A directory of sceneNNNN.yaml / requestNNNN.yaml pairs, or of such directories (one per scenario)")
+      "planner",
+      "MotionBenchMaker Panda problems: solved, planning and simplification time, path length, dense re-check, "
+      "next to plain OMPL defaults");
+  command
+      ->add_option("--problems", options->problems,
+                   "A directory of sceneNNNN.yaml / requestNNNN.yaml pairs, or of such directories (one per scenario)")
       ->required()
       ->check(CLI::ExistingDirectory);
   command->add_option("--planner", options->planner, "OMPL geometric planner")->capture_default_str();

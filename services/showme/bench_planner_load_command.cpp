@@ -22,10 +22,10 @@
 #include <vector>
 
 #include "commands.hpp"
-#include "showme/bench/process_usage.hpp"
-#include "showme/bench/service_process.hpp"
 #include "showme/bench/closed_loop_load.hpp"
 #include "showme/bench/percentile.hpp"
+#include "showme/bench/process_usage.hpp"
+#include "showme/bench/service_process.hpp"
 #include "showme/core/error.hpp"
 #include "showme/core/planning.hpp"
 #include "showme/core/text_file.hpp"
@@ -72,7 +72,9 @@ std::vector<fs::path> scenario_directories(const fs::path& root) {
     if (entry.is_directory() && has_problems(entry.path())) directories.push_back(entry.path());
   }
   std::sort(directories.begin(), directories.end());
-  if (directories.empty()) throw InvalidInputError(fmt::format("{}: no sceneNNNN.yaml / requestNNNN.yaml pairs in it or below", root.string()));
+  if (directories.empty())
+    throw InvalidInputError(
+        fmt::format("{}: no sceneNNNN.yaml / requestNNNN.yaml pairs in it or below", root.string()));
   return directories;
 }
 
@@ -98,19 +100,24 @@ std::vector<PlanRequest> requests_of(const PlannerLoadOptions& options, std::siz
       pl::CollisionWorld world(model, self_collision);
       world.set_objects(problem.scene.objects);
       for (const auto& object : problem.scene.objects) world.allow(model.links().front().name, object.name);
-      const auto free = [&](const Eigen::VectorXd& q) { return model.within_limits(q, 1e-9) && !world.first_collision(q, width); };
+      const auto free = [&](const Eigen::VectorXd& q) {
+        return model.within_limits(q, 1e-9) && !world.first_collision(q, width);
+      };
       if (!free(problem.request.start) || !free(problem.request.goal)) continue;
       PlanRequest request;
-      request.start_positions.assign(problem.request.start.data(), problem.request.start.data() + problem.request.start.size());
+      request.start_positions.assign(problem.request.start.data(),
+                                     problem.request.start.data() + problem.request.start.size());
       request.start_gripper_width = width;
       request.goal_kind = GoalKind::kJoints;
-      request.goal_positions.assign(problem.request.goal.data(), problem.request.goal.data() + problem.request.goal.size());
+      request.goal_positions.assign(problem.request.goal.data(),
+                                    problem.request.goal.data() + problem.request.goal.size());
       request.scene = problem.scene.objects;
       request.time_limit_s = options.time_limit_s;
       requests.push_back(std::move(request));
     }
   }
-  if (requests.empty()) throw InvalidInputError(fmt::format("{}: no problem valid under the project's collision model", options.problems));
+  if (requests.empty())
+    throw InvalidInputError(fmt::format("{}: no problem valid under the project's collision model", options.problems));
   for (std::size_t i = 0; requests.size() < count; ++i) requests.push_back(requests[i]);
   return requests;
 }
@@ -136,13 +143,16 @@ struct PlannerConnection {
   dds::Requester<dds::PlanningService> requester;
 };
 
-Phase run_phase(dds_domainid_t domain, int clients, const std::vector<PlanRequest>& requests, std::chrono::seconds timeout) {
+Phase run_phase(dds_domainid_t domain, int clients, const std::vector<PlanRequest>& requests,
+                std::chrono::seconds timeout) {
   return bench::run_closed_loop<PlanStatus>(clients, requests.size(), [&](int) -> bench::LoadClient<PlanStatus> {
     auto connection = std::make_shared<PlannerConnection>(domain);
     if (!connection->requester.wait_for_service(kStartTimeout)) {
       throw TimeoutError(fmt::format("no 'planner' service matched within {} s", kStartTimeout.count()));
     }
-    return [connection, &requests, timeout](std::size_t i) { return connection->requester.call(requests[i], timeout).status; };
+    return [connection, &requests, timeout](std::size_t i) {
+      return connection->requester.call(requests[i], timeout).status;
+    };
   });
 }
 
@@ -150,7 +160,8 @@ nlohmann::json to_json(const Phase& phase) {
   const auto latencies = phase.latencies();
   const auto number = [](double value) { return std::isfinite(value) ? nlohmann::json(value) : nlohmann::json(); };
   std::map<std::string, std::size_t> statuses;
-  for (const auto& call : phase.calls) ++statuses[call.outcome ? std::string(to_string(*call.outcome)) : std::string("no reply")];
+  for (const auto& call : phase.calls)
+    ++statuses[call.outcome ? std::string(to_string(*call.outcome)) : std::string("no reply")];
   return {{"clients", phase.clients},
           {"requests", phase.calls.size()},
           {"answered", phase.answered()},
@@ -166,9 +177,12 @@ nlohmann::json to_json(const Phase& phase) {
 void print_row(const Phase& phase) {
   const auto latencies = phase.latencies();
   const std::size_t succeeded = with(phase, PlanStatus::kSuccess);
-  fmt::print("  | {} | {} | {} | {} | {} | {} | {:.1f} | {:.2f} | {:.0f} | {:.0f} | {:.0f} |\n", phase.clients, phase.calls.size(),
-             phase.answered(), succeeded, phase.answered() - succeeded, phase.calls.size() - phase.answered(), phase.wall_s,
-             phase.requests_per_s(), 1e3 * bench::percentile(latencies, 50).value_or(kNone), 1e3 * bench::percentile(latencies, 95).value_or(kNone), 1e3 * bench::percentile(latencies, 100).value_or(kNone));
+  fmt::print("  | {} | {} | {} | {} | {} | {} | {:.1f} | {:.2f} | {:.0f} | {:.0f} | {:.0f} |\n", phase.clients,
+             phase.calls.size(), phase.answered(), succeeded, phase.answered() - succeeded,
+             phase.calls.size() - phase.answered(), phase.wall_s, phase.requests_per_s(),
+             1e3 * bench::percentile(latencies, 50).value_or(kNone),
+             1e3 * bench::percentile(latencies, 95).value_or(kNone),
+             1e3 * bench::percentile(latencies, 100).value_or(kNone));
 }
 
 int run_bench_planner_load(const PlannerLoadOptions& options) {
@@ -182,16 +196,18 @@ int run_bench_planner_load(const PlannerLoadOptions& options) {
   if (options.workers > 0) arguments.insert(arguments.end(), {"--workers", std::to_string(options.workers)});
   bench::ServiceProcess service(planner_binary, arguments);
   if (!service.wait_for_line_starting("showme-planner: serving", kStartTimeout)) {
-    throw Error(fmt::format("showme-planner did not say it was ready within {} s (exit status {}): {}", kStartTimeout.count(),
-                            service.exit_status().value_or(-1), service.last_lines()));
+    throw Error(fmt::format("showme-planner did not say it was ready within {} s (exit status {}): {}",
+                            kStartTimeout.count(), service.exit_status().value_or(-1), service.last_lines()));
   }
-  fmt::print("showme bench planner-load: {} clients x {} requests to {} on domain {}\n", options.clients, options.requests_per_client,
-             planner_binary, options.domain_id);
+  fmt::print("showme bench planner-load: {} clients x {} requests to {} on domain {}\n", options.clients,
+             options.requests_per_client, planner_binary, options.domain_id);
   fmt::print("  the service: {}\n", service.last_lines());
   fmt::print("  CYCLONEDDS_URI={}; CPU: {} x{}\n", uri, bench::cpu_model_name(), std::thread::hardware_concurrency());
-  fmt::print("  requests: {} MotionBenchMaker joint goals from {} (start and goal free, scene objects as boxes and cylinders), "
-             "time limit {:g} s each, a reply awaited up to {} s\n",
-             requests.size(), options.problems, options.time_limit_s, options.timeout_s);
+  fmt::print(
+      "  requests: {} MotionBenchMaker joint goals from {} (start and goal free, scene objects as boxes and "
+      "cylinders), "
+      "time limit {:g} s each, a reply awaited up to {} s\n",
+      requests.size(), options.problems, options.time_limit_s, options.timeout_s);
   std::fflush(stdout);
 
   const auto domain = dds::domain_of(options.domain_id);
@@ -200,16 +216,21 @@ int run_bench_planner_load(const PlannerLoadOptions& options) {
   std::fflush(stdout);
   const Phase crowd = run_phase(domain, options.clients, requests, timeout);
   if (const auto status = service.exit_status()) {
-    throw Error(fmt::format("showme-planner exited with status {} during the benchmark: {}", *status, service.last_lines()));
+    throw Error(
+        fmt::format("showme-planner exited with status {} during the benchmark: {}", *status, service.last_lines()));
   }
 
-  fmt::print("\n  | clients | requests | answered | plans | refusals | unanswered | wall (s) | requests/s | median (ms) | p95 (ms) | max (ms) |\n");
+  fmt::print(
+      "\n  | clients | requests | answered | plans | refusals | unanswered | wall (s) | requests/s | median (ms) | p95 "
+      "(ms) | max (ms) |\n");
   fmt::print("  | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |\n");
   print_row(alone);
   print_row(crowd);
   const auto a = alone.latencies(), c = crowd.latencies();
-  fmt::print("  {} / 1 clients: throughput {:.2f}x, median latency {:.2f}x, p95 {:.2f}x, max {:.2f}x\n\n", options.clients,
-             crowd.requests_per_s() / alone.requests_per_s(), bench::percentile(c, 50).value_or(kNone) / bench::percentile(a, 50).value_or(kNone), bench::percentile(c, 95).value_or(kNone) / bench::percentile(a, 95).value_or(kNone),
+  fmt::print("  {} / 1 clients: throughput {:.2f}x, median latency {:.2f}x, p95 {:.2f}x, max {:.2f}x\n\n",
+             options.clients, crowd.requests_per_s() / alone.requests_per_s(),
+             bench::percentile(c, 50).value_or(kNone) / bench::percentile(a, 50).value_or(kNone),
+             bench::percentile(c, 95).value_or(kNone) / bench::percentile(a, 95).value_or(kNone),
              bench::percentile(c, 100).value_or(kNone) / bench::percentile(a, 100).value_or(kNone));
   std::size_t unanswered = 0;
   for (const Phase* phase : {&alone, &crowd}) {
@@ -225,7 +246,8 @@ int run_bench_planner_load(const PlannerLoadOptions& options) {
     for (const auto& [why, count] : refusals) fmt::print("  {} client(s): x{} {}\n", phase->clients, count, why);
     for (const auto& failure : phase->client_failures) fmt::print("  {}\n", failure);
   }
-  fmt::print("  every request answered: {}\n", unanswered == 0 ? "yes" : fmt::format("NO ({} without a reply)", unanswered));
+  fmt::print("  every request answered: {}\n",
+             unanswered == 0 ? "yes" : fmt::format("NO ({} without a reply)", unanswered));
 
   if (!options.json.empty()) {
     const nlohmann::json report = {{"benchmark", "planner-load"},
@@ -250,18 +272,24 @@ int run_bench_planner_load(const PlannerLoadOptions& options) {
 void add_bench_planner_load_command(CLI::App& bench, Action& action) {
   auto options = std::make_shared<PlannerLoadOptions>();
   CLI::App* command = bench.add_subcommand(
-      "planner-load", "The showme-planner service asked by many concurrent clients, against one client with the same requests");
+      "planner-load",
+      "The showme-planner service asked by many concurrent clients, against one client with the same requests");
   command->add_option("--clients", options->clients, "Clients at once, each its own DDS participant")
       ->check(CLI::Range(1, 48))
       ->capture_default_str();
-  command->add_option("--requests-per-client", options->requests_per_client, "Requests each client sends, one after the other")
+  command
+      ->add_option("--requests-per-client", options->requests_per_client,
+                   "Requests each client sends, one after the other")
       ->check(CLI::Range(1, 10000))
       ->capture_default_str();
   dds::add_domain_option(*command, options->domain_id, "A DDS domain of its own");
-  command->add_option("--problems", options->problems, "MotionBenchMaker problems: a directory of sceneNNNN/requestNNNN pairs, or of such directories")
+  command
+      ->add_option("--problems", options->problems,
+                   "MotionBenchMaker problems: a directory of sceneNNNN/requestNNNN pairs, or of such directories")
       ->check(CLI::ExistingDirectory)
       ->capture_default_str();
-  command->add_option("--workers", options->workers, "The service's --workers (0: its default)")->check(CLI::Range(0, 64));
+  command->add_option("--workers", options->workers, "The service's --workers (0: its default)")
+      ->check(CLI::Range(0, 64));
   command->add_option("--time-limit", options->time_limit_s, "Planning time limit of each request (s)")
       ->check(CLI::Range(0.01, 300.0))
       ->capture_default_str();

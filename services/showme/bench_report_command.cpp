@@ -70,8 +70,8 @@ void write_repeated_video(const fs::path& source, int copies, const fs::path& pa
   cv::VideoWriter writer;
   for (int copy = 0; copy < copies; ++copy) {
     auto video = perception::VideoSource::open_file(source);
-    if (!writer.isOpened() &&
-        !writer.open(path.string(), cv::CAP_FFMPEG, cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), video.fps(), video.frame_size())) {
+    if (!writer.isOpened() && !writer.open(path.string(), cv::CAP_FFMPEG, cv::VideoWriter::fourcc('M', 'J', 'P', 'G'),
+                                           video.fps(), video.frame_size())) {
       throw OutputError(fmt::format("{}: the video backend cannot write this file", path.string()));
     }
     while (auto frame = video.next()) writer.write(frame->image);
@@ -87,22 +87,26 @@ struct Opening {
 // Chromium opens `page` inside a wrapper page that times it: the frame's load event (HTML parsed,
 // every image decoded and laid out) against the wrapper's own start, written into its title,
 // which --dump-dom prints once the wrapper has loaded.
-Opening open_in_browser(const BenchReportOptions& options, const fs::path& page, const fs::path& wrapper, const fs::path& profile) {
-  write_text_file(wrapper,
-                  fmt::format(R"html(<!DOCTYPE html><html><head><title>pending</title><script>const start = performance.now();</script></head>)html"
-                              R"html(<body style="margin:0"><iframe src="{}" width="1000" height="2000" style="border:0" )html"
-                              R"html(onload="document.title = 'opened ' + (performance.now() - start).toFixed(1)"></iframe></body></html>)html",
-                              page.filename().string()),
-                  "bench wrapper page");
+Opening open_in_browser(const BenchReportOptions& options, const fs::path& page, const fs::path& wrapper,
+                        const fs::path& profile) {
+  write_text_file(
+      wrapper,
+      fmt::format(
+          R"html(<!DOCTYPE html><html><head><title>pending</title><script>const start = performance.now();</script></head>)html"
+          R"html(<body style="margin:0"><iframe src="{}" width="1000" height="2000" style="border:0" )html"
+          R"html(onload="document.title = 'opened ' + (performance.now() - start).toFixed(1)"></iframe></body></html>)html",
+          page.filename().string()),
+      "bench wrapper page");
   const auto start = std::chrono::steady_clock::now();
-  const CommandResult result = run_command(
-      options.chromium,
-      {"--headless", "--no-sandbox", "--disable-gpu", "--user-data-dir=" + profile.string(), "--dump-dom", "file://" + fs::absolute(wrapper).string()},
-      kBrowserTimeout);
+  const CommandResult result =
+      run_command(options.chromium,
+                  {"--headless", "--no-sandbox", "--disable-gpu", "--user-data-dir=" + profile.string(), "--dump-dom",
+                   "file://" + fs::absolute(wrapper).string()},
+                  kBrowserTimeout);
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (result.exit_status != 0) {
-    throw Error(fmt::format("{} exited with status {} opening {}: {}", options.chromium, result.exit_status, page.string(),
-                            result.standard_error.substr(0, 400)));
+    throw Error(fmt::format("{} exited with status {} opening {}: {}", options.chromium, result.exit_status,
+                            page.string(), result.standard_error.substr(0, 400)));
   }
   std::smatch match;
   if (!std::regex_search(result.standard_output, match, std::regex(R"(<title>opened ([0-9.]+)</title>)"))) {
@@ -122,13 +126,17 @@ int run_bench_report(const BenchReportOptions& options) {
   fs::create_directories(out);
   const SceneDescription scene = read_scene_description(demonstration / "scene.yaml");
   const PoseStream once = read_pose_stream(demonstration / "poses.csv");
-  const int copies = options.copies > 0 ? options.copies
-                                        : static_cast<int>(std::ceil(kFiveMinutesOfFrames / static_cast<double>(std::max<std::int64_t>(1, once.frame_count()))));
+  const int copies =
+      options.copies > 0
+          ? options.copies
+          : static_cast<int>(
+                std::ceil(kFiveMinutesOfFrames / static_cast<double>(std::max<std::int64_t>(1, once.frame_count()))));
   const PoseStream poses = repeated(once, copies);
-  fmt::print("demonstration: {} played {} times, {} frames ({:.1f} min at 30 frames/s)\n", demonstration.string(), copies,
-             poses.frame_count(), static_cast<double>(poses.frame_count()) / 30.0 / 60.0);
+  fmt::print("demonstration: {} played {} times, {} frames ({:.1f} min at 30 frames/s)\n", demonstration.string(),
+             copies, poses.frame_count(), static_cast<double>(poses.frame_count()) / 30.0 / 60.0);
 
-  const analysis::AnalysisResult result = analysis::analyze_demonstration(poses, "bench", scene, analysis::AnalysisParameters{});
+  const analysis::AnalysisResult result =
+      analysis::analyze_demonstration(poses, "bench", scene, analysis::AnalysisParameters{});
   report::ReportInputs inputs;
   inputs.source_name = fmt::format("{} played {} times", demonstration.string(), copies);
   if (options.with_video) {
@@ -150,10 +158,12 @@ int run_bench_report(const BenchReportOptions& options) {
   const fs::path report_path = out / "report.html";
   report::write_analysis_report(result, inputs, report_path);
   const fs::path empty_path = out / "empty.html";
-  write_text_file(empty_path, "<!DOCTYPE html><html><head><title>empty</title></head><body></body></html>\n", "empty page");
+  write_text_file(empty_path, "<!DOCTYPE html><html><head><title>empty</title></head><body></body></html>\n",
+                  "empty page");
   const auto report_bytes = fs::file_size(report_path);
-  fmt::print("report: {} activities, {} scene graphs, {} keyframes, {:.0f} KB in {}\n", result.segmentation.activities.size(),
-             result.scene_graphs.size(), inputs.keyframes.size(), static_cast<double>(report_bytes) / 1024.0, report_path.string());
+  fmt::print("report: {} activities, {} scene graphs, {} keyframes, {:.0f} KB in {}\n",
+             result.segmentation.activities.size(), result.scene_graphs.size(), inputs.keyframes.size(),
+             static_cast<double>(report_bytes) / 1024.0, report_path.string());
 
   // Alternating, each run with a fresh profile, so neither page profits from the other's cache.
   std::vector<double> report_load, empty_load, report_wall, empty_wall;
@@ -171,10 +181,10 @@ int run_bench_report(const BenchReportOptions& options) {
   const double report_ms = median(report_load), empty_ms = median(empty_load);
   const bool goal_met = report_ms / 1000.0 < kGoalSeconds;
   fmt::print("opened in headless Chromium, median of {} runs each:\n", options.runs);
-  fmt::print("  in the page (load event):  empty page {:7.1f} ms, report {:7.1f} ms  (ratio {:.1f}x; runs {:.0f} ms)\n", empty_ms, report_ms,
-             report_ms / std::max(empty_ms, 1e-3), fmt::join(report_load, ", "));
-  fmt::print("  whole browser run:         empty page {:7.2f} s,  report {:7.2f} s   (ratio {:.2f}x)\n", median(empty_wall),
-             median(report_wall), median(report_wall) / std::max(median(empty_wall), 1e-6));
+  fmt::print("  in the page (load event):  empty page {:7.1f} ms, report {:7.1f} ms  (ratio {:.1f}x; runs {:.0f} ms)\n",
+             empty_ms, report_ms, report_ms / std::max(empty_ms, 1e-3), fmt::join(report_load, ", "));
+  fmt::print("  whole browser run:         empty page {:7.2f} s,  report {:7.2f} s   (ratio {:.2f}x)\n",
+             median(empty_wall), median(report_wall), median(report_wall) / std::max(median(empty_wall), 1e-6));
   fmt::print("  goal: the report opens in under {:.0f} s: {}\n", kGoalSeconds, goal_met ? "met" : "NOT met");
   if (!options.json.empty()) {
     const nlohmann::json json = {{"benchmark", "report"},
@@ -200,17 +210,25 @@ int run_bench_report(const BenchReportOptions& options) {
 void add_bench_report_command(CLI::App& bench, Action& action) {
   auto options = std::make_shared<BenchReportOptions>();
   CLI::App* command = bench.add_subcommand(
-      "report", "Time the visual report of a five-minute demonstration opening in headless Chromium, against an empty page");
-  command->add_option("--demonstration", options->demonstration, "Directory with poses.csv, scene.yaml, video.mp4 and its calibration and markers")
+      "report",
+      "Time the visual report of a five-minute demonstration opening in headless Chromium, against an empty page");
+  command
+      ->add_option("--demonstration", options->demonstration,
+                   "Directory with poses.csv, scene.yaml, video.mp4 and its calibration and markers")
       ->check(CLI::ExistingDirectory)
       ->capture_default_str();
-  command->add_option("--copies", options->copies, "Times the demonstration is played (default: enough for five minutes)")
+  command
+      ->add_option("--copies", options->copies, "Times the demonstration is played (default: enough for five minutes)")
       ->check(CLI::Range(1, 1000));
-  command->add_option("--replica", options->replica, "A replica record (replica.json) to include")->check(CLI::ExistingFile);
+  command->add_option("--replica", options->replica, "A replica record (replica.json) to include")
+      ->check(CLI::ExistingFile);
   command->add_flag("!--no-video", options->with_video, "Leave the keyframes out (no long video is written)");
-  command->add_option("--runs", options->runs, "Browser runs per page")->check(CLI::Range(1, 100))->capture_default_str();
+  command->add_option("--runs", options->runs, "Browser runs per page")
+      ->check(CLI::Range(1, 100))
+      ->capture_default_str();
   command->add_option("--chromium", options->chromium, "The browser")->check(CLI::ExistingFile)->capture_default_str();
-  command->add_option("--out", options->out, "Where the long video, the report and the pages go")->capture_default_str();
+  command->add_option("--out", options->out, "Where the long video, the report and the pages go")
+      ->capture_default_str();
   command->add_option("--json", options->json, "Also write the figures to this JSON file");
   command->callback([&action, options] { action = [options] { return run_bench_report(*options); }; });
 }

@@ -25,15 +25,15 @@
 #include <vector>
 
 #include "commands.hpp"
-#include "showme/bench/demonstration_player.hpp"
-#include "showme/bench/latency_window.hpp"
-#include "showme/bench/process_usage.hpp"
-#include "showme/bench/service_process.hpp"
-#include "showme/bench/soak_tally.hpp"
 #include "showme/analysis/analysis_parameters.hpp"
 #include "showme/analysis/demonstration_analysis.hpp"
 #include "showme/analysis/streaming_analysis.hpp"
+#include "showme/bench/demonstration_player.hpp"
+#include "showme/bench/latency_window.hpp"
 #include "showme/bench/percentile.hpp"
+#include "showme/bench/process_usage.hpp"
+#include "showme/bench/service_process.hpp"
+#include "showme/bench/soak_tally.hpp"
 #include "showme/core/element_poses.hpp"
 #include "showme/core/error.hpp"
 #include "showme/core/pose_stream.hpp"
@@ -74,8 +74,7 @@ class SoakWriters {
  public:
   SoakWriters(dds::Participant& participant, int slots) {
     for (int slot = 0; slot < slots; ++slot) {
-      writers_.push_back(
-          std::make_unique<dds::Writer<FramePoses>>(participant, dds::topics::kElementPoses));
+      writers_.push_back(std::make_unique<dds::Writer<FramePoses>>(participant, dds::topics::kElementPoses));
     }
   }
 
@@ -125,7 +124,8 @@ nlohmann::json to_json(const bench::LatencyWindow& window) {
 
 void validate(const SoakOptions& options) {
   if (options.demonstrations < 1) throw InvalidInputError("bench soak: --demonstrations must be at least 1");
-  if (!(options.rate_hz > 0.0) || options.rate_hz > 1000.0) throw InvalidInputError("bench soak: --rate must be in (0, 1000] Hz");
+  if (!(options.rate_hz > 0.0) || options.rate_hz > 1000.0)
+    throw InvalidInputError("bench soak: --rate must be in (0, 1000] Hz");
   if (!(options.minutes > 0.0)) throw InvalidInputError("bench soak: --minutes must be positive");
 }
 
@@ -139,7 +139,8 @@ int run_bench_soak(const SoakOptions& options) {
   const std::vector<FramePoses> frames = frames_of(poses, "", options.rate_hz);
   const analysis::AnalysisParameters parameters;
   // What the service must publish for every demonstration: the offline analysis of the stream.
-  const analysis::AnalysisResult offline = analysis::analyze_demonstration(poses, directory.string(), scene, parameters);
+  const analysis::AnalysisResult offline =
+      analysis::analyze_demonstration(poses, directory.string(), scene, parameters);
   std::map<bench::GraphKey, SceneGraph> expected;
   for (const auto& graph : offline.scene_graphs) expected.emplace(bench::GraphKey{graph.frame, graph.hand}, graph);
   const std::uint64_t lag = analysis::StreamingAnalysis(scene, parameters, "lag").lag_frames();
@@ -149,13 +150,15 @@ int run_bench_soak(const SoakOptions& options) {
   const double pass_s = static_cast<double>(frames.size()) / options.rate_hz;
   const double window_s = std::min(kWindowS, duration_s / 4.0);
   const double warmup_s = std::min(pass_s, duration_s / 4.0);
-  fmt::print("showme bench soak: {} concurrent demonstrations at {:g} Hz for {:g} min into {} on domain {}\n", options.demonstrations,
-             options.rate_hz, options.minutes, analysis_binary, options.domain_id);
+  fmt::print("showme bench soak: {} concurrent demonstrations at {:g} Hz for {:g} min into {} on domain {}\n",
+             options.demonstrations, options.rate_hz, options.minutes, analysis_binary, options.domain_id);
   fmt::print("  CYCLONEDDS_URI={}; CPU: {} x{}\n", uri, bench::cpu_model_name(), std::thread::hardware_concurrency());
-  fmt::print("  each demonstration: {} played once ({} frames + end of stream, {:.1f} s), under a name of its own; offline: {} scene "
-             "graphs, {} activities; the service's lag: {} frames ({:.2f} s)\n",
-             directory.string(), frames.size() - 1, pass_s, expected.size(), offline.task_plan.activities.size(), lag,
-             static_cast<double>(lag) / options.rate_hz);
+  fmt::print(
+      "  each demonstration: {} played once ({} frames + end of stream, {:.1f} s), under a name of its own; offline: "
+      "{} scene "
+      "graphs, {} activities; the service's lag: {} frames ({:.2f} s)\n",
+      directory.string(), frames.size() - 1, pass_s, expected.size(), offline.task_plan.activities.size(), lag,
+      static_cast<double>(lag) / options.rate_hz);
   std::fflush(stdout);
 
   const auto domain = dds::domain_of(options.domain_id);
@@ -168,13 +171,16 @@ int run_bench_soak(const SoakOptions& options) {
       [&writers](std::size_t slot, const FramePoses& frame) { writers.write(slot, frame); },
       [&writers](std::size_t slot, const FramePoses& end) { writers.unregister(slot, end); });
 
-  bench::ServiceProcess service(analysis_binary, {"--scene", scene_path.string(), "--domain", std::to_string(options.domain_id)});
+  bench::ServiceProcess service(analysis_binary,
+                                {"--scene", scene_path.string(), "--domain", std::to_string(options.domain_id)});
   if (!service.wait_for_line_starting("showme-analysis: analysing", kStartTimeout)) {
-    throw Error(fmt::format("showme-analysis did not say it was ready within {} s (exit status {}): {}", kStartTimeout.count(),
-                            service.exit_status().value_or(-1), service.last_lines()));
+    throw Error(fmt::format("showme-analysis did not say it was ready within {} s (exit status {}): {}",
+                            kStartTimeout.count(), service.exit_status().value_or(-1), service.last_lines()));
   }
-  if (!writers.wait_for_readers(kStartTimeout) || !graphs.wait_for_writers(1, kStartTimeout) || !plans.wait_for_writers(1, kStartTimeout)) {
-    throw TimeoutError(fmt::format("bench soak: the service's endpoints did not match within {} s", kStartTimeout.count()));
+  if (!writers.wait_for_readers(kStartTimeout) || !graphs.wait_for_writers(1, kStartTimeout) ||
+      !plans.wait_for_writers(1, kStartTimeout)) {
+    throw TimeoutError(
+        fmt::format("bench soak: the service's endpoints did not match within {} s", kStartTimeout.count()));
   }
   const double idle_rss = bench::resident_bytes(service.pid()).value_or(std::nan(""));
 
@@ -230,13 +236,17 @@ int run_bench_soak(const SoakOptions& options) {
       const double now_s = since_start();
       sampler.poll(now_s);
       if (const auto status = service.exit_status()) {
-        throw Error(fmt::format("showme-analysis exited with status {} {:.0f} s into the soak: {}", *status, now_s, service.last_lines()));
+        throw Error(fmt::format("showme-analysis exited with status {} {:.0f} s into the soak: {}", *status, now_s,
+                                service.last_lines()));
       }
       if (now_s >= next_progress_s) {
         std::size_t graph_count = 0;
         for (const auto& [name, keys] : received.graphs) graph_count += keys.size();
-        fmt::print("  {:6.0f} s: {} frames sent, {} demonstrations ended, {} graphs and {} plans received, analysis RSS {:.1f} MB\n", now_s,
-                   sender.frames_sent(), sender.ended(), graph_count, received.plans.size(), service_samples.empty() ? 0.0 : service_samples.back().rss_bytes / 1e6);
+        fmt::print(
+            "  {:6.0f} s: {} frames sent, {} demonstrations ended, {} graphs and {} plans received, analysis RSS "
+            "{:.1f} MB\n",
+            now_s, sender.frames_sent(), sender.ended(), graph_count, received.plans.size(),
+            service_samples.empty() ? 0.0 : service_samples.back().rss_bytes / 1e6);
         std::fflush(stdout);
         next_progress_s += progress_every_s;
       }
@@ -266,84 +276,105 @@ int run_bench_soak(const SoakOptions& options) {
   const double slope_mb_per_min = bench::rss_slope(service_samples, warmup_s, duration_s) * 60.0 / 1e6;
   // Growth per demonstration finished between the two windows: what state kept per demonstration
   // (latched plans and segmentations, one per name, for late joiners) would cost.
-  const double kb_per_demonstration = ended_between > 0 ? (last.rss_mean() - first.rss_mean()) / ended_between / 1e3 : std::nan("");
+  const double kb_per_demonstration =
+      ended_between > 0 ? (last.rss_mean() - first.rss_mean()) / ended_between / 1e3 : std::nan("");
   const bench::SoakVerdict verdict = bench::judge_soak(tally, first, last, window_s, options.rate_hz);
   const bool judged = verdict.judged;
 
   const auto ms = [](double s) { return 1e3 * s; };
   const auto ratio = [](double a, double b) { return b > 0.0 ? a / b : std::nan(""); };
-  fmt::print("finished after {:.0f} s: {} demonstrations sent ({} ended), {} frames, sender at most {:.1f} ms late ({} ticks over one period)\n",
-             finished_s, sent.size(), ended, tally.frames_sent, ms(sender.max_late_s()), sender.late_ticks());
-  fmt::print("  scene graphs: {} expected, {} received ({} not in the offline analysis), {} missing, {} whose last copy differs from "
-             "the offline graph; {} samples of other demonstrations\n",
-             tally.graphs_expected, tally.graphs_received, tally.graphs_unexpected, tally.graphs_missing, tally.graphs_differing, received.foreign);
-  fmt::print("  task plans: {} expected, {} received, {} missing, {} differing from the offline plan\n", ended, received.plans.size(),
-             tally.plans_missing, tally.plans_differing);
-  fmt::print("  latency of a graph from the send of the frame that let the service finalize it (its own + {} frames, or the end "
-             "of stream), whole run: median {:.1f} ms, p95 {:.1f} ms, max {:.1f} ms; from its own frame: median {:.0f} ms\n",
-             lag, ms(bench::percentile(tally.all_beyond_lag_s, 50).value_or(kNone)), ms(bench::percentile(tally.all_beyond_lag_s, 95).value_or(kNone)), ms(bench::percentile(tally.all_beyond_lag_s, 100).value_or(kNone)),
-             ms(bench::percentile(tally.all_latency_s, 50).value_or(kNone)));
-  fmt::print("\n  | measure | first window {:.0f}-{:.0f} s | last window {:.0f}-{:.0f} s | last / first |\n", first.begin_s, first.end_s,
-             last.begin_s, last.end_s);
+  fmt::print(
+      "finished after {:.0f} s: {} demonstrations sent ({} ended), {} frames, sender at most {:.1f} ms late ({} ticks "
+      "over one period)\n",
+      finished_s, sent.size(), ended, tally.frames_sent, ms(sender.max_late_s()), sender.late_ticks());
+  fmt::print(
+      "  scene graphs: {} expected, {} received ({} not in the offline analysis), {} missing, {} whose last copy "
+      "differs from "
+      "the offline graph; {} samples of other demonstrations\n",
+      tally.graphs_expected, tally.graphs_received, tally.graphs_unexpected, tally.graphs_missing,
+      tally.graphs_differing, received.foreign);
+  fmt::print("  task plans: {} expected, {} received, {} missing, {} differing from the offline plan\n", ended,
+             received.plans.size(), tally.plans_missing, tally.plans_differing);
+  fmt::print(
+      "  latency of a graph from the send of the frame that let the service finalize it (its own + {} frames, or the "
+      "end "
+      "of stream), whole run: median {:.1f} ms, p95 {:.1f} ms, max {:.1f} ms; from its own frame: median {:.0f} ms\n",
+      lag, ms(bench::percentile(tally.all_beyond_lag_s, 50).value_or(kNone)),
+      ms(bench::percentile(tally.all_beyond_lag_s, 95).value_or(kNone)),
+      ms(bench::percentile(tally.all_beyond_lag_s, 100).value_or(kNone)),
+      ms(bench::percentile(tally.all_latency_s, 50).value_or(kNone)));
+  fmt::print("\n  | measure | first window {:.0f}-{:.0f} s | last window {:.0f}-{:.0f} s | last / first |\n",
+             first.begin_s, first.end_s, last.begin_s, last.end_s);
   fmt::print("  | --- | ---: | ---: | ---: |\n");
   fmt::print("  | frames sent /s | {:.1f} | {:.1f} | {:.2f} |\n", first.frames_per_s(), last.frames_per_s(),
              ratio(last.frames_per_s(), first.frames_per_s()));
   fmt::print("  | scene graphs received /s | {:.1f} | {:.1f} | {:.2f} |\n", first.graphs_per_s(), last.graphs_per_s(),
              ratio(last.graphs_per_s(), first.graphs_per_s()));
   for (const auto& [label, p] : {std::pair{"median", 50.0}, std::pair{"p95", 95.0}, std::pair{"max", 100.0}}) {
-    const double a = bench::percentile(first.latency_beyond_lag_s, p).value_or(kNone), b = bench::percentile(last.latency_beyond_lag_s, p).value_or(kNone);
+    const double a = bench::percentile(first.latency_beyond_lag_s, p).value_or(kNone),
+                 b = bench::percentile(last.latency_beyond_lag_s, p).value_or(kNone);
     fmt::print("  | latency beyond the lag, {} (ms) | {:.1f} | {:.1f} | {:.2f} |\n", label, ms(a), ms(b), ratio(b, a));
   }
   {
-    const double a = bench::percentile(first.latency_s, 50).value_or(kNone), b = bench::percentile(last.latency_s, 50).value_or(kNone);
-    fmt::print("  | latency from the graph's own frame, median (ms) | {:.0f} | {:.0f} | {:.2f} |\n", ms(a), ms(b), ratio(b, a));
+    const double a = bench::percentile(first.latency_s, 50).value_or(kNone),
+                 b = bench::percentile(last.latency_s, 50).value_or(kNone);
+    fmt::print("  | latency from the graph's own frame, median (ms) | {:.0f} | {:.0f} | {:.2f} |\n", ms(a), ms(b),
+               ratio(b, a));
   }
   fmt::print("  | analysis CPU (share of one core) | {:.3f} | {:.3f} | {:.2f} |\n", first.cpu_share(), last.cpu_share(),
              ratio(last.cpu_share(), first.cpu_share()));
-  fmt::print("  | analysis RSS, mean (MB) | {:.1f} | {:.1f} | {:.3f} |\n\n", first.rss_mean() / 1e6, last.rss_mean() / 1e6, verdict.rss_ratio);
-  fmt::print("  analysis RSS: {:.1f} MB idle before the soak, {:.1f} MB at the end; slope over {:.0f}-{:.0f} s: {:+.2f} MB/min ({} samples); "
-             "last - first window: {:+.1f} KB per demonstration finished between them ({:.0f})\n",
-             idle_rss / 1e6, final_rss / 1e6, warmup_s, duration_s, slope_mb_per_min, service_samples.size(), kb_per_demonstration,
-             ended_between);
-  fmt::print("  no sample lost: {}; every graph and plan as offline: {}; kept up (last median {:.1f} ms <= {:.1f} ms): {}; memory flat "
-             "(last / first RSS {:.3f} <= {:.2f}): {}{}\n",
-             verdict.lost ? "NO" : "yes", verdict.wrong ? "NO" : "yes", ms(verdict.last_median_s), ms(verdict.behind_bound_s), verdict.behind ? "NO" : "yes", verdict.rss_ratio, bench::SoakVerdict::kFlatRssRatio,
-             verdict.flat ? "yes" : "NO", judged ? "" : fmt::format(" (the last two not judged: windows of {:.0f} s, under {:.0f} s)", window_s, kWindowS));
+  fmt::print("  | analysis RSS, mean (MB) | {:.1f} | {:.1f} | {:.3f} |\n\n", first.rss_mean() / 1e6,
+             last.rss_mean() / 1e6, verdict.rss_ratio);
+  fmt::print(
+      "  analysis RSS: {:.1f} MB idle before the soak, {:.1f} MB at the end; slope over {:.0f}-{:.0f} s: {:+.2f} "
+      "MB/min ({} samples); "
+      "last - first window: {:+.1f} KB per demonstration finished between them ({:.0f})\n",
+      idle_rss / 1e6, final_rss / 1e6, warmup_s, duration_s, slope_mb_per_min, service_samples.size(),
+      kb_per_demonstration, ended_between);
+  fmt::print(
+      "  no sample lost: {}; every graph and plan as offline: {}; kept up (last median {:.1f} ms <= {:.1f} ms): {}; "
+      "memory flat "
+      "(last / first RSS {:.3f} <= {:.2f}): {}{}\n",
+      verdict.lost ? "NO" : "yes", verdict.wrong ? "NO" : "yes", ms(verdict.last_median_s), ms(verdict.behind_bound_s),
+      verdict.behind ? "NO" : "yes", verdict.rss_ratio, bench::SoakVerdict::kFlatRssRatio, verdict.flat ? "yes" : "NO",
+      judged ? "" : fmt::format(" (the last two not judged: windows of {:.0f} s, under {:.0f} s)", window_s, kWindowS));
 
   if (!options.json.empty()) {
     nlohmann::json rss_json = nlohmann::json::array();
     for (const auto& sample : service_samples) rss_json.push_back({sample.t_s, sample.rss_bytes / 1e6, sample.cpu_s});
-    const nlohmann::json report = {{"benchmark", "soak"},
-                                   {"demonstrations", options.demonstrations},
-                                   {"rate_hz", options.rate_hz},
-                                   {"minutes", options.minutes},
-                                   {"domain", options.domain_id},
-                                   {"cyclonedds_uri", uri},
-                                   {"cpu", bench::cpu_model_name()},
-                                   {"lag_frames", lag},
-                                   {"frames_per_demonstration", frames.size()},
-                                   {"demonstrations_sent", sent.size()},
-                                   {"demonstrations_ended", ended},
-                                   {"frames_sent", tally.frames_sent},
-                                   {"sender_max_late_ms", ms(sender.max_late_s())},
-                                   {"graphs_expected", tally.graphs_expected},
-                                   {"graphs_received", tally.graphs_received},
-                                   {"graphs_missing", tally.graphs_missing},
-                                   {"graphs_differing", tally.graphs_differing},
-                                   {"plans_missing", tally.plans_missing},
-                                   {"plans_differing", tally.plans_differing},
-                                   {"first_window", to_json(first)},
-                                   {"last_window", to_json(last)},
-                                   {"rss_idle_mb", idle_rss / 1e6},
-                                   {"rss_final_mb", final_rss / 1e6},
-                                   {"rss_slope_mb_per_min", std::isfinite(slope_mb_per_min) ? nlohmann::json(slope_mb_per_min) : nlohmann::json()},
-                                   {"samples_t_s_rss_mb_cpu_s", rss_json},
-                                   {"rss_growth_kb_per_demonstration", std::isfinite(kb_per_demonstration) ? nlohmann::json(kb_per_demonstration) : nlohmann::json()},
-                                   {"lost", verdict.lost},
-                                   {"differing", verdict.wrong},
-                                   {"fell_behind", verdict.behind},
-                                   {"memory_flat", verdict.flat},
-                                   {"baseline_judged", judged}};
+    const nlohmann::json report = {
+        {"benchmark", "soak"},
+        {"demonstrations", options.demonstrations},
+        {"rate_hz", options.rate_hz},
+        {"minutes", options.minutes},
+        {"domain", options.domain_id},
+        {"cyclonedds_uri", uri},
+        {"cpu", bench::cpu_model_name()},
+        {"lag_frames", lag},
+        {"frames_per_demonstration", frames.size()},
+        {"demonstrations_sent", sent.size()},
+        {"demonstrations_ended", ended},
+        {"frames_sent", tally.frames_sent},
+        {"sender_max_late_ms", ms(sender.max_late_s())},
+        {"graphs_expected", tally.graphs_expected},
+        {"graphs_received", tally.graphs_received},
+        {"graphs_missing", tally.graphs_missing},
+        {"graphs_differing", tally.graphs_differing},
+        {"plans_missing", tally.plans_missing},
+        {"plans_differing", tally.plans_differing},
+        {"first_window", to_json(first)},
+        {"last_window", to_json(last)},
+        {"rss_idle_mb", idle_rss / 1e6},
+        {"rss_final_mb", final_rss / 1e6},
+        {"rss_slope_mb_per_min", std::isfinite(slope_mb_per_min) ? nlohmann::json(slope_mb_per_min) : nlohmann::json()},
+        {"samples_t_s_rss_mb_cpu_s", rss_json},
+        {"rss_growth_kb_per_demonstration",
+         std::isfinite(kb_per_demonstration) ? nlohmann::json(kb_per_demonstration) : nlohmann::json()},
+        {"lost", verdict.lost},
+        {"differing", verdict.wrong},
+        {"fell_behind", verdict.behind},
+        {"memory_flat", verdict.flat},
+        {"baseline_judged", judged}};
     write_text_file(options.json, report.dump(2) + "\n", "bench soak report");
   }
   return verdict.failed() ? EXIT_FAILURE : EXIT_SUCCESS;
@@ -353,20 +384,25 @@ int run_bench_soak(const SoakOptions& options) {
 
 void add_bench_soak_command(CLI::App& bench, Action& action) {
   auto options = std::make_shared<SoakOptions>();
-  CLI::App* command = bench.add_subcommand(
-      "soak", "The showme-analysis service fed concurrent demonstrations at camera rate: samples lost, latency, throughput and memory, "
-              "last minute against first");
+  CLI::App* command = bench.add_subcommand("soak",
+                                           "The showme-analysis service fed concurrent demonstrations at camera rate: "
+                                           "samples lost, latency, throughput and memory, "
+                                           "last minute against first");
   command->add_option("--demonstrations", options->demonstrations, "Demonstrations streamed at once")
       ->check(CLI::Range(1, 64))
       ->capture_default_str();
   command->add_option("--rate", options->rate_hz, "Frames per second of each demonstration")
       ->check(CLI::Range(0.1, 1000.0))
       ->capture_default_str();
-  command->add_option("--minutes", options->minutes, "How long new demonstrations are started (those running then are played to their end)")
+  command
+      ->add_option("--minutes", options->minutes,
+                   "How long new demonstrations are started (those running then are played to their end)")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
   dds::add_domain_option(*command, options->domain_id, "A DDS domain of its own");
-  command->add_option("--demonstration", options->demonstration, "Directory with poses.csv and scene.yaml, played over and over")
+  command
+      ->add_option("--demonstration", options->demonstration,
+                   "Directory with poses.csv and scene.yaml, played over and over")
       ->check(CLI::ExistingDirectory)
       ->capture_default_str();
   command->add_option("--json", options->json, "Also write the figures to this JSON file");

@@ -12,8 +12,12 @@ void add_board_options(CLI::App& command, BoardOptions& options) {
   options.given = {
       command.add_option("--squares-x", board.squares_x, "Board squares across")->capture_default_str()->group(group),
       command.add_option("--squares-y", board.squares_y, "Board squares down")->capture_default_str()->group(group),
-      command.add_option("--square-length", board.square_length, "Board square side, metres")->capture_default_str()->group(group),
-      command.add_option("--marker-length", board.marker_length, "Board marker side, metres")->capture_default_str()->group(group),
+      command.add_option("--square-length", board.square_length, "Board square side, metres")
+          ->capture_default_str()
+          ->group(group),
+      command.add_option("--marker-length", board.marker_length, "Board marker side, metres")
+          ->capture_default_str()
+          ->group(group),
       command.add_option("--board-dictionary", board.dictionary, "ArUco dictionary of the board's markers")
           ->capture_default_str()
           ->group(group),

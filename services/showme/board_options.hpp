@@ -13,8 +13,8 @@ namespace showme::cli {
 
 struct BoardOptions {
   perception::CharucoBoardDescription board;
-  std::string file;                  // a board YAML, where the command offers one
-  std::vector<CLI::Option*> given;   // the dimension options, to tell a value given from a default
+  std::string file;                 // a board YAML, where the command offers one
+  std::vector<CLI::Option*> given;  // the dimension options, to tell a value given from a default
 };
 
 // --squares-x, --squares-y, --square-length, --marker-length, --board-dictionary.

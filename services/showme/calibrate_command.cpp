@@ -39,9 +39,10 @@ constexpr double kHighReprojectionErrorPx = 1.0;
 
 bool is_image_file(const std::filesystem::path& path) {
   std::string extension = path.extension().string();
-  std::transform(extension.begin(), extension.end(), extension.begin(), [](unsigned char c) { return std::tolower(c); });
-  return extension == ".png" || extension == ".jpg" || extension == ".jpeg" || extension == ".bmp" || extension == ".tif" ||
-         extension == ".tiff" || extension == ".pgm" || extension == ".ppm";
+  std::transform(extension.begin(), extension.end(), extension.begin(),
+                 [](unsigned char c) { return std::tolower(c); });
+  return extension == ".png" || extension == ".jpg" || extension == ".jpeg" || extension == ".bmp" ||
+         extension == ".tif" || extension == ".tiff" || extension == ".pgm" || extension == ".ppm";
 }
 
 // Files as given; a directory stands for its image files in name order.
@@ -54,7 +55,8 @@ std::vector<std::filesystem::path> image_files(const std::vector<std::string>& a
       for (const auto& entry : std::filesystem::directory_iterator(path)) {
         if (entry.is_regular_file() && is_image_file(entry.path())) found.push_back(entry.path());
       }
-      if (found.empty()) throw InvalidInputError(fmt::format("{}: no image files (.png, .jpg, .bmp, .tif) in the directory", argument));
+      if (found.empty())
+        throw InvalidInputError(fmt::format("{}: no image files (.png, .jpg, .bmp, .tif) in the directory", argument));
       std::sort(found.begin(), found.end());
       files.insert(files.end(), found.begin(), found.end());
     } else if (std::filesystem::is_regular_file(path)) {
@@ -103,14 +105,15 @@ void print_report(const perception::CharucoCalibrationResult& result) {
     if (view.status != perception::ViewStatus::used) ++rejected[to_string(view.status)];
   }
   std::string reasons;
-  for (const auto& [reason, count] : rejected) reasons += fmt::format("{}{} {}", reasons.empty() ? "" : ", ", count, reason);
+  for (const auto& [reason, count] : rejected)
+    reasons += fmt::format("{}{} {}", reasons.empty() ? "" : ", ", count, reason);
   fmt::print("views used: {} of {}{}\n", result.views_used(), result.views.size(),
              reasons.empty() ? "" : fmt::format(" (not used: {})", reasons));
   fmt::print("reprojection error: {:.3f} px RMS\n", result.rms_px);
   const auto& k = result.calibration.camera_matrix;
   const auto& sigma = result.intrinsics_std_dev;
-  fmt::print("fx {:.2f} ± {:.2f}  fy {:.2f} ± {:.2f}  cx {:.2f} ± {:.2f}  cy {:.2f} ± {:.2f} px ({}x{})\n", k(0, 0), sigma[0],
-             k(1, 1), sigma[1], k(0, 2), sigma[2], k(1, 2), sigma[3], result.calibration.image_size.width,
+  fmt::print("fx {:.2f} ± {:.2f}  fy {:.2f} ± {:.2f}  cx {:.2f} ± {:.2f}  cy {:.2f} ± {:.2f} px ({}x{})\n", k(0, 0),
+             sigma[0], k(1, 1), sigma[1], k(0, 2), sigma[2], k(1, 2), sigma[3], result.calibration.image_size.width,
              result.calibration.image_size.height);
   std::string distortion;
   for (const double d : result.calibration.distortion) distortion += fmt::format(" {:.5f}", d);
@@ -130,14 +133,16 @@ int run_calibrate(const CalibrateOptions& options) {
   const auto result = calibrator.calibrate();
   print_report(result);
   if (result.rms_px > kHighReprojectionErrorPx) {
-    spdlog::warn("a reprojection error of {:.2f} px is high (expect under 0.5 px): check that the board is flat, in focus and "
-                 "not blurred by motion, and that the board options match the print",
-                 result.rms_px);
+    spdlog::warn(
+        "a reprojection error of {:.2f} px is high (expect under 0.5 px): check that the board is flat, in focus and "
+        "not blurred by motion, and that the board options match the print",
+        result.rms_px);
   }
   const std::filesystem::path out(options.out);
   std::error_code error;
   if (out.has_parent_path()) std::filesystem::create_directories(out.parent_path(), error);
-  if (error) throw OutputError(fmt::format("{}: cannot create the directory ({})", out.parent_path().string(), error.message()));
+  if (error)
+    throw OutputError(fmt::format("{}: cannot create the directory ({})", out.parent_path().string(), error.message()));
   perception::write_camera_calibration(result.calibration, out);
   fmt::print("wrote {}\n", out.string());
   return EXIT_SUCCESS;
@@ -148,7 +153,8 @@ int run_calibrate(const CalibrateOptions& options) {
 void add_calibrate_command(CLI::App& app, Action& action) {
   auto options = std::make_shared<CalibrateOptions>();
   CLI::App* command = app.add_subcommand(
-      "calibrate", "Camera intrinsics from a video or images of the ChArUco board (print it with showme markers --board)");
+      "calibrate",
+      "Camera intrinsics from a video or images of the ChArUco board (print it with showme markers --board)");
   command->add_option("--video", options->video, "Video of the board moved in front of the fixed camera")
       ->check(CLI::ExistingFile);
   command->add_option("--images", options->images, "Images of the board, or directories of them (name order)")
@@ -156,13 +162,16 @@ void add_calibrate_command(CLI::App& app, Action& action) {
   command->add_option("--every", options->every, "With --video: take every Nth frame")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
-  command->add_option("--board", options->board.file, "Board YAML written by showme markers --board (instead of the options)")
+  command
+      ->add_option("--board", options->board.file,
+                   "Board YAML written by showme markers --board (instead of the options)")
       ->check(CLI::ExistingFile);
   add_board_options(*command, options->board);
   auto& calibration = options->calibration;
   command->add_option("--min-corners", calibration.min_corners_per_view, "Board corners a view needs to be used")
       ->capture_default_str();
-  command->add_option("--min-views", calibration.min_views, "Usable views the calibration needs")->capture_default_str();
+  command->add_option("--min-views", calibration.min_views, "Usable views the calibration needs")
+      ->capture_default_str();
   command->add_option("--max-views", calibration.max_views, "Most views solved with, thinned evenly (0: all)")
       ->capture_default_str()
       ->check(CLI::NonNegativeNumber);

@@ -58,7 +58,8 @@ int run_dds_check(const DdsCheckOptions& options) {
   PlanRequest request;
   request.start_positions = {0.0, -0.785, 0.0, -2.356, 0.0, 1.571, 0.785};
   const PlanReply reply = requester.call(request, timeout);
-  if (reply.message != "dds-check echo of 7 start positions") throw Error("DDS check: the reply did not match the request");
+  if (reply.message != "dds-check echo of 7 start positions")
+    throw Error("DDS check: the reply did not match the request");
   fmt::print("  request/reply: ok ({} ms)\n", duration_cast<milliseconds>(steady_clock::now() - rpc_start).count());
   fmt::print("DDS check passed\n");
   return EXIT_SUCCESS;
@@ -68,7 +69,8 @@ int run_dds_check(const DdsCheckOptions& options) {
 
 void add_dds_check_command(CLI::App& app, Action& action) {
   auto options = std::make_shared<DdsCheckOptions>();
-  CLI::App* command = app.add_subcommand("dds-check", "Check that DDS works here: pub/sub and request/reply in one process");
+  CLI::App* command =
+      app.add_subcommand("dds-check", "Check that DDS works here: pub/sub and request/reply in one process");
   dds::add_domain_option(*command, options->domain_id);
   command->add_option("--timeout-ms", options->timeout_ms, "How long each step may take")->check(CLI::PositiveNumber);
   command->callback([&action, options] { action = [options] { return run_dds_check(*options); }; });

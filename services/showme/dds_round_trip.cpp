@@ -7,8 +7,8 @@
 #include <regex>
 #include <thread>
 
-#include "showme/bench/service_process.hpp"
 #include "showme/bench/percentile.hpp"
+#include "showme/bench/service_process.hpp"
 #include "showme/core/command_runner.hpp"
 #include "showme/core/error.hpp"
 #include "showme/core/shutdown_signal.hpp"
@@ -75,7 +75,7 @@ std::vector<RoundTripWindow> typed_layer_round_trips(const std::string& showme_b
   dds::Reader<dds::Ping> pongs(participant, kPongTopic, settings.profile);
 
   bench::ServiceProcess pong(showme_binary, {"bench", "dds", "--pong", "--domain", std::to_string(settings.domain_id),
-                                      "--profile", std::string(dds::to_string(settings.profile))});
+                                             "--profile", std::string(dds::to_string(settings.profile))});
   if (!pong.wait_for_line_starting("pong: ready", kStartTimeout)) {
     throw Error(fmt::format("showme bench dds --pong did not start within {} s (exit status {}): {}",
                             kStartTimeout.count(), pong.exit_status().value_or(-1), pong.last_lines()));

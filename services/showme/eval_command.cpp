@@ -2,8 +2,8 @@
 // of a benchmark of generated demonstrations, at several noise levels; `--tune-velocity` runs the
 // one-off grid search that chose the baseline's thresholds (on the tuning set only).
 #include <fmt/format.h>
-#include <nlohmann/json.hpp>
 #include <unistd.h>
+#include <nlohmann/json.hpp>
 
 #include <chrono>
 #include <cstdlib>
@@ -84,8 +84,8 @@ int run_tuning(const EvalOptions& options, const dataset::BenchmarkDefinition& d
       [&](std::size_t done, std::size_t total) { progress.show(fmt::format("grid point {}/{}", done, total)); });
   progress.clear();
   fmt::print("velocity baseline tuned on {} ({} demonstrations x {} noise levels, dropouts {:.1f}%), {} grid points:\n",
-             definition.name, definition.demonstrations.size(), options.noise_levels_m.size(), 100.0 * options.dropout_rate,
-             results.size());
+             definition.name, definition.demonstrations.size(), options.noise_levels_m.size(),
+             100.0 * options.dropout_rate, results.size());
   fmt::print("  {:>6} {:>8} {:>8} {:>10}  {:>7}  per noise level\n", "half_w", "v_move", "v_rel", "complexity", "mean");
   nlohmann::ordered_json json = nlohmann::ordered_json::array();
   for (std::size_t i = 0; i < results.size(); ++i) {
@@ -131,11 +131,12 @@ int run_eval(const EvalOptions& options) {
   evaluation::EvaluationReport report;
   {
     const ProgressLine progress;
-    report = evaluation::evaluate_benchmark(definition, benchmark, [&](std::size_t level, std::size_t done, std::size_t total) {
-      progress.show(options.through_video
-                        ? fmt::format("rendered and perceived: {}/{} demonstrations", done, total)
-                        : fmt::format("noise {:.3f} m: {}/{} demonstrations", benchmark.noise_levels_m[level], done, total));
-    });
+    report = evaluation::evaluate_benchmark(
+        definition, benchmark, [&](std::size_t level, std::size_t done, std::size_t total) {
+          progress.show(options.through_video ? fmt::format("rendered and perceived: {}/{} demonstrations", done, total)
+                                              : fmt::format("noise {:.3f} m: {}/{} demonstrations",
+                                                            benchmark.noise_levels_m[level], done, total));
+        });
   }
   if (scratch && options.work_directory.empty()) std::filesystem::remove_all(*scratch);
   fmt::print("{}{}", evaluation::text_tables(report), evaluation::text_pass_bys(report));
@@ -145,8 +146,10 @@ int run_eval(const EvalOptions& options) {
                  evaluation::level_title(level), evaluation::text_confusion(level.overall.of(method).confusion));
     }
   }
-  if (options.explain) fmt::print("failed demonstrations (first departure from the ground truth):\n{}", evaluation::explanations(report));
-  if (!options.json.empty()) write_text_file(options.json, evaluation::to_json(report).dump(2) + "\n", "evaluation report");
+  if (options.explain)
+    fmt::print("failed demonstrations (first departure from the ground truth):\n{}", evaluation::explanations(report));
+  if (!options.json.empty())
+    write_text_file(options.json, evaluation::to_json(report).dump(2) + "\n", "evaluation report");
   if (!options.markdown.empty()) write_text_file(options.markdown, markdown_of(report), "evaluation tables");
   const auto elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   fmt::print("{} demonstrations x {} noise levels in {:.1f} s on {} threads\n", definition.demonstrations.size(),
@@ -160,28 +163,33 @@ void add_eval_command(CLI::App& app, Action& action) {
   auto options = std::make_shared<EvalOptions>();
   CLI::App* command =
       app.add_subcommand("eval", "Judge showme and the velocity baseline against a benchmark's ground truth");
-  command->add_option("--benchmark", options->benchmark, "Benchmark definition YAML (e.g. examples/benchmark/paper_250.yaml)")
+  command
+      ->add_option("--benchmark", options->benchmark,
+                   "Benchmark definition YAML (e.g. examples/benchmark/paper_250.yaml)")
       ->required()
       ->check(CLI::ExistingFile);
   auto* noise = command->add_option("--noise", options->noise_levels_m, "Noise levels sigma in metres, comma-separated")
-      ->delimiter(',')
-      ->check(CLI::Range(0.0, 1.0))
-      ->capture_default_str();
-  auto* dropout = command->add_option("--dropout", options->dropout_rate, "Fraction of pose rows dropped, at every noise level")
-      ->check(CLI::Range(0.0, 0.99))
-      ->capture_default_str();
+                    ->delimiter(',')
+                    ->check(CLI::Range(0.0, 1.0))
+                    ->capture_default_str();
+  auto* dropout =
+      command->add_option("--dropout", options->dropout_rate, "Fraction of pose rows dropped, at every noise level")
+          ->check(CLI::Range(0.0, 0.99))
+          ->capture_default_str();
   command->add_option("--method", options->method, "Which methods to run")
       ->check(CLI::IsMember({"showme", "velocity", "both"}))
       ->capture_default_str();
   command->add_option("--config", options->config, "YAML file overriding showme's analysis parameters")
       ->check(CLI::ExistingFile);
-  command->add_flag("--explain", options->explain, "For each failed demonstration, print where it departs from the ground truth");
+  command->add_flag("--explain", options->explain,
+                    "For each failed demonstration, print where it departs from the ground truth");
   command->add_option("--json", options->json, "Also write every figure and outcome to this JSON file");
   command->add_option("--markdown", options->markdown, "Also write the tables as Markdown (for docs/results.md)");
   command->add_option("--threads", options->threads, "Worker threads")->check(CLI::Range(1, 64))->capture_default_str();
-  command->add_flag("--through-video", options->through_video,
-                    "Render each noise-free demonstration to an mp4 and judge the poses perception recovers from it "
-                    "(instead of --noise and --dropout; about 1 s per 30 frames)")
+  command
+      ->add_flag("--through-video", options->through_video,
+                 "Render each noise-free demonstration to an mp4 and judge the poses perception recovers from it "
+                 "(instead of --noise and --dropout; about 1 s per 30 frames)")
       ->excludes(noise)
       ->excludes(dropout);
   command->add_option("--work-dir", options->work_directory,

@@ -54,7 +54,8 @@ int run_generate(const GenerateOptions& options) {
   const std::filesystem::path out(options.out);
   if (!options.benchmark.empty()) {
     if (!options.task.empty() || options.subject != 0 || options.repetition != 0 || options.seed) {
-      throw InvalidInputError("--benchmark lists its demonstrations: give it without --task, --subject, --repetition, --seed");
+      throw InvalidInputError(
+          "--benchmark lists its demonstrations: give it without --task, --subject, --repetition, --seed");
     }
     const auto benchmark = dataset::read_benchmark_definition(options.benchmark);
     for (auto spec : benchmark.demonstrations) {
@@ -71,7 +72,8 @@ int run_generate(const GenerateOptions& options) {
     return EXIT_SUCCESS;
   }
   if (options.task.empty() || options.subject == 0 || options.repetition == 0 || !options.seed) {
-    throw InvalidInputError("give --task, --subject, --repetition and --seed for one demonstration, or --benchmark FILE");
+    throw InvalidInputError(
+        "give --task, --subject, --repetition and --seed for one demonstration, or --benchmark FILE");
   }
   dataset::DemonstrationSpec spec;
   spec.task = dataset::task_from_name(options.task);
@@ -100,10 +102,11 @@ void add_generate_command(CLI::App& app, Action& action) {
   command->add_option("--seed", options->seed, "Seed of the repetition's layout and timing");
   command->add_option("--benchmark", options->benchmark, "Benchmark YAML: generate every demonstration it lists")
       ->check(CLI::ExistingFile);
-  command->add_option("--noise", options->noise, "Gaussian position noise sigma in metres (paper: 0, 0.01, 0.03, 0.05)");
+  command->add_option("--noise", options->noise,
+                      "Gaussian position noise sigma in metres (paper: 0, 0.01, 0.03, 0.05)");
   command->add_option("--dropout", options->dropout, "Fraction of pose rows lost, singly and in bursts, in [0, 1)");
   command->add_flag("--video", options->video,
-                   "Also render video.mp4 (1280x720, 30 fps, ArUco markers) with its calibration and marker map");
+                    "Also render video.mp4 (1280x720, 30 fps, ArUco markers) with its calibration and marker map");
   command->add_option("--out", options->out, "Output directory (one subdirectory per demonstration with --benchmark)")
       ->required();
   command->callback([&action, options] { action = [options] { return run_generate(*options); }; });

@@ -1,6 +1,6 @@
 // The `showme` command: every library of the project in one process, no service needed.
-#include <CLI/CLI.hpp>
 #include <fmt/format.h>
+#include <CLI/CLI.hpp>
 
 #include <cstdlib>
 

@@ -50,7 +50,8 @@ void compare_with_scene(const perception::MarkerMap& map, const SceneDescription
 
 int run_markers(const MarkersOptions& options) {
   if (options.scene.empty() && options.map.empty() && !options.board) {
-    throw InvalidInputError("nothing to print: give --scene (and --map to print another map than the default), --board, or both");
+    throw InvalidInputError(
+        "nothing to print: give --scene (and --map to print another map than the default), --board, or both");
   }
   const std::filesystem::path out(options.out);
   perception::SheetOptions sheet;
@@ -99,8 +100,11 @@ int run_markers(const MarkersOptions& options) {
 void add_markers_command(CLI::App& app, Action& action) {
   auto options = std::make_shared<MarkersOptions>();
   CLI::App* command = app.add_subcommand(
-      "markers", "Print the ArUco markers of a scene's elements and the ChArUco calibration board, at true scale on A4");
-  command->add_option("--scene", options->scene, "Scene YAML: one sheet of markers for its hands and objects (default map)")
+      "markers",
+      "Print the ArUco markers of a scene's elements and the ChArUco calibration board, at true scale on A4");
+  command
+      ->add_option("--scene", options->scene,
+                   "Scene YAML: one sheet of markers for its hands and objects (default map)")
       ->check(CLI::ExistingFile);
   command->add_option("--map", options->map, "Marker map YAML to print instead of the scene's default map")
       ->check(CLI::ExistingFile);

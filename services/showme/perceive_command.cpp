@@ -21,7 +21,6 @@
 #include <vector>
 
 #include "commands.hpp"
-#include "video_perception.hpp"
 #include "showme/core/error.hpp"
 #include "showme/core/pose_stream.hpp"
 #include "showme/core/shutdown_signal.hpp"
@@ -30,6 +29,7 @@
 #include "showme/perception/perception_drawing.hpp"
 #include "showme/perception/perception_pipeline.hpp"
 #include "showme/perception/video_source.hpp"
+#include "video_perception.hpp"
 
 namespace showme::cli {
 namespace {
@@ -42,18 +42,19 @@ struct PerceiveOptions {
   std::string debug_video;
 };
 
-
 // Where a file is written before it is renamed into place: beside it (same file system), hidden,
 // the extension kept last because video writers choose the format by it.
 fs::path partial_path_for(const fs::path& path) {
-  return path.parent_path() / fmt::format(".{}.partial-{}{}", path.stem().string(), ::getpid(), path.extension().string());
+  return path.parent_path() /
+         fmt::format(".{}.partial-{}{}", path.stem().string(), ::getpid(), path.extension().string());
 }
 
 void require_directory_of(const fs::path& path, const char* what) {
   const fs::path directory = path.has_parent_path() ? path.parent_path() : fs::path(".");
   std::error_code error;
   if (!fs::is_directory(directory, error)) {
-    throw OutputError(fmt::format("{}: cannot write the {}: the directory {} does not exist", path.string(), what, directory.string()));
+    throw OutputError(fmt::format("{}: cannot write the {}: the directory {} does not exist", path.string(), what,
+                                  directory.string()));
   }
 }
 
@@ -71,14 +72,16 @@ class DebugVideo {
  public:
   DebugVideo(const fs::path& path, double fps, cv::Size size) : path_(path), partial_(partial_path_for(path)) {
     std::string extension = path.extension().string();
-    std::transform(extension.begin(), extension.end(), extension.begin(), [](unsigned char c) { return std::tolower(c); });
+    std::transform(extension.begin(), extension.end(), extension.begin(),
+                   [](unsigned char c) { return std::tolower(c); });
     int fourcc = 0;
     if (extension == ".mp4") {
       fourcc = cv::VideoWriter::fourcc('m', 'p', '4', 'v');
     } else if (extension == ".avi") {
       fourcc = cv::VideoWriter::fourcc('M', 'J', 'P', 'G');
     } else {
-      throw OutputError(fmt::format("{}: cannot write a debug video of type '{}' (use .mp4 or .avi)", path.string(), extension));
+      throw OutputError(
+          fmt::format("{}: cannot write a debug video of type '{}' (use .mp4 or .avi)", path.string(), extension));
     }
     require_directory_of(path, "debug video");
     if (!writer_.open(partial_.string(), cv::CAP_FFMPEG, fourcc, fps, size)) {
@@ -95,11 +98,12 @@ class DebugVideo {
   DebugVideo(const DebugVideo&) = delete;
   DebugVideo& operator=(const DebugVideo&) = delete;
 
-  void write(const perception::VideoFrame& frame, const FramePoses& poses, const perception::PerceptionPipeline& pipeline) {
+  void write(const perception::VideoFrame& frame, const FramePoses& poses,
+             const perception::PerceptionPipeline& pipeline) {
     cv::Mat image = frame.image.clone();
     perception::draw_perception(image, poses, pipeline);
-    cv::putText(image, fmt::format("frame {}  t {:.3f} s", frame.index, frame.time_s), {12, 28}, cv::FONT_HERSHEY_SIMPLEX, 0.7,
-                cv::Scalar(255, 255, 255), 2, cv::LINE_AA);
+    cv::putText(image, fmt::format("frame {}  t {:.3f} s", frame.index, frame.time_s), {12, 28},
+                cv::FONT_HERSHEY_SIMPLEX, 0.7, cv::Scalar(255, 255, 255), 2, cv::LINE_AA);
     writer_.write(image);
   }
 
@@ -143,11 +147,13 @@ void write_pose_stream_file(const PoseStream& stream, const fs::path& path) {
 }
 
 std::string PerceivedStream::summary(const std::filesystem::path& out) const {
-  std::string text = fmt::format("perceived {} frames of {} ({:.1f} s at {:.3g} frames/s) in {}", report.frames, source_name,
-                                 static_cast<double>(report.frames) / fps, fps, report.table_frame);
+  std::string text = fmt::format("perceived {} frames of {} ({:.1f} s at {:.3g} frames/s) in {}", report.frames,
+                                 source_name, static_cast<double>(report.frames) / fps, fps, report.table_frame);
   std::vector<std::string> rates;
   for (const auto& [element, frames] : report.frames_per_element) {
-    rates.push_back(fmt::format("{} {:.1f} %", element, report.frames > 0 ? 100.0 * static_cast<double>(frames) / static_cast<double>(report.frames) : 0.0));
+    rates.push_back(fmt::format(
+        "{} {:.1f} %", element,
+        report.frames > 0 ? 100.0 * static_cast<double>(frames) / static_cast<double>(report.frames) : 0.0));
   }
   text += fmt::format("; elements detected in {} of the frames", fmt::join(rates, ", "));
   if (!report.unknown_ids.empty()) {
@@ -156,10 +162,13 @@ std::string PerceivedStream::summary(const std::filesystem::path& out) const {
     text += fmt::format("; marker ids not in the map, ignored: {}", fmt::join(unknown, ", "));
   }
   if (report.frames_without_table_frame > 0) {
-    text += fmt::format("; {} frames before the table reference was first seen gave no poses", report.frames_without_table_frame);
+    text += fmt::format("; {} frames before the table reference was first seen gave no poses",
+                        report.frames_without_table_frame);
   }
-  if (report.duplicate_detections > 0) text += fmt::format("; {} detections of an id seen twice in a frame dropped", report.duplicate_detections);
-  if (report.unfitted_detections > 0) text += fmt::format("; {} partly covered markers dropped", report.unfitted_detections);
+  if (report.duplicate_detections > 0)
+    text += fmt::format("; {} detections of an id seen twice in a frame dropped", report.duplicate_detections);
+  if (report.unfitted_detections > 0)
+    text += fmt::format("; {} partly covered markers dropped", report.unfitted_detections);
   text += fmt::format("; {} rows written to {}", stream.samples.size(), out.string());
   if (truncated) text += " (the video ended early: truncated or damaged)";
   if (interrupted) text += " (interrupted)";
@@ -196,24 +205,28 @@ PerceivedStream perceive_video(const VideoInputs& inputs, const std::string& deb
   }
   perceived.interrupted = shutdown.requested();
   if (perceived.interrupted) {
-    spdlog::warn("{}: interrupted (signal {}); keeping what was perceived so far", source.name(), shutdown.signal_number());
+    spdlog::warn("{}: interrupted (signal {}); keeping what was perceived so far", source.name(),
+                 shutdown.signal_number());
   }
   perceived.report = pipeline.report();
   perceived.source_name = source.name();
   perceived.fps = source.fps();
   perceived.truncated = source.truncated();
   if (perceived.stream.samples.empty()) {
-    throw Error(fmt::format("{}: no element of the marker map {} was found in {} frames; nothing written", source.name(),
-                            inputs.markers, perceived.report.frames));
+    throw Error(fmt::format("{}: no element of the marker map {} was found in {} frames; nothing written",
+                            source.name(), inputs.markers, perceived.report.frames));
   }
   if (debug) debug->finish();
   return perceived;
 }
 
-std::vector<report::Keyframe> render_report_keyframes(const VideoInputs& inputs, const analysis::AnalysisResult& result) {
+std::vector<report::Keyframe> render_report_keyframes(const VideoInputs& inputs,
+                                                      const analysis::AnalysisResult& result) {
   quiet_video_backend();
-  report::KeyframeVideo source{inputs.video, perception::read_camera_calibration(inputs.calibration),
-                               perception::read_marker_map(inputs.markers), {}};
+  report::KeyframeVideo source{inputs.video,
+                               perception::read_camera_calibration(inputs.calibration),
+                               perception::read_marker_map(inputs.markers),
+                               {}};
   source.perception.filter.enabled = inputs.filter;
   return report::render_keyframes(source, result);
 }
@@ -233,17 +246,22 @@ int run_perceive(const PerceiveOptions& options) {
 
 void add_perceive_command(CLI::App& app, Action& action) {
   auto options = std::make_shared<PerceiveOptions>();
-  CLI::App* command = app.add_subcommand("perceive", "Turn an ArUco video or a camera into a pose stream (docs/formats.md)");
+  CLI::App* command =
+      app.add_subcommand("perceive", "Turn an ArUco video or a camera into a pose stream (docs/formats.md)");
   auto* video = command->add_option("--video", options->inputs.video, "Video file (mp4, avi, anything FFmpeg reads)");
   auto* camera = command->add_option("--camera", options->inputs.camera, "V4L2 camera, e.g. /dev/video0");
   video->excludes(camera);
   camera->excludes(video);
-  command->add_option("--calib", options->inputs.calibration, "Camera calibration YAML (showme calibrate, or <stem>_calibration.yaml)")
+  command
+      ->add_option("--calib", options->inputs.calibration,
+                   "Camera calibration YAML (showme calibrate, or <stem>_calibration.yaml)")
       ->required();
   command->add_option("--markers", options->inputs.markers, "Marker map YAML (<stem>_markers.yaml)")->required();
   command->add_option("--out", options->out, "Pose stream CSV to write")->required();
-  command->add_flag("--filter", options->inputs.filter, "Smooth each element's jitter with a one-euro filter (off by default)");
-  command->add_option("--debug-video", options->debug_video, "Also write the video with markers and element axes drawn (.mp4, .avi)");
+  command->add_flag("--filter", options->inputs.filter,
+                    "Smooth each element's jitter with a one-euro filter (off by default)");
+  command->add_option("--debug-video", options->debug_video,
+                      "Also write the video with markers and element axes drawn (.mp4, .avi)");
   command->callback([&action, options] {
     if (options->inputs.video.empty() == options->inputs.camera.empty()) {
       throw CLI::ValidationError("perceive", "give either --video FILE or --camera DEVICE");

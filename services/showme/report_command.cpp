@@ -62,8 +62,9 @@ int run_report(const ReportOptions& options) {
   }
   report::write_analysis_report(result, inputs, options.out);
   const auto elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  fmt::print("report of {} in {}: {} activities, {} keyframes, {} ({:.1f} s)\n", source, options.out, result.segmentation.activities.size(),
-             inputs.keyframes.size(), inputs.replica ? "the replica" : "no replica", elapsed);
+  fmt::print("report of {} in {}: {} activities, {} keyframes, {} ({:.1f} s)\n", source, options.out,
+             result.segmentation.activities.size(), inputs.keyframes.size(),
+             inputs.replica ? "the replica" : "no replica", elapsed);
   return EXIT_SUCCESS;
 }
 
@@ -80,21 +81,28 @@ nlohmann::ordered_json read_replica_record(const std::filesystem::path& path) {
 
 void add_report_command(CLI::App& app, Action& action) {
   auto options = std::make_shared<ReportOptions>();
-  CLI::App* command = app.add_subcommand("report", "Write the visual report of a demonstration (one self-contained HTML file)");
-  command->add_option("--poses", options->poses, "Pose stream CSV (else --video is perceived)")->check(CLI::ExistingFile);
-  auto* video = command->add_option("--video", options->video.video, "The demonstration's video: keyframes")->check(CLI::ExistingFile);
-  auto* calibration = command->add_option("--calib", options->video.calibration, "With --video: camera calibration YAML")
-                          ->check(CLI::ExistingFile);
-  auto* markers = command->add_option("--markers", options->video.markers, "With --video: marker map YAML")->check(CLI::ExistingFile);
+  CLI::App* command =
+      app.add_subcommand("report", "Write the visual report of a demonstration (one self-contained HTML file)");
+  command->add_option("--poses", options->poses, "Pose stream CSV (else --video is perceived)")
+      ->check(CLI::ExistingFile);
+  auto* video = command->add_option("--video", options->video.video, "The demonstration's video: keyframes")
+                    ->check(CLI::ExistingFile);
+  auto* calibration =
+      command->add_option("--calib", options->video.calibration, "With --video: camera calibration YAML")
+          ->check(CLI::ExistingFile);
+  auto* markers = command->add_option("--markers", options->video.markers, "With --video: marker map YAML")
+                      ->check(CLI::ExistingFile);
   calibration->needs(video);
   markers->needs(video);
   command->add_flag("--filter", options->video.filter, "With --video: perceive it with the one-euro filter, as it was");
   command->add_option("--scene", options->scene, "Scene YAML (hands, objects)")->required()->check(CLI::ExistingFile);
-  command->add_option("--replica", options->replica, "A replica record (replica.json) to draw")->check(CLI::ExistingFile);
+  command->add_option("--replica", options->replica, "A replica record (replica.json) to draw")
+      ->check(CLI::ExistingFile);
   command->add_option("--out", options->out, "The report (HTML) to write")->required();
   add_analysis_options(*command, options->analysis);
   command->callback([&action, options] {
-    if (options->poses.empty() && options->video.video.empty()) throw CLI::ValidationError("report", "give --poses FILE, --video FILE, or both");
+    if (options->poses.empty() && options->video.video.empty())
+      throw CLI::ValidationError("report", "give --poses FILE, --video FILE, or both");
     if (!options->video.video.empty() && (options->video.calibration.empty() || options->video.markers.empty())) {
       throw CLI::ValidationError("report", "--video needs --calib and --markers");
     }

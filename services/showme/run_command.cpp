@@ -1,8 +1,8 @@
 // `showme run`: the main job in one process, no service to start — a video (or a pose stream) is
 // perceived, analysed into a task plan, and the plan replayed by the simulated Panda in a workcell
 // (a new arrangement of the objects); the analysis outputs, the replica's record and a summary.
-#include <CLI/CLI.hpp>
 #include <fmt/format.h>
+#include <CLI/CLI.hpp>
 
 #include <chrono>
 #include <cstdlib>
@@ -61,7 +61,8 @@ int run_main_job(const RunOptions& options) {
     write_pose_stream_file(poses, out / "poses.csv");
     fmt::print("{}\n", perceived->summary(out / "poses.csv"));
   }
-  fmt::print("analysis: {} activities, {} scene graphs\n", result.segmentation.activities.size(), result.scene_graphs.size());
+  fmt::print("analysis: {} activities, {} scene graphs\n", result.segmentation.activities.size(),
+             result.scene_graphs.size());
 
   report::ReportInputs report_inputs;
   report_inputs.source_name = source;
@@ -107,8 +108,10 @@ int run_main_job(const RunOptions& options) {
     fmt::print("  {} at ({:.3f}, {:.3f}, {:.3f}) m\n", element.name, p.x(), p.y(), p.z());
   }
   const auto elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  fmt::print("outputs in {}: segmentation.json, task.xml, scene_graphs.jsonl, signals.csv, {}replica.json; report {} ({:.1f} s)\n",
-             out.string(), perceived ? "poses.csv, " : "", report_path.string(), elapsed);
+  fmt::print(
+      "outputs in {}: segmentation.json, task.xml, scene_graphs.jsonl, signals.csv, {}replica.json; report {} ({:.1f} "
+      "s)\n",
+      out.string(), perceived ? "poses.csv, " : "", report_path.string(), elapsed);
   if (!report.succeeded) {
     fmt::print(stderr, "showme run: the replica failed: {}\n", report.failure);
     return EXIT_FAILURE;
@@ -126,20 +129,26 @@ void add_run_command(CLI::App& app, Action& action) {
   auto* poses = command->add_option("--poses", options->poses, "Or its pose stream CSV")->check(CLI::ExistingFile);
   video->excludes(poses);
   poses->excludes(video);
-  auto* calibration = command->add_option("--calib", options->video.calibration, "With --video: camera calibration YAML")
-                          ->check(CLI::ExistingFile);
-  auto* markers = command->add_option("--markers", options->video.markers, "With --video: marker map YAML")->check(CLI::ExistingFile);
+  auto* calibration =
+      command->add_option("--calib", options->video.calibration, "With --video: camera calibration YAML")
+          ->check(CLI::ExistingFile);
+  auto* markers = command->add_option("--markers", options->video.markers, "With --video: marker map YAML")
+                      ->check(CLI::ExistingFile);
   calibration->needs(video);
   markers->needs(video);
   command->add_option("--scene", options->scene, "Scene YAML (hands, objects)")->required()->check(CLI::ExistingFile);
-  command->add_option("--workcell", options->workcell, "Workcell YAML: the robot's base and the new arrangement of the objects")
+  command
+      ->add_option("--workcell", options->workcell,
+                   "Workcell YAML: the robot's base and the new arrangement of the objects")
       ->required()
       ->check(CLI::ExistingFile);
   command->add_option("--out", options->out, "Output directory")->required();
   add_analysis_options(*command, options->analysis);
-  command->add_option("--report", options->report, "Where to write the visual report (HTML); default <out>/report.html");
+  command->add_option("--report", options->report,
+                      "Where to write the visual report (HTML); default <out>/report.html");
   command->callback([&action, options] {
-    if (options->video.video.empty() == options->poses.empty()) throw CLI::ValidationError("run", "give either --video FILE or --poses FILE");
+    if (options->video.video.empty() == options->poses.empty())
+      throw CLI::ValidationError("run", "give either --video FILE or --poses FILE");
     if (!options->video.video.empty() && (options->video.calibration.empty() || options->video.markers.empty())) {
       throw CLI::ValidationError("run", "--video needs --calib and --markers");
     }

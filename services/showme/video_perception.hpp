@@ -40,7 +40,8 @@ struct PerceivedStream {
 [[nodiscard]] PerceivedStream perceive_video(const VideoInputs& inputs, const std::string& debug_video = {});
 
 // The recorded video's keyframes for the visual report, perceived as perceive_video perceives.
-[[nodiscard]] std::vector<report::Keyframe> render_report_keyframes(const VideoInputs& inputs, const analysis::AnalysisResult& result);
+[[nodiscard]] std::vector<report::Keyframe> render_report_keyframes(const VideoInputs& inputs,
+                                                                    const analysis::AnalysisResult& result);
 
 // A replica record (replica.json) for the report; InvalidInputError naming the file when it is
 // not JSON.

@@ -15,7 +15,8 @@
 
 namespace showme::testing {
 
-inline const std::filesystem::path kExampleDirectory = std::filesystem::path(SHOWME_SOURCE_DIR) / "examples/cups_on_tray";
+inline const std::filesystem::path kExampleDirectory =
+    std::filesystem::path(SHOWME_SOURCE_DIR) / "examples/cups_on_tray";
 
 // The stream as the service receives it: core's frames_of, at 30 Hz unless told.
 inline std::vector<FramePoses> frames_of(const PoseStream& poses, const std::string& demonstration, double fps = 30.0) {

@@ -6,15 +6,15 @@
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
-#include <csignal>
+#include <unistd.h>
 #include <chrono>
+#include <csignal>
 #include <filesystem>
 #include <limits>
 #include <list>
 #include <map>
 #include <set>
 #include <string>
-#include <unistd.h>
 
 #include "child_process.hpp"
 #include "demonstration_frames.hpp"
@@ -201,7 +201,9 @@ TEST_F(AnalysisService, HostileSamplesAreDroppedAndTheDemonstrationStillEndsWith
   frames[300].elements.back().pose.orientation.coeffs() *= 3.0;
   frames[100].elements.push_back({"ghost", Pose{}});
   for (const auto& sample : poses_.samples) {
-    if ((sample.frame == 200 && sample.element == nan_element) || (sample.frame == 300 && sample.element == scaled_element)) continue;
+    if ((sample.frame == 200 && sample.element == nan_element) ||
+        (sample.frame == 300 && sample.element == scaled_element))
+      continue;
     kept.samples.push_back(sample);
   }
   for (std::size_t i = 0; i + 1 < frames.size(); ++i) {
@@ -237,10 +239,10 @@ TEST_F(AnalysisService, KilledAndRestartedServiceStillGivesALateSubscriberThePla
     auto& service = start_service({"--scene", scene_file_.string(), "--state-dir", state.string()});
     ASSERT_TRUE(writer.wait_for_readers(1, 60s));
     for (const auto& frame : frames_of(poses_, "cups")) writer.write(frame);
-    ASSERT_TRUE(service.wait_for_line(fmt::format("showme-analysis: 'cups': {} activities, {} scene graphs",
-                                                  expected.segmentation.activities.size(),
-                                                  expected.scene_graphs.size()),
-                                      kDeadline));
+    ASSERT_TRUE(
+        service.wait_for_line(fmt::format("showme-analysis: 'cups': {} activities, {} scene graphs",
+                                          expected.segmentation.activities.size(), expected.scene_graphs.size()),
+                              kDeadline));
     // Killed, not asked: nothing of its own runs on the way out.
     ASSERT_EQ(::kill(service.pid(), SIGKILL), 0);
     ASSERT_TRUE(service.wait_for_exit(30s).has_value());

@@ -101,8 +101,8 @@ std::vector<std::string> demonstration_lines(bool manipulation = true) {
   for (std::size_t frame = 0; frame < frames.size(); ++frame) {
     const auto& [hand_at, cup_at] = frames[frame];
     for (const auto& [name, at] : {std::pair{"hand", hand_at}, std::pair{"cup", cup_at}, std::pair{"tray", tray}}) {
-      lines.push_back(std::to_string(frame) + "," + format_double(static_cast<double>(frame) / 30.0) + "," + name + "," +
-                      format_double(at.x) + "," + format_double(at.y) + "," + format_double(at.z) + ",0,0,0,1");
+      lines.push_back(std::to_string(frame) + "," + format_double(static_cast<double>(frame) / 30.0) + "," + name +
+                      "," + format_double(at.x) + "," + format_double(at.y) + "," + format_double(at.z) + ",0,0,0,1");
     }
   }
   return lines;
@@ -148,7 +148,8 @@ std::string read_text(const fs::path& path) {
 }
 
 std::string lowercase(std::string text) {
-  std::transform(text.begin(), text.end(), text.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  std::transform(text.begin(), text.end(), text.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   return text;
 }
 
@@ -194,15 +195,17 @@ void expect_rejection(const CommandResult& result, const Rejection& expected) {
   const auto lines = lines_of(result.standard_error);
   ASSERT_EQ(lines.size(), 1U) << "stderr must hold exactly one line\n" << describe(result);
   const std::string& message = lines.front();
-  EXPECT_NE(message.find(expected.file_name), std::string::npos) << "does not name " << expected.file_name << ": " << message;
+  EXPECT_NE(message.find(expected.file_name), std::string::npos)
+      << "does not name " << expected.file_name << ": " << message;
   if (expected.line) {
     EXPECT_TRUE(mentions_line(message, expected.file_name, *expected.line))
         << "does not give line " << *expected.line << ": " << message;
   }
   if (!expected.problem_words.empty()) {
     const std::string lower = lowercase(message);
-    const bool named = std::any_of(expected.problem_words.begin(), expected.problem_words.end(),
-                                   [&](const std::string& word) { return lower.find(lowercase(word)) != std::string::npos; });
+    const bool named =
+        std::any_of(expected.problem_words.begin(), expected.problem_words.end(),
+                    [&](const std::string& word) { return lower.find(lowercase(word)) != std::string::npos; });
     std::string words;
     for (const auto& word : expected.problem_words) words += " '" + word + "'";
     EXPECT_TRUE(named) << "names none of" << words << ": " << message;
@@ -216,8 +219,8 @@ class AnalyzeCommandTest : public ::testing::Test {
   void SetUp() override {
     std::random_device random;
     for (int attempt = 0; attempt < 100 && directory_.empty(); ++attempt) {
-      const fs::path candidate = fs::temp_directory_path() / ("showme-analyze-test-" + std::to_string(getpid()) + "-" +
-                                                              std::to_string(random()));
+      const fs::path candidate = fs::temp_directory_path() /
+                                 ("showme-analyze-test-" + std::to_string(getpid()) + "-" + std::to_string(random()));
       if (fs::create_directory(candidate)) directory_ = candidate;
     }
     ASSERT_FALSE(directory_.empty()) << "cannot create a temporary directory";
@@ -248,7 +251,8 @@ class AnalyzeCommandTest : public ::testing::Test {
 
   [[nodiscard]] static CommandResult analyze(const fs::path& poses, const fs::path& scene, const fs::path& out,
                                              const std::vector<std::string>& extra = {}) {
-    std::vector<std::string> arguments{"analyze", "--poses", poses.string(), "--scene", scene.string(), "--out", out.string()};
+    std::vector<std::string> arguments{"analyze",      "--poses", poses.string(), "--scene",
+                                       scene.string(), "--out",   out.string()};
     arguments.insert(arguments.end(), extra.begin(), extra.end());
     return run_command(kShowme.string(), arguments, kCommandTimeout);
   }
@@ -452,7 +456,8 @@ TEST_F(AnalyzeCommandTest, FailingRunLeavesEarlierOutputsUnchanged) {
   const auto first = analyze();
   ASSERT_EQ(first.exit_status, 0) << describe(first);
   std::map<std::string, std::string> earlier;
-  for (const auto& entry : fs::directory_iterator(out_)) earlier[entry.path().filename().string()] = read_text(entry.path());
+  for (const auto& entry : fs::directory_iterator(out_))
+    earlier[entry.path().filename().string()] = read_text(entry.path());
   ASSERT_EQ(earlier.size(), kOutputFiles.size());
 
   auto broken_quaternion = demonstration_lines();
@@ -483,7 +488,8 @@ TEST_F(AnalyzeCommandTest, FailingRunLeavesEarlierOutputsUnchanged) {
     const auto result = analyze(failure.poses, failure.scene, out_, failure.extra);
     EXPECT_NE(result.exit_status, 0) << describe(result);
     std::map<std::string, std::string> now;
-    for (const auto& entry : fs::directory_iterator(out_)) now[entry.path().filename().string()] = read_text(entry.path());
+    for (const auto& entry : fs::directory_iterator(out_))
+      now[entry.path().filename().string()] = read_text(entry.path());
     EXPECT_TRUE(now == earlier) << "the earlier outputs changed";
     expect_entries_unchanged(before);
   }
@@ -564,13 +570,14 @@ TEST_F(AnalyzeCommandTest, GoldenSignals) {
     }
     const auto& got = found->second;
     const auto differs = [](double a, double b) { return !(std::abs(a - b) <= kGoldenTolerance); };
-    const bool h_d_differs = expected.h_d.has_value() != got.h_d.has_value() ||
-                             (expected.h_d && differs(*expected.h_d, *got.h_d));
+    const bool h_d_differs =
+        expected.h_d.has_value() != got.h_d.has_value() || (expected.h_d && differs(*expected.h_d, *got.h_d));
     if ((differs(expected.d_avg, got.d_avg) || differs(expected.mi, got.mi) || h_d_differs) && report()) {
       const auto text = [](const std::optional<double>& v) { return v ? format_double(*v) : std::string("(absent)"); };
-      ADD_FAILURE() << key_text(key) << ": d_avg " << format_double(got.d_avg) << " (golden " << format_double(expected.d_avg)
-                    << "), mi " << format_double(got.mi) << " (golden " << format_double(expected.mi) << "), h_d "
-                    << text(got.h_d) << " (golden " << text(expected.h_d) << ")";
+      ADD_FAILURE() << key_text(key) << ": d_avg " << format_double(got.d_avg) << " (golden "
+                    << format_double(expected.d_avg) << "), mi " << format_double(got.mi) << " (golden "
+                    << format_double(expected.mi) << "), h_d " << text(got.h_d) << " (golden " << text(expected.h_d)
+                    << ")";
     }
   }
   for (const auto& [key, values] : actual) {
@@ -609,7 +616,8 @@ void expect_unit_shape(const nlohmann::json& unit, const std::string& where) {
   ASSERT_TRUE(unit.contains("background")) << where << ": " << unit.dump();
   EXPECT_TRUE(unit["background"].is_string() || unit["background"].is_null()) << where << ": " << unit.dump();
   ASSERT_TRUE(unit.contains("oo")) << where << ": " << unit.dump();
-  EXPECT_TRUE(unit["oo"].is_null() || unit["oo"] == "significant" || unit["oo"] == "temporary") << where << ": " << unit.dump();
+  EXPECT_TRUE(unit["oo"].is_null() || unit["oo"] == "significant" || unit["oo"] == "temporary")
+      << where << ": " << unit.dump();
   ASSERT_TRUE(unit.contains("complexity")) << where << ": " << unit.dump();
   EXPECT_TRUE(unit["complexity"].is_boolean()) << where << ": " << unit.dump();
 }
@@ -646,7 +654,8 @@ TEST_F(AnalyzeCommandTest, WritesCompleteSegmentation) {
   ASSERT_TRUE(segmentation.contains("frames") && segmentation["frames"].is_number_integer()) << segmentation.dump(2);
   EXPECT_EQ(segmentation["frames"].get<int>(), kDemonstrationFrames);
   ASSERT_TRUE(segmentation.contains("activities") && segmentation["activities"].is_array()) << segmentation.dump(2);
-  ASSERT_EQ(segmentation["activities"].size(), 1U) << "the demonstration is one carry of the cup\n" << segmentation.dump(2);
+  ASSERT_EQ(segmentation["activities"].size(), 1U) << "the demonstration is one carry of the cup\n"
+                                                   << segmentation.dump(2);
 
   const auto& activity = segmentation["activities"][0];
   expect_frame(activity, "start_frame", "activity");
@@ -654,7 +663,8 @@ TEST_F(AnalyzeCommandTest, WritesCompleteSegmentation) {
   EXPECT_LE(activity.value("start_frame", 0), activity.value("end_frame", -1));
   EXPECT_EQ(activity.value("hand", ""), "hand");
   EXPECT_EQ(activity.value("object", ""), "cup");
-  ASSERT_TRUE(activity.contains("units") && activity["units"].is_array() && !activity["units"].empty()) << activity.dump(2);
+  ASSERT_TRUE(activity.contains("units") && activity["units"].is_array() && !activity["units"].empty())
+      << activity.dump(2);
   for (std::size_t i = 0; i < activity["units"].size(); ++i) {
     const auto& unit = activity["units"][i];
     expect_unit_shape(unit, "unit " + std::to_string(i));
@@ -663,7 +673,8 @@ TEST_F(AnalyzeCommandTest, WritesCompleteSegmentation) {
   }
   ASSERT_TRUE(activity.contains("primitives") && activity["primitives"].is_array()) << activity.dump(2);
   const auto& primitives = activity["primitives"];
-  for (std::size_t i = 0; i < primitives.size(); ++i) expect_primitive_shape(primitives[i], "primitive " + std::to_string(i));
+  for (std::size_t i = 0; i < primitives.size(); ++i)
+    expect_primitive_shape(primitives[i], "primitive " + std::to_string(i));
   // docs/algorithm.md, "Primitives": an HO that starts gives move_to(o), grasp(o); one that ends, release(o).
   ASSERT_GE(primitives.size(), 3U) << primitives.dump(2);
   EXPECT_EQ(primitives[0].value("type", ""), "move_to");
@@ -702,7 +713,8 @@ std::size_t count_elements(const std::string& xml, const std::string& name) {
   for (std::size_t at = xml.find(open); at != std::string::npos; at = xml.find(open, at + 1)) {
     const std::size_t after = at + open.size();
     // <TreeNodesModel> but not <TreeNodesModelX>.
-    if (after < xml.size() && (xml[after] == '>' || xml[after] == '/' || std::isspace(static_cast<unsigned char>(xml[after])) != 0)) {
+    if (after < xml.size() &&
+        (xml[after] == '>' || xml[after] == '/' || std::isspace(static_cast<unsigned char>(xml[after])) != 0)) {
       ++count;
     }
   }

@@ -222,7 +222,8 @@ TEST(OcclusionBridging, AnObjectHiddenForGoodStaysWhereItWasLeft) {
   // Taken off a scale (below it, so no cover) into the box: hidden from the moment the hand is
   // over it, never seen again. The hand went away with nothing left over the spot: carried.
   Track taken;
-  for (int frame = 0; frame < 100; ++frame) taken.push_back(frame < 25 ? std::optional<Pose>(at(0.0, 0.0, 0.05)) : std::nullopt);
+  for (int frame = 0; frame < 100; ++frame)
+    taken.push_back(frame < 25 ? std::optional<Pose>(at(0.0, 0.0, 0.05)) : std::nullopt);
   const Track scale(100, at(0.0, 0.0, 0.02));
   std::vector<NamedTrack> weighed{{"profile", taken}, {"scale", scale}};
   bridges = bridge_hand_occlusions(weighed, {{"hand", hand}}, 0.15, 0.01, 6, 30.0);

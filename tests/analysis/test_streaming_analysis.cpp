@@ -225,8 +225,7 @@ TEST_F(StreamingAnalysisTest, WorkPerFrameStaysBoundedOnALongDemonstration) {
     ASSERT_LT(j, result.scene_graphs.size());
     EXPECT_TRUE(same_graph(streamed.graphs[i], result.scene_graphs[j])) << "frame " << streamed.graphs[i].frame;
   }
-  const double per_frame =
-      static_cast<double>(analysis.context_frames_analysed()) / static_cast<double>(frames.size());
+  const double per_frame = static_cast<double>(analysis.context_frames_analysed()) / static_cast<double>(frames.size());
   std::printf("long demonstration: %zu frames, %llu context analyses, %.1f frames analysed per frame received\n",
               frames.size(), static_cast<unsigned long long>(analysis.context_analyses()), per_frame);
   // The whole prefix analysed at every frame would be frames / 2 (about 2000) per frame.

@@ -30,30 +30,26 @@ inline ActivityPlan cashier_activity() {
   for (int i = 0; i < 5; ++i) {
     pattern.push_back(make_pose(0.1 * i, 1.0 / 3.0, -0.02 * i, 0.7 * i, {1.0, 2.0, 3.0}));
   }
-  return {
-      "right_hand",
-      "bottle",
-      {move_to("bottle", "", make_pose(0.1, -0.2, 0.3, 0.5, {0.0, 0.0, 1.0})),
-       {PrimitiveType::kGrasp, "bottle", "", std::nullopt, {}},
-       move_to("scanner", "bottle", make_pose(1.0 / 3.0, 2.0 / 7.0, 1e-9, 2.0, {1.0, -1.0, 0.5})),
-       {PrimitiveType::kMovePattern, "bottle", "scanner", std::nullopt, pattern},
-       move_to("bag", "bottle", make_pose(-0.0, 5e-324, 123.456, 3.0, {0.2, 0.3, -0.9})),
-       {PrimitiveType::kRelease, "bottle", "", std::nullopt, {}}}};
+  return {"right_hand",
+          "bottle",
+          {move_to("bottle", "", make_pose(0.1, -0.2, 0.3, 0.5, {0.0, 0.0, 1.0})),
+           {PrimitiveType::kGrasp, "bottle", "", std::nullopt, {}},
+           move_to("scanner", "bottle", make_pose(1.0 / 3.0, 2.0 / 7.0, 1e-9, 2.0, {1.0, -1.0, 0.5})),
+           {PrimitiveType::kMovePattern, "bottle", "scanner", std::nullopt, pattern},
+           move_to("bag", "bottle", make_pose(-0.0, 5e-324, 123.456, 3.0, {0.2, 0.3, -0.9})),
+           {PrimitiveType::kRelease, "bottle", "", std::nullopt, {}}}};
 }
 
 // Put down away from any background object: move_away carries the release pose.
 inline ActivityPlan put_down_activity() {
-  return {
-      "left_hand",
-      "cup",
-      {move_to("cup", "", make_pose(0.05, 0.0, 0.12, 1.0, {0.0, 1.0, 0.0})),
-       {PrimitiveType::kGrasp, "cup", "", std::nullopt, {}},
-       {PrimitiveType::kMoveAway, "cup", "", make_pose(0.4, 0.6, 0.0, 0.25, {0.0, 0.0, 1.0}), {}},
-       {PrimitiveType::kRelease, "cup", "", std::nullopt, {}}}};
+  return {"left_hand",
+          "cup",
+          {move_to("cup", "", make_pose(0.05, 0.0, 0.12, 1.0, {0.0, 1.0, 0.0})),
+           {PrimitiveType::kGrasp, "cup", "", std::nullopt, {}},
+           {PrimitiveType::kMoveAway, "cup", "", make_pose(0.4, 0.6, 0.0, 0.25, {0.0, 0.0, 1.0}), {}},
+           {PrimitiveType::kRelease, "cup", "", std::nullopt, {}}}};
 }
 
-inline std::vector<ActivityPlan> cashier_plan() {
-  return {cashier_activity(), put_down_activity()};
-}
+inline std::vector<ActivityPlan> cashier_plan() { return {cashier_activity(), put_down_activity()}; }
 
 }  // namespace showme::bt::testing

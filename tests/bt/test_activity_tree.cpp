@@ -23,8 +23,8 @@ TEST(ActivityTree, IsARootSequenceOfOneSequencePerActivityWithOneActionPerPrimit
       kinds.push_back(action.kind);
     }
   }
-  EXPECT_EQ(kinds, (std::vector<std::string>{"MoveTo", "Grasp", "MoveTo", "MovePattern", "MoveTo",
-                                             "Release", "MoveTo", "Grasp", "MoveAway", "Release"}));
+  EXPECT_EQ(kinds, (std::vector<std::string>{"MoveTo", "Grasp", "MoveTo", "MovePattern", "MoveTo", "Release", "MoveTo",
+                                             "Grasp", "MoveAway", "Release"}));
 }
 
 TEST(ActivityTree, ActivitiesOfRecoversThePlan) {
@@ -42,8 +42,7 @@ TEST(ActivityTree, RejectsPlansItCannotRepresent) {
     plan[0].hand = hand;
     EXPECT_THROW(static_cast<void>(build_behavior_tree(plan)), InvalidInputError) << hand;
   }
-  EXPECT_THROW(static_cast<void>(build_behavior_tree(testing::cashier_plan(), "")),
-               InvalidInputError);
+  EXPECT_THROW(static_cast<void>(build_behavior_tree(testing::cashier_plan(), "")), InvalidInputError);
 }
 
 TEST(ActivityTree, ErrorNamesTheActivityAndPrimitive) {
@@ -53,8 +52,7 @@ TEST(ActivityTree, ErrorNamesTheActivityAndPrimitive) {
     static_cast<void>(build_behavior_tree(plan));
     FAIL() << "no exception";
   } catch (const InvalidInputError& error) {
-    EXPECT_NE(std::string(error.what()).find("activity 2: primitive 3"), std::string::npos)
-        << error.what();
+    EXPECT_NE(std::string(error.what()).find("activity 2: primitive 3"), std::string::npos) << error.what();
   }
 }
 
@@ -63,9 +61,9 @@ TEST(ActivityTree, ActivitiesOfRejectsTreesOfAnotherShape) {
   auto fallback_root = good;
   fallback_root.root.kind = "Fallback";
   EXPECT_THROW(static_cast<void>(activities_of(fallback_root)), InvalidInputError);
-  for (const char* name : {"", "activity_1", "activity_(right_hand, bottle)",
-                           "activity_1(right_hand bottle)", "activity_x(right_hand, bottle)",
-                           "step_1(right_hand, bottle)", "activity_1(right_hand, )"}) {
+  for (const char* name :
+       {"", "activity_1", "activity_(right_hand, bottle)", "activity_1(right_hand bottle)",
+        "activity_x(right_hand, bottle)", "step_1(right_hand, bottle)", "activity_1(right_hand, )"}) {
     auto renamed = good;
     renamed.root.children[0].name = name;
     EXPECT_THROW(static_cast<void>(activities_of(renamed)), InvalidInputError) << name;

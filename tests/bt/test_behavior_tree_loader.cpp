@@ -20,8 +20,7 @@ int line_of(const std::string& text, std::string_view needle, std::size_t from =
   if (position == std::string::npos) {
     return 0;
   }
-  return 1 + static_cast<int>(std::count(
-                 text.begin(), text.begin() + static_cast<std::ptrdiff_t>(position), '\n'));
+  return 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(position), '\n'));
 }
 
 class Loader : public ::testing::Test {
@@ -52,8 +51,7 @@ class Loader : public ::testing::Test {
   }
 
   // The value of attribute `attribute` on the line containing `marker`, replaced by `value`.
-  std::string with_attribute(std::string_view marker, std::string_view attribute,
-                             std::string_view value) const {
+  std::string with_attribute(std::string_view marker, std::string_view attribute, std::string_view value) const {
     std::string text = xml_;
     const auto line = text.find(marker);
     const auto start = text.find(std::string(attribute) + "=\"", line);
@@ -74,8 +72,7 @@ class Loader : public ::testing::Test {
     } catch (const InvalidInputError& error) {
       const std::string message = error.what();
       const std::string location = std::string(kSource) + ":" + std::to_string(line) + ": ";
-      EXPECT_EQ(message.rfind(location, 0), 0U)
-          << message << "\nexpected it to start with " << location;
+      EXPECT_EQ(message.rfind(location, 0), 0U) << message << "\nexpected it to start with " << location;
       EXPECT_NE(message.find(problem), std::string::npos) << message << "\nexpected: " << problem;
     }
   }
@@ -89,8 +86,7 @@ TEST_F(Loader, AcceptsTheWrittenFile) {
 
 TEST_F(Loader, RejectsAnUndeclaredNode) {
   const auto xml = edited("<Grasp ", "<Wave name=\"wave\"/>\n<Grasp ");
-  expect_rejected(xml, line_of(xml, "<Wave"),
-                  "Wave is neither a built-in control node nor declared");
+  expect_rejected(xml, line_of(xml, "<Wave"), "Wave is neither a built-in control node nor declared");
 }
 
 TEST_F(Loader, RejectsAShowmeNodeMissingFromTheModel) {
@@ -106,21 +102,18 @@ TEST_F(Loader, RejectsADeclaredNodeThatShowmeDoesNotHave) {
 }
 
 TEST_F(Loader, RejectsAnUnknownPort) {
-  const auto xml =
-      edited("<Grasp name=\"grasp(bottle)\"", "<Grasp name=\"grasp(bottle)\" speed=\"fast\"");
+  const auto xml = edited("<Grasp name=\"grasp(bottle)\"", "<Grasp name=\"grasp(bottle)\" speed=\"fast\"");
   expect_rejected(xml, line_of(xml, "speed=\"fast\""), "unknown port 'speed' on Grasp");
 }
 
 TEST_F(Loader, RejectsAPortOnAControlNode) {
-  const auto xml =
-      edited("<Sequence name=\"activity_2", "<Sequence _skipIf=\"true\" name=\"activity_2");
+  const auto xml = edited("<Sequence name=\"activity_2", "<Sequence _skipIf=\"true\" name=\"activity_2");
   expect_rejected(xml, line_of(xml, "_skipIf"), "unknown port '_skipIf' on control node Sequence");
 }
 
 TEST_F(Loader, RejectsAMissingRequiredPort) {
   const auto xml = edited(" target=\"scanner\"", "");
-  expect_rejected(xml, line_of(xml, "move_to(scanner)"),
-                  "missing required port 'target' of MoveTo");
+  expect_rejected(xml, line_of(xml, "move_to(scanner)"), "missing required port 'target' of MoveTo");
 }
 
 TEST_F(Loader, RejectsAnEmptyRequiredPort) {
@@ -137,8 +130,7 @@ TEST_F(Loader, RejectsAMalformedPose) {
 
 TEST_F(Loader, RejectsAMalformedPattern) {
   const auto xml = with_attribute("move_pattern(bottle, scanner)", "pattern", "0;0;0;0;0;0;1|");
-  expect_rejected(xml, line_of(xml, "move_pattern(bottle, scanner)"),
-                  "port 'pattern' of MovePattern");
+  expect_rejected(xml, line_of(xml, "move_pattern(bottle, scanner)"), "port 'pattern' of MovePattern");
 }
 
 TEST_F(Loader, RejectsAnotherFormatVersion) {
@@ -162,15 +154,14 @@ TEST_F(Loader, RejectsTextThatIsNotXml) {
   expect_rejected("this is not XML\n", 1, "");
   expect_rejected("", 1, "");
   // tinyxml2 reports a mismatched end tag at the element it fails to close.
-  expect_rejected("<root BTCPP_format=\"4\">\n  <BehaviorTree ID=\"t\">\n  </Sequence>\n</root>\n",
-                  2, "not well-formed XML");
-  expect_rejected("<root BTCPP_format=\"4\">\n  <BehaviorTree ID=\"t\">\n    <Grasp object=x/>\n",
-                  3, "not well-formed XML");
+  expect_rejected("<root BTCPP_format=\"4\">\n  <BehaviorTree ID=\"t\">\n  </Sequence>\n</root>\n", 2,
+                  "not well-formed XML");
+  expect_rejected("<root BTCPP_format=\"4\">\n  <BehaviorTree ID=\"t\">\n    <Grasp object=x/>\n", 3,
+                  "not well-formed XML");
 }
 
 TEST_F(Loader, RejectsAnotherRootElement) {
-  expect_rejected("<?xml version=\"1.0\"?>\n<tree BTCPP_format=\"4\"/>\n", 2,
-                  "the top-level element is <tree>");
+  expect_rejected("<?xml version=\"1.0\"?>\n<tree BTCPP_format=\"4\"/>\n", 2, "the top-level element is <tree>");
 }
 
 TEST_F(Loader, RejectsAMainTreeThatIsNotTheTree) {
@@ -179,8 +170,7 @@ TEST_F(Loader, RejectsAMainTreeThatIsNotTheTree) {
 }
 
 TEST_F(Loader, RejectsAnEmptyControlNode) {
-  const auto xml = edited("<Sequence name=\"activity_2",
-                          "<Sequence name=\"empty\"/>\n<Sequence name=\"activity_2");
+  const auto xml = edited("<Sequence name=\"activity_2", "<Sequence name=\"empty\"/>\n<Sequence name=\"activity_2");
   expect_rejected(xml, line_of(xml, "name=\"empty\""), "control node Sequence has no children");
 }
 
@@ -188,24 +178,21 @@ TEST_F(Loader, RejectsADeclarationThatDisagreesWithShowmesNode) {
   const auto wrong_type = edited("type=\"showme::Pose\"", "type=\"double\"");
   expect_rejected(wrong_type, line_of(wrong_type, "type=\"double\""), "declared of type double");
   const auto lacking = without("<input_port name=\"release_pose\"", "</input_port>");
-  expect_rejected(lacking, line_of(lacking, "<Action ID=\"MoveAway\""),
-                  "lacks its port 'release_pose'");
-  const auto twice =
-      edited("<Action ID=\"Release\">", "<Action ID=\"Grasp\"/>\n<Action ID=\"Release\">");
+  expect_rejected(lacking, line_of(lacking, "<Action ID=\"MoveAway\""), "lacks its port 'release_pose'");
+  const auto twice = edited("<Action ID=\"Release\">", "<Action ID=\"Grasp\"/>\n<Action ID=\"Release\">");
   expect_rejected(twice, line_of(twice, "<Action ID=\"Grasp\"/>"), "Grasp is declared twice");
 }
 
 TEST_F(Loader, RejectsUnsupportedTopLevelElements) {
   const auto xml = edited("<TreeNodesModel>", "<include path=\"other.xml\"/>\n<TreeNodesModel>");
   expect_rejected(xml, line_of(xml, "<include"), "unexpected <include>");
-  const auto second_tree = edited(
-      "<TreeNodesModel>", "<BehaviorTree ID=\"b\"><Sequence/></BehaviorTree>\n<TreeNodesModel>");
+  const auto second_tree =
+      edited("<TreeNodesModel>", "<BehaviorTree ID=\"b\"><Sequence/></BehaviorTree>\n<TreeNodesModel>");
   expect_rejected(second_tree, line_of(second_tree, "ID=\"b\""), "a second <BehaviorTree>");
 }
 
 TEST_F(Loader, AcceptsTheOlderActionIdSpelling) {
-  const auto xml =
-      edited("<Grasp name=\"grasp(bottle)\"", "<Action ID=\"Grasp\" name=\"grasp(bottle)\"");
+  const auto xml = edited("<Grasp name=\"grasp(bottle)\"", "<Action ID=\"Grasp\" name=\"grasp(bottle)\"");
   EXPECT_EQ(load_behavior_tree(xml, kSource), build_behavior_tree(testing::cashier_plan()));
 }
 

@@ -21,8 +21,7 @@ using tinyxml2::XMLElement;
 
 std::vector<const XMLElement*> children_named(const XMLElement& parent, const char* name) {
   std::vector<const XMLElement*> found;
-  for (const auto* child = parent.FirstChildElement(name); child != nullptr;
-       child = child->NextSiblingElement(name)) {
+  for (const auto* child = parent.FirstChildElement(name); child != nullptr; child = child->NextSiblingElement(name)) {
     found.push_back(child);
   }
   return found;
@@ -59,10 +58,8 @@ TEST_F(WrittenXml, DeclaresOnlyTheOptionalPortsWithAnEmptyDefault) {
   const auto models = children_named(*root_, "TreeNodesModel");
   ASSERT_EQ(models.size(), 1U);
   std::set<std::string> with_default;
-  for (const auto* action = models[0]->FirstChildElement(); action != nullptr;
-       action = action->NextSiblingElement()) {
-    for (const auto* port = action->FirstChildElement(); port != nullptr;
-         port = port->NextSiblingElement()) {
+  for (const auto* action = models[0]->FirstChildElement(); action != nullptr; action = action->NextSiblingElement()) {
+    for (const auto* port = action->FirstChildElement(); port != nullptr; port = port->NextSiblingElement()) {
       if (const char* value = port->Attribute("default"); value != nullptr) {
         EXPECT_STREQ(value, "");
         with_default.insert(std::string(action->Attribute("ID")) + "." + port->Attribute("name"));
@@ -76,13 +73,11 @@ TEST_F(WrittenXml, HasExactlyOneTreeNodesModelDeclaringEveryNodeUsedAndItsPorts)
   const auto models = children_named(*root_, "TreeNodesModel");
   ASSERT_EQ(models.size(), 1U);
   std::map<std::string, std::set<std::string>> declared;
-  for (const auto* action = models[0]->FirstChildElement(); action != nullptr;
-       action = action->NextSiblingElement()) {
+  for (const auto* action = models[0]->FirstChildElement(); action != nullptr; action = action->NextSiblingElement()) {
     EXPECT_STREQ(action->Name(), "Action");
     ASSERT_NE(action->Attribute("ID"), nullptr);
     auto& ports = declared[action->Attribute("ID")];
-    for (const auto* port = action->FirstChildElement(); port != nullptr;
-         port = port->NextSiblingElement()) {
+    for (const auto* port = action->FirstChildElement(); port != nullptr; port = port->NextSiblingElement()) {
       EXPECT_STREQ(port->Name(), "input_port");
       ASSERT_NE(port->Attribute("name"), nullptr);
       EXPECT_NE(port->Attribute("type"), nullptr);
@@ -100,23 +95,19 @@ TEST_F(WrittenXml, HasExactlyOneTreeNodesModelDeclaringEveryNodeUsedAndItsPorts)
     const std::string kind = element.Name();
     if (kind == "Sequence") {
       EXPECT_NE(element.FirstChildElement(), nullptr) << "empty Sequence";
-      for (const auto* attribute = element.FirstAttribute(); attribute != nullptr;
-           attribute = attribute->Next()) {
+      for (const auto* attribute = element.FirstAttribute(); attribute != nullptr; attribute = attribute->Next()) {
         EXPECT_STREQ(attribute->Name(), "name") << "Sequence takes no ports";
       }
     } else {
       ++actions;
       used.insert(kind);
       ASSERT_EQ(declared.count(kind), 1U) << kind << " used but not declared";
-      for (const auto* attribute = element.FirstAttribute(); attribute != nullptr;
-           attribute = attribute->Next()) {
+      for (const auto* attribute = element.FirstAttribute(); attribute != nullptr; attribute = attribute->Next()) {
         const std::string name = attribute->Name();
-        EXPECT_TRUE(name == "name" || declared[kind].count(name) == 1)
-            << kind << " has undeclared port " << name;
+        EXPECT_TRUE(name == "name" || declared[kind].count(name) == 1) << kind << " has undeclared port " << name;
       }
     }
-    for (const auto* child = element.FirstChildElement(); child != nullptr;
-         child = child->NextSiblingElement()) {
+    for (const auto* child = element.FirstChildElement(); child != nullptr; child = child->NextSiblingElement()) {
       self(self, *child);
     }
   };
@@ -157,8 +148,8 @@ TEST(BehaviorTreeXml, RoundTripGivesTheIdenticalTreeAndPlan) {
 TEST(BehaviorTreeXml, FileVariantReadsWhatWasWritten) {
   const auto tree = build_behavior_tree(testing::cashier_plan());
   // Another test process may run at the same time: a name of its own.
-  const auto path = std::filesystem::temp_directory_path() /
-                    ("showme_bt_test_" + std::to_string(std::random_device{}()) + ".xml");
+  const auto path =
+      std::filesystem::temp_directory_path() / ("showme_bt_test_" + std::to_string(std::random_device{}()) + ".xml");
   {
     std::ofstream file(path);
     file << to_xml(tree);

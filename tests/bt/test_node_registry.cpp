@@ -56,14 +56,12 @@ TEST(NodeRegistry, NamesNodesAsSpecWritesPrimitives) {
     names.push_back(registry.model_for(primitive.type).build(primitive).name);
   }
   EXPECT_EQ(names, (std::vector<std::string>{"move_to(bottle)", "grasp(bottle)", "move_to(scanner)",
-                                             "move_pattern(bottle, scanner)", "move_to(bag)",
-                                             "release(bottle)"}));
+                                             "move_pattern(bottle, scanner)", "move_to(bag)", "release(bottle)"}));
 }
 
 TEST(NodeRegistry, GraspApproachOmitsTheObjectPort) {
   const Pose pose = make_pose(0.1, 0.2, 0.3, 0.4, {0.0, 0.0, 1.0});
-  const TreeNode node =
-      default_node_registry().find("MoveTo")->build(testing::move_to("cup", "", pose));
+  const TreeNode node = default_node_registry().find("MoveTo")->build(testing::move_to("cup", "", pose));
   EXPECT_EQ(node.find_port("object"), nullptr);
   ASSERT_NE(node.find_port("relative_pose"), nullptr);
   EXPECT_EQ(*node.find_port("relative_pose"), format_pose(pose));
@@ -74,19 +72,15 @@ TEST(NodeRegistry, BuilderRejectsWhatItsNodeCannotCarry) {
   const auto& registry = default_node_registry();
   const Pose pose = make_pose(0.1, 0.2, 0.3, 0.4, {0.0, 0.0, 1.0});
   // A grasp with a pose would lose the pose in the tree.
-  EXPECT_THROW(static_cast<void>(
-                   registry.find("Grasp")->build({PrimitiveType::kGrasp, "cup", "", pose, {}})),
+  EXPECT_THROW(static_cast<void>(registry.find("Grasp")->build({PrimitiveType::kGrasp, "cup", "", pose, {}})),
                InvalidInputError);
   // move_to without the demonstrated transform cannot be executed.
-  EXPECT_THROW(static_cast<void>(registry.find("MoveTo")->build(
-                   {PrimitiveType::kMoveTo, "", "cup", std::nullopt, {}})),
+  EXPECT_THROW(static_cast<void>(registry.find("MoveTo")->build({PrimitiveType::kMoveTo, "", "cup", std::nullopt, {}})),
                InvalidInputError);
   EXPECT_THROW(static_cast<void>(
-                   registry.find("MovePattern")
-                       ->build({PrimitiveType::kMovePattern, "cup", "tray", std::nullopt, {}})),
+                   registry.find("MovePattern")->build({PrimitiveType::kMovePattern, "cup", "tray", std::nullopt, {}})),
                InvalidInputError);
-  EXPECT_THROW(static_cast<void>(registry.find("Release")->build(
-                   {PrimitiveType::kGrasp, "cup", "", std::nullopt, {}})),
+  EXPECT_THROW(static_cast<void>(registry.find("Release")->build({PrimitiveType::kGrasp, "cup", "", std::nullopt, {}})),
                InvalidInputError);
 }
 
@@ -111,18 +105,13 @@ TEST(NodeRegistry, ReaderRejectsUnknownMissingAndMalformedPorts) {
 TEST(NodeRegistry, RefusesDuplicateRegistrations) {
   NodeRegistry registry;
   registry.register_node(make_primitive_node_model(
-      "Grasp", PrimitiveType::kGrasp,
-      {{"object", PortType::kObjectName, "held", true, PrimitiveField::kObject}}));
-  EXPECT_THROW(
-      registry.register_node(make_primitive_node_model("Grasp", PrimitiveType::kRelease, {})),
-      Error);
-  EXPECT_THROW(registry.register_node(make_primitive_node_model("Pick", PrimitiveType::kGrasp, {})),
-               Error);
+      "Grasp", PrimitiveType::kGrasp, {{"object", PortType::kObjectName, "held", true, PrimitiveField::kObject}}));
+  EXPECT_THROW(registry.register_node(make_primitive_node_model("Grasp", PrimitiveType::kRelease, {})), Error);
+  EXPECT_THROW(registry.register_node(make_primitive_node_model("Pick", PrimitiveType::kGrasp, {})), Error);
   EXPECT_THROW(static_cast<void>(registry.model_for(PrimitiveType::kMoveTo)), InvalidInputError);
   // A pose port cannot carry an object name.
   EXPECT_THROW(static_cast<void>(make_primitive_node_model(
-                   "Bad", PrimitiveType::kMoveTo,
-                   {{"object", PortType::kPose, "", true, PrimitiveField::kObject}})),
+                   "Bad", PrimitiveType::kMoveTo, {{"object", PortType::kPose, "", true, PrimitiveField::kObject}})),
                Error);
 }
 

@@ -20,8 +20,7 @@ Pose random_pose(std::mt19937_64& random) {
     pose.position[i] = std::ldexp(mantissa(random), exponent(random));
   }
   pose.orientation =
-      Eigen::Quaterniond(mantissa(random), mantissa(random), mantissa(random), mantissa(random))
-          .normalized();
+      Eigen::Quaterniond(mantissa(random), mantissa(random), mantissa(random), mantissa(random)).normalized();
   return pose;
 }
 
@@ -45,8 +44,7 @@ TEST(PoseText, RoundTripsExtremeValues) {
   Pose pose;
   pose.position = {std::numeric_limits<double>::denorm_min(), std::numeric_limits<double>::max(),
                    -std::numeric_limits<double>::min()};
-  pose.orientation =
-      Eigen::Quaterniond(Eigen::AngleAxisd(1.0 / 3.0, Eigen::Vector3d(1, 1, 1).normalized()));
+  pose.orientation = Eigen::Quaterniond(Eigen::AngleAxisd(1.0 / 3.0, Eigen::Vector3d(1, 1, 1).normalized()));
   const Pose parsed = parse_pose(format_pose(pose));
   EXPECT_EQ(parsed, pose);
   // The bits, not just ==, so that a sign of zero lost in the text would show.
@@ -77,17 +75,15 @@ TEST(PoseText, AcceptsSpacesAroundNumbers) {
 }
 
 TEST(PoseText, RejectsMalformedPoses) {
-  for (const char* text :
-       {"", "1;2;3;0;0;0", "1;2;3;0;0;0;1;4", "1;2;3;0;0;0;1;", "a;2;3;0;0;0;1", "1;;3;0;0;0;1",
-        "1,5;2;3;0;0;0;1", "nan;2;3;0;0;0;1", "1;inf;3;0;0;0;1", "1e999;2;3;0;0;0;1",
-        "1;2;3;0;0;0;2", "1;2;3;0;0;0;0", "0x1p3;2;3;0;0;0;1", "1 2;2;3;0;0;0;1"}) {
+  for (const char* text : {"", "1;2;3;0;0;0", "1;2;3;0;0;0;1;4", "1;2;3;0;0;0;1;", "a;2;3;0;0;0;1", "1;;3;0;0;0;1",
+                           "1,5;2;3;0;0;0;1", "nan;2;3;0;0;0;1", "1;inf;3;0;0;0;1", "1e999;2;3;0;0;0;1",
+                           "1;2;3;0;0;0;2", "1;2;3;0;0;0;0", "0x1p3;2;3;0;0;0;1", "1 2;2;3;0;0;0;1"}) {
     EXPECT_THROW(static_cast<void>(parse_pose(text)), InvalidInputError) << text;
   }
 }
 
 TEST(PoseText, RejectsMalformedPoseLists) {
-  for (const char* text : {"1;2;3;0;0;0;1|", "|1;2;3;0;0;0;1", "1;2;3;0;0;0;1||1;2;3;0;0;0;1",
-                           "1;2;3;0;0;0;1|1;2;3"}) {
+  for (const char* text : {"1;2;3;0;0;0;1|", "|1;2;3;0;0;0;1", "1;2;3;0;0;0;1||1;2;3;0;0;0;1", "1;2;3;0;0;0;1|1;2;3"}) {
     EXPECT_THROW(static_cast<void>(parse_pose_list(text)), InvalidInputError) << text;
   }
 }

@@ -10,6 +10,7 @@
 
 #include <Eigen/Geometry>
 
+#include <unistd.h>
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -24,7 +25,6 @@
 #include <string>
 #include <thread>
 #include <vector>
-#include <unistd.h>
 
 #include "child_process.hpp"
 #include "command_runner.hpp"
@@ -43,8 +43,8 @@ namespace showme::controller {
 namespace {
 
 using namespace std::chrono_literals;
-using std::numbers::pi;
 using ::showme::testing::ChildProcess;
+using std::numbers::pi;
 using testing::open_hand;
 using testing::panda;
 using testing::panda_context;
@@ -267,21 +267,25 @@ Pose tip_in_table(const Workcell& cell, const JointState& state) {
 std::string accepted_then_succeeded(ControllerLink& link, std::uint64_t id) {
   const auto first = link.next_result(id);
   if (!first) return "no result for command " + std::to_string(id);
-  if (first->outcome != TrajectoryOutcome::kAccepted) return "command " + std::to_string(id) + " not accepted: " + first->message;
+  if (first->outcome != TrajectoryOutcome::kAccepted)
+    return "command " + std::to_string(id) + " not accepted: " + first->message;
   const auto second = link.next_result(id);
   if (!second) return "no final result for command " + std::to_string(id);
-  if (second->outcome != TrajectoryOutcome::kSucceeded) return "command " + std::to_string(id) + " did not succeed: " + second->message;
+  if (second->outcome != TrajectoryOutcome::kSucceeded)
+    return "command " + std::to_string(id) + " did not succeed: " + second->message;
   return "";
 }
 
 // As the executive runs a planned primitive: the fingers to the reply's width first (a grasp for
 // grasp(o), a move otherwise), then the trajectory, both numbered from one counter. "" or what
 // went wrong.
-std::string run(ControllerLink& link, const PlanReply& reply, bool grasp, double gripper_width, std::uint64_t& next_id) {
+std::string run(ControllerLink& link, const PlanReply& reply, bool grasp, double gripper_width,
+                std::uint64_t& next_id) {
   if (reply.status != PlanStatus::kSuccess) return "planning: " + reply.message;
   if (grasp || reply.gripper_width != gripper_width) {
     const std::uint64_t id = next_id++;
-    link.send(GripperCommand{"panda", id, grasp ? GripperAction::kGrasp : GripperAction::kMove, reply.gripper_width, 0.1, 20.0});
+    link.send(GripperCommand{"panda", id, grasp ? GripperAction::kGrasp : GripperAction::kMove, reply.gripper_width,
+                             0.1, 20.0});
     if (auto problem = accepted_then_succeeded(link, id); !problem.empty()) return "gripper: " + problem;
   }
   const std::uint64_t id = next_id++;
@@ -318,11 +322,13 @@ TEST_F(ControllerService, PickAndPlaceThroughItsTopicsLeavesTheCupOnTheTrayAtThe
   std::uint64_t next_id = 1;
   // Plans `primitive` from what the topics showed at rest, runs it and observes the world at rest again.
   const auto step = [&](const Primitive& primitive, const std::string& held, bool grasp) -> std::string {
-    const PlanReply reply = planner::plan_primitive(panda_context(), request(cell, rest->state, rest->frame, primitive, held));
+    const PlanReply reply =
+        planner::plan_primitive(panda_context(), request(cell, rest->state, rest->frame, primitive, held));
     if (auto problem = run(link, reply, grasp, rest->state.gripper_width, next_id); !problem.empty()) return problem;
     rest = link.at_rest();
     if (!rest) return "the arm did not come to rest";
-    if (rest->state.positions != reply.trajectory.points.back().positions) return "the arm is not at the trajectory's last point";
+    if (rest->state.positions != reply.trajectory.points.back().positions)
+      return "the arm is not at the trajectory's last point";
     return "";
   };
 
@@ -334,7 +340,8 @@ TEST_F(ControllerService, PickAndPlaceThroughItsTopicsLeavesTheCupOnTheTrayAtThe
   ASSERT_EQ(step({PrimitiveType::kGrasp, "cup_1", "", std::nullopt, {}}, "", true), "") << "grasp(cup_1)";
   const double grasped_width = rest->state.gripper_width;
   // The cup is square in plan: its width across the fingers is its side whichever way it is gripped.
-  EXPECT_NEAR(grasped_width, cell.find_object("cup_1")->dimensions[1], 1e-9) << "the fingers stop at the cup's width across them";
+  EXPECT_NEAR(grasped_width, cell.find_object("cup_1")->dimensions[1], 1e-9)
+      << "the fingers stop at the cup's width across them";
   const Pose cup_grasped = by_name(rest->frame).at("cup_1");
   const Pose cup_in_tip = tip_in_table(cell, rest->state).inverse() * cup_grasped;
 
@@ -345,7 +352,8 @@ TEST_F(ControllerService, PickAndPlaceThroughItsTopicsLeavesTheCupOnTheTrayAtThe
   const Pose relative{Eigen::Vector3d(0.03, -0.01, 0.5 * tray_object->dimensions[2] + 0.5 * cup_object->dimensions[2]),
                       Eigen::Quaterniond(Eigen::AngleAxisd(0.6, Eigen::Vector3d::UnitZ()))};
   const std::size_t frames_before = link.frames_seen().size();
-  ASSERT_EQ(step({PrimitiveType::kMoveTo, "cup_1", "tray", relative, {}}, "cup_1", false), "") << "move_to(cup_1, tray)";
+  ASSERT_EQ(step({PrimitiveType::kMoveTo, "cup_1", "tray", relative, {}}, "cup_1", false), "")
+      << "move_to(cup_1, tray)";
   const Pose cup_carried = by_name(rest->frame).at("cup_1");
   // Carried with the hand: the same pose in the tip frame as when grasped, far from where it was.
   const Pose expected_carried = tip_in_table(cell, rest->state) * cup_in_tip;
@@ -356,7 +364,8 @@ TEST_F(ControllerService, PickAndPlaceThroughItsTopicsLeavesTheCupOnTheTrayAtThe
   std::size_t on_the_way = 0;
   for (std::size_t i = frames_before; i < link.frames_seen().size(); ++i) {
     const Pose cup = by_name(link.frames_seen()[i]).at("cup_1");
-    if ((cup.position - cup_grasped.position).norm() > 0.02 && (cup.position - cup_carried.position).norm() > 0.02) ++on_the_way;
+    if ((cup.position - cup_grasped.position).norm() > 0.02 && (cup.position - cup_carried.position).norm() > 0.02)
+      ++on_the_way;
   }
   EXPECT_GT(on_the_way, 0u) << "no pose frame showed the cup between the grasp and the placement";
 
@@ -370,9 +379,11 @@ TEST_F(ControllerService, PickAndPlaceThroughItsTopicsLeavesTheCupOnTheTrayAtThe
   EXPECT_LT(position_error, 0.01);
   EXPECT_LT(angle_error, 5.0 * pi / 180.0);
   EXPECT_EQ(by_name(rest->frame).at("tray"), tray) << "the tray never moved";
-  EXPECT_LT((by_name(rest->frame).at("cup_2").position - cell.find_object("cup_2")->pose.position).norm(), 1e-12) << "nor the other cup";
+  EXPECT_LT((by_name(rest->frame).at("cup_2").position - cell.find_object("cup_2")->pose.position).norm(), 1e-12)
+      << "nor the other cup";
   std::cout << "cup_1 left " << position_error * 1000 << " mm and " << angle_error * 180 / pi
-            << " deg from pose(tray) * relative after " << next_id - 1 << " commands, " << rest->state.time_s << " s simulated\n";
+            << " deg from pose(tray) * relative after " << next_id - 1 << " commands, " << rest->state.time_s
+            << " s simulated\n";
 
   // Frames count up and carry the simulated time.
   const auto& frames = link.frames_seen();
@@ -529,7 +540,8 @@ class ForkedCommander {
     {
       dds::Participant participant(domain);
       dds::Writer<TrajectoryCommand> writer(participant, dds::topics::kTrajectoryCommands);
-      if (writer.wait_for_readers(1, std::chrono::duration_cast<std::chrono::milliseconds>(kDeadline))) writer.write(command);
+      if (writer.wait_for_readers(1, std::chrono::duration_cast<std::chrono::milliseconds>(kDeadline)))
+        writer.write(command);
       for (;;) ::pause();
     }
   }
@@ -555,7 +567,8 @@ TEST_F(ControllerService, HoldsTheArmWhenTheCommandersProcessDiesMidMotion) {
   Eigen::VectorXd to = ready();
   to[0] += 1.5;
   to[1] += 0.3;
-  ForkedCommander commander(kLostSourceDomain, TrajectoryCommand{"panda", 1, testing::timed({ready(), to}, 0.02, 0.02)});
+  ForkedCommander commander(kLostSourceDomain,
+                            TrajectoryCommand{"panda", 1, testing::timed({ready(), to}, 0.02, 0.02)});
   ControllerLink link(kLostSourceDomain);
   ChildProcess service(SHOWME_CONTROLLER_BINARY, service_arguments(kLostSourceDomain));
   ASSERT_TRUE(service.wait_for_line(ready_line(kLostSourceDomain), kDeadline)) << "the service did not start";
@@ -563,8 +576,9 @@ TEST_F(ControllerService, HoldsTheArmWhenTheCommandersProcessDiesMidMotion) {
   const auto accepted = link.next_result(1);
   ASSERT_TRUE(accepted) << "the commander's trajectory never arrived";
   ASSERT_EQ(accepted->outcome, TrajectoryOutcome::kAccepted) << accepted->message;
-  ASSERT_TRUE(link.wait_until([&] { return !link.states_seen().empty() && link.states_seen().back().positions[0] > ready()[0] + 0.01; }))
-      << "the arm did not start moving";
+  ASSERT_TRUE(link.wait_until([&] {
+    return !link.states_seen().empty() && link.states_seen().back().positions[0] > ready()[0] + 0.01;
+  })) << "the arm did not start moving";
 
   commander.kill();
   const auto aborted = link.next_result(1);

@@ -56,7 +56,8 @@ TEST(SimulatedPanda, ThePlannersTrajectoryRunsToItsEndSampleBySample) {
     if (ticks < points.size() - 1) {
       // The ticks land on the 1 ms samples.
       worst = std::max(worst, (robot.positions() - to_vector(points[ticks].positions)).cwiseAbs().maxCoeff());
-      worst_velocity = std::max(worst_velocity, (robot.velocities() - to_vector(points[ticks].velocities)).cwiseAbs().maxCoeff());
+      worst_velocity =
+          std::max(worst_velocity, (robot.velocities() - to_vector(points[ticks].velocities)).cwiseAbs().maxCoeff());
       const auto progress = robot.progress();
       ASSERT_TRUE(progress);
       EXPECT_EQ(progress->id, 7u);
@@ -198,7 +199,8 @@ TEST(SimulatedPanda, TheFingersMoveAtTheCommandedSpeed) {
   EXPECT_EQ(results[0].outcome, TrajectoryOutcome::kSucceeded) << results[0].message;
 
   // A grasp with nothing between the fingers closes them fully and fails.
-  ASSERT_EQ(robot.move_gripper({"panda", 2, GripperAction::kGrasp, 0.03, 0.2, 20.0}).outcome, TrajectoryOutcome::kAccepted);
+  ASSERT_EQ(robot.move_gripper({"panda", 2, GripperAction::kGrasp, 0.03, 0.2, 20.0}).outcome,
+            TrajectoryOutcome::kAccepted);
   run_until_idle(robot);
   EXPECT_DOUBLE_EQ(robot.gripper_width(), 0.0);
   results = robot.take_gripper_results();
@@ -206,9 +208,12 @@ TEST(SimulatedPanda, TheFingersMoveAtTheCommandedSpeed) {
   EXPECT_EQ(results[0].outcome, TrajectoryOutcome::kAborted);
   EXPECT_NE(results[0].message.find("closed on nothing"), std::string::npos) << results[0].message;
 
-  EXPECT_EQ(robot.move_gripper({"panda", 3, GripperAction::kMove, 0.09, 0.1, 20.0}).outcome, TrajectoryOutcome::kRejected);
-  EXPECT_EQ(robot.move_gripper({"panda", 4, GripperAction::kMove, 0.05, 0.0, 20.0}).outcome, TrajectoryOutcome::kRejected);
-  EXPECT_EQ(robot.move_gripper({"panda", 5, GripperAction::kMove, std::nan(""), 0.1, 20.0}).outcome, TrajectoryOutcome::kRejected);
+  EXPECT_EQ(robot.move_gripper({"panda", 3, GripperAction::kMove, 0.09, 0.1, 20.0}).outcome,
+            TrajectoryOutcome::kRejected);
+  EXPECT_EQ(robot.move_gripper({"panda", 4, GripperAction::kMove, 0.05, 0.0, 20.0}).outcome,
+            TrajectoryOutcome::kRejected);
+  EXPECT_EQ(robot.move_gripper({"panda", 5, GripperAction::kMove, std::nan(""), 0.1, 20.0}).outcome,
+            TrajectoryOutcome::kRejected);
 }
 
 TEST(SimulatedPanda, TheFingersStopOnAnObjectAndLetItGo) {
@@ -217,7 +222,8 @@ TEST(SimulatedPanda, TheFingersStopOnAnObjectAndLetItGo) {
   const SceneObject cube{"cube", ShapeType::kBox, {0.03, 0.03, 0.03}, Pose::from_isometry(tip)};
   SimulatedPanda robot(panda(), ready(), SimulatedWorld({cube}));
   // A move closing past it is blocked there, with the cube held.
-  ASSERT_EQ(robot.move_gripper({"panda", 1, GripperAction::kMove, 0.01, 0.1, 20.0}).outcome, TrajectoryOutcome::kAccepted);
+  ASSERT_EQ(robot.move_gripper({"panda", 1, GripperAction::kMove, 0.01, 0.1, 20.0}).outcome,
+            TrajectoryOutcome::kAccepted);
   run_until_idle(robot);
   auto results = robot.take_gripper_results();
   ASSERT_EQ(results.size(), 1u);
@@ -226,14 +232,16 @@ TEST(SimulatedPanda, TheFingersStopOnAnObjectAndLetItGo) {
   EXPECT_NEAR(robot.gripper_width(), 0.03, 1e-12);
   EXPECT_EQ(robot.world().held(), "cube");
   // A grasp expecting 5 cm finds 3 cm: more than 5 mm off.
-  ASSERT_EQ(robot.move_gripper({"panda", 2, GripperAction::kGrasp, 0.05, 0.1, 20.0}).outcome, TrajectoryOutcome::kAccepted);
+  ASSERT_EQ(robot.move_gripper({"panda", 2, GripperAction::kGrasp, 0.05, 0.1, 20.0}).outcome,
+            TrajectoryOutcome::kAccepted);
   run_until_idle(robot);
   results = robot.take_gripper_results();
   ASSERT_EQ(results.size(), 1u);
   EXPECT_EQ(results[0].outcome, TrajectoryOutcome::kAborted);
   EXPECT_NE(results[0].message.find("expected 0.0500"), std::string::npos) << results[0].message;
   // Opening lets it go in the air: it drops onto the table (top at z = 0), straight down.
-  ASSERT_EQ(robot.move_gripper({"panda", 3, GripperAction::kMove, open_hand(), 0.1, 20.0}).outcome, TrajectoryOutcome::kAccepted);
+  ASSERT_EQ(robot.move_gripper({"panda", 3, GripperAction::kMove, open_hand(), 0.1, 20.0}).outcome,
+            TrajectoryOutcome::kAccepted);
   run_until_idle(robot);
   EXPECT_FALSE(robot.world().held());
   const Pose dropped = robot.world().object("cube").pose;
@@ -259,7 +267,12 @@ TEST(SimulatedPanda, RefusesABadInitialState) {
 Eigen::Quaterniond yaw(double angle) { return Eigen::Quaterniond(Eigen::AngleAxisd(angle, Eigen::Vector3d::UnitZ())); }
 
 // The table the boxes stand on: its top is the base's z = 0.
-SceneObject table() { return {"table", ShapeType::kBox, {0.8, 1.1, 0.04}, Pose{Eigen::Vector3d(0.5, 0.0, -0.02), Eigen::Quaterniond::Identity()}}; }
+SceneObject table() {
+  return {"table",
+          ShapeType::kBox,
+          {0.8, 1.1, 0.04},
+          Pose{Eigen::Vector3d(0.5, 0.0, -0.02), Eigen::Quaterniond::Identity()}};
+}
 
 // One primitive planned from the simulation's own state: the arm's positions and fingers, the
 // free objects as the scene (with the table), the held object in the tip frame.
@@ -353,7 +366,8 @@ TEST(SimulatedPanda, PickAndPlaceLeavesTheBoxAtTheRelativePose) {
     EXPECT_EQ(robot.world().object("tray").pose, tray.pose) << "the tray never moved";
     EXPECT_LT((robot.positions() - ready()).cwiseAbs().maxCoeff(), 1e-9) << "move_away ends at the ready pose";
     std::cout << "arrangement " << a << ": cup placed " << position_error * 1000 << " mm and " << angle_error * 180 / pi
-              << " deg from pose(tray) * relative after " << robot.ticks() << " ticks (" << robot.time_s() << " s simulated)\n";
+              << " deg from pose(tray) * relative after " << robot.ticks() << " ticks (" << robot.time_s()
+              << " s simulated)\n";
   }
 }
 

@@ -28,9 +28,10 @@ Eigen::Isometry3d top_grasp(const Eigen::Vector3d& p, double across_angle) {
 
 // A 5 x 3 x 8 cm box standing on the table (top at z = 0), a flat 20 x 14 x 2 cm tray, a 4 cm cube.
 SimulatedWorld table_world() {
-  return SimulatedWorld({{"cup", ShapeType::kBox, {0.05, 0.03, 0.08}, Pose{Eigen::Vector3d(0.45, 0.15, 0.04), yaw(0.3)}},
-                         {"tray", ShapeType::kBox, {0.20, 0.14, 0.02}, Pose{Eigen::Vector3d(0.5, -0.15, 0.01), yaw(-0.2)}},
-                         {"cube", ShapeType::kBox, {0.04, 0.04, 0.04}, Pose{Eigen::Vector3d(0.3, 0.0, 0.02), yaw(0.0)}}});
+  return SimulatedWorld(
+      {{"cup", ShapeType::kBox, {0.05, 0.03, 0.08}, Pose{Eigen::Vector3d(0.45, 0.15, 0.04), yaw(0.3)}},
+       {"tray", ShapeType::kBox, {0.20, 0.14, 0.02}, Pose{Eigen::Vector3d(0.5, -0.15, 0.01), yaw(-0.2)}},
+       {"cube", ShapeType::kBox, {0.04, 0.04, 0.04}, Pose{Eigen::Vector3d(0.3, 0.0, 0.02), yaw(0.0)}}});
 }
 
 // The tool centre 2 cm below the cup's top, the fingers across the cup's x axis (5 cm).
@@ -136,8 +137,8 @@ TEST(SimulatedWorld, LetGoInsideAnOpenBoxItRestsOnTheFloor) {
   WorldOptions options;
   options.open_boxes = {{"bin", 0.01}};
   const SceneObject bin{"bin", ShapeType::kBox, {0.30, 0.20, 0.10}, Pose{Eigen::Vector3d(0.6, 0.0, 0.05), yaw(0.2)}};
-  SimulatedWorld world({{"cup", ShapeType::kBox, {0.05, 0.03, 0.08}, Pose{Eigen::Vector3d(0.45, 0.15, 0.04), yaw(0.3)}}, bin},
-                       options);
+  SimulatedWorld world(
+      {{"cup", ShapeType::kBox, {0.05, 0.03, 0.08}, Pose{Eigen::Vector3d(0.45, 0.15, 0.04), yaw(0.3)}}, bin}, options);
   Eigen::Isometry3d tip = cup_grasp();
   world.grip("cup", tip);
   tip.translation() = Eigen::Vector3d(0.6, 0.0, 0.01 + 0.03 + 0.06);
@@ -146,7 +147,8 @@ TEST(SimulatedWorld, LetGoInsideAnOpenBoxItRestsOnTheFloor) {
   EXPECT_NEAR(world.object("cup").pose.position.z(), 0.01 + 0.04, 1e-12) << "on the floor, not on the box's top";
 
   // The same box solid: the cup stays where it was let go, inside it (nothing below catches it).
-  SimulatedWorld solid({{"cup", ShapeType::kBox, {0.05, 0.03, 0.08}, Pose{Eigen::Vector3d(0.45, 0.15, 0.04), yaw(0.3)}}, bin});
+  SimulatedWorld solid(
+      {{"cup", ShapeType::kBox, {0.05, 0.03, 0.08}, Pose{Eigen::Vector3d(0.45, 0.15, 0.04), yaw(0.3)}}, bin});
   tip = cup_grasp();
   solid.grip("cup", tip);
   tip.translation() = Eigen::Vector3d(0.6, 0.0, 0.01 + 0.03 + 0.06);

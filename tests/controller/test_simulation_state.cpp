@@ -21,7 +21,10 @@ using testing::ready;
 SimulatedWorld cube_world() {
   const Eigen::Isometry3d tip = panda().tip_pose(ready());
   return SimulatedWorld({{"cube", ShapeType::kBox, {0.03, 0.03, 0.03}, Pose::from_isometry(tip)},
-                         {"tray", ShapeType::kBox, {0.2, 0.14, 0.02}, Pose{Eigen::Vector3d(0.5, -0.2, 0.01), Eigen::Quaterniond::Identity()}}});
+                         {"tray",
+                          ShapeType::kBox,
+                          {0.2, 0.14, 0.02},
+                          Pose{Eigen::Vector3d(0.5, -0.2, 0.01), Eigen::Quaterniond::Identity()}}});
 }
 
 void run_until_idle(SimulatedPanda& robot) {
@@ -31,7 +34,8 @@ void run_until_idle(SimulatedPanda& robot) {
 // The cube gripped, then the arm moved a little (so positions differ from the ready pose).
 SimulatedPanda holding_the_cube() {
   SimulatedPanda robot(panda(), ready(), cube_world());
-  EXPECT_EQ(robot.move_gripper({"panda", 1, GripperAction::kMove, 0.01, 0.1, 20.0}).outcome, TrajectoryOutcome::kAccepted);
+  EXPECT_EQ(robot.move_gripper({"panda", 1, GripperAction::kMove, 0.01, 0.1, 20.0}).outcome,
+            TrajectoryOutcome::kAccepted);
   run_until_idle(robot);
   EXPECT_EQ(robot.world().held(), "cube");
   return robot;
@@ -63,7 +67,8 @@ TEST(SimulationState, ARestoredSimulationHoldsTheCubeAndLetsItGoWhenTheFingersOp
   EXPECT_EQ(robot.gripper_width(), before.gripper_width());
   EXPECT_EQ(robot.world().held(), "cube");
   EXPECT_EQ(robot.world().object_poses(), before.world().object_poses());
-  ASSERT_EQ(robot.move_gripper({"panda", 2, GripperAction::kMove, open_hand(), 0.1, 20.0}).outcome, TrajectoryOutcome::kAccepted);
+  ASSERT_EQ(robot.move_gripper({"panda", 2, GripperAction::kMove, open_hand(), 0.1, 20.0}).outcome,
+            TrajectoryOutcome::kAccepted);
   run_until_idle(robot);
   EXPECT_FALSE(robot.world().held()) << "the fingers were on the cube: opening lets it go";
   EXPECT_NEAR(robot.world().object("cube").pose.position.z(), 0.015, 1e-12) << "dropped onto the table";
@@ -99,7 +104,8 @@ TEST(SimulationState, AMalformedFileIsNamedWithWhatIsWrong) {
   expect_refused(R"({"version": 2})", "version 1");
   expect_refused(R"({"version": 1, "positions": [0, null], "gripper_width": 0.08, "objects": []})", "finite numbers");
   expect_refused(R"({"version": 1, "positions": [], "gripper_width": 0.08, "objects": [{"name": "cube",
-                  "position": [0, 0, 0], "orientation": [0, 0, 0, 2]}]})", "not a unit quaternion");
+                  "position": [0, 0, 0], "orientation": [0, 0, 0, 2]}]})",
+                 "not a unit quaternion");
 }
 
 }  // namespace

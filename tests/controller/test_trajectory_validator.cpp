@@ -39,7 +39,8 @@ Eigen::VectorXd moved(double by) {
   return q;
 }
 
-void expect_refused(const TrajectoryCheck& result, TrajectoryFault fault, const std::string& sample, const std::string& joint) {
+void expect_refused(const TrajectoryCheck& result, TrajectoryFault fault, const std::string& sample,
+                    const std::string& joint) {
   EXPECT_FALSE(result.accepted());
   EXPECT_EQ(result.fault, fault) << fault_name(result.fault) << ": " << result.message;
   if (!sample.empty()) {
@@ -86,7 +87,8 @@ TEST(TrajectoryValidator, RefusesAPositionOutsideTheLimits) {
   beyond[0] = panda().limits()[0].upper + 0.05;
   const TrajectoryCheck result = check(timed({start, beyond}), start);
   expect_refused(result, TrajectoryFault::kPositionLimit, "sample ", "panda_joint1");
-  EXPECT_EQ(result.message.find("sample 0 "), std::string::npos) << "the start is within the limits: " << result.message;
+  EXPECT_EQ(result.message.find("sample 0 "), std::string::npos)
+      << "the start is within the limits: " << result.message;
 }
 
 TEST(TrajectoryValidator, RefusesStepsFasterThanTheLimitWhateverTheVelocitiesSay) {
@@ -140,12 +142,13 @@ TEST(TrajectoryValidator, RefusesAStartOrEndThatIsNotAtRest) {
   tail.joint_names = full.joint_names;
   tail.points.assign(full.points.begin() + 300, full.points.end());
   for (auto& point : tail.points) point.time_from_start -= full.points[300].time_from_start;
-  expect_refused(check(tail, testing::to_vector(tail.points.front().positions)), TrajectoryFault::kStartMoving, "sample 0 ",
-                 "panda_joint");
+  expect_refused(check(tail, testing::to_vector(tail.points.front().positions)), TrajectoryFault::kStartMoving,
+                 "sample 0 ", "panda_joint");
 
   JointTrajectory head = full;
   head.points.resize(head.points.size() - 300);
-  expect_refused(check(head), TrajectoryFault::kEndMoving, "sample " + std::to_string(head.points.size() - 1) + " ", "panda_joint");
+  expect_refused(check(head), TrajectoryFault::kEndMoving, "sample " + std::to_string(head.points.size() - 1) + " ",
+                 "panda_joint");
 
   // The arm itself moving.
   Eigen::VectorXd moving = kAtRest;
@@ -209,13 +212,17 @@ TEST(TrajectoryValidator, EveryFaultHasItsOwnMessage) {
   head.points.resize(head.points.size() - 300);
   Eigen::VectorXd moving = kAtRest;
   moving[6] = 0.2;
-  const std::vector<TrajectoryCheck> refusals{
-      check(timed({ready(), moved(0.9)}, 2.0, 10.0)), check(timed({ready(), moved(0.2)}, 1.0, 2.0)),
-      check(timed({start, beyond}), start),          check(spike),
-      check(planned_from_ready(), elsewhere),       check(nan),
-      check(swapped),                                check(lying_acceleration),
-      check(still_velocities),                       check(head),
-      check(full, ready(), moving)};
+  const std::vector<TrajectoryCheck> refusals{check(timed({ready(), moved(0.9)}, 2.0, 10.0)),
+                                              check(timed({ready(), moved(0.2)}, 1.0, 2.0)),
+                                              check(timed({start, beyond}), start),
+                                              check(spike),
+                                              check(planned_from_ready(), elsewhere),
+                                              check(nan),
+                                              check(swapped),
+                                              check(lying_acceleration),
+                                              check(still_velocities),
+                                              check(head),
+                                              check(full, ready(), moving)};
   std::set<TrajectoryFault> faults;
   std::set<std::string> messages;
   for (const auto& refusal : refusals) {

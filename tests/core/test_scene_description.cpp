@@ -31,7 +31,8 @@ TEST(SceneDescription, ReadsHandsAndObjectsWithOptionalSizes) {
 TEST(SceneDescription, BadInputNamesFileLineAndProblem) {
   EXPECT_EQ(error_of("objects: [cup]\n"), "scene.yaml:1: the scene lists no hands ('hands: [name, ...]')");
   EXPECT_EQ(error_of("hands: [h]\nobjects:\n  - {name: h}\n"), "scene.yaml:3: name 'h' is used twice");
-  EXPECT_EQ(error_of("hands: [h]\nobjects:\n  - {name: cup, size: [1, 2]}\n"), "scene.yaml:3: object 'cup': size must be [dx, dy, dz]");
+  EXPECT_EQ(error_of("hands: [h]\nobjects:\n  - {name: cup, size: [1, 2]}\n"),
+            "scene.yaml:3: object 'cup': size must be [dx, dy, dz]");
   EXPECT_EQ(error_of("hands: [h]\nobjects:\n  - {name: cup, size: [1, -2, 3]}\n"),
             "scene.yaml:3: object 'cup': size entries must be positive metres");
   EXPECT_NE(error_of("hands: [h\n").find("scene.yaml:"), std::string::npos);

@@ -11,7 +11,8 @@ namespace showme {
 namespace {
 
 SceneDescription scene() {
-  return parse_scene_description("hands: [right_hand]\nobjects:\n  - {name: tray, size: [0.4, 0.3, 0.02]}\n  - cup\n", "scene.yaml");
+  return parse_scene_description("hands: [right_hand]\nobjects:\n  - {name: tray, size: [0.4, 0.3, 0.02]}\n  - cup\n",
+                                 "scene.yaml");
 }
 
 std::string error_of(const std::string& yaml) {
@@ -77,7 +78,8 @@ TEST(Workcell, ModelsAnOpenBoxAsAFloorAndFourWalls) {
 TEST(Workcell, NamesWhatIsWrong) {
   const std::string base = "robot_base: {position: [0, 0, 0]}\n";
   EXPECT_NE(error_of("objects: []\n").find("no robot_base"), std::string::npos);
-  EXPECT_NE(error_of(base + "objects:\n  - {name: cup, position: [0.3, 0.2]}\n").find("'cup' has no size"), std::string::npos);
+  EXPECT_NE(error_of(base + "objects:\n  - {name: cup, position: [0.3, 0.2]}\n").find("'cup' has no size"),
+            std::string::npos);
   EXPECT_NE(error_of(base + "objects:\n  - {name: vase, position: [0.3, 0.2], size: [1, 1, 1]}\n")
                 .find("'vase' is not an object of the scene"),
             std::string::npos);
@@ -92,9 +94,11 @@ TEST(Workcell, NamesWhatIsWrong) {
   EXPECT_NE(error_of(base + "objects:\n  - {name: tray, position: [0, 0], size: [0.1, -1, 0.1]}\n").find("positive"),
             std::string::npos);
   EXPECT_NE(error_of("robot_base: [\n").find("cell.yaml:"), std::string::npos);
-  EXPECT_NE(error_of(base + "objects:\n  - {name: tray, position: [0, 0], open_top: 0.2}\n").find("open_top wall thickness"),
-            std::string::npos);
-  EXPECT_EQ(error_of(base + "objects:\n  - {name: tray, position: [0, 0]}\n"), "") << "a workcell may lack scene objects";
+  EXPECT_NE(
+      error_of(base + "objects:\n  - {name: tray, position: [0, 0], open_top: 0.2}\n").find("open_top wall thickness"),
+      std::string::npos);
+  EXPECT_EQ(error_of(base + "objects:\n  - {name: tray, position: [0, 0]}\n"), "")
+      << "a workcell may lack scene objects";
 }
 
 }  // namespace

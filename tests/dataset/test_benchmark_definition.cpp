@@ -57,7 +57,8 @@ TEST(BenchmarkDefinition, TuningSetIsApartFromThePaperSet) {
 
 TEST(BenchmarkDefinition, ReadsOptionalNoise) {
   const auto benchmark = parse_benchmark_definition(
-      "name: n\ndemonstrations:\n  - {task: toast, subject: 3, repetition: 2, seed: 7, noise: 0.03, dropout: 0.1}\n", "n.yaml");
+      "name: n\ndemonstrations:\n  - {task: toast, subject: 3, repetition: 2, seed: 7, noise: 0.03, dropout: 0.1}\n",
+      "n.yaml");
   ASSERT_EQ(benchmark.demonstrations.size(), 1U);
   EXPECT_EQ(benchmark.demonstrations[0].task, Task::kToast);
   EXPECT_EQ(benchmark.demonstrations[0].noise_sigma_m, 0.03);
@@ -74,13 +75,18 @@ void expect_error(const std::string& yaml, const std::string& expected) {
 }
 
 TEST(BenchmarkDefinition, BadEntriesNameTheLine) {
-  expect_error("name: b\ndemonstrations:\n  - {task: juggle, subject: 1, repetition: 1, seed: 1}\n", "b.yaml:3: unknown task 'juggle'");
-  expect_error("name: b\ndemonstrations:\n  - {task: toast, subject: 1, seed: 1}\n", "b.yaml:3: a demonstration needs 'repetition'");
-  expect_error("name: b\ndemonstrations:\n  - {task: toast, subject: x, repetition: 1, seed: 1}\n", "'subject' must be a whole number");
-  expect_error("name: b\ndemonstrations:\n  - {task: toast, subject: 0, repetition: 1, seed: 1}\n", "subject must be 1 or more");
-  expect_error("name: b\ndemonstrations:\n  - {task: toast, subject: 1, repetition: 1, seed: 1}\n"
-               "  - {task: toast, subject: 1, repetition: 1, seed: 2}\n",
-               "b.yaml:4: kitchen_toast_s01_r1 is listed twice");
+  expect_error("name: b\ndemonstrations:\n  - {task: juggle, subject: 1, repetition: 1, seed: 1}\n",
+               "b.yaml:3: unknown task 'juggle'");
+  expect_error("name: b\ndemonstrations:\n  - {task: toast, subject: 1, seed: 1}\n",
+               "b.yaml:3: a demonstration needs 'repetition'");
+  expect_error("name: b\ndemonstrations:\n  - {task: toast, subject: x, repetition: 1, seed: 1}\n",
+               "'subject' must be a whole number");
+  expect_error("name: b\ndemonstrations:\n  - {task: toast, subject: 0, repetition: 1, seed: 1}\n",
+               "subject must be 1 or more");
+  expect_error(
+      "name: b\ndemonstrations:\n  - {task: toast, subject: 1, repetition: 1, seed: 1}\n"
+      "  - {task: toast, subject: 1, repetition: 1, seed: 2}\n",
+      "b.yaml:4: kitchen_toast_s01_r1 is listed twice");
   expect_error("name: b\ndemonstrations: []\n", "lists no demonstrations");
   expect_error("name: b\ndemonstrations: [\n", "b.yaml:");
 }

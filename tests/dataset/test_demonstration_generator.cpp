@@ -13,9 +13,9 @@
 #include <sstream>
 
 #include "showme/core/error.hpp"
+#include "showme/core/segmentation_json.hpp"
 #include "showme/dataset/demonstration_generator.hpp"
 #include "showme/dataset/demonstration_writer.hpp"
-#include "showme/core/segmentation_json.hpp"
 
 namespace showme::dataset {
 namespace {
@@ -84,12 +84,14 @@ void expect_objects_move_only_with_the_hand(const Demonstration& demonstration, 
     const auto& track = tracks.at(object);
     for (std::size_t frame = 1; frame < track.size(); ++frame) {
       if ((track[frame] - track[frame - 1]).norm() == 0.0) continue;
-      const auto activity = std::find_if(demonstration.ground_truth.activities.begin(), demonstration.ground_truth.activities.end(),
-                                         [&](const Activity& a) { return a.start_frame < frame && frame <= a.end_frame; });
+      const auto activity =
+          std::find_if(demonstration.ground_truth.activities.begin(), demonstration.ground_truth.activities.end(),
+                       [&](const Activity& a) { return a.start_frame < frame && frame <= a.end_frame; });
       ASSERT_NE(activity, demonstration.ground_truth.activities.end())
           << demonstration.id << ": " << object << " moves at frame " << frame << " outside every activity";
       const double held_at_start = (track[activity->start_frame] - hand[activity->start_frame]).norm();
-      EXPECT_NEAR((track[frame] - hand[frame]).norm(), held_at_start, 1e-9) << demonstration.id << ": " << object << " frame " << frame;
+      EXPECT_NEAR((track[frame] - hand[frame]).norm(), held_at_start, 1e-9)
+          << demonstration.id << ": " << object << " frame " << frame;
     }
   }
 }
@@ -112,7 +114,8 @@ void expect_sane_script(const Demonstration& demonstration) {
     for (const auto& activity : demonstration.ground_truth.activities) {
       const auto& held = tracks.at(activity.object);
       for (std::size_t frame = 0; frame < frames; ++frame) {
-        ASSERT_GE(planar(held[frame], still.front()), 0.12) << demonstration.id << ": " << activity.object << " over " << distractor;
+        ASSERT_GE(planar(held[frame], still.front()), 0.12)
+            << demonstration.id << ": " << activity.object << " over " << distractor;
       }
     }
   }
@@ -133,7 +136,8 @@ void expect_sane_script(const Demonstration& demonstration) {
       EXPECT_LT((held[frame] - held[activity.end_frame]).norm(), 0.002) << demonstration.id;
     }
     bool left = false;
-    for (std::size_t frame = activity.end_frame; frame < std::min<std::size_t>(frames, activity.end_frame + 60); ++frame) {
+    for (std::size_t frame = activity.end_frame; frame < std::min<std::size_t>(frames, activity.end_frame + 60);
+         ++frame) {
       left = left || planar(hand[frame], held[activity.end_frame]) > 0.2;
     }
     EXPECT_TRUE(left) << demonstration.id << ": the hand stays at " << activity.object;
@@ -151,8 +155,9 @@ std::vector<Demonstration> sample_demonstrations() {
   for (const auto& info : all_tasks()) {
     for (int subject = 1; subject <= 10; subject += 3) {
       for (int repetition = 1; repetition <= 2; ++repetition) {
-        demonstrations.push_back(generate_demonstration(
-            {info.task, subject, repetition, static_cast<std::uint64_t>(1000 * subject + 10 * info.number + repetition)}));
+        demonstrations.push_back(
+            generate_demonstration({info.task, subject, repetition,
+                                    static_cast<std::uint64_t>(1000 * subject + 10 * info.number + repetition)}));
       }
     }
   }
@@ -193,7 +198,8 @@ TEST(DemonstrationGenerator, WipingStaysOnTheSurface) {
 TEST(DemonstrationGenerator, HandednessFollowsTheSubject) {
   for (int subject = 1; subject <= 10; ++subject) {
     const auto demonstration = generate_demonstration({Task::kMoveCup, subject, 1, 3});
-    EXPECT_EQ(demonstration.scene.hands, std::vector<std::string>{subject == 4 || subject == 9 ? "left_hand" : "right_hand"});
+    EXPECT_EQ(demonstration.scene.hands,
+              std::vector<std::string>{subject == 4 || subject == 9 ? "left_hand" : "right_hand"});
   }
 }
 

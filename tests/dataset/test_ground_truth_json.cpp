@@ -8,9 +8,9 @@
 #include <fstream>
 
 #include "showme/core/error.hpp"
+#include "showme/core/segmentation_json.hpp"
 #include "showme/dataset/demonstration_generator.hpp"
 #include "showme/dataset/demonstration_writer.hpp"
-#include "showme/core/segmentation_json.hpp"
 
 namespace showme::dataset {
 namespace {
@@ -103,7 +103,8 @@ TEST(GroundTruthJson, BadFilesAreNamed) {
   expect_error("{", "s.json: not JSON");
   expect_error(R"({"fps": 30, "activities": []})", "s.json: top level: missing 'frames'");
   expect_error(R"({"fps": 30, "frames": 3, "activities": [{"start_frame": 0, "end_frame": 1, "hand": "h", "object": "o",
-    "primitives": [{"type": "fly"}]}]})", "activities[0].primitives[0]: unknown primitive type 'fly'");
+    "primitives": [{"type": "fly"}]}]})",
+               "activities[0].primitives[0]: unknown primitive type 'fly'");
   expect_error(R"({"fps": 30, "frames": -3, "activities": []})", "'frames' must be a frame number");
   EXPECT_THROW((void)read_segmentation_json("/nonexistent/segmentation.json"), InvalidInputError);
 }

@@ -5,9 +5,9 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <list>
 #include <optional>
 #include <string>
-#include <list>
 #include <vector>
 
 #include "child_process.hpp"

@@ -74,7 +74,8 @@ int run_echo(showme::dds::Participant& participant) {
 int run_replier(showme::dds::Participant& participant, std::size_t workers) {
   showme::dds::Replier<showme::dds::PlanningService> replier(
       participant, showme::testing::answer_of,
-      showme::dds::ReplierOptions{.service_name = "", .workers = workers, .reply_match_timeout = std::chrono::seconds(5)});
+      showme::dds::ReplierOptions{
+          .service_name = "", .workers = workers, .reply_match_timeout = std::chrono::seconds(5)});
   ready();
   wait_for_stop();
   return EXIT_SUCCESS;

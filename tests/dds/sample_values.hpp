@@ -23,19 +23,29 @@ inline Pose sample_pose(double seed) {
 }
 
 inline Primitive sample_primitive(PrimitiveType type, double seed) {
-  Primitive primitive{.type = type, .object = "cup_1", .target = "tray", .relative_pose = sample_pose(seed), .pattern = {}};
+  Primitive primitive{
+      .type = type, .object = "cup_1", .target = "tray", .relative_pose = sample_pose(seed), .pattern = {}};
   for (int i = 0; i < 3; ++i) primitive.pattern.push_back(sample_pose(seed + i));
   return primitive;
 }
 
 inline FramePoses sample_frame_poses() {
-  return {.demonstration = "demo-α", .frame = 1234567890123ULL, .time_s = 41.1523, .end_of_stream = true,
+  return {.demonstration = "demo-α",
+          .frame = 1234567890123ULL,
+          .time_s = 41.1523,
+          .end_of_stream = true,
           .elements = {{"hand", sample_pose(1)}, {"cup", sample_pose(2)}, {"", sample_pose(3)}}};
 }
 
 inline SceneGraph sample_scene_graph() {
-  SceneGraph graph{.demonstration = "d1", .hand = "right_hand", .frame = 99, .time_s = 3.3, .topology = Topology::kD,
-                   .nodes = {}, .ho = {"right_hand", "unity_tray", HoType::kContactOnly, 0.731}, .oo = std::nullopt};
+  SceneGraph graph{.demonstration = "d1",
+                   .hand = "right_hand",
+                   .frame = 99,
+                   .time_s = 3.3,
+                   .topology = Topology::kD,
+                   .nodes = {},
+                   .ho = {"right_hand", "unity_tray", HoType::kContactOnly, 0.731},
+                   .oo = std::nullopt};
   graph.nodes.push_back({"right_hand", NodeKind::kHand, sample_pose(1), {}});
   graph.nodes.push_back({"unity_tray", NodeKind::kUnity, sample_pose(2), {"tray", "cup_1", "cup_2"}});
   graph.nodes.push_back({"table_mark", NodeKind::kObject, sample_pose(3), {}});
@@ -44,8 +54,12 @@ inline SceneGraph sample_scene_graph() {
 }
 
 inline Activity sample_activity(int index) {
-  Activity activity{.start_frame = 10u + static_cast<std::uint64_t>(index), .end_frame = 200, .hand = "hand",
-                    .object = "cup_1", .units = {}, .primitives = {}};
+  Activity activity{.start_frame = 10u + static_cast<std::uint64_t>(index),
+                    .end_frame = 200,
+                    .hand = "hand",
+                    .object = "cup_1",
+                    .units = {},
+                    .primitives = {}};
   activity.units.push_back({10, 40, UnitKind::kHO, "cup_1", {}, std::nullopt, OoType::kNone, false});
   activity.units.push_back({41, 90, UnitKind::kHOO, "cup_1", {"cup_1", "tray"}, "scanner", OoType::kTemporary, true});
   activity.primitives.push_back(sample_primitive(PrimitiveType::kMoveTo, 1));
@@ -59,7 +73,8 @@ inline Segmentation sample_segmentation() {
 }
 
 inline TaskPlan sample_task_plan() {
-  TaskPlan plan{.demonstration = "d3", .behavior_tree_xml = "<root BTCPP_format=\"4\"><BehaviorTree ID=\"task\"/></root>",
+  TaskPlan plan{.demonstration = "d3",
+                .behavior_tree_xml = "<root BTCPP_format=\"4\"><BehaviorTree ID=\"task\"/></root>",
                 .activities = {}};
   plan.activities.push_back({"hand", "cup_1", sample_activity(0).primitives});
   plan.activities.push_back({"hand", "cup_2", {}});
@@ -81,15 +96,24 @@ inline JointTrajectory sample_trajectory() {
   return trajectory;
 }
 
-inline TrajectoryCommand sample_trajectory_command() { return {.robot = "panda", .id = 17, .trajectory = sample_trajectory()}; }
+inline TrajectoryCommand sample_trajectory_command() {
+  return {.robot = "panda", .id = 17, .trajectory = sample_trajectory()};
+}
 
 inline TrajectoryResult sample_trajectory_result() {
-  return {.robot = "panda", .id = 17, .outcome = TrajectoryOutcome::kRejected, .message = "joint 4 velocity 2.9 > 2.175 rad/s"};
+  return {.robot = "panda",
+          .id = 17,
+          .outcome = TrajectoryOutcome::kRejected,
+          .message = "joint 4 velocity 2.9 > 2.175 rad/s"};
 }
 
 inline JointState sample_joint_state() {
-  return {.robot = "panda", .time_s = 12.001, .names = sample_trajectory().joint_names,
-          .positions = {0, -0.785, 0, -2.356, 0, 1.571, 0.785}, .velocities = {0, 0, 0, 0, 0, 0, 0.1}, .gripper_width = 0.0412};
+  return {.robot = "panda",
+          .time_s = 12.001,
+          .names = sample_trajectory().joint_names,
+          .positions = {0, -0.785, 0, -2.356, 0, 1.571, 0.785},
+          .velocities = {0, 0, 0, 0, 0, 0, 0.1},
+          .gripper_width = 0.0412};
 }
 
 inline GripperCommand sample_gripper_command() {
@@ -97,8 +121,13 @@ inline GripperCommand sample_gripper_command() {
 }
 
 inline NodeStatus sample_node_status() {
-  return {.demonstration = "d4", .node_id = 12, .node_name = "move_to(tray)", .node_type = "MoveTo",
-          .state = NodeState::kFailure, .reason = "planner not available", .time_s = 8.5};
+  return {.demonstration = "d4",
+          .node_id = 12,
+          .node_name = "move_to(tray)",
+          .node_type = "MoveTo",
+          .state = NodeState::kFailure,
+          .reason = "planner not available",
+          .time_s = 8.5};
 }
 
 inline PlanRequest sample_plan_request() {
@@ -121,8 +150,13 @@ inline PlanRequest sample_plan_request() {
 }
 
 inline PlanReply sample_plan_reply() {
-  return {.status = PlanStatus::kGoalInCollision, .message = "goal: link7 touches shelf", .trajectory = sample_trajectory(),
-          .gripper_width = 0.034, .planning_time_s = 0.012, .simplification_time_s = 0.003, .parameterization_time_s = 0.0007};
+  return {.status = PlanStatus::kGoalInCollision,
+          .message = "goal: link7 touches shelf",
+          .trajectory = sample_trajectory(),
+          .gripper_width = 0.034,
+          .planning_time_s = 0.012,
+          .simplification_time_s = 0.003,
+          .parameterization_time_s = 0.0007};
 }
 
 }  // namespace showme::testing

@@ -27,7 +27,8 @@ TEST_F(RequestReplyTest, EightClientProcessesEachGetExactlyTheirHundredReplies) 
   ASSERT_TRUE(start_peer({"replier", std::to_string(kDomain), "4"}).wait_for_line("ready", kPeerStartTimeout));
   std::vector<ChildProcess*> clients;
   for (int client = 0; client < kClients; ++client) {
-    clients.push_back(&start_peer({"requester", std::to_string(kDomain), std::to_string(client), std::to_string(kCalls)}));
+    clients.push_back(
+        &start_peer({"requester", std::to_string(kDomain), std::to_string(client), std::to_string(kCalls)}));
   }
   for (int client = 0; client < kClients; ++client) {
     const auto status = clients[static_cast<std::size_t>(client)]->wait_for_exit(120s);

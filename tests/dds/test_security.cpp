@@ -3,7 +3,8 @@
 // domain over loopback. A client with the executive's identity plans and moves the arm; a
 // participant without an identity finds none of their endpoints and gets no plan; a client whose
 // permissions leave out publishing trajectory commands is refused the writer, while what it may
-// do still works; the observer's tool may read but not write or call. Skipped only when Cyclone's security plugins are not installed.
+// do still works; the observer's tool may read but not write or call. Skipped only when Cyclone's security plugins are
+// not installed.
 #include <gtest/gtest.h>
 
 #include <dds/dds.h>
@@ -122,7 +123,9 @@ class Discovered {
     dds::check(dds_get_guid(participant_, &own_), "participant's GUID");
   }
 
-  [[nodiscard]] int foreign_endpoints() { return foreign_endpoints_of(publications_) + foreign_endpoints_of(subscriptions_); }
+  [[nodiscard]] int foreign_endpoints() {
+    return foreign_endpoints_of(publications_) + foreign_endpoints_of(subscriptions_);
+  }
 
   [[nodiscard]] int foreign_participants() {
     int count = 0;
@@ -193,7 +196,8 @@ class SecureServices : public ::testing::Test {
     const auto planner_line = planner_->read_line(kDeadline);
     ASSERT_TRUE(planner_line && planner_line->starts_with("showme-planner: serving 'planner' on domain " + id))
         << "the planner did not start: " << planner_line.value_or("(nothing)");
-    ASSERT_TRUE(controller_->wait_for_line("showme-controller: simulating 'panda' with 3 objects on domain " + id, kDeadline))
+    ASSERT_TRUE(
+        controller_->wait_for_line("showme-controller: simulating 'panda' with 3 objects on domain " + id, kDeadline))
         << "the controller did not start";
   }
 
@@ -216,7 +220,9 @@ bool take_until(dds::Reader<T>& reader, std::vector<T>& seen, Done done, std::ch
 
 std::optional<JointState> next_state(dds::Reader<JointState>& states) {
   std::vector<JointState> seen;
-  if (!take_until(states, seen, [&] { return !seen.empty(); }, kDeadline)) return std::nullopt;
+  if (!take_until(
+          states, seen, [&] { return !seen.empty(); }, kDeadline))
+    return std::nullopt;
   return seen.back();
 }
 
@@ -244,7 +250,8 @@ TEST_F(SecureServices, TheExecutivesIdentityPlansAndMovesTheArm) {
 
   commands.write(TrajectoryCommand{"panda", 1, reply.trajectory});
   std::vector<TrajectoryResult> seen;
-  ASSERT_TRUE(take_until(results, seen, [&] { return seen.size() >= 2; }, kDeadline))
+  ASSERT_TRUE(take_until(
+      results, seen, [&] { return seen.size() >= 2; }, kDeadline))
       << "the controller did not answer the trajectory (" << seen.size() << " results)";
   EXPECT_EQ(seen[0].id, 1u);
   EXPECT_EQ(seen[0].outcome, TrajectoryOutcome::kAccepted) << seen[0].message;
@@ -252,7 +259,9 @@ TEST_F(SecureServices, TheExecutivesIdentityPlansAndMovesTheArm) {
 
   // The arm is where the planner's trajectory ends.
   std::vector<JointState> after;
-  EXPECT_TRUE(take_until(states, after, [&] { return !after.empty() && after.back().positions == reply.trajectory.points.back().positions; }, kDeadline))
+  EXPECT_TRUE(take_until(
+      states, after,
+      [&] { return !after.empty() && after.back().positions == reply.trajectory.points.back().positions; }, kDeadline))
       << "the arm is not at the trajectory's last point";
 }
 
@@ -265,8 +274,9 @@ TEST_F(SecureServices, AParticipantWithoutAnIdentityFindsNoEndpointAndGetsNoPlan
   ASSERT_TRUE(authorised.wait_for_service(kDeadline)) << "the planner was not discovered by the executive";
 
   // The intruder: the plain loopback configuration, no security, the same domain on the wire.
-  const OwnDomain unsecured(kIntruderLocalDomain, "file://" + kLoopbackConfig.string() + ",<Discovery><ExternalDomainId>" +
-                                                      std::to_string(kIntruderDomain) + "</ExternalDomainId></Discovery>");
+  const OwnDomain unsecured(kIntruderLocalDomain,
+                            "file://" + kLoopbackConfig.string() + ",<Discovery><ExternalDomainId>" +
+                                std::to_string(kIntruderDomain) + "</ExternalDomainId></Discovery>");
   dds::Participant intruder(kIntruderLocalDomain);
   Discovered discovered(intruder);
   dds::Requester<dds::PlanningService> requester(intruder);
@@ -285,16 +295,20 @@ TEST_F(SecureServices, AParticipantWithoutAnIdentityFindsNoEndpointAndGetsNoPlan
   }
   // Participant announcements are plain by the DDS Security specification (they carry the
   // identity tokens a handshake starts from); what is behind them is not.
-  std::cout << "the intruder saw " << discovered.foreign_participants() << " participant announcements and 0 endpoints\n";
+  std::cout << "the intruder saw " << discovered.foreign_participants()
+            << " participant announcements and 0 endpoints\n";
 
   const auto asked = Clock::now();
-  EXPECT_THROW((void)requester.call(joint_request({0.0, -0.785398, 0.0, -2.356194, 0.0, 1.570796, 0.785398}), kQuietPeriod),
-               TimeoutError)
+  EXPECT_THROW(
+      (void)requester.call(joint_request({0.0, -0.785398, 0.0, -2.356194, 0.0, 1.570796, 0.785398}), kQuietPeriod),
+      TimeoutError)
       << "the intruder's plan request was answered";
   EXPECT_GE(seconds_since(asked), 4.9);
   commands.write(TrajectoryCommand{"panda", 1, {}});
   std::vector<TrajectoryResult> seen;
-  EXPECT_FALSE(take_until(results, seen, [&] { return !seen.empty(); }, 1s)) << "the intruder's command got a result";
+  EXPECT_FALSE(take_until(
+      results, seen, [&] { return !seen.empty(); }, 1s))
+      << "the intruder's command got a result";
   EXPECT_EQ(discovered.foreign_endpoints(), 0);
 
   // And the authorised client is served all along.
@@ -332,14 +346,17 @@ TEST_F(SecureServices, ACommanderWithoutTrajectoryRightsIsRefusedTheWriterAndThe
 
   grippers.write(GripperCommand{"panda", 7, GripperAction::kMove, 0.04, 0.1, 20.0});
   std::vector<TrajectoryResult> seen;
-  ASSERT_TRUE(take_until(results, seen, [&] { return seen.size() >= 2; }, kDeadline)) << "the gripper command got no result";
+  ASSERT_TRUE(take_until(
+      results, seen, [&] { return seen.size() >= 2; }, kDeadline))
+      << "the gripper command got no result";
   EXPECT_EQ(seen[0].id, 7u);
   EXPECT_EQ(seen[0].outcome, TrajectoryOutcome::kAccepted) << seen[0].message;
   EXPECT_EQ(seen[1].outcome, TrajectoryOutcome::kSucceeded) << seen[1].message;
 
   // The arm never left where it started: the planned trajectory had no way to the controller.
   std::vector<JointState> later;
-  (void)take_until(states, later, [] { return false; }, 2s);
+  (void)take_until(
+      states, later, [] { return false; }, 2s);
   ASSERT_FALSE(later.empty());
   for (const auto& state : later) ASSERT_EQ(state.positions, start->positions) << "the arm moved";
   EXPECT_EQ(command_reader.matched_writers(), 0u);

@@ -15,10 +15,13 @@ inline Primitive move_to(const std::string& object, const std::string& target) {
 }
 inline Primitive grasp(const std::string& object) { return {PrimitiveType::kGrasp, object, "", std::nullopt, {}}; }
 inline Primitive release(const std::string& object) { return {PrimitiveType::kRelease, object, "", std::nullopt, {}}; }
-inline Primitive move_away(const std::string& object) { return {PrimitiveType::kMoveAway, object, "", std::nullopt, {}}; }
+inline Primitive move_away(const std::string& object) {
+  return {PrimitiveType::kMoveAway, object, "", std::nullopt, {}};
+}
 
 // move_to(o), grasp(o), move_to(o, bg), release(o) over frames start ... end.
-inline Activity placement(const std::string& object, const std::string& background, std::uint64_t start, std::uint64_t end) {
+inline Activity placement(const std::string& object, const std::string& background, std::uint64_t start,
+                          std::uint64_t end) {
   Activity activity;
   activity.start_frame = start;
   activity.end_frame = end;

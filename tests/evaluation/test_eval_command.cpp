@@ -47,8 +47,8 @@ TEST_F(EvalCommand, PrintsATablePerNoiseLevelAndWritesJsonAndMarkdown) {
   const auto json = directory_ / "report.json";
   const auto markdown = directory_ / "results.md";
   const auto result = run_command(SHOWME_BINARY,
-                                  {"eval", "--benchmark", (directory_ / "tiny.yaml").string(), "--noise", "0,0.03", "--json",
-                                   json.string(), "--markdown", markdown.string(), "--explain"},
+                                  {"eval", "--benchmark", (directory_ / "tiny.yaml").string(), "--noise", "0,0.03",
+                                   "--json", json.string(), "--markdown", markdown.string(), "--explain"},
                                   kTimeout);
   ASSERT_EQ(result.exit_status, 0) << result.standard_error;
   EXPECT_NE(result.standard_output.find("tiny: noise sigma = 0.000 m"), std::string::npos) << result.standard_output;
@@ -69,11 +69,13 @@ TEST_F(EvalCommand, TheFiguresDoNotDependOnTheThreadCount) {
   const auto one = directory_ / "one.json";
   const auto two = directory_ / "two.json";
   const auto benchmark = (directory_ / "tiny.yaml").string();
-  ASSERT_EQ(run_command(SHOWME_BINARY, {"eval", "--benchmark", benchmark, "--noise", "0.01", "--threads", "1", "--json", one.string()},
+  ASSERT_EQ(run_command(SHOWME_BINARY,
+                        {"eval", "--benchmark", benchmark, "--noise", "0.01", "--threads", "1", "--json", one.string()},
                         kTimeout)
                 .exit_status,
             0);
-  ASSERT_EQ(run_command(SHOWME_BINARY, {"eval", "--benchmark", benchmark, "--noise", "0.01", "--threads", "2", "--json", two.string()},
+  ASSERT_EQ(run_command(SHOWME_BINARY,
+                        {"eval", "--benchmark", benchmark, "--noise", "0.01", "--threads", "2", "--json", two.string()},
                         kTimeout)
                 .exit_status,
             0);
@@ -81,16 +83,17 @@ TEST_F(EvalCommand, TheFiguresDoNotDependOnTheThreadCount) {
 }
 
 TEST_F(EvalCommand, OneMethodOnly) {
-  const auto result =
-      run_command(SHOWME_BINARY, {"eval", "--benchmark", (directory_ / "tiny.yaml").string(), "--noise", "0", "--method", "velocity"},
-                  kTimeout);
+  const auto result = run_command(
+      SHOWME_BINARY,
+      {"eval", "--benchmark", (directory_ / "tiny.yaml").string(), "--noise", "0", "--method", "velocity"}, kTimeout);
   ASSERT_EQ(result.exit_status, 0) << result.standard_error;
   EXPECT_EQ(result.standard_output.find("showme success"), std::string::npos);
   EXPECT_NE(result.standard_output.find("velocity success"), std::string::npos);
 }
 
 TEST_F(EvalCommand, ABadBenchmarkIsOneLineOnStderr) {
-  std::ofstream(directory_ / "bad.yaml") << "name: bad\ndemonstrations:\n  - {task: juggle, subject: 1, repetition: 1, seed: 1}\n";
+  std::ofstream(directory_ / "bad.yaml")
+      << "name: bad\ndemonstrations:\n  - {task: juggle, subject: 1, repetition: 1, seed: 1}\n";
   const auto result = run_command(SHOWME_BINARY, {"eval", "--benchmark", (directory_ / "bad.yaml").string()}, kTimeout);
   EXPECT_NE(result.exit_status, 0);
   EXPECT_TRUE(result.standard_output.empty()) << result.standard_output;

@@ -62,7 +62,8 @@ TEST(EvaluationSummary, GroupsByTaskContextAndTheThreeToFiveSubset) {
   ASSERT_EQ(reasons.size(), 1u);
   EXPECT_EQ(reasons[0].reason, "activity count: expected n, got m");
   DemonstrationOutcome renamed = demonstration("e", "4 cups_on_tray", 3, "kitchen", 4, false, true);
-  renamed.showme->comparison.first_difference = "activity 1 (cup_1), primitive 3: expected move_to(cup_1, tray), got move_to(cup_1, bottle)";
+  renamed.showme->comparison.first_difference =
+      "activity 1 (cup_1), primitive 3: expected move_to(cup_1, tray), got move_to(cup_1, bottle)";
   EXPECT_EQ(failure_reasons(summarize(0.0, 0.0, {renamed}), Method::kShowme).at(0).reason,
             "activity, primitive: expected move_to(o, bg), got move_to(o, bg) with another name");
 }
@@ -75,7 +76,8 @@ TEST(EvaluationSummary, AnAnalysisThatThrowsIsAFailureWithItsMessageAndTheRunGoe
   input.labels = {"idle", "1 move a cup", "kitchen", 0, 1};
   input.poses = script.pose_stream();
   input.scene = scene_of({"hand"}, {"cup"});
-  input.ground_truth = segmentation_of({placement("cup", "tray", 10, 100)}, static_cast<std::uint64_t>(script.frames()));
+  input.ground_truth =
+      segmentation_of({placement("cup", "tray", 10, 100)}, static_cast<std::uint64_t>(script.frames()));
   const auto outcomes = evaluate_demonstrations(
       3,
       [&](std::size_t index) {
@@ -112,7 +114,8 @@ TEST(EvaluationSummary, PassBysAreJudgedByWhetherThePassedObjectIsNamedAndBanded
   input.labels = {"pass", "1 move a cup", "kitchen", 0, 1};
   input.poses = script.pose_stream();
   input.scene = scene_of({"hand"}, {"cup", "tray", "bottle"});
-  input.ground_truth = segmentation_of({placement("cup", "tray", 85, 195)}, static_cast<std::uint64_t>(script.frames()));
+  input.ground_truth =
+      segmentation_of({placement("cup", "tray", 85, 195)}, static_cast<std::uint64_t>(script.frames()));
   input.pass_bys = {{"cup", "bottle", 0.35, 0.12}, {"cup", "tray", 0.05, 0.0}};
   const auto judged = evaluate_demonstration(input, EvaluationSettings{});
   ASSERT_TRUE(judged.showme);
@@ -128,7 +131,8 @@ TEST(EvaluationSummary, PassBysAreJudgedByWhetherThePassedObjectIsNamedAndBanded
   fast.pass_bys = {{"cup", "bottle", 0.72, 0.1}, {"cup", "plate", 0.78, 0.15}};
   fast.showme->passed_object_absent = {true, false};
   fast.velocity->passed_object_absent = {true, true};
-  const auto summary = summarize(0.0, 0.0, {slow, fast, demonstration("none", "1 move_cup", 0, "kitchen", 1, true, true)});
+  const auto summary =
+      summarize(0.0, 0.0, {slow, fast, demonstration("none", "1 move_cup", 0, "kitchen", 1, true, true)});
   ASSERT_EQ(summary.pass_by_bands.size(), 2u);
   const auto& low = summary.pass_by_bands[0];
   EXPECT_NEAR(low.low_mps, 0.1, 1e-12);

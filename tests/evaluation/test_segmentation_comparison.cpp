@@ -42,7 +42,8 @@ TEST(SegmentationComparison, ASwappedPrimitiveFailsNamingActivityAndPrimitive) {
   got.activities[1].primitives[2] = move_away("cup_2");
   const auto comparison = compare_segmentations(two_cups(), got);
   EXPECT_FALSE(comparison.success);
-  EXPECT_EQ(comparison.first_difference, "activity 2 (cup_2), primitive 3: expected move_to(cup_2, tray), got move_away(cup_2)");
+  EXPECT_EQ(comparison.first_difference,
+            "activity 2 (cup_2), primitive 3: expected move_to(cup_2, tray), got move_away(cup_2)");
 }
 
 TEST(SegmentationComparison, AnExtraPrimitiveOrAMissingOneFails) {
@@ -78,8 +79,8 @@ TEST(SegmentationComparison, AMissingActivityFails) {
 TEST(SegmentationComparison, AnotherHeldObjectIsTheFirstDifference) {
   auto got = two_cups();
   got.activities[0] = placement("tray", "cup_2", 30, 200);
-  EXPECT_EQ(compare_segmentations(two_cups(), got).first_difference.rfind(
-                "activity 1 (cup_1): expected held object cup_1, got tray", 0),
+  EXPECT_EQ(compare_segmentations(two_cups(), got)
+                .first_difference.rfind("activity 1 (cup_1): expected held object cup_1, got tray", 0),
             0u);
 }
 

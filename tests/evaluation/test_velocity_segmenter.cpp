@@ -68,8 +68,9 @@ TEST(VelocitySegmenter, TwoCupsPutOnATrayAreTwoPlacements) {
   script.move({"hand"}, 0.0, -0.4, 40).wait(30);
   const auto analysis = analyze_by_velocity(script.pose_stream(), scene_of({"hand"}, {"tray", "cup_1", "cup_2"}));
   EXPECT_EQ(primitives_of(analysis.segmentation),
-            (std::vector<std::vector<std::string>>{{"move_to(cup_1)", "grasp(cup_1)", "move_to(cup_1, tray)", "release(cup_1)"},
-                                                   {"move_to(cup_2)", "grasp(cup_2)", "move_to(cup_2, tray)", "release(cup_2)"}}));
+            (std::vector<std::vector<std::string>>{
+                {"move_to(cup_1)", "grasp(cup_1)", "move_to(cup_1, tray)", "release(cup_1)"},
+                {"move_to(cup_2)", "grasp(cup_2)", "move_to(cup_2, tray)", "release(cup_2)"}}));
 }
 
 TEST(VelocitySegmenter, ATrayCarriedWithItsCupsIsAMovingUnity) {

@@ -16,8 +16,8 @@
 #include "showme/executive/execution_progress.hpp"
 #include "showme/executive/placement_check.hpp"
 #include "showme/executive/simulated_cell.hpp"
-#include "showme/planner/planning_context.hpp"
 #include "showme/executive/task_executor.hpp"
+#include "showme/planner/planning_context.hpp"
 #include "temporary_directory.hpp"
 
 namespace showme::executive {
@@ -53,7 +53,8 @@ Workcell tray_moved() {
 // for good; wait_until_available() says whether it is back by then.
 class InterruptedPlanner final : public PlannerClient {
  public:
-  InterruptedPlanner(int first_lost, int lost_for) : planner_(planning()), first_lost_(first_lost), lost_for_(lost_for) {}
+  InterruptedPlanner(int first_lost, int lost_for)
+      : planner_(planning()), first_lost_(first_lost), lost_for_(lost_for) {}
 
   PlanReply plan(const PlanRequest& request, std::chrono::milliseconds deadline) override {
     ++requests_;
@@ -77,7 +78,9 @@ class InterruptedRobot final : public RobotClient {
  public:
   InterruptedRobot(SimulatedCell& cell, int lost_at) : cell_(cell), lost_at_(lost_at) {}
 
-  std::optional<JointState> joint_state(std::chrono::milliseconds timeout) override { return cell_.joint_state(timeout); }
+  std::optional<JointState> joint_state(std::chrono::milliseconds timeout) override {
+    return cell_.joint_state(timeout);
+  }
   CommandOutcome execute(const JointTrajectory& trajectory, std::chrono::milliseconds deadline) override {
     if (++trajectories_ == lost_at_) throw TimeoutError("'panda' was lost during trajectory 7 (accepted, running)");
     return cell_.execute(trajectory, deadline);
@@ -95,7 +98,8 @@ class InterruptedRobot final : public RobotClient {
 
 std::vector<NodeStatus> statuses_of(const std::vector<NodeStatus>& statuses, std::uint32_t node) {
   std::vector<NodeStatus> found;
-  std::copy_if(statuses.begin(), statuses.end(), std::back_inserter(found), [&](const NodeStatus& status) { return status.node_id == node; });
+  std::copy_if(statuses.begin(), statuses.end(), std::back_inserter(found),
+               [&](const NodeStatus& status) { return status.node_id == node; });
   return found;
 }
 
@@ -119,7 +123,8 @@ TEST(ExecutiveRecovery, APlannerLostMidTaskIsWaitedForAndTheActionRunsAgain) {
   options.recovery_timeout = 1s;
   TaskExecutor executive(panda(), cell, planner, simulation, simulation, options);
   std::vector<NodeStatus> statuses;
-  const ExecutionReport report = executive.run(cups_on_tray_plan(), [&](const NodeStatus& status) { statuses.push_back(status); });
+  const ExecutionReport report =
+      executive.run(cups_on_tray_plan(), [&](const NodeStatus& status) { statuses.push_back(status); });
   ASSERT_TRUE(report.succeeded) << report.failure;
   const auto node = statuses_of(statuses, kMoveToTray);
   ASSERT_EQ(node.size(), 6U) << "running, lost, back, lost, back, success";
@@ -137,11 +142,13 @@ TEST(ExecutiveRecovery, AGraspWhoseFingersClosedBeforeTheControllerWasLostIsNotR
   LocalPlanner planner(planning());
   TaskExecutor executive(panda(), cell, planner, robot, simulation);
   std::vector<NodeStatus> statuses;
-  const ExecutionReport report = executive.run(cups_on_tray_plan(), [&](const NodeStatus& status) { statuses.push_back(status); });
+  const ExecutionReport report =
+      executive.run(cups_on_tray_plan(), [&](const NodeStatus& status) { statuses.push_back(status); });
   ASSERT_TRUE(report.succeeded) << report.failure;
   const auto grasp = statuses_of(statuses, 3);
   ASSERT_EQ(grasp.size(), 4U) << "running, lost, back, success";
-  EXPECT_EQ(grasp[1].reason.rfind("controller lost: controller not available: 'panda' was lost during trajectory", 0), 0U)
+  EXPECT_EQ(grasp[1].reason.rfind("controller lost: controller not available: 'panda' was lost during trajectory", 0),
+            0U)
       << grasp[1].reason;
   EXPECT_EQ(grasp[2].reason, "the controller is back: running the action again");
   EXPECT_EQ(grasp[3].state, NodeState::kSuccess);
@@ -182,7 +189,8 @@ TEST(ExecutiveRecovery, ARestartedExecutiveCarriesOnFromTheProgressWithTheCupInH
   LocalPlanner planner(planning());
   TaskExecutor second(panda(), cell, planner, simulation, simulation, options);
   std::vector<NodeStatus> statuses;
-  const ExecutionReport report = second.run(cups_on_tray_plan(), [&](const NodeStatus& status) { statuses.push_back(status); });
+  const ExecutionReport report =
+      second.run(cups_on_tray_plan(), [&](const NodeStatus& status) { statuses.push_back(status); });
   ASSERT_TRUE(report.succeeded) << report.failure;
   for (const std::uint32_t done : {2U, 3U}) {
     const auto node = statuses_of(statuses, done);
@@ -201,20 +209,24 @@ TEST(ExecutiveRecovery, TheProgressOfAnotherPlanIsNotCarriedOnAndAMalformedOneIs
   const Workcell cell = tray_moved();
   ExecutiveOptions options;
   options.progress_file = dir.path() / "progress.json";
-  write_execution_progress(options.progress_file, {"cups_on_tray", "0123456789abcdef", {2, 3, 4, 5}, std::nullopt, std::nullopt, {}, {}});
+  write_execution_progress(options.progress_file,
+                           {"cups_on_tray", "0123456789abcdef", {2, 3, 4, 5}, std::nullopt, std::nullopt, {}, {}});
   SimulatedCell simulation(panda(), cell);
   LocalPlanner planner(planning());
   TaskExecutor executive(panda(), cell, planner, simulation, simulation, options);
   std::vector<NodeStatus> statuses;
-  ASSERT_TRUE(executive.run(cups_on_tray_plan(), [&](const NodeStatus& status) { statuses.push_back(status); }).succeeded);
+  ASSERT_TRUE(
+      executive.run(cups_on_tray_plan(), [&](const NodeStatus& status) { statuses.push_back(status); }).succeeded);
   EXPECT_EQ(statuses.size(), 2U * 11U) << "every node ran: running, then success";
 
-  std::ofstream(options.progress_file) << R"({"version": 1, "demonstration": "cups_on_tray", "plan_digest": "x", "done": [-1]})";
+  std::ofstream(options.progress_file)
+      << R"({"version": 1, "demonstration": "cups_on_tray", "plan_digest": "x", "done": [-1]})";
   try {
     (void)executive.run(cups_on_tray_plan());
     ADD_FAILURE() << "a malformed progress file was accepted";
   } catch (const InvalidInputError& error) {
-    EXPECT_NE(std::string(error.what()).find(options.progress_file.string() + ": 'done' must be node ids"), std::string::npos)
+    EXPECT_NE(std::string(error.what()).find(options.progress_file.string() + ": 'done' must be node ids"),
+              std::string::npos)
         << error.what();
   }
 }

@@ -15,8 +15,8 @@
 #include "showme/dataset/demonstration_generator.hpp"
 #include "showme/executive/placement_check.hpp"
 #include "showme/executive/simulated_cell.hpp"
-#include "showme/planner/planning_context.hpp"
 #include "showme/executive/task_executor.hpp"
+#include "showme/planner/planning_context.hpp"
 
 namespace showme::executive {
 namespace {
@@ -63,7 +63,8 @@ TEST_P(Replica, CupsEndOnTheTrayAsDemonstrated) {
 
   // Every node ran once and succeeded, in tree order; the tree is what the plan holds.
   EXPECT_EQ(report.nodes.size(), 1U + 2U + 8U);
-  EXPECT_TRUE(std::all_of(report.nodes.begin(), report.nodes.end(), [](const auto& node) { return node.state == NodeState::kSuccess; }));
+  EXPECT_TRUE(std::all_of(report.nodes.begin(), report.nodes.end(),
+                          [](const auto& node) { return node.state == NodeState::kSuccess; }));
   EXPECT_EQ(statuses.size(), 2 * report.nodes.size()) << "running, then success, for each";
   EXPECT_LT(success_time(report, "release(cup_1)"), success_time(report, "move_to(cup_2)")) << "cup 1 before cup 2";
   EXPECT_GE(success_time(report, "release(cup_1)"), 0.0);
@@ -95,7 +96,8 @@ TEST_P(Replica, CupsEndOnTheTrayAsDemonstrated) {
   EXPECT_LT((tray->pose.position - cell.find_object("tray")->pose.position).norm(), 1e-9);
 }
 
-INSTANTIATE_TEST_SUITE_P(ThreeArrangements, Replica, ::testing::Values("tray_moved", "cups_swapped", "cups_beyond_tray"));
+INSTANTIATE_TEST_SUITE_P(ThreeArrangements, Replica,
+                         ::testing::Values("tray_moved", "cups_swapped", "cups_beyond_tray"));
 
 TEST(Executive, RefusesAPlanWhoseObjectsTheWorkcellLacks) {
   const TaskPlan plan = cups_on_tray_plan();
@@ -121,8 +123,9 @@ TEST(Replica, WeighAndBoxSucceedsWithoutAProfileItOnlyPassedBy) {
   const dataset::Demonstration demonstration = dataset::generate_demonstration({dataset::Task::kWeighAndBox, 1, 1, 1});
   const std::string removed = "profile_b1";
   ASSERT_TRUE(demonstration.scene.is_object(removed));
-  const TaskPlan plan =
-      analysis::analyze_demonstration(demonstration.poses, demonstration.id, demonstration.scene, analysis::AnalysisParameters{}).task_plan;
+  const TaskPlan plan = analysis::analyze_demonstration(demonstration.poses, demonstration.id, demonstration.scene,
+                                                        analysis::AnalysisParameters{})
+                            .task_plan;
   ASSERT_EQ(plan.activities.size(), 2U);
   for (const auto& activity : plan.activities) {
     for (const auto& primitive : activity.primitives) {
@@ -137,8 +140,9 @@ TEST(Replica, WeighAndBoxSucceedsWithoutAProfileItOnlyPassedBy) {
   Eigen::Vector2d low = Eigen::Vector2d::Constant(1e9), high = -low;
   for (const PoseSample& sample : demonstration.poses.samples) {
     if (sample.frame != 0 || !demonstration.scene.is_object(sample.element) || sample.element == removed) continue;
-    const auto description = std::find_if(demonstration.scene.objects.begin(), demonstration.scene.objects.end(),
-                                          [&](const ObjectDescription& object) { return object.name == sample.element; });
+    const auto description =
+        std::find_if(demonstration.scene.objects.begin(), demonstration.scene.objects.end(),
+                     [&](const ObjectDescription& object) { return object.name == sample.element; });
     cell.objects.push_back({sample.element, ShapeType::kBox, *description->size, sample.pose});
     low = low.cwiseMin(sample.pose.position.head<2>());
     high = high.cwiseMax(sample.pose.position.head<2>());
@@ -148,7 +152,9 @@ TEST(Replica, WeighAndBoxSucceedsWithoutAProfileItOnlyPassedBy) {
   const Eigen::Vector2d middle = 0.5 * (low + high);
   cell.robot_base.position = Eigen::Vector3d(middle.x(), low.y() - 0.2, 0.0);
   cell.robot_base.orientation = Eigen::Quaterniond(Eigen::AngleAxisd(std::numbers::pi / 2, Eigen::Vector3d::UnitZ()));
-  cell.table = SceneObject{"table", ShapeType::kBox, {high.x() - low.x() + 0.4, high.y() - low.y() + 0.6, 0.04},
+  cell.table = SceneObject{"table",
+                           ShapeType::kBox,
+                           {high.x() - low.x() + 0.4, high.y() - low.y() + 0.6, 0.04},
                            Pose{Eigen::Vector3d(middle.x(), middle.y(), -0.02), Eigen::Quaterniond::Identity()}};
 
   SimulatedCell simulation(panda(), cell);
@@ -162,7 +168,8 @@ TEST(Replica, WeighAndBoxSucceedsWithoutAProfileItOnlyPassedBy) {
   EXPECT_LT(placements[0].position_error_m, 0.01);
   EXPECT_LT(placements[0].yaw_error_rad, 5.0 * kDegree);
   std::cout << "weigh and box without " << removed << ": profile_c in the box " << placements[0].position_error_m * 1000
-            << " mm and " << placements[0].yaw_error_rad / kDegree << " deg of yaw from the demonstrated relative pose\n";
+            << " mm and " << placements[0].yaw_error_rad / kDegree
+            << " deg of yaw from the demonstrated relative pose\n";
 }
 
 }  // namespace

@@ -44,13 +44,15 @@ class RunCommand : public ::testing::Test {
 TEST_F(RunCommand, ReplaysTheBundledVideoWithTheTrayMoved) {
   const fs::path out = directory_ / "out";
   const CommandResult result =
-      run({"--video", (kDemonstration / "video.mp4").string(), "--calib", (kDemonstration / "video_calibration.yaml").string(),
-           "--markers", (kDemonstration / "video_markers.yaml").string(), "--scene", (kDemonstration / "scene.yaml").string(),
+      run({"--video", (kDemonstration / "video.mp4").string(), "--calib",
+           (kDemonstration / "video_calibration.yaml").string(), "--markers",
+           (kDemonstration / "video_markers.yaml").string(), "--scene", (kDemonstration / "scene.yaml").string(),
            "--workcell", (kDemonstration / "workcells" / "tray_moved.yaml").string(), "--out", out.string()});
   ASSERT_EQ(result.exit_status, 0) << result.standard_error;
   EXPECT_NE(result.standard_output.find("outputs in " + out.string()), std::string::npos) << result.standard_output;
   EXPECT_NE(result.standard_output.find("11 of 11 nodes succeeded"), std::string::npos) << result.standard_output;
-  for (const char* file : {"segmentation.json", "task.xml", "scene_graphs.jsonl", "signals.csv", "poses.csv", "replica.json"}) {
+  for (const char* file :
+       {"segmentation.json", "task.xml", "scene_graphs.jsonl", "signals.csv", "poses.csv", "replica.json"}) {
     EXPECT_TRUE(fs::exists(out / file)) << file;
   }
   const auto record = read_json(out / "replica.json");
@@ -72,7 +74,8 @@ TEST_F(RunCommand, ReplaysTheBundledVideoWithTheTrayMoved) {
   for (const auto& placement : record["placements"]) {
     double squared = 0.0;
     for (int axis = 0; axis < 3; ++axis) {
-      const double d = placement["achieved"]["position"][axis].get<double>() - placement["demonstrated"]["position"][axis].get<double>();
+      const double d = placement["achieved"]["position"][axis].get<double>() -
+                       placement["demonstrated"]["position"][axis].get<double>();
       squared += d * d;
     }
     EXPECT_NEAR(std::sqrt(squared), placement["position_error_m"].get<double>(), 1e-12) << placement.dump();
@@ -82,7 +85,8 @@ TEST_F(RunCommand, ReplaysTheBundledVideoWithTheTrayMoved) {
   ASSERT_TRUE(report_file) << "report.html";
   const std::string report((std::istreambuf_iterator<char>(report_file)), std::istreambuf_iterator<char>());
   std::size_t keyframes = 0;
-  for (auto at = report.find("<figure class=\"keyframe\""); at != std::string::npos; at = report.find("<figure class=\"keyframe\"", at + 1)) {
+  for (auto at = report.find("<figure class=\"keyframe\""); at != std::string::npos;
+       at = report.find("<figure class=\"keyframe\"", at + 1)) {
     ++keyframes;
   }
   EXPECT_GE(keyframes, 4U);
@@ -100,10 +104,12 @@ TEST_F(RunCommand, ReplaysAPoseStreamAndReportsAFailedReplica) {
                              "  - {name: cup_1, position: [0.6, 1.6], size: [0.065, 0.065, 0.1]}\n"
                              "  - {name: cup_2, position: [0.3, 0.3], size: [0.065, 0.065, 0.1]}\n";
   const fs::path out = directory_ / "out";
-  const CommandResult result = run({"--poses", (kDemonstration / "poses.csv").string(), "--scene", (kDemonstration / "scene.yaml").string(),
-                                    "--workcell", workcell.string(), "--out", out.string()});
+  const CommandResult result =
+      run({"--poses", (kDemonstration / "poses.csv").string(), "--scene", (kDemonstration / "scene.yaml").string(),
+           "--workcell", workcell.string(), "--out", out.string()});
   EXPECT_EQ(result.exit_status, 1);
-  EXPECT_NE(result.standard_error.find("showme run: the replica failed: move_to(cup_1): planning failed"), std::string::npos)
+  EXPECT_NE(result.standard_error.find("showme run: the replica failed: move_to(cup_1): planning failed"),
+            std::string::npos)
       << result.standard_error;
   const auto record = read_json(out / "replica.json");
   EXPECT_FALSE(record["succeeded"].get<bool>());
@@ -112,24 +118,30 @@ TEST_F(RunCommand, ReplaysAPoseStreamAndReportsAFailedReplica) {
   EXPECT_TRUE(fs::exists(out / "task.xml")) << "the analysis is kept";
   std::ifstream report_file(out / "report.html");
   const std::string report((std::istreambuf_iterator<char>(report_file)), std::istreambuf_iterator<char>());
-  EXPECT_NE(report.find("The replica failed: move_to(cup_1): planning failed"), std::string::npos) << "the report has the failure";
+  EXPECT_NE(report.find("The replica failed: move_to(cup_1): planning failed"), std::string::npos)
+      << "the report has the failure";
   EXPECT_NE(report.find("No keyframes: the demonstration was given as a pose stream, not a video."), std::string::npos);
 }
 
 TEST_F(RunCommand, NamesWhatIsWrongWithItsInputs) {
   const fs::path workcell = directory_ / "bad.yaml";
-  std::ofstream(workcell) << "robot_base: {position: [0, 0, 0]}\nobjects:\n  - {name: vase, position: [0.3, 0.2], size: [1, 1, 1]}\n";
-  const CommandResult unknown = run({"--poses", (kDemonstration / "poses.csv").string(), "--scene", (kDemonstration / "scene.yaml").string(),
-                                     "--workcell", workcell.string(), "--out", (directory_ / "out").string()});
+  std::ofstream(workcell)
+      << "robot_base: {position: [0, 0, 0]}\nobjects:\n  - {name: vase, position: [0.3, 0.2], size: [1, 1, 1]}\n";
+  const CommandResult unknown =
+      run({"--poses", (kDemonstration / "poses.csv").string(), "--scene", (kDemonstration / "scene.yaml").string(),
+           "--workcell", workcell.string(), "--out", (directory_ / "out").string()});
   EXPECT_NE(unknown.exit_status, 0);
-  EXPECT_NE(unknown.standard_error.find("object 'vase' is not an object of the scene"), std::string::npos) << unknown.standard_error;
+  EXPECT_NE(unknown.standard_error.find("object 'vase' is not an object of the scene"), std::string::npos)
+      << unknown.standard_error;
   EXPECT_FALSE(fs::exists(directory_ / "out")) << "nothing written for inputs that do not read";
 
   const CommandResult no_calibration =
-      run({"--video", (kDemonstration / "video.mp4").string(), "--markers", (kDemonstration / "video_markers.yaml").string(), "--scene",
-           (kDemonstration / "scene.yaml").string(), "--workcell", workcell.string(), "--out", (directory_ / "out").string()});
+      run({"--video", (kDemonstration / "video.mp4").string(), "--markers",
+           (kDemonstration / "video_markers.yaml").string(), "--scene", (kDemonstration / "scene.yaml").string(),
+           "--workcell", workcell.string(), "--out", (directory_ / "out").string()});
   EXPECT_NE(no_calibration.exit_status, 0);
-  EXPECT_NE(no_calibration.standard_error.find("--video needs --calib and --markers"), std::string::npos) << no_calibration.standard_error;
+  EXPECT_NE(no_calibration.standard_error.find("--video needs --calib and --markers"), std::string::npos)
+      << no_calibration.standard_error;
 }
 
 }  // namespace

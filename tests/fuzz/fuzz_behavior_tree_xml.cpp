@@ -13,7 +13,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   try {
     const showme::bt::BehaviorTree tree = showme::bt::load_behavior_tree(xml, "fuzz.xml");
     (void)showme::bt::load_behavior_tree(showme::bt::to_xml(tree), "fuzz-rewritten.xml");
-  } catch (const showme::Error&) {
-  }
+  } catch (const showme::Error&) {}
   return 0;
 }

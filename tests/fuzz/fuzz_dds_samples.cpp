@@ -68,8 +68,8 @@ std::array<SampleType, 11> sample_types{{
     SHOWME_FUZZ_TYPE(showme_v2_JointState, JointState),
     SHOWME_FUZZ_TYPE(showme_v2_GripperCommand, GripperCommand),
     SHOWME_FUZZ_TYPE(showme_v2_NodeStatus, NodeStatus),
-    SampleType{&showme_v2_PlanRequestMessage_desc, "showme_fuzz_PlanRequestMessage", sizeof(showme_v2_PlanRequestMessage),
-               &convert_plan_request},
+    SampleType{&showme_v2_PlanRequestMessage_desc, "showme_fuzz_PlanRequestMessage",
+               sizeof(showme_v2_PlanRequestMessage), &convert_plan_request},
     SampleType{&showme_v2_PlanReplyMessage_desc, "showme_fuzz_PlanReplyMessage", sizeof(showme_v2_PlanReplyMessage),
                &convert_plan_reply},
 }};
@@ -131,15 +131,14 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   iov.iov_base = const_cast<std::uint8_t*>(data + 1);  // Cyclone copies; it never writes here
   iov.iov_len = static_cast<ddsrt_iov_len_t>(size - 1);
   ddsi_serdata* serdata = ddsi_serdata_from_ser_iov(type.sertype, SDK_DATA, 1, &iov, size - 1);
-  if (serdata == nullptr) return 0;  // Cyclone refused the CDR, as a reader would drop it
+  if (serdata == nullptr) return 0;                                // Cyclone refused the CDR, as a reader would drop it
   const auto sample = std::make_unique<std::byte[]>(type.c_size);  // zeroed, as dds_take's buffers
   const bool decoded = ddsi_serdata_to_sample(serdata, sample.get(), nullptr, nullptr);
   ddsi_serdata_unref(serdata);
   if (!decoded) die("Cyclone accepted the CDR but could not decode it");
   try {
     type.convert(sample.get());
-  } catch (const showme::Error&) {
-  }
+  } catch (const showme::Error&) {}
   dds_sample_free(sample.get(), type.descriptor, DDS_FREE_CONTENTS);
   return 0;
 }

@@ -17,7 +17,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     showme::write_pose_stream(written, stream);
     std::istringstream reread(written.str());
     (void)showme::read_pose_stream(reread, "fuzz-rewritten.csv");
-  } catch (const showme::Error&) {
-  }
+  } catch (const showme::Error&) {}
   return 0;
 }

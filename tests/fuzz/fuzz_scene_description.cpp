@@ -10,7 +10,6 @@
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   try {
     (void)showme::parse_scene_description(std::string(reinterpret_cast<const char*>(data), size), "fuzz.yaml");
-  } catch (const showme::Error&) {
-  }
+  } catch (const showme::Error&) {}
   return 0;
 }

@@ -12,7 +12,7 @@ namespace showme::infotheory::testing {
 
 struct RandomTrackShape {
   std::size_t frames = 3000;
-  double step_metres = 0.004;        // per-axis standard deviation of one frame's move
+  double step_metres = 0.004;  // per-axis standard deviation of one frame's move
   double gap_start_probability = 0.01;
   int longest_gap = 15;
 };

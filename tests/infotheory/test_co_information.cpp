@@ -50,12 +50,9 @@ TEST(CoInformation, FourCopiesFollowTheAlternatingSum) {
 TEST(CoInformation, OfElementsIsPerAxisAndSummed) {
   // x coordinates form the XOR triple (bins 0/1), y coordinates are three copies of a fair bit
   // (y bins 0 or 5): -1 + 1 = 0 over {x, y}; -1 alone when only x is used.
-  const std::vector<Eigen::Vector3d> a{{0.001, 0.001, 0}, {0.001, 0.051, 0}, {0.011, 0.001, 0},
-                                       {0.011, 0.051, 0}};
-  const std::vector<Eigen::Vector3d> b{{0.001, 0.001, 0}, {0.011, 0.051, 0}, {0.001, 0.001, 0},
-                                       {0.011, 0.051, 0}};
-  const std::vector<Eigen::Vector3d> c{{0.001, 0.001, 0}, {0.011, 0.051, 0}, {0.011, 0.001, 0},
-                                       {0.001, 0.051, 0}};
+  const std::vector<Eigen::Vector3d> a{{0.001, 0.001, 0}, {0.001, 0.051, 0}, {0.011, 0.001, 0}, {0.011, 0.051, 0}};
+  const std::vector<Eigen::Vector3d> b{{0.001, 0.001, 0}, {0.011, 0.051, 0}, {0.001, 0.001, 0}, {0.011, 0.051, 0}};
+  const std::vector<Eigen::Vector3d> c{{0.001, 0.001, 0}, {0.011, 0.051, 0}, {0.011, 0.001, 0}, {0.001, 0.051, 0}};
   const std::vector<std::span<const Eigen::Vector3d>> elements{a, b, c};
   InformationParameters parameters;
   EXPECT_NEAR(co_information_bits(elements, parameters), 0.0, kTolerance);

@@ -71,8 +71,7 @@ TEST(AverageDistance, UsesOnlyTheConfiguredAxes) {
   // Plane distances 0.5 and 1.0.
   EXPECT_NEAR(average_distance(a, b, parameters), 0.75, kTolerance);
   parameters.axes = {Axis::kX, Axis::kY, Axis::kZ};
-  EXPECT_NEAR(average_distance(a, b, parameters),
-              (std::sqrt(1.25) + std::sqrt(2.0)) / 2.0, kTolerance);
+  EXPECT_NEAR(average_distance(a, b, parameters), (std::sqrt(1.25) + std::sqrt(2.0)) / 2.0, kTolerance);
 }
 
 TEST(InformationParameters, DefaultsAreTheSpecs) {

@@ -17,13 +17,11 @@ namespace {
 
 constexpr int kMaxGap = 10;
 
-Pose pose_at(double x, double y, double z) {
-  return Pose{Eigen::Vector3d(x, y, z), Eigen::Quaterniond::Identity()};
-}
+Pose pose_at(double x, double y, double z) { return Pose{Eigen::Vector3d(x, y, z), Eigen::Quaterniond::Identity()}; }
 
 // Detections at `first` and `second` only, in a track of `length` frames.
-Track two_detections(std::size_t length, std::size_t first, const Pose& first_pose,
-                     std::size_t second, const Pose& second_pose) {
+Track two_detections(std::size_t length, std::size_t first, const Pose& first_pose, std::size_t second,
+                     const Pose& second_pose) {
   Track track(length);
   track[first] = first_pose;
   track[second] = second_pose;
@@ -40,10 +38,8 @@ TEST(GapFiller, TenMissingFramesAreInterpolatedWithTheExactFormula) {
     const double fraction = static_cast<double>(j - 3) / static_cast<double>(14 - 3);
     for (int axis = 0; axis < 3; ++axis) {
       // Bit-exact: the method fixes the arithmetic, not just the value.
-      const double expected =
-          p1.position[axis] + (p2.position[axis] - p1.position[axis]) * fraction;
-      EXPECT_EQ(filled[static_cast<std::size_t>(j)]->position[axis], expected)
-          << "frame " << j << " axis " << axis;
+      const double expected = p1.position[axis] + (p2.position[axis] - p1.position[axis]) * fraction;
+      EXPECT_EQ(filled[static_cast<std::size_t>(j)]->position[axis], expected) << "frame " << j << " axis " << axis;
     }
   }
   EXPECT_EQ(filled[3]->position, p1.position);
@@ -65,8 +61,7 @@ TEST(GapFiller, TheFormulaIsNotTheAlgebraicallyEqualOne) {
 
 TEST(GapFiller, ElevenMissingFramesStayMissing) {
   // Frames 3 and 15: frames 4 ... 14 (eleven) are missing.
-  const Track filled =
-      fill_gaps(two_detections(20, 3, pose_at(0, 0, 0), 15, pose_at(1, 1, 1)), kMaxGap);
+  const Track filled = fill_gaps(two_detections(20, 3, pose_at(0, 0, 0), 15, pose_at(1, 1, 1)), kMaxGap);
   EXPECT_TRUE(filled[3].has_value());
   for (std::size_t j = 4; j < 15; ++j) {
     EXPECT_FALSE(filled[j].has_value()) << "frame " << j;
@@ -75,8 +70,7 @@ TEST(GapFiller, ElevenMissingFramesStayMissing) {
 }
 
 TEST(GapFiller, NothingIsExtrapolated) {
-  const Track filled =
-      fill_gaps(two_detections(20, 5, pose_at(0, 0, 0), 7, pose_at(0.02, 0, 0)), kMaxGap);
+  const Track filled = fill_gaps(two_detections(20, 5, pose_at(0, 0, 0), 7, pose_at(0.02, 0, 0)), kMaxGap);
   for (std::size_t j = 0; j < 5; ++j) {
     EXPECT_FALSE(filled[j].has_value()) << "frame " << j;
   }

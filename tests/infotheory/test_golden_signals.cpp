@@ -78,8 +78,7 @@ GoldenScene read_scene(const std::filesystem::path& path) {
 }
 
 // Tracks of the named elements, frame-indexed, before gap filling; other elements ignored.
-std::map<std::string, Track> read_detections(const std::filesystem::path& path,
-                                             const std::vector<std::string>& names) {
+std::map<std::string, Track> read_detections(const std::filesystem::path& path, const std::vector<std::string>& names) {
   std::map<std::string, Track> tracks;
   for (const std::string& name : names) {
     tracks[name];
@@ -96,10 +95,9 @@ std::map<std::string, Track> read_detections(const std::filesystem::path& path,
     if (track->second.size() <= frame) {
       track->second.resize(frame + 1);
     }
-    track->second[frame] =
-        Pose{Eigen::Vector3d(std::stod(fields[3]), std::stod(fields[4]), std::stod(fields[5])),
-             Eigen::Quaterniond(std::stod(fields[9]), std::stod(fields[6]), std::stod(fields[7]),
-                                std::stod(fields[8]))};
+    track->second[frame] = Pose{
+        Eigen::Vector3d(std::stod(fields[3]), std::stod(fields[4]), std::stod(fields[5])),
+        Eigen::Quaterniond(std::stod(fields[9]), std::stod(fields[6]), std::stod(fields[7]), std::stod(fields[8]))};
   }
   for (auto& [name, track] : tracks) {
     track.resize(frames);
@@ -111,14 +109,12 @@ class GoldenSignals : public ::testing::Test {
  protected:
   void SetUp() override {
     if (!std::filesystem::is_directory(kGoldenDirectory)) {
-      GTEST_SKIP() << "golden directory " << kGoldenDirectory
-                   << " not found (shared/ is expected beside the clone)";
+      GTEST_SKIP() << "golden directory " << kGoldenDirectory << " not found (shared/ is expected beside the clone)";
     }
     const GoldenScene scene = read_scene(kGoldenDirectory / "scene.yaml");
     std::vector<std::string> names = scene.hands;
     names.insert(names.end(), scene.objects.begin(), scene.objects.end());
-    std::map<std::string, Track> detections =
-        read_detections(kGoldenDirectory / "poses.csv", names);
+    std::map<std::string, Track> detections = read_detections(kGoldenDirectory / "poses.csv", names);
     const InformationParameters parameters;
     for (const std::string& hand : scene.hands) {
       hands_.push_back({hand, fill_gaps(detections[hand], parameters.max_gap)});
@@ -151,8 +147,7 @@ class GoldenSignals : public ::testing::Test {
         max_difference = std::max(max_difference, std::abs(values[c] - golden));
       }
     }
-    std::cout << "[ golden   ] " << rows.size() << " rows, max |difference| " << max_difference
-              << "\n";
+    std::cout << "[ golden   ] " << rows.size() << " rows, max |difference| " << max_difference << "\n";
   }
 
   std::vector<NamedTrack> hands_;
@@ -179,11 +174,10 @@ TEST_F(GoldenSignals, GoldenStreamExercisesTheRules) {
   }
   EXPECT_GT(largest_mi, 0.5);
   EXPECT_GT(largest_h_d, 0.5);
-  const auto box = std::find_if(objects_.begin(), objects_.end(),
-                                [](const NamedTrack& track) { return track.name == "box"; });
+  const auto box =
+      std::find_if(objects_.begin(), objects_.end(), [](const NamedTrack& track) { return track.name == "box"; });
   ASSERT_NE(box, objects_.end());
-  EXPECT_TRUE(std::any_of(box->track.begin(), box->track.end(),
-                          [](const auto& pose) { return !pose.has_value(); }));
+  EXPECT_TRUE(std::any_of(box->track.begin(), box->track.end(), [](const auto& pose) { return !pose.has_value(); }));
 }
 
 }  // namespace

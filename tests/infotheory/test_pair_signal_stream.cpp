@@ -44,8 +44,7 @@ TEST_P(StreamAgreesWithDirect, EveryRowOfARandomScene) {
     ASSERT_EQ(streamed[i].a, direct[i].a) << "row " << i;
     ASSERT_EQ(streamed[i].b, direct[i].b) << "row " << i;
     EXPECT_NEAR(streamed[i].average_distance, direct[i].average_distance, kTolerance);
-    EXPECT_NEAR(streamed[i].mutual_information_bits, direct[i].mutual_information_bits,
-                kTolerance);
+    EXPECT_NEAR(streamed[i].mutual_information_bits, direct[i].mutual_information_bits, kTolerance);
     EXPECT_NEAR(streamed[i].distance_entropy_bits, direct[i].distance_entropy_bits, kTolerance);
     if (direct[i].distance_entropy_bits > 0.0 && direct[i].distance_entropy_bits < 3.0) {
       ++varied_distance_entropy;
@@ -60,9 +59,8 @@ TEST(SignalPairs, HandObjectThenObjectPairsWithSortedNames) {
   const std::vector<std::string> hands{"hand"};
   const std::vector<std::string> objects{"cup", "tray", "box"};
   const std::vector<ElementPair> pairs = signal_pairs(hands, objects);
-  const std::vector<std::pair<std::string, std::string>> expected{
-      {"hand", "cup"}, {"hand", "tray"}, {"hand", "box"},
-      {"cup", "tray"}, {"box", "cup"},   {"box", "tray"}};
+  const std::vector<std::pair<std::string, std::string>> expected{{"hand", "cup"}, {"hand", "tray"}, {"hand", "box"},
+                                                                  {"cup", "tray"}, {"box", "cup"},   {"box", "tray"}};
   ASSERT_EQ(pairs.size(), expected.size());
   for (std::size_t i = 0; i < pairs.size(); ++i) {
     EXPECT_EQ(pairs[i].a, expected[i].first);

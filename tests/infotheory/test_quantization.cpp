@@ -49,10 +49,8 @@ TEST(Quantization, OtherQuantum) {
 }
 
 TEST(Quantization, RejectsValuesWithoutABin) {
-  EXPECT_THROW((void)quantize(std::numeric_limits<double>::quiet_NaN(), kQuantum),
-               InvalidInputError);
-  EXPECT_THROW((void)quantize(std::numeric_limits<double>::infinity(), kQuantum),
-               InvalidInputError);
+  EXPECT_THROW((void)quantize(std::numeric_limits<double>::quiet_NaN(), kQuantum), InvalidInputError);
+  EXPECT_THROW((void)quantize(std::numeric_limits<double>::infinity(), kQuantum), InvalidInputError);
   EXPECT_THROW((void)quantize(1e300, kQuantum), InvalidInputError);
   // A NaN is also a showme::Error, which is what mains catch.
   EXPECT_THROW((void)quantize(std::nan(""), kQuantum), Error);

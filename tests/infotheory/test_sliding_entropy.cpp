@@ -58,10 +58,8 @@ TEST_P(SlidingAgreesWithDirect, EntropyAndJointEntropyOverALongStream) {
       const std::size_t begin = i + 1 >= kWindow ? i + 1 - kWindow : 0;
       const std::span<const Bin> first_window(first.data() + begin, i + 1 - begin);
       const std::span<const Bin> second_window(second.data() + begin, i + 1 - begin);
-      ASSERT_NEAR(first_entropy.entropy_bits(), entropy_bits(first_window), kTolerance)
-          << "sample " << i;
-      ASSERT_NEAR(joint_entropy.entropy_bits(), joint_entropy_bits(first_window, second_window),
-                  kTolerance)
+      ASSERT_NEAR(first_entropy.entropy_bits(), entropy_bits(first_window), kTolerance) << "sample " << i;
+      ASSERT_NEAR(joint_entropy.entropy_bits(), joint_entropy_bits(first_window, second_window), kTolerance)
           << "sample " << i;
       ++checked;
     }
@@ -87,8 +85,7 @@ TEST_P(SlidingAgreesWithDirect, EntropyOfALargeWindowWithFewBins) {
     }
     if (i % 10007 == 0 || i + 1 == kLength) {
       const std::size_t begin = i + 1 >= kWindow ? i + 1 - kWindow : 0;
-      ASSERT_NEAR(entropy.entropy_bits(),
-                  entropy_bits(std::span<const Bin>(bins.data() + begin, i + 1 - begin)),
+      ASSERT_NEAR(entropy.entropy_bits(), entropy_bits(std::span<const Bin>(bins.data() + begin, i + 1 - begin)),
                   kTolerance)
           << "sample " << i;
     }
@@ -111,10 +108,8 @@ TEST_P(SlidingAgreesWithDirect, PairWindowMutualInformationAndDistance) {
   std::size_t complete_windows = 0;
   std::size_t incomplete_windows = 0;
   for (std::size_t frame = 0; frame < shape.frames; ++frame) {
-    const auto a_position =
-        a[frame] ? std::optional<Eigen::Vector3d>(a[frame]->position) : std::nullopt;
-    const auto b_position =
-        b[frame] ? std::optional<Eigen::Vector3d>(b[frame]->position) : std::nullopt;
+    const auto a_position = a[frame] ? std::optional<Eigen::Vector3d>(a[frame]->position) : std::nullopt;
+    const auto b_position = b[frame] ? std::optional<Eigen::Vector3d>(b[frame]->position) : std::nullopt;
     window.push(a_position, b_position);
     a_recent.push_back(a_position);
     b_recent.push_back(b_position);
@@ -131,8 +126,7 @@ TEST_P(SlidingAgreesWithDirect, PairWindowMutualInformationAndDistance) {
         b_window.push_back(*b_recent[i]);
       }
     }
-    const bool expect_complete =
-        a_window.size() == static_cast<std::size_t>(parameters.window_size);
+    const bool expect_complete = a_window.size() == static_cast<std::size_t>(parameters.window_size);
     const std::optional<WindowMeasures> measures = window.measures();
     ASSERT_EQ(measures.has_value(), expect_complete) << "frame " << frame;
     if (!measures) {
@@ -140,11 +134,9 @@ TEST_P(SlidingAgreesWithDirect, PairWindowMutualInformationAndDistance) {
       continue;
     }
     ++complete_windows;
-    ASSERT_NEAR(measures->mutual_information_bits,
-                mutual_information_bits(a_window, b_window, parameters), kTolerance)
+    ASSERT_NEAR(measures->mutual_information_bits, mutual_information_bits(a_window, b_window, parameters), kTolerance)
         << "frame " << frame;
-    ASSERT_NEAR(measures->average_distance, average_distance(a_window, b_window, parameters),
-                kTolerance)
+    ASSERT_NEAR(measures->average_distance, average_distance(a_window, b_window, parameters), kTolerance)
         << "frame " << frame;
   }
   // The stream must exercise both cases, or the test proves little.

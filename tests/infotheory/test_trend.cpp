@@ -43,8 +43,7 @@ TEST(Trend, MoreThanHalfPositiveIsIncreasing) {
 }
 
 TEST(Trend, FewerValuesAtTheStart) {
-  EXPECT_EQ(trend_of(std::span<const double>(std::vector<double>{0.5, 0.4})),
-            Trend::kDecreasing);
+  EXPECT_EQ(trend_of(std::span<const double>(std::vector<double>{0.5, 0.4})), Trend::kDecreasing);
   // One value: no difference yet.
   EXPECT_EQ(trend_of(std::span<const double>(std::vector<double>{0.5})), Trend::kNeither);
   EXPECT_EQ(trend_of(std::span<const double>(std::vector<double>{})), Trend::kNeither);
@@ -54,12 +53,10 @@ TEST(Trend, MissingValuesBreakDifferences) {
   // s(j) - s(j-1) counts only where both frames have a value. Counted here: 1 -> 2 and
   // -1 -> -0.5, both positive: increasing. Bridging the holes (2 -> 0, 0 -> -1) would count
   // 2 negative of 4 and say neither.
-  const std::vector<std::optional<double>> split{1.0, 2.0, std::nullopt, 0.0, std::nullopt, -1.0,
-                                                 -0.5};
+  const std::vector<std::optional<double>> split{1.0, 2.0, std::nullopt, 0.0, std::nullopt, -1.0, -0.5};
   EXPECT_EQ(trend_of(split), Trend::kIncreasing);
   // No two consecutive values: no difference, so neither (bridging would say decreasing).
-  const std::vector<std::optional<double>> isolated{std::nullopt, 5.0, std::nullopt, 4.0,
-                                                    std::nullopt, 3.0};
+  const std::vector<std::optional<double>> isolated{std::nullopt, 5.0, std::nullopt, 4.0, std::nullopt, 3.0};
   EXPECT_EQ(trend_of(isolated), Trend::kNeither);
 }
 
@@ -67,8 +64,7 @@ TEST(Trend, TrackerMatchesTheFunction) {
   TrendTracker tracker;
   std::vector<std::optional<double>> history;
   for (int i = 0; i < 60; ++i) {
-    const std::optional<double> value =
-        i % 7 == 3 ? std::nullopt : std::optional<double>((i % 5) * 0.1 - i * 0.01);
+    const std::optional<double> value = i % 7 == 3 ? std::nullopt : std::optional<double>((i % 5) * 0.1 - i * 0.01);
     tracker.push(value);
     history.push_back(value);
     ASSERT_EQ(tracker.trend(), trend_of(history)) << "value " << i;

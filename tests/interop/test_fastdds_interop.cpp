@@ -79,7 +79,8 @@ TEST_F(FastDds, AFastDdsSubscriberReceivesEverySceneGraphOfTheDemonstration) {
     ChildProcess service(SHOWME_ANALYSIS_BINARY, {"--scene", scene_file.string(), "--out-dir", out_dir.string(),
                                                   "--domain", std::to_string(kSceneGraphDomain)});
     ASSERT_TRUE(service.wait_for_line(
-        fmt::format("showme-analysis: analysing {} on domain {}", dds::topics::kElementPoses.name, kSceneGraphDomain), 60s));
+        fmt::format("showme-analysis: analysing {} on domain {}", dds::topics::kElementPoses.name, kSceneGraphDomain),
+        60s));
     ChildProcess peer = start_peer("scene-graphs", kSceneGraphDomain);
     ASSERT_TRUE(peer.wait_for_line("matched", 60s)) << "the Fast DDS reader never matched the service's writer";
 

@@ -26,7 +26,8 @@ struct TestCamera {
 // An 800x600 webcam-like camera: fx and fy differ and the principal point is off centre, so a
 // solver that assumed either would be caught; barrel distortion of a few pixels at the rim.
 inline TestCamera reference_camera() {
-  return {cv::Matx33d(622.0, 0.0, 408.5, 0.0, 616.0, 293.0, 0.0, 0.0, 1.0), {-0.13, 0.06, 0.0012, -0.0009, -0.01},
+  return {cv::Matx33d(622.0, 0.0, 408.5, 0.0, 616.0, 293.0, 0.0, 0.0, 1.0),
+          {-0.13, 0.06, 0.0012, -0.0009, -0.01},
           cv::Size(800, 600)};
 }
 
@@ -74,9 +75,9 @@ class CharucoViewRenderer {
         double sum = 0.0;
         for (int sv = 0; sv < kSupersampling; ++sv) {
           for (int su = 0; su < kSupersampling; ++su) {
-            const auto index = static_cast<std::size_t>(v * kSupersampling + sv) *
-                                   static_cast<std::size_t>(width * kSupersampling) +
-                               static_cast<std::size_t>(u * kSupersampling + su);
+            const auto index =
+                static_cast<std::size_t>(v * kSupersampling + sv) * static_cast<std::size_t>(width * kSupersampling) +
+                static_cast<std::size_t>(u * kSupersampling + su);
             const cv::Vec3d ray(rays_[index].x, rays_[index].y, 1.0);
             const double along = normal.dot(ray);
             const double depth = std::abs(along) > 1e-12 ? plane_offset / along : -1.0;
@@ -99,7 +100,8 @@ class CharucoViewRenderer {
     for (int v = 0; v < height; ++v) {
       for (int u = 0; u < width; ++u) {
         // Light falling off towards one corner, as from a window.
-        const double light = 0.85 + 0.15 * (1.0 - 0.5 * (static_cast<double>(u) / width + static_cast<double>(v) / height));
+        const double light =
+            0.85 + 0.15 * (1.0 - 0.5 * (static_cast<double>(u) / width + static_cast<double>(v) / height));
         const double value = 8.0 + light * blurred(v, u) * (235.0 / 255.0) + noise(random);
         out.at<std::uint8_t>(v, u) = static_cast<std::uint8_t>(std::clamp(std::lround(value), 0L, 255L));
       }
@@ -147,7 +149,8 @@ class CharucoViewRenderer {
 
   // Bilinear sample of the board texture at board point (x, y) metres; white paper around it.
   [[nodiscard]] double board_value(double x, double y) const {
-    if (x < -kPaperMargin || y < -kPaperMargin || x > board_.width() + kPaperMargin || y > board_.height() + kPaperMargin) {
+    if (x < -kPaperMargin || y < -kPaperMargin || x > board_.width() + kPaperMargin ||
+        y > board_.height() + kPaperMargin) {
       return kBackground;
     }
     // Texel (a, b) covers [a, a+1) x [b, b+1) / ppm, so its centre is at (a + 0.5) / ppm.

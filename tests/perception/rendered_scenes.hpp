@@ -29,7 +29,8 @@ inline constexpr double kFps = 30.0;
 inline Pose pose_of(const Eigen::Vector3d& position, double yaw, double roll = 0.0, double pitch = 0.0) {
   Pose pose;
   pose.position = position;
-  pose.orientation = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(pitch, Eigen::Vector3d::UnitY()) *
+  pose.orientation = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) *
+                     Eigen::AngleAxisd(pitch, Eigen::Vector3d::UnitY()) *
                      Eigen::AngleAxisd(roll, Eigen::Vector3d::UnitX());
   return pose;
 }
@@ -65,7 +66,7 @@ inline video_synthesis::CameraModel camera_at_height(double height) {
 }
 
 struct Trial {
-  std::map<std::string, Pose> poses;         // truth at the rendered frame
+  std::map<std::string, Pose> poses;                // truth at the rendered frame
   std::map<std::string, Eigen::Vector3d> velocity;  // m/s
 };
 
@@ -89,8 +90,9 @@ inline void append_trial(PoseStream& stream, const Trial& trial, int index) {
 // A random arrangement: each element somewhere the camera sees it whole, at least `spacing`
 // apart on the table, marker depth within [min_depth, max_depth]; objects flat on the table
 // turned about z; the hand 5-30 cm up, tilted up to 15 degrees; speeds up to `max_speed`.
-inline Trial random_trial(std::mt19937_64& random, const SceneDescription& scene, const video_synthesis::CameraModel& camera,
-                          double min_depth, double max_depth, double max_speed, double spacing = 0.17) {
+inline Trial random_trial(std::mt19937_64& random, const SceneDescription& scene,
+                          const video_synthesis::CameraModel& camera, double min_depth, double max_depth,
+                          double max_speed, double spacing = 0.17) {
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   const video_synthesis::detail::Projector projector(camera);
   const double height = camera.camera_in_table.position.z();
@@ -168,7 +170,8 @@ inline std::vector<MarkerTruth> marker_truths(const Trial& trial, const SceneDes
   for (const auto& hand : scene.hands) {
     if (trial.poses.contains(hand)) painted.push_back({hand, 1e9, vs::hand_parts(draw_forearm)});
   }
-  const auto polygon_of = [&](const Pose& pose, const std::vector<Eigen::Vector3d>& points) -> std::vector<cv::Point2f> {
+  const auto polygon_of = [&](const Pose& pose,
+                              const std::vector<Eigen::Vector3d>& points) -> std::vector<cv::Point2f> {
     std::vector<Eigen::Vector3d> table;
     for (const auto& p : points) table.push_back(pose.to_isometry() * p);
     const auto pixels = projector.project(table);
@@ -220,11 +223,14 @@ inline std::vector<MarkerTruth> marker_truths(const Trial& trial, const SceneDes
 }
 
 // The marker's four corners projected into the image (cv::aruco's order).
-inline std::array<cv::Point2f, 4> projected_corners(const MarkerTruth& truth, const video_synthesis::CameraModel& camera) {
+inline std::array<cv::Point2f, 4> projected_corners(const MarkerTruth& truth,
+                                                    const video_synthesis::CameraModel& camera) {
   const double h = truth.side / 2.0;
   std::vector<cv::Point3d> corners;
-  const Eigen::Isometry3d camera_from_marker = camera.camera_in_table.to_isometry().inverse() * truth.table_from_marker.to_isometry();
-  for (const auto& c : {Eigen::Vector3d(-h, h, 0), Eigen::Vector3d(h, h, 0), Eigen::Vector3d(h, -h, 0), Eigen::Vector3d(-h, -h, 0)}) {
+  const Eigen::Isometry3d camera_from_marker =
+      camera.camera_in_table.to_isometry().inverse() * truth.table_from_marker.to_isometry();
+  for (const auto& c :
+       {Eigen::Vector3d(-h, h, 0), Eigen::Vector3d(h, h, 0), Eigen::Vector3d(h, -h, 0), Eigen::Vector3d(-h, -h, 0)}) {
     const Eigen::Vector3d p = camera_from_marker * c;
     corners.emplace_back(p.x(), p.y(), p.z());
   }

@@ -79,7 +79,8 @@ class CalibrateCommand : public ::testing::Test {
 
   static void expect_reference_camera(const CameraCalibration& calibration) {
     const auto truth = testing::reference_camera();
-    for (const auto& [r, c, name] : {std::tuple{0, 0, "fx"}, std::tuple{1, 1, "fy"}, std::tuple{0, 2, "cx"}, std::tuple{1, 2, "cy"}}) {
+    for (const auto& [r, c, name] :
+         {std::tuple{0, 0, "fx"}, std::tuple{1, 1, "fy"}, std::tuple{0, 2, "cx"}, std::tuple{1, 2, "cy"}}) {
       const double expected = truth.camera_matrix(r, c);
       EXPECT_NEAR(calibration.camera_matrix(r, c), expected, 0.01 * expected) << name;
       std::cout << fmt::format("{} {:.2f} (true {:.2f})\n", name, calibration.camera_matrix(r, c), expected);
@@ -119,7 +120,8 @@ TEST_F(CalibrateCommand, VideoEveryNthFrameGivesTheRenderedCamera) {
   // Each view held for three frames, as a slow hand would; --every 3 takes one of each.
   const auto video = dir_ / "board.avi";
   {
-    cv::VideoWriter writer(video.string(), cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), 30.0, cv::Size(800, 600), false);
+    cv::VideoWriter writer(video.string(), cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), 30.0, cv::Size(800, 600),
+                           false);
     ASSERT_TRUE(writer.isOpened());
     for (const auto& file : view_files()) {
       const cv::Mat frame = cv::imread(file.string(), cv::IMREAD_GRAYSCALE);
@@ -139,7 +141,8 @@ TEST_F(CalibrateCommand, VideoEveryNthFrameGivesTheRenderedCamera) {
 TEST_F(CalibrateCommand, TooFewViewsFailWithHowManyWereFoundAndNeeded) {
   const auto files = view_files();
   const auto out = dir_ / "camera.yaml";
-  const auto result = showme({"--images", files[0].string(), files[1].string(), files[2].string(), "--out", out.string()});
+  const auto result =
+      showme({"--images", files[0].string(), files[1].string(), files[2].string(), "--out", out.string()});
   EXPECT_NE(result.exit_status, 0);
   EXPECT_NE(result.standard_error.find("only 3 of the 3 views"), std::string::npos) << result.standard_error;
   EXPECT_NE(result.standard_error.find("needs 8"), std::string::npos) << result.standard_error;
@@ -155,15 +158,16 @@ TEST_F(CalibrateCommand, ImagesOfTwoSizesFailNamingTheImage) {
   cv::imwrite((dir_ / "b.png").string(), smaller);
   const auto result = showme({"--images", dir_.string(), "--out", (dir_ / "camera.yaml").string()});
   EXPECT_NE(result.exit_status, 0);
-  EXPECT_NE(result.standard_error.find("b.png: the image is 640x480 but the views before it are 800x600"), std::string::npos)
+  EXPECT_NE(result.standard_error.find("b.png: the image is 640x480 but the views before it are 800x600"),
+            std::string::npos)
       << result.standard_error;
   EXPECT_FALSE(fs::exists(dir_ / "camera.yaml"));
 }
 
 TEST_F(CalibrateCommand, BoardFileAndBoardOptionsTogetherAreRefused) {
   write_charuco_board(CharucoBoardDescription{}, dir_ / "board.yaml");
-  const auto result = showme({"--images", views_dir_->string(), "--board", (dir_ / "board.yaml").string(), "--squares-x", "6",
-                              "--out", (dir_ / "camera.yaml").string()});
+  const auto result = showme({"--images", views_dir_->string(), "--board", (dir_ / "board.yaml").string(),
+                              "--squares-x", "6", "--out", (dir_ / "camera.yaml").string()});
   EXPECT_NE(result.exit_status, 0);
   EXPECT_NE(result.standard_error.find("not both"), std::string::npos) << result.standard_error;
   EXPECT_FALSE(fs::exists(dir_ / "camera.yaml"));
@@ -176,8 +180,10 @@ TEST_F(CalibrateCommand, ABoardDescribedWithOtherDimensionsIsNotCalibratedWith) 
     const auto result = showme({"--images", views_dir_->string(), "--squares-x", x, "--squares-y", y, "--out",
                                 (dir_ / "camera.yaml").string()});
     EXPECT_NE(result.exit_status, 0) << x << "x" << y;
-    EXPECT_NE(result.standard_error.find(fmt::format("only 0 of the {} views", kViews)), std::string::npos) << result.standard_error;
-    EXPECT_NE(result.standard_error.find("not where this board description puts them"), std::string::npos) << result.standard_error;
+    EXPECT_NE(result.standard_error.find(fmt::format("only 0 of the {} views", kViews)), std::string::npos)
+        << result.standard_error;
+    EXPECT_NE(result.standard_error.find("not where this board description puts them"), std::string::npos)
+        << result.standard_error;
     EXPECT_FALSE(fs::exists(dir_ / "camera.yaml"));
   }
 }

@@ -2,10 +2,10 @@
 // file is refused with its name and the key at fault.
 #include <gtest/gtest.h>
 
+#include <unistd.h>
 #include <filesystem>
 #include <fstream>
 #include <string>
-#include <unistd.h>
 
 #include "showme/core/error.hpp"
 #include "showme/perception/camera_calibration.hpp"
@@ -41,9 +41,11 @@ class CameraCalibrationFile : public ::testing::Test {
 };
 
 const char* const kCameraMatrix =
-    "camera_matrix: !!opencv-matrix\n   rows: 3\n   cols: 3\n   dt: d\n   data: [ 900., 0., 640., 0., 905., 360., 0., 0., 1. ]\n";
+    "camera_matrix: !!opencv-matrix\n   rows: 3\n   cols: 3\n   dt: d\n   data: [ 900., 0., 640., 0., 905., 360., 0., "
+    "0., 1. ]\n";
 const char* const kDistortion5 =
-    "distortion_coefficients: !!opencv-matrix\n   rows: 5\n   cols: 1\n   dt: d\n   data: [ 0.1, -0.2, 0.001, 0.002, 0.03 ]\n";
+    "distortion_coefficients: !!opencv-matrix\n   rows: 5\n   cols: 1\n   dt: d\n   data: [ 0.1, -0.2, 0.001, 0.002, "
+    "0.03 ]\n";
 const char* const kImageSize = "image_width: 1280\nimage_height: 720\n";
 
 TEST_F(CameraCalibrationFile, WrittenFileReadsBackExactlyWithEveryOptionalKey) {
@@ -76,7 +78,8 @@ TEST_F(CameraCalibrationFile, WrittenFileReadsBackExactlyWithEveryOptionalKey) {
 }
 
 TEST_F(CameraCalibrationFile, OpenCvSampleLayoutWithoutOptionalKeysReads) {
-  const CameraCalibration read = read_camera_calibration(write(std::string("%YAML:1.0\n---\n") + kImageSize + kCameraMatrix + kDistortion5));
+  const CameraCalibration read =
+      read_camera_calibration(write(std::string("%YAML:1.0\n---\n") + kImageSize + kCameraMatrix + kDistortion5));
   EXPECT_DOUBLE_EQ(read.camera_matrix(1, 1), 905.0);
   EXPECT_EQ(read.distortion.size(), 5u);
   EXPECT_EQ(read.image_size, cv::Size(1280, 720));
@@ -97,18 +100,22 @@ TEST_F(CameraCalibrationFile, MalformedValuesAreRefusedNamingTheKeyAndFile) {
   const std::string two_by_two =
       "camera_matrix: !!opencv-matrix\n   rows: 2\n   cols: 2\n   dt: d\n   data: [ 900., 0., 0., 900. ]\n";
   const std::string negative_focal =
-      "camera_matrix: !!opencv-matrix\n   rows: 3\n   cols: 3\n   dt: d\n   data: [ -900., 0., 640., 0., 900., 360., 0., 0., 1. ]\n";
+      "camera_matrix: !!opencv-matrix\n   rows: 3\n   cols: 3\n   dt: d\n   data: [ -900., 0., 640., 0., 900., 360., "
+      "0., 0., 1. ]\n";
   const std::string three_terms =
       "distortion_coefficients: !!opencv-matrix\n   rows: 3\n   cols: 1\n   dt: d\n   data: [ 0.1, 0.2, 0.3 ]\n";
   const std::string not_rigid =
       "camera_in_table: !!opencv-matrix\n   rows: 4\n   cols: 4\n   dt: d\n"
       "   data: [ 2., 0., 0., 0., 0., 1., 0., 0., 0., 0., 1., 1., 0., 0., 0., 1. ]\n";
-  EXPECT_NE(refusal(header + kImageSize + two_by_two + kDistortion5).find("'camera_matrix' must be 3x3"), std::string::npos);
-  EXPECT_NE(refusal(header + kImageSize + negative_focal + kDistortion5).find("positive focal lengths"), std::string::npos);
+  EXPECT_NE(refusal(header + kImageSize + two_by_two + kDistortion5).find("'camera_matrix' must be 3x3"),
+            std::string::npos);
+  EXPECT_NE(refusal(header + kImageSize + negative_focal + kDistortion5).find("positive focal lengths"),
+            std::string::npos);
   EXPECT_NE(refusal(header + kImageSize + kCameraMatrix + three_terms).find("holds 3 numbers"), std::string::npos);
   EXPECT_NE(refusal(header + "image_width: 0\nimage_height: 720\n" + kCameraMatrix + kDistortion5).find("image size"),
             std::string::npos);
-  EXPECT_NE(refusal(header + kImageSize + kCameraMatrix + kDistortion5 + not_rigid).find("rigid transform"), std::string::npos);
+  EXPECT_NE(refusal(header + kImageSize + kCameraMatrix + kDistortion5 + not_rigid).find("rigid transform"),
+            std::string::npos);
   const std::string message = refusal(header + kImageSize + two_by_two + kDistortion5);
   EXPECT_NE(message.find((dir_ / "camera.yaml").string()), std::string::npos) << message;
 }
@@ -130,7 +137,8 @@ TEST_F(CameraCalibrationFile, MissingOrGarbageFilesAreRefusedNotCrashed) {
 TEST_F(CameraCalibrationFile, MatrixHeaderClaimingAHugeMatrixIsRefusedBeforeAllocating) {
   const std::string not_a_number =
       "%YAML:1.0\n---\ncamera_matrix: !!opencv-matrix\n   rows: binary3\n   cols: 3\n   dt: d\n"
-      "   data: [ 900., 0., 640., 0., 905., 360., 0., 0., 11. ]\n" + std::string(kImageSize) + kDistortion5;
+      "   data: [ 900., 0., 640., 0., 905., 360., 0., 0., 11. ]\n" +
+      std::string(kImageSize) + kDistortion5;
   EXPECT_NE(refusal(not_a_number).find("'camera_matrix' must have 1 to 16 rows"), std::string::npos)
       << refusal(not_a_number);
   const std::string header = "%YAML:1.0\n---\n";
@@ -140,8 +148,9 @@ TEST_F(CameraCalibrationFile, MatrixHeaderClaimingAHugeMatrixIsRefusedBeforeAllo
             std::string::npos);
   const std::string n_dimensional =
       "camera_matrix: !!opencv-nd-matrix\n   sizes: [ 3, 3, 100000 ]\n   dt: d\n   data: [ 1. ]\n";
-  EXPECT_NE(refusal(header + kImageSize + n_dimensional + kDistortion5).find("'camera_matrix' is not an !!opencv-matrix"),
-            std::string::npos);
+  EXPECT_NE(
+      refusal(header + kImageSize + n_dimensional + kDistortion5).find("'camera_matrix' is not an !!opencv-matrix"),
+      std::string::npos);
   const std::string two_channels =
       "camera_matrix: !!opencv-matrix\n   rows: 3\n   cols: 3\n   dt: \"2d\"\n"
       "   data: [ 900., 0., 640., 0., 905., 360., 0., 0., 1., 0., 0., 0., 0., 0., 0., 0., 0., 0. ]\n";
@@ -153,7 +162,8 @@ TEST_F(CameraCalibrationFile, MatrixHeaderClaimingAHugeMatrixIsRefusedBeforeAllo
 // null pointer.
 TEST_F(CameraCalibrationFile, TextWithANulByteIsRefusedBeforeOpenCvParsesIt) {
   const std::string xml = std::string("<?xml version=") + std::string(82, '\0') +
-                          "\"1.0\"?>\n<opencv_stora\"><rows>5</rows><cols>1</cols><dt>d</dt>\n<data>0.1 -0.2 0.001 0.002 0.03</data></distortion_coeffici-ents>\n<image_width>1280</ima\n</opencv_storage>\n";
+                          "\"1.0\"?>\n<opencv_stora\"><rows>5</rows><cols>1</cols><dt>d</dt>\n<data>0.1 -0.2 0.001 "
+                          "0.002 0.03</data></distortion_coeffici-ents>\n<image_width>1280</ima\n</opencv_storage>\n";
   EXPECT_NE(refusal(xml).find("byte 14 is NUL: not a text file"), std::string::npos) << refusal(xml);
 }
 
@@ -203,7 +213,8 @@ TEST_F(CameraCalibrationFile, TopLevelThatIsNotAMappingIsRefused) {
       "       0., 0., 1. ]\n";
   EXPECT_NE(refusal(found).find("missing 'camera_matrix'"), std::string::npos) << refusal(found);
   EXPECT_NE(refusal("%YAML:1.0\n---\n- 1\n- 2\n").find("must be a mapping of keys"), std::string::npos);
-  EXPECT_NE(refusal("%YAML:1.0\n---\n" + std::string(kImageSize) + kCameraMatrix + kDistortion5 + "reprojection_error: .nan\n")
+  EXPECT_NE(refusal("%YAML:1.0\n---\n" + std::string(kImageSize) + kCameraMatrix + kDistortion5 +
+                    "reprojection_error: .nan\n")
                 .find("'reprojection_error' must be a finite number"),
             std::string::npos);
 }

@@ -11,13 +11,13 @@
 #include <opencv2/calib3d.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include <unistd.h>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <functional>
 #include <iostream>
 #include <string>
-#include <unistd.h>
 
 #include "rendered_charuco_views.hpp"
 #include "showme/core/error.hpp"
@@ -48,7 +48,8 @@ class RenderedViews : public ::testing::Test {
     const CharucoViewRenderer renderer(CharucoBoardDescription{}, reference_camera());
     const auto poses = renderer.calibration_poses(kViews, 6032);
     images_ = new std::vector<cv::Mat>();
-    for (int i = 0; i < kViews; ++i) images_->push_back(renderer.render(poses[static_cast<std::size_t>(i)], 100u + static_cast<unsigned>(i)));
+    for (int i = 0; i < kViews; ++i)
+      images_->push_back(renderer.render(poses[static_cast<std::size_t>(i)], 100u + static_cast<unsigned>(i)));
   }
   static void TearDownTestSuite() {
     delete images_;
@@ -61,7 +62,8 @@ std::vector<cv::Mat>* RenderedViews::images_ = nullptr;
 TEST_F(RenderedViews, RecoversTheKnownIntrinsicsWithinOnePercent) {
   const auto truth = reference_camera();
   CharucoCalibrator calibrator(CharucoBoardDescription{});
-  for (int i = 0; i < kViews; ++i) (void)calibrator.add_view((*images_)[static_cast<std::size_t>(i)], fmt::format("view {}", i));
+  for (int i = 0; i < kViews; ++i)
+    (void)calibrator.add_view((*images_)[static_cast<std::size_t>(i)], fmt::format("view {}", i));
   const auto result = calibrator.calibrate();
 
   const auto& k = result.calibration.camera_matrix;
@@ -70,17 +72,18 @@ TEST_F(RenderedViews, RecoversTheKnownIntrinsicsWithinOnePercent) {
   const double cx = k(0, 2);
   const double cy = k(1, 2);
   const auto relative = [](double measured, double expected) { return std::abs(measured - expected) / expected; };
-  std::cout << fmt::format("views used {} of {}, RMS reprojection error {:.3f} px\n", result.views_used(), kViews, result.rms_px);
+  std::cout << fmt::format("views used {} of {}, RMS reprojection error {:.3f} px\n", result.views_used(), kViews,
+                           result.rms_px);
   for (const auto& view : result.views) {
     std::cout << fmt::format("  {}: {} markers, {} corners, {}{}\n", view.source, view.markers, view.corners,
                              to_string(view.status), view.rms_px ? fmt::format(", {:.3f} px", *view.rms_px) : "");
   }
-  std::cout << fmt::format("fx {:.2f} (true {:.2f}, {:.3f} %)  fy {:.2f} (true {:.2f}, {:.3f} %)\n", fx, truth.camera_matrix(0, 0),
-                           100.0 * relative(fx, truth.camera_matrix(0, 0)), fy, truth.camera_matrix(1, 1),
-                           100.0 * relative(fy, truth.camera_matrix(1, 1)));
-  std::cout << fmt::format("cx {:.2f} (true {:.2f}, {:.3f} %)  cy {:.2f} (true {:.2f}, {:.3f} %)\n", cx, truth.camera_matrix(0, 2),
-                           100.0 * relative(cx, truth.camera_matrix(0, 2)), cy, truth.camera_matrix(1, 2),
-                           100.0 * relative(cy, truth.camera_matrix(1, 2)));
+  std::cout << fmt::format("fx {:.2f} (true {:.2f}, {:.3f} %)  fy {:.2f} (true {:.2f}, {:.3f} %)\n", fx,
+                           truth.camera_matrix(0, 0), 100.0 * relative(fx, truth.camera_matrix(0, 0)), fy,
+                           truth.camera_matrix(1, 1), 100.0 * relative(fy, truth.camera_matrix(1, 1)));
+  std::cout << fmt::format("cx {:.2f} (true {:.2f}, {:.3f} %)  cy {:.2f} (true {:.2f}, {:.3f} %)\n", cx,
+                           truth.camera_matrix(0, 2), 100.0 * relative(cx, truth.camera_matrix(0, 2)), cy,
+                           truth.camera_matrix(1, 2), 100.0 * relative(cy, truth.camera_matrix(1, 2)));
   std::cout << fmt::format("distortion {:.4f} (true {:.4f})\n", fmt::join(result.calibration.distortion, " "),
                            fmt::join(truth.distortion, " "));
 
@@ -103,8 +106,10 @@ TEST_F(RenderedViews, RecoversTheKnownIntrinsicsWithinOnePercent) {
   std::vector<cv::Point2d> true_rays;
   std::vector<cv::Point2d> recovered_rays;
   const cv::TermCriteria converge(cv::TermCriteria::COUNT + cv::TermCriteria::EPS, 100, 1e-14);
-  cv::undistortPoints(pixels, true_rays, truth.camera_matrix, truth.distortion, cv::noArray(), truth.camera_matrix, converge);
-  cv::undistortPoints(pixels, recovered_rays, k, result.calibration.distortion, cv::noArray(), truth.camera_matrix, converge);
+  cv::undistortPoints(pixels, true_rays, truth.camera_matrix, truth.distortion, cv::noArray(), truth.camera_matrix,
+                      converge);
+  cv::undistortPoints(pixels, recovered_rays, k, result.calibration.distortion, cv::noArray(), truth.camera_matrix,
+                      converge);
   double worst = 0.0;
   for (std::size_t i = 0; i < pixels.size(); ++i) {
     worst = std::max(worst, cv::norm(true_rays[i] - recovered_rays[i]));
@@ -117,7 +122,8 @@ TEST_F(RenderedViews, TooFewViewsSayHowManyWereFoundAndHowManyAreNeeded) {
   CharucoCalibrationOptions options;
   options.min_views = 8;
   CharucoCalibrator calibrator(CharucoBoardDescription{}, options);
-  for (int i = 0; i < 3; ++i) (void)calibrator.add_view((*images_)[static_cast<std::size_t>(i)], fmt::format("view {}", i));
+  for (int i = 0; i < 3; ++i)
+    (void)calibrator.add_view((*images_)[static_cast<std::size_t>(i)], fmt::format("view {}", i));
   // A blank frame (board out of view) is a view, but not a usable one.
   (void)calibrator.add_view(cv::Mat(600, 800, CV_8UC1, cv::Scalar(128)), "blank");
   ASSERT_EQ(calibrator.usable_views(), 3);
@@ -155,7 +161,8 @@ TEST_F(RenderedViews, ManyViewsAreThinnedEvenlyToTheMaximum) {
   CharucoCalibrationOptions options;
   options.max_views = 10;
   CharucoCalibrator calibrator(CharucoBoardDescription{}, options);
-  for (int i = 0; i < kViews; ++i) (void)calibrator.add_view((*images_)[static_cast<std::size_t>(i)], fmt::format("view {}", i));
+  for (int i = 0; i < kViews; ++i)
+    (void)calibrator.add_view((*images_)[static_cast<std::size_t>(i)], fmt::format("view {}", i));
   const int usable = calibrator.usable_views();
   ASSERT_GT(usable, 10);
   const auto result = calibrator.calibrate();
@@ -182,7 +189,8 @@ TEST_F(RenderedViews, ViewsOfAnotherBoardAreNotTakenForIt) {
 TEST(CharucoCalibrator, RefusesOptionsThatCannotCalibrate) {
   CharucoCalibrationOptions options;
   options.min_corners_per_view = 30;  // the 5x7 board has 24
-  EXPECT_NE(refusal_of([&] { CharucoCalibrator calibrator(CharucoBoardDescription{}, options); }).find("has 24"), std::string::npos);
+  EXPECT_NE(refusal_of([&] { CharucoCalibrator calibrator(CharucoBoardDescription{}, options); }).find("has 24"),
+            std::string::npos);
   options = {};
   options.max_views = 5;
   EXPECT_NE(refusal_of([&] { CharucoCalibrator calibrator(CharucoBoardDescription{}, options); }), "");
@@ -239,8 +247,9 @@ TEST(CharucoBoard, FileReadsBackAndNamesTheMissingKey) {
   });
   EXPECT_NE(message.find("b.yaml:1: missing 'marker_length'"), std::string::npos) << message;
   const std::string bad_number = refusal_of([] {
-    (void)parse_charuco_board("squares_x: five\nsquares_y: 8\nsquare_length: 0.03\nmarker_length: 0.02\ndictionary: DICT_5X5_100\n",
-                              "b.yaml");
+    (void)parse_charuco_board(
+        "squares_x: five\nsquares_y: 8\nsquare_length: 0.03\nmarker_length: 0.02\ndictionary: DICT_5X5_100\n",
+        "b.yaml");
   });
   EXPECT_NE(bad_number.find("b.yaml:1: 'squares_x' is not an integer"), std::string::npos) << bad_number;
   std::filesystem::remove_all(directory);

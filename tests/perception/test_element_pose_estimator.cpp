@@ -92,8 +92,8 @@ TEST(ElementPoseEstimator, FlatMarkersGetTheSolutionThatFacesUp) {
     std::vector<cv::Mat> rvecs;
     std::vector<cv::Mat> tvecs;
     cv::Mat errors;
-    cv::solvePnPGeneric(object, image, camera_matrix, distortion, rvecs, tvecs, false, cv::SOLVEPNP_IPPE_SQUARE, cv::noArray(),
-                        cv::noArray(), errors);
+    cv::solvePnPGeneric(object, image, camera_matrix, distortion, rvecs, tvecs, false, cv::SOLVEPNP_IPPE_SQUARE,
+                        cv::noArray(), cv::noArray(), errors);
     const std::size_t lowest = errors.at<double>(0) <= errors.at<double>(1) ? 0 : 1;
     cv::Matx33d rotation;
     cv::Rodrigues(rvecs[lowest], rotation);
@@ -101,9 +101,9 @@ TEST(ElementPoseEstimator, FlatMarkersGetTheSolutionThatFacesUp) {
     const double z_in_table = -rotation(2, 2);
     flipped_by_error += std::acos(std::clamp(z_in_table, -1.0, 1.0)) * 180.0 / std::numbers::pi > kFlipped ? 1 : 0;
   }
-  std::cout << trials << " flat 4 cm markers, corner noise 0.15 px: tilted more than " << kFlipped << " deg " << flipped_by_prior
-            << " times with the tabletop prior (worst tilt " << worst_tilt << " deg), " << flipped_by_error
-            << " times by the lower reprojection error alone\n";
+  std::cout << trials << " flat 4 cm markers, corner noise 0.15 px: tilted more than " << kFlipped << " deg "
+            << flipped_by_prior << " times with the tabletop prior (worst tilt " << worst_tilt << " deg), "
+            << flipped_by_error << " times by the lower reprojection error alone\n";
   EXPECT_EQ(flipped_by_prior, 0);
 }
 
@@ -111,7 +111,8 @@ TEST(ElementPoseEstimator, FlatMarkersGetTheSolutionThatFacesUp) {
 // to the element and averaged by 1/error². The joint fit is the default because it is the better.
 TEST(ElementPoseEstimator, JointFitOfTwoMarkersBeatsTheWeightedAverage) {
   MarkerMap map;
-  map.markers = {{5, "book", 0.05, pose_of({-0.05, 0.0, 0.04}, 0.0)}, {6, "book", 0.05, pose_of({0.05, 0.0, 0.04}, 0.0)}};
+  map.markers = {{5, "book", 0.05, pose_of({-0.05, 0.0, 0.04}, 0.0)},
+                 {6, "book", 0.05, pose_of({0.05, 0.0, 0.04}, 0.0)}};
   EstimatorOptions joint_options;
   EstimatorOptions average_options;
   average_options.fusion = MarkerFusion::weighted_average;
@@ -125,9 +126,11 @@ TEST(ElementPoseEstimator, JointFitOfTwoMarkersBeatsTheWeightedAverage) {
   double average_angle = 0.0;
   const int trials = 300;
   for (int i = 0; i < trials; ++i) {
-    const Pose book = pose_of({(unit(random) - 0.5) * 0.9, (unit(random) - 0.5) * 0.5, 0.0}, 2.0 * std::numbers::pi * unit(random));
-    const std::vector<MarkerDetection> detections{observe(5, 0.05, book * map.markers[0].element_from_marker, 0.15, random),
-                                                  observe(6, 0.05, book * map.markers[1].element_from_marker, 0.15, random)};
+    const Pose book =
+        pose_of({(unit(random) - 0.5) * 0.9, (unit(random) - 0.5) * 0.5, 0.0}, 2.0 * std::numbers::pi * unit(random));
+    const std::vector<MarkerDetection> detections{
+        observe(5, 0.05, book * map.markers[0].element_from_marker, 0.15, random),
+        observe(6, 0.05, book * map.markers[1].element_from_marker, 0.15, random)};
     const auto a = joint.estimate(detections);
     const auto b = average.estimate(detections);
     ASSERT_EQ(a.elements.size(), 1U);
@@ -139,9 +142,10 @@ TEST(ElementPoseEstimator, JointFitOfTwoMarkersBeatsTheWeightedAverage) {
     average_angle += std::pow(b.elements[0].pose.orientation.angularDistance(book.orientation), 2);
   }
   const auto rms = [&](double sum) { return std::sqrt(sum / trials); };
-  std::cout << "two 5 cm markers 10 cm apart at 1 m, corner noise 0.15 px: joint solvePnP RMS " << 1000.0 * rms(joint_position)
-            << " mm, " << rms(joint_angle) * 180.0 / std::numbers::pi << " deg; weighted average RMS " << 1000.0 * rms(average_position)
-            << " mm, " << rms(average_angle) * 180.0 / std::numbers::pi << " deg\n";
+  std::cout << "two 5 cm markers 10 cm apart at 1 m, corner noise 0.15 px: joint solvePnP RMS "
+            << 1000.0 * rms(joint_position) << " mm, " << rms(joint_angle) * 180.0 / std::numbers::pi
+            << " deg; weighted average RMS " << 1000.0 * rms(average_position) << " mm, "
+            << rms(average_angle) * 180.0 / std::numbers::pi << " deg\n";
   EXPECT_LT(rms(joint_position), rms(average_position));
   EXPECT_LT(rms(joint_angle), rms(average_angle));
 }
@@ -153,7 +157,8 @@ TEST(ElementPoseEstimator, TableFrameFromTheReferenceIgnoresOutlyingSightings) {
   ElementPoseEstimator estimator(intrinsics_only(), map);  // the reference marker is the only source
   std::mt19937_64 random(5);
   EXPECT_FALSE(estimator.table_from_camera());
-  const auto first = estimator.estimate(std::vector<MarkerDetection>{observe(0, 0.05, pose_of({0.1, 0.0, 0.1}, 0.3), 0.1, random)});
+  const auto first =
+      estimator.estimate(std::vector<MarkerDetection>{observe(0, 0.05, pose_of({0.1, 0.0, 0.1}, 0.3), 0.1, random)});
   EXPECT_FALSE(first.table_frame_known);
   EXPECT_TRUE(first.elements.empty()) << "no poses before the table frame is known";
   EXPECT_EQ(first.observations.size(), 1U);
@@ -165,8 +170,10 @@ TEST(ElementPoseEstimator, TableFrameFromTheReferenceIgnoresOutlyingSightings) {
   const auto estimate = estimator.table_from_camera();
   ASSERT_TRUE(estimate);
   const double position_error = (estimate->position - kCamera.camera_in_table.position).norm();
-  const double angle_error = estimate->orientation.angularDistance(kCamera.camera_in_table.orientation) * 180.0 / std::numbers::pi;
-  std::cout << "table frame after 120 sightings (12 outliers): " << 1000.0 * position_error << " mm, " << angle_error << " deg off\n";
+  const double angle_error =
+      estimate->orientation.angularDistance(kCamera.camera_in_table.orientation) * 180.0 / std::numbers::pi;
+  std::cout << "table frame after 120 sightings (12 outliers): " << 1000.0 * position_error << " mm, " << angle_error
+            << " deg off\n";
   EXPECT_LT(position_error, 0.0015);
   EXPECT_LT(angle_error, 0.1);
   const Pose hand = pose_of({0.1, 0.0, 0.1}, 0.3);
@@ -180,7 +187,8 @@ TEST(ElementPoseEstimator, UnknownIdsAreCountedAndAnIdSeenTwiceIsDropped) {
   std::mt19937_64 random(6);
   const Pose hand = pose_of({0.1, 0.1, 0.1}, 0.0);
   const Pose cup_marker = pose_of({-0.2, 0.0, 0.1}, 0.5);
-  const std::vector<MarkerDetection> detections{observe(0, 0.05, hand, 0.0, random), observe(1, 0.04, cup_marker, 0.0, random),
+  const std::vector<MarkerDetection> detections{observe(0, 0.05, hand, 0.0, random),
+                                                observe(1, 0.04, cup_marker, 0.0, random),
                                                 observe(1, 0.04, pose_of({0.3, -0.1, 0.1}, 0.0), 0.0, random),
                                                 observe(17, 0.05, pose_of({-0.3, -0.2, 0.0}, 0.0), 0.0, random)};
   const auto result = estimator.estimate(detections);

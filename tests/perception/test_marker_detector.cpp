@@ -19,8 +19,8 @@ namespace showme::perception {
 namespace {
 
 constexpr int kSupersample = 8;
-constexpr int kCellPx = 64;       // texture cell, before warping
-constexpr int kCells = 6;         // 4x4 bits + border
+constexpr int kCellPx = 64;  // texture cell, before warping
+constexpr int kCells = 6;    // 4x4 bits + border
 const cv::Size kImage{480, 360};
 
 struct Synthetic {
@@ -51,11 +51,13 @@ Synthetic synthetic_marker(int id, double side_px, cv::Point2d centre, double an
   const cv::Point2d hi_centre = centre * kSupersample;
   const std::array<cv::Point2d, 4> unit{{{-1, -1}, {1, -1}, {1, 1}, {-1, 1}}};
   for (std::size_t i = 0; i < 4; ++i) {
-    source.emplace_back(static_cast<float>((unit[i].x + 1.0) / 2.0 * printed), static_cast<float>((unit[i].y + 1.0) / 2.0 * printed));
+    source.emplace_back(static_cast<float>((unit[i].x + 1.0) / 2.0 * printed),
+                        static_cast<float>((unit[i].y + 1.0) / 2.0 * printed));
     // Perspective: the side at +x shrinks by `tilt`.
     const double shrink = 1.0 - tilt * (unit[i].x + 1.0) / 2.0;
     const cv::Point2d local(unit[i].x * half, unit[i].y * half * shrink);
-    target.emplace_back(static_cast<float>(hi_centre.x + c * local.x - s * local.y), static_cast<float>(hi_centre.y + s * local.x + c * local.y));
+    target.emplace_back(static_cast<float>(hi_centre.x + c * local.x - s * local.y),
+                        static_cast<float>(hi_centre.y + s * local.x + c * local.y));
   }
   const cv::Mat h = cv::getPerspectiveTransform(source, target);  // edge coordinates to edge coordinates
   // warpPerspective maps pixel centres (integers): shift by half a pixel on both sides.
@@ -81,7 +83,7 @@ Synthetic synthetic_marker(int id, double side_px, cv::Point2d centre, double an
 
 struct CornerErrors {
   double rms{0.0};
-  double mean_inward{0.0};    // along the diagonal towards the centre, pixels
+  double mean_inward{0.0};  // along the diagonal towards the centre, pixels
   double median_inward{0.0};
   int markers{0};
 };
@@ -118,7 +120,8 @@ CornerErrors measure(const MarkerDetector& detector, bool blur_and_noise, std::u
     for (std::size_t i = 0; i < 4; ++i) {
       const cv::Point2f error = detections[0].corners[i] - marker.corners[i];
       squared += error.dot(error);
-      const cv::Point2f towards_centre = (centre - marker.corners[i]) / static_cast<float>(cv::norm(centre - marker.corners[i]));
+      const cv::Point2f towards_centre =
+          (centre - marker.corners[i]) / static_cast<float>(cv::norm(centre - marker.corners[i]));
       inward += error.dot(towards_centre);
       inwards.push_back(error.dot(towards_centre));
       ++corners;
@@ -139,9 +142,9 @@ TEST(MarkerDetector, EdgeRefinedCornersSitOnTheTrueCornersOfAnAreaSampledMarker)
   const MarkerDetector plain("DICT_4X4_50", plain_options);
   const CornerErrors ours = measure(refined, false, 1);
   const CornerErrors subpix = measure(plain, false, 1);
-  std::cout << "clean, 28-88 px markers: edge-refined corners RMS " << ours.rms << " px, mean inward " << ours.mean_inward
-            << " px; cv::aruco CORNER_REFINE_SUBPIX alone RMS " << subpix.rms << " px, mean inward " << subpix.mean_inward
-            << " px, median inward " << subpix.median_inward << " px\n";
+  std::cout << "clean, 28-88 px markers: edge-refined corners RMS " << ours.rms << " px, mean inward "
+            << ours.mean_inward << " px; cv::aruco CORNER_REFINE_SUBPIX alone RMS " << subpix.rms << " px, mean inward "
+            << subpix.mean_inward << " px, median inward " << subpix.median_inward << " px\n";
   EXPECT_EQ(ours.markers, 24);
   EXPECT_LT(ours.rms, 0.03);
   EXPECT_LT(std::abs(ours.mean_inward), 0.01);
@@ -156,8 +159,8 @@ TEST(MarkerDetector, BlurAndNoiseAddScatterButNoBias) {
   const CornerErrors ours = measure(refined, true, 2);
   const CornerErrors subpix = measure(plain, true, 2);
   std::cout << "blur 0.8 px, noise 2 levels: edge-refined RMS " << ours.rms << " px, mean inward " << ours.mean_inward
-            << " px; SUBPIX alone RMS " << subpix.rms << " px, mean inward " << subpix.mean_inward << " px, median inward "
-            << subpix.median_inward << " px\n";
+            << " px; SUBPIX alone RMS " << subpix.rms << " px, mean inward " << subpix.mean_inward
+            << " px, median inward " << subpix.median_inward << " px\n";
   EXPECT_EQ(ours.markers, 24);
   EXPECT_LT(ours.rms, 0.08);
   EXPECT_LT(std::abs(ours.mean_inward), 0.02);
@@ -176,7 +179,8 @@ TEST(MarkerDetector, AMarkerPartlyCoveredByAFingerIsDroppedOrRight) {
   double worst_kept = 0.0;
   for (int trial = 0; trial < 40; ++trial) {
     const double side = 40.0 + 40.0 * unit(random);
-    Synthetic marker = synthetic_marker(trial % 50, side, {240.0, 180.0}, 2.0 * std::numbers::pi * unit(random), 0.1 * unit(random));
+    Synthetic marker =
+        synthetic_marker(trial % 50, side, {240.0, 180.0}, 2.0 * std::numbers::pi * unit(random), 0.1 * unit(random));
     // The finger comes from a random direction and ends between 0.7 and 0.4 sides from the
     // centre: over the quiet zone (which ends 2/3 of a side out) and into the border.
     const double direction = 2.0 * std::numbers::pi * unit(random);
@@ -196,7 +200,6 @@ TEST(MarkerDetector, AMarkerPartlyCoveredByAFingerIsDroppedOrRight) {
     ASSERT_EQ(detections.size(), 1u);
     ++kept;
     for (std::size_t i = 0; i < 4; ++i) {
-
       worst_kept = std::max(worst_kept, static_cast<double>(cv::norm(detections[0].corners[i] - marker.corners[i])));
     }
   }

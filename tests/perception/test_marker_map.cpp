@@ -2,11 +2,11 @@
 // hands, objects and table, and the YAML file round trip.
 #include <gtest/gtest.h>
 
+#include <unistd.h>
 #include <filesystem>
 #include <fstream>
 #include <set>
 #include <string>
-#include <unistd.h>
 
 #include "showme/core/error.hpp"
 #include "showme/perception/marker_map.hpp"
@@ -74,8 +74,9 @@ TEST(MarkerMap, WrittenFileReadsBackToTheSameMap) {
     EXPECT_EQ(read.markers[i].element, map.markers[i].element);
     EXPECT_EQ(read.markers[i].side, map.markers[i].side);
     EXPECT_EQ(read.markers[i].element_from_marker.position, map.markers[i].element_from_marker.position);
-    EXPECT_NEAR(read.markers[i].element_from_marker.orientation.angularDistance(map.markers[i].element_from_marker.orientation), 0.0,
-                1e-12);
+    EXPECT_NEAR(
+        read.markers[i].element_from_marker.orientation.angularDistance(map.markers[i].element_from_marker.orientation),
+        0.0, 1e-12);
   }
   ASSERT_TRUE(read.table_reference.has_value());
   EXPECT_EQ(*read.table_reference, *map.table_reference);
@@ -85,7 +86,8 @@ TEST(MarkerMap, WrittenFileReadsBackToTheSameMap) {
 TEST(MarkerMap, DocumentedLayoutParses) {
   const MarkerMap map = parse_marker_map(
       "dictionary: DICT_4X4_50\n"
-      "markers: [{id: 0, element: hand, side: 0.05, element_from_marker: {position: [0, 0, 0], orientation: [0, 0, 0, 1]}}]\n",
+      "markers: [{id: 0, element: hand, side: 0.05, element_from_marker: {position: [0, 0, 0], orientation: [0, 0, 0, "
+      "1]}}]\n",
       "inline");
   ASSERT_EQ(map.markers.size(), 1u);
   EXPECT_EQ(map.markers[0].element, "hand");
@@ -101,17 +103,21 @@ TEST(MarkerMap, BadFilesNameTheLineAndProblem) {
     }
     return std::string("accepted");
   };
-  EXPECT_NE(refused("dictionary: DICT_9X9\nmarkers: []\n").find("m.yaml:1: unknown ArUco dictionary"), std::string::npos);
-  EXPECT_NE(refused("dictionary: DICT_4X4_50\nmarkers:\n  - {id: 0, element: a, side: 0.05}\n").find("m.yaml:3: missing 'element_from_marker'"),
+  EXPECT_NE(refused("dictionary: DICT_9X9\nmarkers: []\n").find("m.yaml:1: unknown ArUco dictionary"),
+            std::string::npos);
+  EXPECT_NE(refused("dictionary: DICT_4X4_50\nmarkers:\n  - {id: 0, element: a, side: 0.05}\n")
+                .find("m.yaml:3: missing 'element_from_marker'"),
             std::string::npos);
   const std::string pose = "element_from_marker: {position: [0, 0, 0], orientation: [0, 0, 0, 1]}";
-  EXPECT_NE(refused("dictionary: DICT_4X4_50\nmarkers:\n  - {id: 3, element: a, side: 0.05, " + pose + "}\n  - {id: 3, element: b, side: 0.05, " +
-                    pose + "}\n")
+  EXPECT_NE(refused("dictionary: DICT_4X4_50\nmarkers:\n  - {id: 3, element: a, side: 0.05, " + pose +
+                    "}\n  - {id: 3, element: b, side: 0.05, " + pose + "}\n")
                 .find("used twice"),
             std::string::npos);
-  EXPECT_NE(refused("dictionary: DICT_4X4_50\nmarkers:\n  - {id: 50, element: a, side: 0.05, " + pose + "}\n").find("outside"),
+  EXPECT_NE(refused("dictionary: DICT_4X4_50\nmarkers:\n  - {id: 50, element: a, side: 0.05, " + pose + "}\n")
+                .find("outside"),
             std::string::npos);
-  EXPECT_NE(refused("dictionary: DICT_4X4_50\nmarkers:\n  - {id: 1, element: a, side: 0.05, element_from_marker: {position: [0, 0, 0], "
+  EXPECT_NE(refused("dictionary: DICT_4X4_50\nmarkers:\n  - {id: 1, element: a, side: 0.05, element_from_marker: "
+                    "{position: [0, 0, 0], "
                     "orientation: [0, 0, 0, 2]}}\n")
                 .find("unit quaternion"),
             std::string::npos);

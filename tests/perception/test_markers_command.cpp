@@ -11,11 +11,11 @@
 
 #include <algorithm>
 #include <chrono>
-#include <iostream>
 #include <cmath>
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
 #include <map>
 #include <regex>
 #include <sstream>
@@ -71,7 +71,8 @@ class MarkersCommand : public ::testing::Test {
 
   // Every marker found on the PNG pages: id -> side in pixels (mean of the four edges), and how
   // often each id was found.
-  static std::map<int, std::vector<double>> detect_markers(const std::vector<fs::path>& pages, const std::string& dictionary) {
+  static std::map<int, std::vector<double>> detect_markers(const std::vector<fs::path>& pages,
+                                                           const std::string& dictionary) {
     const auto aruco = cv::aruco::getPredefinedDictionary(aruco_dictionary_id(dictionary));
     auto parameters = cv::aruco::DetectorParameters::create();
     // Corners to a tenth of a pixel: the contour corners alone sit half a pixel inside the square.
@@ -85,7 +86,9 @@ class MarkersCommand : public ::testing::Test {
       cv::aruco::detectMarkers(image, aruco, corners, ids, parameters);
       for (std::size_t i = 0; i < ids.size(); ++i) {
         double perimeter = 0.0;
-        for (int k = 0; k < 4; ++k) perimeter += cv::norm(corners[i][static_cast<std::size_t>(k)] - corners[i][static_cast<std::size_t>((k + 1) % 4)]);
+        for (int k = 0; k < 4; ++k)
+          perimeter +=
+              cv::norm(corners[i][static_cast<std::size_t>(k)] - corners[i][static_cast<std::size_t>((k + 1) % 4)]);
         found[ids[i]].push_back(perimeter / 4.0);
       }
     }
@@ -106,7 +109,8 @@ class MarkersCommand : public ::testing::Test {
     const auto at = bytes.find("pHYs");
     if (at == std::string::npos || at + 13 > bytes.size()) return 0;
     std::uint32_t value = 0;
-    for (int i = 0; i < 4; ++i) value = (value << 8) | static_cast<std::uint8_t>(bytes[at + 4 + static_cast<std::size_t>(i)]);
+    for (int i = 0; i < 4; ++i)
+      value = (value << 8) | static_cast<std::uint8_t>(bytes[at + 4 + static_cast<std::size_t>(i)]);
     return bytes[at + 12] == 1 ? value : 0;
   }
 
@@ -131,8 +135,8 @@ void expect_every_marker_at_size(const std::map<int, std::vector<double>>& found
 
 TEST_F(MarkersCommand, PngSheetsHoldEveryMarkerOfTheSceneAtItsPhysicalSize) {
   for (const double dpi : {300.0, 150.0}) {
-    const auto result = showme({"--scene", scene_.string(), "--out", (dir_ / "out").string(), "--format", "png", "--dpi",
-                                std::to_string(static_cast<int>(dpi))});
+    const auto result = showme({"--scene", scene_.string(), "--out", (dir_ / "out").string(), "--format", "png",
+                                "--dpi", std::to_string(static_cast<int>(dpi))});
     ASSERT_EQ(result.exit_status, 0) << result.standard_error;
     const auto sheets = pages("markers");
     ASSERT_FALSE(sheets.empty());
@@ -166,17 +170,20 @@ TEST_F(MarkersCommand, PdfIsA4AndTheMapBesideItReadsBack) {
   EXPECT_GE(pages, 1);
   EXPECT_NE(pdf.find("%%EOF"), std::string::npos);
   EXPECT_FALSE(fs::exists(dir_ / "out" / "markers.pdf.partial"));
-  EXPECT_EQ(read_marker_map(dir_ / "out" / "markers.yaml"), default_marker_map(parse_scene_description(kScene, "scene")));
+  EXPECT_EQ(read_marker_map(dir_ / "out" / "markers.yaml"),
+            default_marker_map(parse_scene_description(kScene, "scene")));
 }
 
 TEST_F(MarkersCommand, AGivenMapIsPrintedAsGivenAndWrittenBeside) {
   const auto map_file = dir_ / "mine.yaml";
   std::ofstream(map_file) << "dictionary: DICT_4X4_50\n"
                              "markers:\n"
-                             "  - {id: 7, element: hand, side: 0.03, element_from_marker: {position: [0, 0, 0], orientation: [0, 0, 0, 1]}}\n"
-                             "  - {id: 12, element: cup, side: 0.045, element_from_marker: {position: [0, 0, 0.1], orientation: [0, 0, 0, 1]}}\n";
-  const auto result = showme({"--scene", scene_.string(), "--map", map_file.string(), "--out", (dir_ / "out").string(),
-                              "--format", "png"});
+                             "  - {id: 7, element: hand, side: 0.03, element_from_marker: {position: [0, 0, 0], "
+                             "orientation: [0, 0, 0, 1]}}\n"
+                             "  - {id: 12, element: cup, side: 0.045, element_from_marker: {position: [0, 0, 0.1], "
+                             "orientation: [0, 0, 0, 1]}}\n";
+  const auto result = showme(
+      {"--scene", scene_.string(), "--map", map_file.string(), "--out", (dir_ / "out").string(), "--format", "png"});
   ASSERT_EQ(result.exit_status, 0) << result.standard_error;
   // The scene's tray has no marker in this map: said, not refused.
   EXPECT_NE(result.standard_error.find("no marker on 'tray'"), std::string::npos) << result.standard_error;
@@ -200,7 +207,8 @@ TEST_F(MarkersCommand, BoardSheetIsAChArUcoBoardFoundWholeAtItsPrintedSize) {
   EXPECT_EQ(static_cast<int>(marker_ids.size()), board.marker_count());
   cv::Mat corners;
   cv::Mat ids;
-  ASSERT_EQ(cv::aruco::interpolateCornersCharuco(marker_corners, marker_ids, image, charuco, corners, ids), board.corner_count());
+  ASSERT_EQ(cv::aruco::interpolateCornersCharuco(marker_corners, marker_ids, image, charuco, corners, ids),
+            board.corner_count());
   // Neighbouring corners along a row are one square apart.
   const double square_pixels = board.square_length * 300.0 / kMetresPerInch;
   std::map<int, cv::Point2f> by_id;
@@ -233,10 +241,12 @@ TEST_F(MarkersCommand, RefusesNothingToPrintAndMarkersLargerThanThePage) {
   const auto map_file = dir_ / "huge.yaml";
   std::ofstream(map_file) << "dictionary: DICT_4X4_50\n"
                              "markers:\n"
-                             "  - {id: 3, element: cup, side: 0.25, element_from_marker: {position: [0, 0, 0], orientation: [0, 0, 0, 1]}}\n";
+                             "  - {id: 3, element: cup, side: 0.25, element_from_marker: {position: [0, 0, 0], "
+                             "orientation: [0, 0, 0, 1]}}\n";
   result = showme({"--map", map_file.string(), "--out", (dir_ / "out").string()});
   EXPECT_NE(result.exit_status, 0);
-  EXPECT_NE(result.standard_error.find("marker 3 (250 mm) does not fit on an A4 page"), std::string::npos) << result.standard_error;
+  EXPECT_NE(result.standard_error.find("marker 3 (250 mm) does not fit on an A4 page"), std::string::npos)
+      << result.standard_error;
   EXPECT_FALSE(fs::exists(dir_ / "out" / "markers.pdf"));
   EXPECT_FALSE(fs::exists(dir_ / "out" / "markers.pdf.partial"));
 }

@@ -91,8 +91,9 @@ class PerceiveCommand : public ::testing::Test {
 
   static CommandResult perceive(const fs::path& video_path, const fs::path& out, const fs::path& calib = calibration(),
                                 const fs::path& map = markers(), std::vector<std::string> extra = {}) {
-    std::vector<std::string> arguments{"perceive", "--video", video_path.string(), "--calib", calib.string(), "--markers",
-                                       map.string(), "--out", out.string()};
+    std::vector<std::string> arguments{"perceive",   "--video",      video_path.string(),
+                                       "--calib",    calib.string(), "--markers",
+                                       map.string(), "--out",        out.string()};
     arguments.insert(arguments.end(), extra.begin(), extra.end());
     return run_command(kShowme.string(), arguments, kTimeout);
   }
@@ -132,11 +133,12 @@ TEST_F(PerceiveCommand, RecoversTheRenderedPosesFromAnMp4AndAnAvi) {
       EXPECT_NEAR(sample.time_s, static_cast<double>(sample.frame) / 30.0, 1e-6);
     }
     // Every element in view (and nothing covers anything in this clip) has its row in every frame.
-    for (const auto& [key, pose] : truth) EXPECT_TRUE(rows.contains(key)) << extension << ": no row for " << key.second << " in frame " << key.first;
+    for (const auto& [key, pose] : truth)
+      EXPECT_TRUE(rows.contains(key)) << extension << ": no row for " << key.second << " in frame " << key.first;
     std::sort(errors.begin(), errors.end());
     ASSERT_FALSE(errors.empty());
-    std::cout << extension << ": " << errors.size() << " rows, position error median " << 1000.0 * errors[errors.size() / 2]
-              << " mm, max " << 1000.0 * errors.back() << " mm\n";
+    std::cout << extension << ": " << errors.size() << " rows, position error median "
+              << 1000.0 * errors[errors.size() / 2] << " mm, max " << 1000.0 * errors.back() << " mm\n";
     EXPECT_LT(errors[errors.size() / 2], 0.003) << extension;
     EXPECT_LT(errors.back(), 0.010) << extension;
     EXPECT_EQ(names_in(work_).count(out.filename().string()), 1U);
@@ -146,7 +148,8 @@ TEST_F(PerceiveCommand, RecoversTheRenderedPosesFromAnMp4AndAnAvi) {
 
 TEST_F(PerceiveCommand, WritesADebugVideoOfEveryFrame) {
   const fs::path debug = work_ / "debug.mp4";
-  const CommandResult result = perceive(video(".mp4"), work_ / "poses.csv", calibration(), markers(), {"--debug-video", debug.string()});
+  const CommandResult result =
+      perceive(video(".mp4"), work_ / "poses.csv", calibration(), markers(), {"--debug-video", debug.string()});
   ASSERT_EQ(result.exit_status, 0) << result.standard_error;
   auto source = VideoSource::open_file(debug);
   int frames = 0;
@@ -189,8 +192,9 @@ TEST_F(PerceiveCommand, AnAviCutInHalfGivesTheRowsUpToTheCutWithAWarning) {
   std::size_t compared = 0;
   for (const auto& sample : partial.samples) {
     if (sample.frame >= last) break;  // the last frame read may be part decoded
-    const auto same = std::find_if(whole.samples.begin(), whole.samples.end(),
-                                   [&](const PoseSample& s) { return s.frame == sample.frame && s.element == sample.element; });
+    const auto same = std::find_if(whole.samples.begin(), whole.samples.end(), [&](const PoseSample& s) {
+      return s.frame == sample.frame && s.element == sample.element;
+    });
     ASSERT_NE(same, whole.samples.end());
     EXPECT_EQ(sample, *same);
     ++compared;
@@ -268,7 +272,8 @@ TEST_F(PerceiveCommand, AMarkerTheMapDoesNotListIsIgnoredCountedAndReportedOnce)
   ASSERT_EQ(result.exit_status, 0) << result.standard_error;
   const auto warnings = lines_of(result.standard_error);
   ASSERT_EQ(warnings.size(), 1U) << result.standard_error;
-  EXPECT_TRUE(contains(warnings[0], "marker id " + std::to_string(plate_id) + " is not in the marker map")) << warnings[0];
+  EXPECT_TRUE(contains(warnings[0], "marker id " + std::to_string(plate_id) + " is not in the marker map"))
+      << warnings[0];
   EXPECT_TRUE(contains(result.standard_output, "not in the map, ignored: " + std::to_string(plate_id) + " (45 frames)"))
       << result.standard_output;
   const PoseStream perceived = read_pose_stream(out);
@@ -293,15 +298,16 @@ TEST_F(PerceiveCommand, AnInterruptionWritesWhatWasPerceivedSoFar) {
   const cv::Mat frame = renderer.render(0);
   const fs::path long_video = work_ / "long.avi";
   {
-    cv::VideoWriter writer(long_video.string(), cv::CAP_FFMPEG, cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), 30.0, frame.size());
+    cv::VideoWriter writer(long_video.string(), cv::CAP_FFMPEG, cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), 30.0,
+                           frame.size());
     ASSERT_TRUE(writer.isOpened());
     for (int i = 0; i < kLongFrames; ++i) writer.write(frame);
   }
   const fs::path out = work_ / "poses.csv";
   const fs::path debug = work_ / "debug.avi";
-  showme::testing::ChildProcess child(kShowme.string(), {"perceive", "--video", long_video.string(), "--calib", calibration().string(),
-                                                         "--markers", markers().string(), "--out", out.string(), "--debug-video",
-                                                         debug.string()});
+  showme::testing::ChildProcess child(
+      kShowme.string(), {"perceive", "--video", long_video.string(), "--calib", calibration().string(), "--markers",
+                         markers().string(), "--out", out.string(), "--debug-video", debug.string()});
   // The debug video grows frame by frame under its partial name: once it has, perception is under way.
   const auto started = [&] {
     for (const auto& entry : fs::directory_iterator(work_)) {
@@ -311,7 +317,8 @@ TEST_F(PerceiveCommand, AnInterruptionWritesWhatWasPerceivedSoFar) {
     return false;
   };
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
-  while (!started() && std::chrono::steady_clock::now() < deadline) std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  while (!started() && std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
   ASSERT_TRUE(started());
   ASSERT_EQ(::kill(child.pid(), SIGINT), 0);
   std::string summary;
@@ -322,7 +329,8 @@ TEST_F(PerceiveCommand, AnInterruptionWritesWhatWasPerceivedSoFar) {
   ASSERT_FALSE(perceived.samples.empty());
   const std::int64_t last = perceived.samples.back().frame;
   EXPECT_LT(last, kLongFrames - 1) << "the signal came after the end";
-  EXPECT_EQ(perceived.samples.size(), static_cast<std::size_t>(4 * (last + 1))) << "four elements in every frame up to the last";
+  EXPECT_EQ(perceived.samples.size(), static_cast<std::size_t>(4 * (last + 1)))
+      << "four elements in every frame up to the last";
   auto source = VideoSource::open_file(debug);
   int frames = 0;
   while (source.next()) ++frames;
@@ -331,16 +339,18 @@ TEST_F(PerceiveCommand, AnInterruptionWritesWhatWasPerceivedSoFar) {
 }
 
 TEST_F(PerceiveCommand, VideoAndCameraAreOneOrTheOther) {
-  const CommandResult neither = run_command(kShowme.string(), {"perceive", "--calib", calibration().string(), "--markers",
-                                                               markers().string(), "--out", (work_ / "p.csv").string()},
+  const CommandResult neither = run_command(kShowme.string(),
+                                            {"perceive", "--calib", calibration().string(), "--markers",
+                                             markers().string(), "--out", (work_ / "p.csv").string()},
                                             kTimeout);
   EXPECT_NE(neither.exit_status, 0);
   EXPECT_TRUE(contains(neither.standard_error, "--video")) << neither.standard_error;
   const fs::path no_camera = work_ / "video99";
-  const std::string line = single_error(run_command(kShowme.string(), {"perceive", "--camera", no_camera.string(), "--calib",
-                                                                     calibration().string(), "--markers", markers().string(),
-                                                                     "--out", (work_ / "p.csv").string()},
-                                                    kTimeout));
+  const std::string line =
+      single_error(run_command(kShowme.string(),
+                               {"perceive", "--camera", no_camera.string(), "--calib", calibration().string(),
+                                "--markers", markers().string(), "--out", (work_ / "p.csv").string()},
+                               kTimeout));
   EXPECT_TRUE(contains(line, no_camera.string() + ": cannot open the camera")) << line;
   EXPECT_TRUE(names_in(work_).empty());
 }

@@ -4,9 +4,9 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <opencv2/imgproc.hpp>
 #include <iostream>
 #include <map>
+#include <opencv2/imgproc.hpp>
 #include <random>
 #include <set>
 
@@ -56,9 +56,11 @@ TEST(PerceptionPipeline, RenderedMarkerCornersLieOnTheirProjection) {
   int corners = 0;
   for (int i = 0; i < 6; ++i) {
     const auto detections = detector.detect(renderer.render(3 * i + 1));
-    for (const MarkerTruth& truth : testing::marker_truths(trials[static_cast<std::size_t>(i)], scene, renderer.marker_map(), camera)) {
+    for (const MarkerTruth& truth :
+         testing::marker_truths(trials[static_cast<std::size_t>(i)], scene, renderer.marker_map(), camera)) {
       if (!truth.fully_visible) continue;
-      const auto found = std::find_if(detections.begin(), detections.end(), [&](const auto& d) { return d.id == truth.id; });
+      const auto found =
+          std::find_if(detections.begin(), detections.end(), [&](const auto& d) { return d.id == truth.id; });
       if (found == detections.end()) continue;
       const auto expected = testing::projected_corners(truth, camera);
       cv::Point2f centre(0.0F, 0.0F);
@@ -91,7 +93,8 @@ struct AccuracyFigures {
 };
 
 // Random arrangements at three camera heights, every effect on; each element's pose against truth.
-AccuracyFigures measure_accuracy(const PerceptionOptions& perception_options, int trials_per_height, std::uint64_t seed) {
+AccuracyFigures measure_accuracy(const PerceptionOptions& perception_options, int trials_per_height,
+                                 std::uint64_t seed) {
   const SceneDescription scene = accuracy_scene();
   std::mt19937_64 random(seed);
   AccuracyFigures figures;
@@ -110,7 +113,8 @@ AccuracyFigures measure_accuracy(const PerceptionOptions& perception_options, in
     PerceptionPipeline pipeline(video_synthesis::calibration_of(camera), renderer.marker_map(), perception_options);
     for (int i = 0; i < trials_per_height; ++i) {
       const std::int64_t frame = 3 * i + 1;
-      const FramePoses poses = pipeline.perceive(VideoFrame{frame, static_cast<double>(frame) / testing::kFps, renderer.render(frame)});
+      const FramePoses poses =
+          pipeline.perceive(VideoFrame{frame, static_cast<double>(frame) / testing::kFps, renderer.render(frame)});
       const auto& trial = trials[static_cast<std::size_t>(i)];
       const auto truths = testing::marker_truths(trial, scene, renderer.marker_map(), camera);
       std::set<int> ids;
@@ -145,9 +149,10 @@ TEST(PerceptionPipeline, MeetsTheAccuracyGoalsOnRenderedFramesWithBlurAndNoise) 
   const double yaw_median = percentile(figures.yaw_errors_deg, 0.5);
   const double yaw_p95 = percentile(figures.yaw_errors_deg, 0.95);
   const double detection_rate = static_cast<double>(figures.detected) / figures.fully_visible;
-  std::cout << "accuracy: " << figures.position_errors_m.size() << " element poses, markers at " << figures.min_depth << "-"
-            << figures.max_depth << " m (smallest " << figures.min_side_px << " px a side)\n"
-            << "  position error median " << median_mm << " mm, 95th percentile " << p95_mm << " mm, max " << max_mm << " mm\n"
+  std::cout << "accuracy: " << figures.position_errors_m.size() << " element poses, markers at " << figures.min_depth
+            << "-" << figures.max_depth << " m (smallest " << figures.min_side_px << " px a side)\n"
+            << "  position error median " << median_mm << " mm, 95th percentile " << p95_mm << " mm, max " << max_mm
+            << " mm\n"
             << "  yaw error median " << yaw_median << " deg, 95th percentile " << yaw_p95 << " deg\n"
             << "  detected " << figures.detected << " of " << figures.fully_visible << " fully visible markers ("
             << 100.0 * detection_rate << " %)\n";
@@ -189,7 +194,9 @@ TEST(PerceptionPipeline, TheFilterSmoothsJitterAndNeverFillsAGap) {
       EXPECT_EQ(poses->frame, static_cast<std::uint64_t>(frame));
     }
     const auto pose_of = [](const FramePoses& poses, const std::string& name) {
-      return std::find_if(poses.elements.begin(), poses.elements.end(), [&](const ElementPose& e) { return e.name == name; })->pose;
+      return std::find_if(poses.elements.begin(), poses.elements.end(),
+                          [&](const ElementPose& e) { return e.name == name; })
+          ->pose;
     };
     raw_cup.push_back(pose_of(a, "cup").position);
     filtered_cup.push_back(pose_of(b, "cup").position);
@@ -221,7 +228,8 @@ TEST(PerceptionPipeline, ReportsUnknownIdsAndRefusesFramesOfAnotherSize) {
   std::erase_if(map.markers, [](const MarkerPlacement& m) { return m.element == "plate"; });
   PerceptionPipeline pipeline(video_synthesis::calibration_of(video_synthesis::RenderOptions{}.camera), map);
   for (std::int64_t frame = 0; frame < 3; ++frame) {
-    const FramePoses poses = pipeline.perceive({frame, static_cast<double>(frame) / testing::kFps, renderer.render(frame)});
+    const FramePoses poses =
+        pipeline.perceive({frame, static_cast<double>(frame) / testing::kFps, renderer.render(frame)});
     EXPECT_EQ(poses.elements.size(), 3U);  // hand, cup, book
   }
   const PerceptionReport report = pipeline.report();

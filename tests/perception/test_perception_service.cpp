@@ -4,12 +4,12 @@
 // writes for the same video.
 #include <gtest/gtest.h>
 
+#include <unistd.h>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <map>
 #include <string>
-#include <unistd.h>
 
 #include "child_process.hpp"
 #include "command_runner.hpp"
@@ -57,14 +57,16 @@ class PerceptionService : public ::testing::Test {
 
 TEST_F(PerceptionService, SubscriberGetsEveryFrameInOrderWithThePosesPerceiveWrites) {
   const auto csv = dir_ / "poses.csv";
-  const auto perceived = run_command(SHOWME_BINARY,
-                                     {"perceive", "--video", video_.video.string(), "--calib", video_.calibration.string(),
-                                      "--markers", video_.marker_map.string(), "--out", csv.string()},
-                                     120s);
+  const auto perceived =
+      run_command(SHOWME_BINARY,
+                  {"perceive", "--video", video_.video.string(), "--calib", video_.calibration.string(), "--markers",
+                   video_.marker_map.string(), "--out", csv.string()},
+                  120s);
   ASSERT_EQ(perceived.exit_status, 0) << perceived.standard_error;
   const PoseStream expected = read_pose_stream(csv);
   std::map<std::uint64_t, std::vector<PoseSample>> expected_by_frame;
-  for (const auto& sample : expected.samples) expected_by_frame[static_cast<std::uint64_t>(sample.frame)].push_back(sample);
+  for (const auto& sample : expected.samples)
+    expected_by_frame[static_cast<std::uint64_t>(sample.frame)].push_back(sample);
 
   const dds_domainid_t domain = private_domain();
   dds::Participant participant(domain);

@@ -26,7 +26,8 @@ class VideoSourceTest : public ::testing::Test {
     fs::create_directories(directory_);
     const auto clip = testing::scripted_clip(30);
     for (const char* extension : {".mp4", ".avi"}) {
-      (void)video_synthesis::render_video(clip.poses, clip.scene, video_synthesis::RenderOptions{}, directory_ / (std::string("clip") + extension));
+      (void)video_synthesis::render_video(clip.poses, clip.scene, video_synthesis::RenderOptions{},
+                                          directory_ / (std::string("clip") + extension));
     }
   }
   static void TearDownTestSuite() { fs::remove_all(directory_); }
@@ -92,7 +93,8 @@ TEST_F(VideoSourceTest, AnAviCutInHalfEndsEarlyAndKeepsTheFramesBeforeTheCut) {
   // Up to the cut, the very frames of the whole file.
   auto whole = VideoSource::open_file(clip(".avi"));
   const auto reference = all_frames(whole);
-  for (std::size_t i = 0; i + 1 < frames.size(); ++i) EXPECT_EQ(cv::norm(frames[i].image, reference[i].image, cv::NORM_INF), 0.0) << i;
+  for (std::size_t i = 0; i + 1 < frames.size(); ++i)
+    EXPECT_EQ(cv::norm(frames[i].image, reference[i].image, cv::NORM_INF), 0.0) << i;
 }
 
 // An mp4 keeps its index (moov) at the end: cut, it is no longer a video at all.

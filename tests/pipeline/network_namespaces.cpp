@@ -54,7 +54,8 @@ NetworkNamespaces::NetworkNamespaces(std::string ip, const std::vector<std::stri
       made_.push_back(host.namespace_name);
       // The switch's end of the link (15 characters at most), the host's end named alike in every host.
       const std::string port = "p" + std::to_string(pid % 1000000) + "-" + std::to_string(k);
-      run({"link", "add", port, "netns", switch_namespace_, "type", "veth", "peer", "name", kInterface, "netns", host.namespace_name});
+      run({"link", "add", port, "netns", switch_namespace_, "type", "veth", "peer", "name", kInterface, "netns",
+           host.namespace_name});
       run({"-n", switch_namespace_, "link", "set", port, "master", "switch0", "up"});
       run({"-n", host.namespace_name, "addr", "add", host.address + "/24", "dev", kInterface});
       run({"-n", host.namespace_name, "link", "set", kInterface, "multicast", "off", "up"});
@@ -93,7 +94,8 @@ std::vector<std::string> NetworkNamespaces::exec_prefix(const std::string& name)
 void NetworkNamespaces::run(const std::vector<std::string>& arguments) {
   const auto result = run_command(ip_, arguments, 30s);
   if (result.exit_status != 0) {
-    throw std::runtime_error("ip " + joined(arguments) + ": exit " + std::to_string(result.exit_status) + ": " + result.standard_error);
+    throw std::runtime_error("ip " + joined(arguments) + ": exit " + std::to_string(result.exit_status) + ": " +
+                             result.standard_error);
   }
 }
 

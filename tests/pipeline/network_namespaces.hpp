@@ -16,9 +16,9 @@ namespace showme::testing {
 class NetworkNamespaces {
  public:
   struct Host {
-    std::string name;       // what the test calls it
+    std::string name;  // what the test calls it
     std::string namespace_name;
-    std::string address;    // in the test's subnet, on the interface kInterface
+    std::string address;  // in the test's subnet, on the interface kInterface
   };
   // The interface every host namespace has towards the switch.
   static constexpr const char* kInterface = "dds0";

@@ -24,7 +24,8 @@ ElementPose pose_from_json(const nlohmann::json& json) {
   const auto& p = json.at("position");
   const auto& q = json.at("orientation");
   element.pose.position = {p.at(0).get<double>(), p.at(1).get<double>(), p.at(2).get<double>()};
-  element.pose.orientation = Eigen::Quaterniond(q.at(3).get<double>(), q.at(0).get<double>(), q.at(1).get<double>(), q.at(2).get<double>());
+  element.pose.orientation =
+      Eigen::Quaterniond(q.at(3).get<double>(), q.at(0).get<double>(), q.at(1).get<double>(), q.at(2).get<double>());
   return element;
 }
 
@@ -51,7 +52,8 @@ nlohmann::json to_json(const PipelineObservation& observation) {
                                 {"time_s", status.time_s}});
   }
   if (observation.plan) {
-    json["plan"] = {{"demonstration", observation.plan->demonstration}, {"behavior_tree_xml", observation.plan->behavior_tree_xml}};
+    json["plan"] = {{"demonstration", observation.plan->demonstration},
+                    {"behavior_tree_xml", observation.plan->behavior_tree_xml}};
   }
   json["scene_graphs"] = observation.scene_graphs;
   if (observation.world) {
@@ -114,7 +116,8 @@ void PipelineObserver::pump() {
   for (auto& plan : plans_.take_all()) {
     if (plan.demonstration == demonstration_) observation_.plan = std::move(plan);
   }
-  for (const auto& graph : graphs_.take_all()) observation_.scene_graphs += graph.demonstration == demonstration_ ? 1 : 0;
+  for (const auto& graph : graphs_.take_all())
+    observation_.scene_graphs += graph.demonstration == demonstration_ ? 1 : 0;
   // Perception's stream of the demonstration comes on the same topic under another key.
   for (auto& frame : poses_.take_all()) {
     if (frame.demonstration == world_ && !frame.end_of_stream) observation_.world = std::move(frame);

@@ -41,7 +41,8 @@ ChildProcess& ServiceSet::start(const std::vector<std::string>& prefix, const st
 bool wait_for_line_starting(ChildProcess& child, std::string_view prefix, std::chrono::milliseconds timeout) {
   const auto deadline = std::chrono::steady_clock::now() + timeout;
   while (true) {
-    const auto remaining = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
+    const auto remaining =
+        std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
     if (remaining.count() <= 0) return false;
     const auto line = child.read_line(remaining);
     if (!line) return false;
@@ -56,29 +57,27 @@ ServiceCommand planner_command(dds_domainid_t domain, std::vector<std::string> e
 
 ServiceCommand controller_command(dds_domainid_t domain, const std::string& workcell) {
   return {SHOWME_CONTROLLER_BINARY,
-          {"--workcell", (kExamples / "workcells" / (workcell + ".yaml")).string(), "--scene", (kExamples / "scene.yaml").string(),
-           "--world-name", kWorld, "--domain", domain_text(domain)},
+          {"--workcell", (kExamples / "workcells" / (workcell + ".yaml")).string(), "--scene",
+           (kExamples / "scene.yaml").string(), "--world-name", kWorld, "--domain", domain_text(domain)},
           "showme-controller: simulating 'panda'"};
 }
 
 ServiceCommand analysis_command(dds_domainid_t domain, const std::filesystem::path& state_dir) {
   // --scene-for, not --scene: the controller's world stream on the same topic is not analysed.
   return {SHOWME_ANALYSIS_BINARY,
-          {"--scene-for", std::string(kDemonstration) + "=" + (kExamples / "scene.yaml").string(), "--state-dir", state_dir.string(),
-           "--domain", domain_text(domain)},
+          {"--scene-for", std::string(kDemonstration) + "=" + (kExamples / "scene.yaml").string(), "--state-dir",
+           state_dir.string(), "--domain", domain_text(domain)},
           "showme-analysis: analysing"};
 }
 
-ServiceCommand executive_command(dds_domainid_t domain, const std::string& workcell, const std::filesystem::path& report,
-                                 const std::filesystem::path& plan) {
-  std::vector<std::string> arguments{"--workcell", (kExamples / "workcells" / (workcell + ".yaml")).string(),
-                                     "--scene", (kExamples / "scene.yaml").string(),
-                                     "--demonstration", kDemonstration,
-                                     "--world-name", kWorld,
-                                     "--report", report.string(),
+ServiceCommand executive_command(dds_domainid_t domain, const std::string& workcell,
+                                 const std::filesystem::path& report, const std::filesystem::path& plan) {
+  std::vector<std::string> arguments{"--workcell", (kExamples / "workcells" / (workcell + ".yaml")).string(), "--scene",
+                                     (kExamples / "scene.yaml").string(), "--demonstration", kDemonstration,
+                                     "--world-name", kWorld, "--report", report.string(),
                                      // Perception and the whole analysis come first: a bound, not a speed.
-                                     "--plan-timeout", std::to_string(kDeadline.count()),
-                                     "--domain", domain_text(domain)};
+                                     "--plan-timeout", std::to_string(kDeadline.count()), "--domain",
+                                     domain_text(domain)};
   if (!plan.empty()) arguments.insert(arguments.end(), {"--plan", plan.string()});
   return {SHOWME_EXECUTIVE_BINARY, std::move(arguments), "showme-executive: waiting for the task plan"};
 }
@@ -87,7 +86,8 @@ ServiceCommand perception_command(dds_domainid_t domain, int subscribers) {
   return {SHOWME_PERCEPTION_BINARY,
           {"--video", (kExamples / "video.mp4").string(), "--calib", (kExamples / "video_calibration.yaml").string(),
            "--markers", (kExamples / "video_markers.yaml").string(), "--demonstration", kDemonstration,
-           "--wait-for-subscribers", std::to_string(subscribers), "--subscriber-timeout", "120", "--domain", domain_text(domain)},
+           "--wait-for-subscribers", std::to_string(subscribers), "--subscriber-timeout", "120", "--domain",
+           domain_text(domain)},
           "showme-perception: '"};
 }
 
@@ -120,9 +120,9 @@ void expect_replica_succeeded(const PipelineObservation& observation, const std:
     EXPECT_EQ(placement.target, "tray");
     EXPECT_LT(placement.position_error_m, 0.01);
     EXPECT_LT(placement.yaw_error_rad, 5.0 * kDegree);
-    std::cout << label << ": " << placement.object << " on " << placement.target << " " << placement.position_error_m * 1000
-              << " mm and " << placement.yaw_error_rad / kDegree << " deg of yaw from the plan's relative pose (world frame "
-              << observation.world->frame << ")\n";
+    std::cout << label << ": " << placement.object << " on " << placement.target << " "
+              << placement.position_error_m * 1000 << " mm and " << placement.yaw_error_rad / kDegree
+              << " deg of yaw from the plan's relative pose (world frame " << observation.world->frame << ")\n";
   }
 }
 

@@ -14,8 +14,8 @@
 #include <vector>
 
 #include "child_process.hpp"
-#include "temporary_directory.hpp"
 #include "pipeline_observer.hpp"
+#include "temporary_directory.hpp"
 
 namespace showme::testing {
 
@@ -32,7 +32,8 @@ class ServiceSet {
  public:
   // Runs `binary` with `arguments`, after `prefix` when it is not empty (the prefix's first word
   // is the executable then).
-  ChildProcess& start(const std::vector<std::string>& prefix, const std::string& binary, const std::vector<std::string>& arguments);
+  ChildProcess& start(const std::vector<std::string>& prefix, const std::string& binary,
+                      const std::vector<std::string>& arguments);
   void clear() { children_.clear(); }
 
  private:
@@ -40,7 +41,8 @@ class ServiceSet {
 };
 
 // Reads the child's lines until one starts with `prefix`; false on timeout or end of output.
-[[nodiscard]] bool wait_for_line_starting(ChildProcess& child, std::string_view prefix, std::chrono::milliseconds timeout);
+[[nodiscard]] bool wait_for_line_starting(ChildProcess& child, std::string_view prefix,
+                                          std::chrono::milliseconds timeout);
 
 // Each service's command line on `domain` and the start of the line it prints when it is ready.
 struct ServiceCommand {
@@ -53,12 +55,14 @@ struct ServiceCommand {
 [[nodiscard]] ServiceCommand analysis_command(dds_domainid_t domain, const std::filesystem::path& state_dir);
 // Without `plan`, the executive waits for the plan on the topic.
 [[nodiscard]] ServiceCommand executive_command(dds_domainid_t domain, const std::string& workcell,
-                                               const std::filesystem::path& report, const std::filesystem::path& plan = {});
+                                               const std::filesystem::path& report,
+                                               const std::filesystem::path& plan = {});
 // Replays the bundled video once `subscribers` readers of element_poses matched.
 [[nodiscard]] ServiceCommand perception_command(dds_domainid_t domain, int subscribers);
 
 // Starts `command` and waits for its ready line (a failure of the test when it does not come).
-ChildProcess& start_ready(ServiceSet& services, const ServiceCommand& command, const std::vector<std::string>& prefix = {});
+ChildProcess& start_ready(ServiceSet& services, const ServiceCommand& command,
+                          const std::vector<std::string>& prefix = {});
 
 // The replica's acceptance (tests/executive/test_replica.cpp's, across processes): every node's last
 // status is success, cup 1 released before cup 2 is reached, scene graphs published, and the last

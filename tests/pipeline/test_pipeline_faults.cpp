@@ -52,9 +52,9 @@ bool wait_for_line_containing(ChildProcess& child, const std::string& text, std:
 
 // Whether any line the child printed so far (read to its end once it exited) contains `text`.
 bool printed(ChildProcess& child, const std::string& text) {
-  while (child.read_line(100ms)) {
-  }
-  return std::any_of(child.lines().begin(), child.lines().end(), [&](const std::string& line) { return line.find(text) != std::string::npos; });
+  while (child.read_line(100ms)) {}
+  return std::any_of(child.lines().begin(), child.lines().end(),
+                     [&](const std::string& line) { return line.find(text) != std::string::npos; });
 }
 
 void kill_and_reap(ChildProcess& child) {
@@ -71,7 +71,8 @@ class FaultTest : public ::testing::Test {
     EXPECT_TRUE(child_processes_of_this_process().empty()) << "a process started by the test is still running";
   }
 
-  void start_all(dds_domainid_t domain, const std::filesystem::path& dir, const std::vector<std::string>& perception_options = {}) {
+  void start_all(dds_domainid_t domain, const std::filesystem::path& dir,
+                 const std::vector<std::string>& perception_options = {}) {
     domain_ = domain;
     dir_ = dir;
     planner_ = &start(planner());
@@ -116,7 +117,8 @@ class FaultTest : public ::testing::Test {
   // move_to(cup_1)'s, the third move_to(tray)'s with cup 1 in the hand.
   void wait_until_the_arm_moves(int count = 1) {
     for (int i = 1; i <= count; ++i) {
-      ASSERT_TRUE(wait_for_line_containing(*controller_, "[accepted] accepted:", kDeadline)) << "trajectory " << i << " did not run";
+      ASSERT_TRUE(wait_for_line_containing(*controller_, "[accepted] accepted:", kDeadline))
+          << "trajectory " << i << " did not run";
     }
     std::this_thread::sleep_for(500ms);
   }
@@ -136,7 +138,8 @@ TEST_F(FaultTest, PerceptionKilledMidStreamIsReportedAndItsReplayCarriesTheAnaly
   const TemporaryDirectory dir("showme_fault_perception");
   PipelineObserver observer(kPerceptionKilledDomain, kDemonstration, kWorld);
   start_all(kPerceptionKilledDomain, dir.path(), {"--realtime"});  // at 30 Hz, to be killed mid-stream
-  ASSERT_TRUE(observer.pump_until([&] { return observer.observation().scene_graphs >= 30; }, kDeadline)) << "no scene graphs";
+  ASSERT_TRUE(observer.pump_until([&] { return observer.observation().scene_graphs >= 30; }, kDeadline))
+      << "no scene graphs";
   kill_and_reap(*perception_);
 
   ASSERT_TRUE(wait_for_line_containing(*analysis_, "'cups_on_tray': its publisher was lost after frame", 60s))
@@ -165,7 +168,8 @@ TEST_F(FaultTest, AnalysisKilledDuringTheReplicaLeavesItRunningAndRestartsWithTh
   analysis_ = &start(analysis());
   expect_replica_completes(observer, "analysis killed");
   PipelineObserver late(kAnalysisKilledDomain, kDemonstration, kWorld);
-  ASSERT_TRUE(late.pump_until([&] { return late.observation().plan.has_value(); }, kDeadline)) << "no plan after the restart";
+  ASSERT_TRUE(late.pump_until([&] { return late.observation().plan.has_value(); }, kDeadline))
+      << "no plan after the restart";
   EXPECT_EQ(*late.observation().plan, plan);
   print_wall_time("analysis killed", start_time);
 }
@@ -214,12 +218,15 @@ TEST_F(FaultTest, ExecutiveKilledMidMotionHoldsTheArmAndARestartCarriesOnFromIts
   wait_until_the_arm_moves(3);
   kill_and_reap(*executive_);
 
-  ASSERT_TRUE(wait_for_line_containing(*controller_, "the writer of the running command was lost: holding the arm where it is", 30s))
+  ASSERT_TRUE(wait_for_line_containing(*controller_,
+                                       "the writer of the running command was lost: holding the arm where it is", 30s))
       << "the controller did not hold the arm";
   std::this_thread::sleep_for(kDeadFor);
   executive_ = &start(executive());
   expect_replica_completes(observer, "executive killed");
-  EXPECT_TRUE(printed(*executive_, "executive_state/cups_on_tray.progress.json: carrying on after 2 finished actions, holding 'cup_1'"));
+  EXPECT_TRUE(
+      printed(*executive_,
+              "executive_state/cups_on_tray.progress.json: carrying on after 2 finished actions, holding 'cup_1'"));
   EXPECT_FALSE(std::filesystem::exists(dir.path() / "executive_state" / "cups_on_tray.progress.json"))
       << "the progress of a finished plan is removed";
   print_wall_time("executive killed", start_time);

@@ -51,18 +51,19 @@ TEST_F(PipelineNamespaces, ReplicaWithEveryServiceOnAHostOfItsOwn) {
   ServiceSet services;
   // The deployment's own multi-host configuration, inherited through `ip netns exec` by every
   // service; each host's interface address comes with its exec prefix.
-  const std::filesystem::path configuration = std::filesystem::path(SHOWME_SOURCE_DIR) / "deploy" / "cyclonedds" / "multi-host.xml";
+  const std::filesystem::path configuration =
+      std::filesystem::path(SHOWME_SOURCE_DIR) / "deploy" / "cyclonedds" / "multi-host.xml";
   setenv("CYCLONEDDS_URI", ("file://" + configuration.string()).c_str(), 1);
   setenv("SHOWME_DDS_PEERS", peer_list(network).c_str(), 1);
 
   auto& checker = services.start(network.exec_prefix("checker"), PIPELINE_CHECKER_BINARY,
-                                  {std::to_string(kDomain), kDemonstration, kWorld, std::to_string(kDeadline.count())});
+                                 {std::to_string(kDomain), kDemonstration, kWorld, std::to_string(kDeadline.count())});
   ASSERT_TRUE(wait_for_line_starting(checker, "pipeline_checker: observing", 60s));
   start_ready(services, planner_command(kDomain), network.exec_prefix("planner"));
   start_ready(services, controller_command(kDomain, workcell), network.exec_prefix("controller"));
   start_ready(services, analysis_command(kDomain, dir.path() / "state"), network.exec_prefix("analysis"));
-  auto& executive =
-      start_ready(services, executive_command(kDomain, workcell, dir.path() / "report.json"), network.exec_prefix("executive"));
+  auto& executive = start_ready(services, executive_command(kDomain, workcell, dir.path() / "report.json"),
+                                network.exec_prefix("executive"));
   // The demonstration's readers: the analysis, the executive's world observer, the checker.
   const auto perceive = perception_command(kDomain, 3);
   auto& perception = services.start(network.exec_prefix("perception"), perceive.binary, perceive.arguments);

@@ -57,7 +57,8 @@ class PipelineTest : public ::testing::Test {
 std::filesystem::path write_task_xml(const std::filesystem::path& dir) {
   const auto poses = read_pose_stream(kExamples / "poses.csv");
   const auto scene = read_scene_description(kExamples / "scene.yaml");
-  const auto plan = analysis::analyze_demonstration(poses, kDemonstration, scene, analysis::AnalysisParameters{}).task_plan;
+  const auto plan =
+      analysis::analyze_demonstration(poses, kDemonstration, scene, analysis::AnalysisParameters{}).task_plan;
   const auto path = dir / "task.xml";
   std::ofstream(path) << plan.behavior_tree_xml;
   return path;
@@ -78,14 +79,16 @@ void expect_first_action_failed(const PipelineObservation& observation, const st
 
 // Runs the executive on `plan` to its end: exit status 1, "showme-executive: move_to(cup_1): <reason>..."
 // on its stderr, and the same failure in the node statuses the observer received.
-void expect_executive_fails_first_action(dds_domainid_t domain, const std::filesystem::path& dir, const std::filesystem::path& plan,
-                                         PipelineObserver& observer, const std::string& reason) {
+void expect_executive_fails_first_action(dds_domainid_t domain, const std::filesystem::path& dir,
+                                         const std::filesystem::path& plan, PipelineObserver& observer,
+                                         const std::string& reason) {
   auto command = executive_command(domain, "tray_moved", dir / "report.json", plan);
   // A planner that is gone is waited for (test_pipeline_faults.cpp); here, briefly.
   command.arguments.insert(command.arguments.end(), {"--recovery-timeout", "2"});
   const auto result = run_command(command.binary, command.arguments, kDeadline);
   EXPECT_EQ(result.exit_status, 1) << result.standard_error;
-  EXPECT_NE(result.standard_error.find("showme-executive: move_to(cup_1): " + reason), std::string::npos) << result.standard_error;
+  EXPECT_NE(result.standard_error.find("showme-executive: move_to(cup_1): " + reason), std::string::npos)
+      << result.standard_error;
   observer.pump();
   expect_first_action_failed(observer.observation(), reason);
 }
@@ -95,8 +98,9 @@ class PipelineReplica : public PipelineTest, public ::testing::WithParamInterfac
 TEST_P(PipelineReplica, VideoToPlacedCupsWithEveryServiceAProcess) {
   const auto start = Clock::now();
   const std::string workcell = GetParam();
-  const auto domain = static_cast<dds_domainid_t>(
-      kReplicaDomain + (workcell == "tray_moved" ? 0 : workcell == "cups_swapped" ? 1 : 2));
+  const auto domain = static_cast<dds_domainid_t>(kReplicaDomain + (workcell == "tray_moved"     ? 0
+                                                                    : workcell == "cups_swapped" ? 1
+                                                                                                 : 2));
   const TemporaryDirectory dir("showme_pipeline_" + workcell);
   PipelineObserver observer(domain, kDemonstration, kWorld);
 
@@ -119,7 +123,8 @@ TEST_P(PipelineReplica, VideoToPlacedCupsWithEveryServiceAProcess) {
   print_wall_time("pipeline on " + workcell, start);
 }
 
-INSTANTIATE_TEST_SUITE_P(ThreeArrangements, PipelineReplica, ::testing::Values("tray_moved", "cups_swapped", "cups_beyond_tray"));
+INSTANTIATE_TEST_SUITE_P(ThreeArrangements, PipelineReplica,
+                         ::testing::Values("tray_moved", "cups_swapped", "cups_beyond_tray"));
 
 TEST_F(PipelineTest, PlannerStoppedFailsTheFirstActionAndTheExecutiveExits) {
   const auto start = Clock::now();
@@ -174,7 +179,8 @@ DoubledLimits write_doubled_limits(const std::filesystem::path& dir) {
   const auto source = std::filesystem::path(SHOWME_SOURCE_DIR) / "planner" / "urdf";
   DoubledLimits files{dir / "panda_fast.urdf", dir / "panda_fast_limits.yaml"};
   std::ofstream(files.urdf) << doubled(read(source / "panda.urdf"), std::regex(R"((velocity=")([0-9.]+))"));
-  std::ofstream(files.limits) << doubled(read(source / "panda_limits.yaml"), std::regex(R"((max_acceleration: )([0-9.]+))"));
+  std::ofstream(files.limits) << doubled(read(source / "panda_limits.yaml"),
+                                         std::regex(R"((max_acceleration: )([0-9.]+))"));
   return files;
 }
 
@@ -211,7 +217,8 @@ TEST_F(PipelineTest, AnalysisKilledAndRestartedStillDeliversThePlanTheExecutiveR
     // The demonstration's readers: the analysis and this test's.
     const auto perceive = perception_command(domain, 2);
     auto& perception = services_.start({}, perceive.binary, perceive.arguments);
-    ASSERT_TRUE(wait_for_line_starting(analysis, "showme-analysis: 'cups_on_tray': ", kDeadline)) << "no analysis at the end";
+    ASSERT_TRUE(wait_for_line_starting(analysis, "showme-analysis: 'cups_on_tray': ", kDeadline))
+        << "no analysis at the end";
     ASSERT_TRUE(observer.pump_until([&] { return observer.observation().plan.has_value(); }, kDeadline)) << "no plan";
     before = observer.observation().plan;
     EXPECT_EQ(perception.wait_for_exit(60s), std::optional<int>(0)) << "perception";
@@ -223,7 +230,8 @@ TEST_F(PipelineTest, AnalysisKilledAndRestartedStillDeliversThePlanTheExecutiveR
 
   start_ready(services_, analysis_command(domain, state));
   PipelineObserver late(domain, kDemonstration, kWorld);
-  ASSERT_TRUE(late.pump_until([&] { return late.observation().plan.has_value(); }, kDeadline)) << "no plan after the restart";
+  ASSERT_TRUE(late.pump_until([&] { return late.observation().plan.has_value(); }, kDeadline))
+      << "no plan after the restart";
   EXPECT_EQ(*late.observation().plan, *before);
 
   // And the executive, joining after the restart, runs it from the topic.

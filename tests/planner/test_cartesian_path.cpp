@@ -77,8 +77,8 @@ TEST(CartesianPath, StraightDescentStaysOnTheLineAtEveryTimedSample) {
   EXPECT_LT(worst, 0.001) << "a 1 kHz sample leaves the line by " << worst * 1000 << " mm";
   EXPECT_LT(worst_angle, 0.5 * std::numbers::pi / 180.0);
   std::cout << "descent: " << path.waypoints.size() << " waypoints, " << timed.trajectory.points.size()
-            << " samples, worst distance from the line " << worst * 1000 << " mm, " << worst_angle * 180 / std::numbers::pi
-            << " deg\n";
+            << " samples, worst distance from the line " << worst * 1000 << " mm, "
+            << worst_angle * 180 / std::numbers::pi << " deg\n";
 }
 
 TEST(CartesianPath, RotationStepsAreAtMostTwoDegrees) {
@@ -111,14 +111,16 @@ TEST(CartesianPath, TargetOutOfReachFailsPartWay) {
 
 TEST(CartesianPath, BoxInTheWayFailsNamingIt) {
   CollisionWorld world(panda(), panda_self_collision());
-  world.set_objects({{"obstacle", ShapeType::kBox, {0.1, 0.1, 0.02}, Pose{Eigen::Vector3d(0.5, 0.0, 0.2), Eigen::Quaterniond::Identity()}}});
+  world.set_objects({{"obstacle",
+                      ShapeType::kBox,
+                      {0.1, 0.1, 0.02},
+                      Pose{Eigen::Vector3d(0.5, 0.0, 0.2), Eigen::Quaterniond::Identity()}}});
   const Eigen::VectorXd start = state_at(hand_down({0.5, 0.0, 0.35}));
-  const CartesianPath path = plan_cartesian_path(
-      ik(), world.validity_function(), start, hand_down({0.5, 0.0, 0.12}), {},
-      [&world](const Eigen::VectorXd& q) {
-        const auto pair = world.first_collision(q);
-        return pair ? pair->first + " with " + pair->second : std::string();
-      });
+  const CartesianPath path = plan_cartesian_path(ik(), world.validity_function(), start, hand_down({0.5, 0.0, 0.12}),
+                                                 {}, [&world](const Eigen::VectorXd& q) {
+                                                   const auto pair = world.first_collision(q);
+                                                   return pair ? pair->first + " with " + pair->second : std::string();
+                                                 });
   EXPECT_EQ(path.status, CartesianPathStatus::kCollision) << path.message;
   EXPECT_NE(path.message.find("obstacle"), std::string::npos) << path.message;
   EXPECT_GT(path.fraction, 0.2);
@@ -131,7 +133,8 @@ TEST(CartesianPath, JointJumpBeyondTheThresholdIsRefused) {
   CartesianPathOptions options;
   options.max_joint_jump_rad = 1e-4;  // every 5 mm step moves some joint more than this
   const Eigen::VectorXd start = state_at(hand_down({0.5, 0.0, 0.3}));
-  const CartesianPath path = plan_cartesian_path(ik(), world.validity_function(), start, hand_down({0.5, 0.0, 0.2}), options);
+  const CartesianPath path =
+      plan_cartesian_path(ik(), world.validity_function(), start, hand_down({0.5, 0.0, 0.2}), options);
   EXPECT_EQ(path.status, CartesianPathStatus::kJointJump) << path.message;
   EXPECT_NE(path.message.find("jump"), std::string::npos) << path.message;
 }
@@ -139,12 +142,16 @@ TEST(CartesianPath, JointJumpBeyondTheThresholdIsRefused) {
 TEST(CartesianPath, StartInCollisionAndBadInput) {
   CollisionWorld world(panda(), panda_self_collision());
   const Eigen::VectorXd start = state_at(hand_down({0.5, 0.0, 0.3}));
-  world.set_objects({{"block", ShapeType::kBox, {0.2, 0.2, 0.2}, Pose{Eigen::Vector3d(0.5, 0.0, 0.3), Eigen::Quaterniond::Identity()}}});
+  world.set_objects({{"block",
+                      ShapeType::kBox,
+                      {0.2, 0.2, 0.2},
+                      Pose{Eigen::Vector3d(0.5, 0.0, 0.3), Eigen::Quaterniond::Identity()}}});
   const CartesianPath path = plan_cartesian_path(ik(), world.validity_function(), start, hand_down({0.5, 0.0, 0.2}));
   EXPECT_EQ(path.status, CartesianPathStatus::kCollision);
   EXPECT_EQ(path.fraction, 0.0);
-  EXPECT_THROW((void)plan_cartesian_path(ik(), world.validity_function(), Eigen::VectorXd::Zero(3), hand_down({0.5, 0.0, 0.2})),
-               InvalidInputError);
+  EXPECT_THROW(
+      (void)plan_cartesian_path(ik(), world.validity_function(), Eigen::VectorXd::Zero(3), hand_down({0.5, 0.0, 0.2})),
+      InvalidInputError);
 }
 
 }  // namespace

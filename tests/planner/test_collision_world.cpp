@@ -18,9 +18,9 @@
 #include <set>
 #include <thread>
 
+#include "panda_states.hpp"
 #include "showme/core/error.hpp"
 #include "showme/planner/collision_world.hpp"
-#include "panda_states.hpp"
 
 namespace showme::planner {
 namespace {
@@ -149,7 +149,8 @@ SceneObject box_beside_link4(double gap) {
   const auto poses = panda().link_poses(ready());
   const std::size_t l = link_index("panda_link4");
   const auto& shapes = panda().links()[l].shapes;
-  const auto capsule = std::find_if(shapes.begin(), shapes.end(), [](const CollisionShape& s) { return s.kind == CollisionShape::Kind::kCapsule; });
+  const auto capsule = std::find_if(shapes.begin(), shapes.end(),
+                                    [](const CollisionShape& s) { return s.kind == CollisionShape::Kind::kCapsule; });
   const Eigen::Isometry3d frame = poses[l] * capsule->origin;
   const Eigen::Vector3d axis = frame.linear().col(2);
   const double radius = capsule->size[0];
@@ -234,7 +235,9 @@ TEST(CollisionWorld, AttachedObjectIgnoresTheHandButNotTheArm) {
   world.attach(box("cube", {0.06, 0.06, 0.08}, Eigen::Isometry3d(Eigen::Translation3d(0.0, 0.0, -0.03))));
   EXPECT_FALSE(world.in_collision(ready()));
   // A rod from the tool back past the wrist: it hits link 7 or 6.
-  world.attach(SceneObject{"rod", ShapeType::kCylinder, {0.02, 0.5, 0.0},
+  world.attach(SceneObject{"rod",
+                           ShapeType::kCylinder,
+                           {0.02, 0.5, 0.0},
                            Pose::from_isometry(Eigen::Isometry3d(Eigen::Translation3d(0.0, 0.0, -0.25)))});
   const auto pair = world.first_collision(ready());
   ASSERT_TRUE(pair.has_value());
@@ -305,13 +308,14 @@ std::set<std::string> brute_force(const std::vector<SceneObject>& objects, const
     const auto kind = object.shape == ShapeType::kBox        ? CollisionShape::Kind::kBox
                       : object.shape == ShapeType::kCylinder ? CollisionShape::Kind::kCylinder
                                                              : CollisionShape::Kind::kSphere;
-    const fcl::CollisionObjectd other(geometry(kind, {object.dimensions[0], object.dimensions[1], object.dimensions[2]}),
-                                      object.pose.to_isometry());
+    const fcl::CollisionObjectd other(
+        geometry(kind, {object.dimensions[0], object.dimensions[1], object.dimensions[2]}), object.pose.to_isometry());
     for (std::size_t l = 0; l < links.size(); ++l) {
       for (const auto& shape : links[l].shapes) {
         const fcl::CollisionObjectd mine(geometry(shape.kind, shape.size), poses[l] * shape.origin);
         fcl::CollisionResultd result;
-        if (fcl::collide(&mine, &other, fcl::CollisionRequestd(), result) > 0) pairs.insert(links[l].name + "|" + object.name);
+        if (fcl::collide(&mine, &other, fcl::CollisionRequestd(), result) > 0)
+          pairs.insert(links[l].name + "|" + object.name);
       }
     }
   }
@@ -393,7 +397,8 @@ TEST(CollisionWorld, ConcurrentQueriesAgreeWithSerialOnes) {
   std::vector<std::thread> threads;
   for (int t = 0; t < 4; ++t) {
     threads.emplace_back([&, t] {
-      for (std::size_t i = static_cast<std::size_t>(t); i < states.size(); i += 4) parallel[i] = world.in_collision(states[i]) ? 1 : 0;
+      for (std::size_t i = static_cast<std::size_t>(t); i < states.size(); i += 4)
+        parallel[i] = world.in_collision(states[i]) ? 1 : 0;
     });
   }
   for (auto& thread : threads) thread.join();

@@ -2,8 +2,8 @@
 // the limits, distinct solutions ranked by distance or a caller's cost, budgets, bad input.
 #include "showme/planner/inverse_kinematics.hpp"
 
-#include "showme/core/error.hpp"
 #include "panda_states.hpp"
+#include "showme/core/error.hpp"
 
 #include <gtest/gtest.h>
 
@@ -60,8 +60,8 @@ TEST_F(PandaIk, RecoversRandomReachablePosesWithinTolerance) {
   }
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   const double rate = static_cast<double>(solved) / kRoundTrips;
-  std::printf("IK round trips: %d/%d solved (%.3f %%), %.1f us per solve, worst %.2e m %.2e rad\n", solved,
-              kRoundTrips, 100.0 * rate, 1e6 * seconds / kRoundTrips, worst_position, worst_orientation);
+  std::printf("IK round trips: %d/%d solved (%.3f %%), %.1f us per solve, worst %.2e m %.2e rad\n", solved, kRoundTrips,
+              100.0 * rate, 1e6 * seconds / kRoundTrips, worst_position, worst_orientation);
   RecordProperty("success_rate", std::to_string(rate));
   RecordProperty("microseconds_per_solve", std::to_string(1e6 * seconds / kRoundTrips));
   EXPECT_GE(rate, 0.999);

@@ -3,11 +3,11 @@
 // collision model finds valid, per scenario.
 #include <gtest/gtest.h>
 
+#include <unistd.h>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <map>
-#include <unistd.h>
 
 #include "showme/core/error.hpp"
 #include "showme/planner/collision_world.hpp"
@@ -28,7 +28,8 @@ const std::vector<std::string> kScenarios{"bookshelf_small_panda", "bookshelf_ta
 class TempFile {
  public:
   explicit TempFile(const std::string& text)
-      : path_(fs::temp_directory_path() / ("showme_mbm_" + std::to_string(::getpid()) + "_" + std::to_string(counter_++) + ".yaml")) {
+      : path_(fs::temp_directory_path() /
+              ("showme_mbm_" + std::to_string(::getpid()) + "_" + std::to_string(counter_++) + ".yaml")) {
     std::ofstream(path_) << text;
   }
   ~TempFile() { fs::remove(path_); }
@@ -111,7 +112,9 @@ TEST(MotionBenchMaker, MalformedFilesNameTheFileAndLine) {
   EXPECT_NE(message.find(bad_cylinder.path().string() + ":9:"), std::string::npos) << message;
   EXPECT_NE(message.find("[height, radius]"), std::string::npos) << message;
 
-  const TempFile mesh("world:\n  collision_objects:\n    - id: m\n      primitive_poses: [{position: [0, 0, 0]}]\n      primitives:\n        - type: mesh\n          dimensions: []\n");
+  const TempFile mesh(
+      "world:\n  collision_objects:\n    - id: m\n      primitive_poses: [{position: [0, 0, 0]}]\n      primitives:\n  "
+      "      - type: mesh\n          dimensions: []\n");
   EXPECT_NE(error_of([&] { (void)read_benchmark_scene(mesh.path()); }).find("'mesh'"), std::string::npos);
 
   const TempFile asymmetric(
@@ -129,13 +132,13 @@ TEST(MotionBenchMaker, MalformedFilesNameTheFileAndLine) {
   EXPECT_NE(missing.find(missing_joint.path().string() + ":3:"), std::string::npos) << missing;
   EXPECT_NE(missing.find("panda_joint2"), std::string::npos) << missing;
 
-  const TempFile not_a_number(
-      "start_state:\n  joint_state:\n    name: [panda_joint1]\n    position: [zero]\n");
+  const TempFile not_a_number("start_state:\n  joint_state:\n    name: [panda_joint1]\n    position: [zero]\n");
   const std::string nan = error_of([&] { (void)read_benchmark_request(not_a_number.path()); });
   EXPECT_NE(nan.find(":4:"), std::string::npos) << nan;
 
-  EXPECT_NE(error_of([] { (void)read_benchmark_scene("/nonexistent/scene0001.yaml"); }).find("/nonexistent/scene0001.yaml"),
-            std::string::npos);
+  EXPECT_NE(
+      error_of([] { (void)read_benchmark_scene("/nonexistent/scene0001.yaml"); }).find("/nonexistent/scene0001.yaml"),
+      std::string::npos);
 }
 
 // How many shipped start and goal states are free under the project's Panda: the scene's objects
@@ -165,8 +168,9 @@ TEST(MotionBenchMaker, StartAndGoalStatesAreValidUnderTheProjectsModel) {
         } else {
           ++culprits[!limits ? std::string("(joint limits)") : pair->first + " - " + pair->second];
           if (q == &problem.request.goal) {
-            std::cout << scenario << " " << problem.index << " goal: "
-                      << (!limits ? std::string("joint limits") : pair->first + " - " + pair->second) << "\n";
+            std::cout << scenario << " " << problem.index
+                      << " goal: " << (!limits ? std::string("joint limits") : pair->first + " - " + pair->second)
+                      << "\n";
           }
         }
       }

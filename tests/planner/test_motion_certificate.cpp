@@ -7,9 +7,9 @@
 #include <filesystem>
 #include <random>
 
+#include "panda_states.hpp"
 #include "showme/planner/collision_world.hpp"
 #include "showme/planner/motion_bench_maker.hpp"
-#include "panda_states.hpp"
 
 namespace showme::planner {
 namespace {
@@ -27,8 +27,9 @@ using testing::panda_self_collision;
 // from its origin, as the levers assume.
 std::vector<Eigen::Vector3d> probe_points(const CollisionShape& shape) {
   const double r = shape.kind == CollisionShape::Kind::kBox ? 0.5 * shape.size.norm() / std::sqrt(3.0)
-                   : shape.kind == CollisionShape::Kind::kSphere ? shape.size[0] / std::sqrt(3.0)
-                                                                 : (shape.size[0] + 0.5 * shape.size[1]) / std::sqrt(3.0);
+                   : shape.kind == CollisionShape::Kind::kSphere
+                       ? shape.size[0] / std::sqrt(3.0)
+                       : (shape.size[0] + 0.5 * shape.size[1]) / std::sqrt(3.0);
   std::vector<Eigen::Vector3d> points{Eigen::Vector3d::Zero()};
   for (int i = 0; i < 8; ++i) points.emplace_back((i & 1 ? r : -r), (i & 2 ? r : -r), (i & 4 ? r : -r));
   return points;
@@ -95,8 +96,8 @@ TEST(MotionCertificate, StatesInsideTheClearanceBallAreFreeOnMotionBenchMakerSce
   std::mt19937_64 rng(11);
   std::size_t balls = 0;
   std::size_t probes = 0;
-  for (const char* scenario : {"bookshelf_small_panda", "bookshelf_tall_panda", "box_panda", "table_pick_panda",
-                               "table_under_pick_panda"}) {
+  for (const char* scenario :
+       {"bookshelf_small_panda", "bookshelf_tall_panda", "box_panda", "table_pick_panda", "table_under_pick_panda"}) {
     auto problems = read_benchmark_scenario(kProblems / scenario);
     problems.resize(4);
     for (const auto& problem : problems) {
@@ -105,9 +106,10 @@ TEST(MotionCertificate, StatesInsideTheClearanceBallAreFreeOnMotionBenchMakerSce
       world.allow(problem.scene.allowed_collisions);
       for (int trial = 0; trial < 300; ++trial) {
         // States between the start and goal and random ones: near obstacles as often as not.
-        Eigen::VectorXd q = trial % 2 == 0 ? Eigen::VectorXd(problem.request.start + std::uniform_real_distribution<double>(0, 1)(rng) *
-                                                                                         (problem.request.goal - problem.request.start))
-                                           : random_state(panda(), rng);
+        Eigen::VectorXd q =
+            trial % 2 == 0 ? Eigen::VectorXd(problem.request.start + std::uniform_real_distribution<double>(0, 1)(rng) *
+                                                                         (problem.request.goal - problem.request.start))
+                           : random_state(panda(), rng);
         const double c = world.clearance_within(q, 0.05, 0.065);
         if (c <= 0.0) continue;
         ++balls;
@@ -165,7 +167,8 @@ TEST(MotionCertificate, MotionThroughABoxIsRefusedAndDenseSamplesAreCoveredCheap
   ASSERT_TRUE(world.motion_free(a, b));
   // A thin plate across the hand's sweep, 2 mm thick.
   const Eigen::Vector3d tip = panda().tip_pose(ready()).translation();
-  world.add_object({"plate", ShapeType::kBox, {0.3, 0.002, 0.3}, Pose::from_isometry(Eigen::Isometry3d(Eigen::Translation3d(tip)))});
+  world.add_object(
+      {"plate", ShapeType::kBox, {0.3, 0.002, 0.3}, Pose::from_isometry(Eigen::Isometry3d(Eigen::Translation3d(tip)))});
   EXPECT_TRUE(world.in_collision(ready()));
   EXPECT_FALSE(world.motion_free(a, b));
   Eigen::VectorXd c = a;

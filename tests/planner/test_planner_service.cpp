@@ -4,12 +4,12 @@
 // requests after them.
 #include <gtest/gtest.h>
 
+#include <unistd.h>
 #include <chrono>
 #include <cmath>
 #include <future>
 #include <limits>
 #include <string>
-#include <unistd.h>
 #include <vector>
 
 #include "child_process.hpp"
@@ -52,7 +52,8 @@ class PlannerService : public ::testing::Test {
  protected:
   void SetUp() override {
     use_loopback_dds_configuration();
-    service_.emplace(SHOWME_PLANNER_BINARY, std::vector<std::string>{"--domain", std::to_string(domain_), "--workers", "4"});
+    service_.emplace(SHOWME_PLANNER_BINARY,
+                     std::vector<std::string>{"--domain", std::to_string(domain_), "--workers", "4"});
     ASSERT_TRUE(service_->read_line(60s).has_value()) << "the planner service did not start";
   }
   void TearDown() override {
@@ -99,7 +100,8 @@ TEST_F(PlannerService, BadRequestsGetTheirOwnStatusAndTheServiceGoesOn) {
   const std::vector<double> goal{0.6, -0.3, 0.2, -2.0, 0.1, 1.8, 0.9};
   const auto hand = planner::RobotModel::panda().tip_pose(Eigen::Map<const Eigen::VectorXd>(goal.data(), 7));
   auto in_collision = joint_request(goal);
-  in_collision.scene.push_back(box("crate", hand.translation().x(), hand.translation().y(), hand.translation().z(), 0.1, 0.1, 0.1));
+  in_collision.scene.push_back(
+      box("crate", hand.translation().x(), hand.translation().y(), hand.translation().z(), 0.1, 0.1, 0.1));
   const auto collided = call(in_collision);
   EXPECT_EQ(collided.status, PlanStatus::kGoalInCollision) << collided.message;
   EXPECT_NE(collided.message.find("collides"), std::string::npos) << collided.message;
@@ -124,7 +126,8 @@ TEST_F(PlannerService, BadRequestsGetTheirOwnStatusAndTheServiceGoesOn) {
   scaled_goal.goal_pose.orientation = Eigen::Quaterniond(0.0, 2.0, 0.0, 0.0);
   const auto scaled = call(scaled_goal);
   EXPECT_EQ(scaled.status, PlanStatus::kInvalidRequest) << scaled.message;
-  EXPECT_NE(scaled.message.find("goal_pose is not finite or its quaternion not of unit length"), std::string::npos) << scaled.message;
+  EXPECT_NE(scaled.message.find("goal_pose is not finite or its quaternion not of unit length"), std::string::npos)
+      << scaled.message;
   auto zero_object = joint_request({0.6, -0.3, 0.2, -2.0, 0.1, 1.8, 0.9});
   zero_object.scene.push_back(box("crate", 0.5, 0.5, 0.5, 0.1, 0.1, 0.1));
   zero_object.scene.back().pose.orientation = Eigen::Quaterniond(0.0, 0.0, 0.0, 0.0);
@@ -143,7 +146,8 @@ TEST_F(PlannerService, BadRequestsGetTheirOwnStatusAndTheServiceGoesOn) {
   forever.time_limit_s = 1e9;
   const auto forever_reply = call(forever);
   EXPECT_EQ(forever_reply.status, PlanStatus::kInvalidRequest);
-  EXPECT_NE(forever_reply.message.find("time_limit_s 1000000000 is over the planner's 300 s"), std::string::npos) << forever_reply.message;
+  EXPECT_NE(forever_reply.message.find("time_limit_s 1000000000 is over the planner's 300 s"), std::string::npos)
+      << forever_reply.message;
   auto crowded = joint_request({0.6, -0.3, 0.2, -2.0, 0.1, 1.8, 0.9});
   crowded.scene.assign(20'000, box("pebble", 5.0, 5.0, 0.0, 0.01, 0.01, 0.01));
   const auto crowded_reply = call(crowded);

@@ -36,7 +36,12 @@ double open_hand() { return panda().hand().max_opening(); }
 Eigen::Quaterniond yaw(double angle) { return Eigen::Quaterniond(Eigen::AngleAxisd(angle, Eigen::Vector3d::UnitZ())); }
 
 // The table's top is the base's z = 0; boxes stand on it in front of the robot.
-SceneObject table() { return {"table", ShapeType::kBox, {0.8, 1.1, 0.04}, Pose{Eigen::Vector3d(0.5, 0.0, -0.02), Eigen::Quaterniond::Identity()}}; }
+SceneObject table() {
+  return {"table",
+          ShapeType::kBox,
+          {0.8, 1.1, 0.04},
+          Pose{Eigen::Vector3d(0.5, 0.0, -0.02), Eigen::Quaterniond::Identity()}};
+}
 
 double footprint_radius(const SceneObject& box) { return 0.5 * std::hypot(box.dimensions[0], box.dimensions[1]); }
 
@@ -56,10 +61,13 @@ std::vector<SceneObject> layout(std::mt19937_64& rng) {
     std::vector<SceneObject> boxes;
     for (int tries = 0; tries < 2000 && static_cast<int>(boxes.size()) < n; ++tries) {
       const double h = height(rng);
-      SceneObject box{"box" + std::to_string(boxes.size()), ShapeType::kBox, {width(rng), width(rng), h},
+      SceneObject box{"box" + std::to_string(boxes.size()),
+                      ShapeType::kBox,
+                      {width(rng), width(rng), h},
                       Pose{Eigen::Vector3d(x(rng), y(rng), 0.5 * h), yaw(angle(rng))}};
       const bool clear = std::all_of(boxes.begin(), boxes.end(), [&](const SceneObject& other) {
-        return (other.pose.position - box.pose.position).head<2>().norm() >= footprint_radius(other) + footprint_radius(box) + kGap;
+        return (other.pose.position - box.pose.position).head<2>().norm() >=
+               footprint_radius(other) + footprint_radius(box) + kGap;
       });
       if (clear) boxes.push_back(box);
     }
@@ -77,7 +85,8 @@ Eigen::VectorXd state_of(const JointTrajectoryPoint& point) {
 }
 
 Eigen::VectorXd start_of(const PlanRequest& request) {
-  return Eigen::Map<const Eigen::VectorXd>(request.start_positions.data(), static_cast<Eigen::Index>(request.start_positions.size()));
+  return Eigen::Map<const Eigen::VectorXd>(request.start_positions.data(),
+                                           static_cast<Eigen::Index>(request.start_positions.size()));
 }
 
 PlanRequest primitive_request(const Primitive& primitive, const Eigen::VectorXd& start, double width,
@@ -192,12 +201,14 @@ std::optional<Pose> place_beside(const SceneObject& object, const SceneObject& b
       const bool clear = std::all_of(others.begin(), others.end(), [&](const SceneObject& other) {
         const Eigen::Vector3d offset = other.pose.position - centre;
         const double r = footprint_radius(other);
-        const bool beside_hand = std::abs(offset.dot(fingers)) > 0.105 + r + 0.01 || std::abs(offset.dot(across)) > 0.03 + r + 0.01;
+        const bool beside_hand =
+            std::abs(offset.dot(fingers)) > 0.105 + r + 0.01 || std::abs(offset.dot(across)) > 0.03 + r + 0.01;
         return offset.head<2>().norm() >= r + footprint_radius(object) + kGap && beside_hand;
       });
       if (!on_table || !clear) continue;
       Pose relative;
-      const Eigen::Vector3d world_offset(centre.x() - background.pose.position.x(), centre.y() - background.pose.position.y(),
+      const Eigen::Vector3d world_offset(centre.x() - background.pose.position.x(),
+                                         centre.y() - background.pose.position.y(),
                                          0.5 * (object.dimensions[2] - background.dimensions[2]));
       relative.position = background.pose.orientation.conjugate() * world_offset;
       relative.orientation = relative_rotation;
@@ -230,7 +241,8 @@ TEST(PrimitivePlanner, PickAndPlaceOnRandomLayoutsReachesTheRelativePose) {
       if (box.name != object.name) without_o.push_back(box);
     }
 
-    const auto checked = [&](const PlanReply& reply, const PlanRequest& request, const Allowed& allowed, const char* what) {
+    const auto checked = [&](const PlanReply& reply, const PlanRequest& request, const Allowed& allowed,
+                             const char* what) {
       EXPECT_EQ(reply.status, PlanStatus::kSuccess) << what << ": " << reply.message;
       if (reply.status != PlanStatus::kSuccess) return false;
       EXPECT_LT((state_of(reply.trajectory.points.front()) - start_of(request)).norm(), 1e-9) << what;
@@ -243,20 +255,21 @@ TEST(PrimitivePlanner, PickAndPlaceOnRandomLayoutsReachesTheRelativePose) {
     };
 
     // Pick.
-    const PlanRequest approach = primitive_request({PrimitiveType::kMoveTo, "", object.name, std::nullopt, {}}, ready(), open_hand(), scene);
+    const PlanRequest approach =
+        primitive_request({PrimitiveType::kMoveTo, "", object.name, std::nullopt, {}}, ready(), open_hand(), scene);
     const PlanReply approached = plan_request(panda_context(), approach);
     if (!checked(approached, approach, {{object.name}, {}}, "move_to(o)")) continue;
     EXPECT_DOUBLE_EQ(approached.gripper_width, open_hand());
     const Eigen::Isometry3d grasp_tip = panda().tip_pose(last_state(approached));
     EXPECT_GT((-grasp_tip.linear().col(2)).z(), 1.0 - 1e-6) << "the hand points down";
-    const double descent_off = worst_off_line(approached, grasp_tip.translation() + Eigen::Vector3d(0, 0, kApproachDistance),
-                                              grasp_tip.translation());
+    const double descent_off = worst_off_line(
+        approached, grasp_tip.translation() + Eigen::Vector3d(0, 0, kApproachDistance), grasp_tip.translation());
     EXPECT_GE(descent_off, 0.0) << "no sample at the pre-grasp";
     EXPECT_LT(descent_off, 0.001);
     worst_line = std::max(worst_line, descent_off);
 
-    const PlanRequest close = primitive_request({PrimitiveType::kGrasp, object.name, "", std::nullopt, {}}, last_state(approached),
-                                                approached.gripper_width, scene);
+    const PlanRequest close = primitive_request({PrimitiveType::kGrasp, object.name, "", std::nullopt, {}},
+                                                last_state(approached), approached.gripper_width, scene);
     const PlanReply closed = plan_request(panda_context(), close);
     if (!checked(closed, close, {{object.name}, {}}, "grasp(o)")) continue;
     EXPECT_GE(closed.gripper_width, std::min(object.dimensions[0], object.dimensions[1]) - 1e-9);
@@ -311,8 +324,8 @@ TEST(PrimitivePlanner, PickAndPlaceOnRandomLayoutsReachesTheRelativePose) {
     SceneObject put = object;
     put.pose = Pose::from_isometry(reached);
     after.push_back(put);
-    const PlanRequest open = primitive_request({PrimitiveType::kRelease, object.name, "", std::nullopt, {}}, last_state(placed),
-                                               placed.gripper_width, after);
+    const PlanRequest open = primitive_request({PrimitiveType::kRelease, object.name, "", std::nullopt, {}},
+                                               last_state(placed), placed.gripper_width, after);
     const PlanReply opened = plan_request(panda_context(), open);
     if (!checked(opened, open, {{object.name}, {}}, "release(o)")) continue;
     EXPECT_GT(opened.gripper_width, closed.gripper_width);
@@ -323,8 +336,8 @@ TEST(PrimitivePlanner, PickAndPlaceOnRandomLayoutsReachesTheRelativePose) {
     EXPECT_LT(retreat_off, 0.001);
     worst_line = std::max(worst_line, retreat_off);
 
-    const PlanRequest away = primitive_request({PrimitiveType::kMoveAway, object.name, "", std::nullopt, {}}, last_state(opened),
-                                               opened.gripper_width, after);
+    const PlanRequest away = primitive_request({PrimitiveType::kMoveAway, object.name, "", std::nullopt, {}},
+                                               last_state(opened), opened.gripper_width, after);
     const PlanReply left = plan_request(panda_context(), away);
     if (!checked(left, away, {{object.name}, {}}, "move_away(o)")) continue;
     EXPECT_LT((last_state(left) - ready()).cwiseAbs().maxCoeff(), 1e-9);
@@ -332,10 +345,10 @@ TEST(PrimitivePlanner, PickAndPlaceOnRandomLayoutsReachesTheRelativePose) {
   }
   EXPECT_EQ(completed, kLayouts);
   EXPECT_EQ(trajectories, static_cast<std::size_t>(5 * kLayouts));
-  std::cout << kLayouts << " layouts (" << without_place << " more drawn had no room beside any box), " << trajectories << " trajectories, " << samples
-            << " samples re-checked; worst final object pose error " << worst_position * 1000 << " mm, "
-            << worst_angle * 180 / pi << " deg; worst distance from a descent or retreat line " << worst_line * 1000
-            << " mm\n";
+  std::cout << kLayouts << " layouts (" << without_place << " more drawn had no room beside any box), " << trajectories
+            << " trajectories, " << samples << " samples re-checked; worst final object pose error "
+            << worst_position * 1000 << " mm, " << worst_angle * 180 / pi
+            << " deg; worst distance from a descent or retreat line " << worst_line * 1000 << " mm\n";
 }
 
 // One box held above the table, grasped by planning its approach and grasp.
@@ -347,17 +360,20 @@ struct Held {
 };
 
 std::vector<SceneObject> two_boxes() {
-  return {table(), {"cup", ShapeType::kBox, {0.05, 0.04, 0.08}, Pose{Eigen::Vector3d(0.45, 0.15, 0.04), yaw(0.3)}},
+  return {table(),
+          {"cup", ShapeType::kBox, {0.05, 0.04, 0.08}, Pose{Eigen::Vector3d(0.45, 0.15, 0.04), yaw(0.3)}},
           {"tray", ShapeType::kBox, {0.06, 0.06, 0.05}, Pose{Eigen::Vector3d(0.5, -0.15, 0.025), yaw(-0.2)}}};
 }
 
 Held grasped_cup() {
   const auto scene = two_boxes();
-  const PlanReply approached =
-      plan_request(panda_context(), primitive_request({PrimitiveType::kMoveTo, "", "cup", std::nullopt, {}}, ready(), open_hand(), scene));
+  const PlanReply approached = plan_request(
+      panda_context(),
+      primitive_request({PrimitiveType::kMoveTo, "", "cup", std::nullopt, {}}, ready(), open_hand(), scene));
   if (approached.status != PlanStatus::kSuccess) throw std::runtime_error("test set-up: " + approached.message);
-  const PlanReply closed = plan_request(
-      panda_context(), primitive_request({PrimitiveType::kGrasp, "cup", "", std::nullopt, {}}, last_state(approached), open_hand(), scene));
+  const PlanReply closed =
+      plan_request(panda_context(), primitive_request({PrimitiveType::kGrasp, "cup", "", std::nullopt, {}},
+                                                      last_state(approached), open_hand(), scene));
   if (closed.status != PlanStatus::kSuccess) throw std::runtime_error("test set-up: " + closed.message);
   Held held;
   held.state = last_state(closed);
@@ -371,51 +387,58 @@ Held grasped_cup() {
 TEST(PrimitivePlanner, UnreachablePlacementIsNoIkSolution) {
   const Held held = grasped_cup();
   const Pose far{Eigen::Vector3d(1.5, 0.0, 0.015), Eigen::Quaterniond::Identity()};
-  const PlanReply reply = plan_request(
-      panda_context(), primitive_request({PrimitiveType::kMoveTo, "cup", "tray", far, {}}, held.state, held.width, held.scene, held.attached));
+  const PlanReply reply =
+      plan_request(panda_context(), primitive_request({PrimitiveType::kMoveTo, "cup", "tray", far, {}}, held.state,
+                                                      held.width, held.scene, held.attached));
   EXPECT_EQ(reply.status, PlanStatus::kNoIkSolution) << reply.message;
   EXPECT_NE(reply.message.find("cup"), std::string::npos) << reply.message;
 }
 
 TEST(PrimitivePlanner, PlaceWithoutHeldObjectIsInvalid) {
   const Pose beside{Eigen::Vector3d(0.12, 0.0, 0.015), Eigen::Quaterniond::Identity()};
-  const PlanReply reply = plan_request(
-      panda_context(), primitive_request({PrimitiveType::kMoveTo, "cup", "tray", beside, {}}, ready(), 0.05, two_boxes()));
+  const PlanReply reply =
+      plan_request(panda_context(),
+                   primitive_request({PrimitiveType::kMoveTo, "cup", "tray", beside, {}}, ready(), 0.05, two_boxes()));
   EXPECT_EQ(reply.status, PlanStatus::kInvalidRequest) << reply.message;
   EXPECT_NE(reply.message.find("attached_object"), std::string::npos) << reply.message;
 }
 
 TEST(PrimitivePlanner, UnknownNamesAndNaNsAreInvalid) {
   const auto scene = two_boxes();
-  const PlanReply unknown =
-      plan_request(panda_context(), primitive_request({PrimitiveType::kMoveTo, "", "saucer", std::nullopt, {}}, ready(), open_hand(), scene));
+  const PlanReply unknown = plan_request(
+      panda_context(),
+      primitive_request({PrimitiveType::kMoveTo, "", "saucer", std::nullopt, {}}, ready(), open_hand(), scene));
   EXPECT_EQ(unknown.status, PlanStatus::kInvalidRequest);
   EXPECT_NE(unknown.message.find("'saucer'"), std::string::npos) << unknown.message;
 
   const Held held = grasped_cup();
   Pose nan_pose{Eigen::Vector3d(std::nan(""), 0.0, 0.0), Eigen::Quaterniond::Identity()};
-  const PlanReply nan_relative = plan_request(
-      panda_context(), primitive_request({PrimitiveType::kMoveTo, "cup", "tray", nan_pose, {}}, held.state, held.width, held.scene, held.attached));
+  const PlanReply nan_relative =
+      plan_request(panda_context(), primitive_request({PrimitiveType::kMoveTo, "cup", "tray", nan_pose, {}}, held.state,
+                                                      held.width, held.scene, held.attached));
   EXPECT_EQ(nan_relative.status, PlanStatus::kInvalidRequest);
   EXPECT_NE(nan_relative.message.find("relative_pose"), std::string::npos) << nan_relative.message;
   const PlanReply nan_pattern = plan_request(
-      panda_context(), primitive_request({PrimitiveType::kMovePattern, "cup", "tray", std::nullopt, {Pose{}, nan_pose}}, held.state, held.width,
-                                 held.scene, held.attached));
+      panda_context(), primitive_request({PrimitiveType::kMovePattern, "cup", "tray", std::nullopt, {Pose{}, nan_pose}},
+                                         held.state, held.width, held.scene, held.attached));
   EXPECT_EQ(nan_pattern.status, PlanStatus::kInvalidRequest);
   EXPECT_NE(nan_pattern.message.find("pattern pose 1"), std::string::npos) << nan_pattern.message;
 }
 
 TEST(PrimitivePlanner, ObjectWiderThanTheFingersHasNoGrasp) {
-  std::vector<SceneObject> scene{table(), {"crate", ShapeType::kBox, {0.09, 0.12, 0.06}, Pose{Eigen::Vector3d(0.5, 0.0, 0.03), yaw(0.4)}}};
-  const PlanReply reply =
-      plan_request(panda_context(), primitive_request({PrimitiveType::kMoveTo, "", "crate", std::nullopt, {}}, ready(), open_hand(), scene));
+  std::vector<SceneObject> scene{
+      table(), {"crate", ShapeType::kBox, {0.09, 0.12, 0.06}, Pose{Eigen::Vector3d(0.5, 0.0, 0.03), yaw(0.4)}}};
+  const PlanReply reply = plan_request(
+      panda_context(),
+      primitive_request({PrimitiveType::kMoveTo, "", "crate", std::nullopt, {}}, ready(), open_hand(), scene));
   EXPECT_EQ(reply.status, PlanStatus::kNoIkSolution) << reply.message;
   EXPECT_NE(reply.message.find("no top grasp"), std::string::npos) << reply.message;
 }
 
 TEST(PrimitivePlanner, GraspAwayFromTheObjectIsInvalid) {
-  const PlanReply reply =
-      plan_request(panda_context(), primitive_request({PrimitiveType::kGrasp, "cup", "", std::nullopt, {}}, ready(), open_hand(), two_boxes()));
+  const PlanReply reply = plan_request(
+      panda_context(),
+      primitive_request({PrimitiveType::kGrasp, "cup", "", std::nullopt, {}}, ready(), open_hand(), two_boxes()));
   EXPECT_EQ(reply.status, PlanStatus::kInvalidRequest) << reply.message;
 }
 
@@ -424,11 +447,12 @@ TEST(PrimitivePlanner, PatternOnTheTableFollowsTheStrokes) {
   // The cup's bottom on the table's top (the table's centre is 0.02 m below it), three strokes.
   const double z = 0.02 + 0.04;
   std::vector<Pose> pattern;
-  for (const auto& [x, y] : std::vector<std::pair<double, double>>{{-0.05, 0.0}, {0.05, 0.0}, {0.05, 0.08}, {-0.05, 0.08}}) {
+  for (const auto& [x, y] :
+       std::vector<std::pair<double, double>>{{-0.05, 0.0}, {0.05, 0.0}, {0.05, 0.08}, {-0.05, 0.08}}) {
     pattern.push_back({Eigen::Vector3d(x, y, z), yaw(0.3)});
   }
-  const PlanRequest request = primitive_request({PrimitiveType::kMovePattern, "cup", "table", std::nullopt, pattern}, held.state,
-                                                held.width, held.scene, held.attached);
+  const PlanRequest request = primitive_request({PrimitiveType::kMovePattern, "cup", "table", std::nullopt, pattern},
+                                                held.state, held.width, held.scene, held.attached);
   const PlanReply reply = plan_request(panda_context(), request);
   ASSERT_EQ(reply.status, PlanStatus::kSuccess) << reply.message;
   const Check check = recheck(reply, request, {{}, {"table"}});
@@ -443,7 +467,9 @@ TEST(PrimitivePlanner, PatternOnTheTableFollowsTheStrokes) {
     const Eigen::Vector3d point = (table().pose.to_isometry() * pose.to_isometry()).translation();
     double nearest = 1.0;
     for (const auto& sample : reply.trajectory.points) {
-      nearest = std::min(nearest, ((panda().tip_pose(state_of(sample)) * held.attached.pose.to_isometry()).translation() - point).norm());
+      nearest = std::min(
+          nearest,
+          ((panda().tip_pose(state_of(sample)) * held.attached.pose.to_isometry()).translation() - point).norm());
     }
     EXPECT_LT(nearest, 0.002);
   }
@@ -453,8 +479,8 @@ TEST(PrimitivePlanner, MoveAwayWithAReleasePosePutsTheObjectDownThere) {
   // docs/algorithm.md, "Primitives": move_away(o) carries the release pose of an object put down away from any other.
   const Held held = grasped_cup();
   const Pose release_pose{Eigen::Vector3d(0.35, 0.3, 0.04), yaw(0.5)};  // on the table's top
-  const PlanRequest request = primitive_request({PrimitiveType::kMoveAway, "cup", "", release_pose, {}}, held.state, held.width,
-                                                held.scene, held.attached);
+  const PlanRequest request = primitive_request({PrimitiveType::kMoveAway, "cup", "", release_pose, {}}, held.state,
+                                                held.width, held.scene, held.attached);
   const PlanReply reply = plan_request(panda_context(), request);
   ASSERT_EQ(reply.status, PlanStatus::kSuccess) << reply.message;
   const Check check = recheck(reply, request, {{}, {"table"}});
@@ -467,12 +493,14 @@ TEST(PrimitivePlanner, MoveAwayWithAReleasePosePutsTheObjectDownThere) {
   // A release pose inside the other box is refused as a goal in collision; one with nothing held
   // is an invalid request.
   const Pose inside_tray{Eigen::Vector3d(0.5, -0.15, 0.04), yaw(0.0)};
-  const PlanReply blocked = plan_request(panda_context(), primitive_request({PrimitiveType::kMoveAway, "cup", "", inside_tray, {}}, held.state,
-                                                                    held.width, held.scene, held.attached));
+  const PlanReply blocked =
+      plan_request(panda_context(), primitive_request({PrimitiveType::kMoveAway, "cup", "", inside_tray, {}},
+                                                      held.state, held.width, held.scene, held.attached));
   EXPECT_EQ(blocked.status, PlanStatus::kGoalInCollision) << blocked.message;
   EXPECT_NE(blocked.message.find("tray"), std::string::npos) << blocked.message;
-  const PlanReply empty_hand =
-      plan_request(panda_context(), primitive_request({PrimitiveType::kMoveAway, "cup", "", release_pose, {}}, ready(), open_hand(), two_boxes()));
+  const PlanReply empty_hand = plan_request(
+      panda_context(),
+      primitive_request({PrimitiveType::kMoveAway, "cup", "", release_pose, {}}, ready(), open_hand(), two_boxes()));
   EXPECT_EQ(empty_hand.status, PlanStatus::kInvalidRequest) << empty_hand.message;
 }
 

@@ -2,9 +2,9 @@
 // URDF: link and tool poses, the Jacobian against finite differences, limits, and bad input.
 #include "showme/planner/robot_model.hpp"
 
+#include "panda_states.hpp"
 #include "showme/core/error.hpp"
 #include "showme/core/planning.hpp"
-#include "panda_states.hpp"
 
 #include <gtest/gtest.h>
 
@@ -67,9 +67,9 @@ double pose_error(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b) {
 class PandaModel : public ::testing::Test {
  protected:
   RobotModel model_{RobotModel::panda()};
-  const std::vector<std::string> names_{"panda_link0", "panda_link1", "panda_link2",   "panda_link3",
-                                        "panda_link4", "panda_link5", "panda_link6",   "panda_link7",
-                                        "panda_link8", "panda_hand",  "panda_hand_tcp", "panda_leftfinger",
+  const std::vector<std::string> names_{"panda_link0",      "panda_link1", "panda_link2",    "panda_link3",
+                                        "panda_link4",      "panda_link5", "panda_link6",    "panda_link7",
+                                        "panda_link8",      "panda_hand",  "panda_hand_tcp", "panda_leftfinger",
                                         "panda_rightfinger"};
 
   // Largest error over every link against the DH reference.
@@ -269,10 +269,10 @@ class BadModelInput : public ::testing::Test {
 
 TEST_F(BadModelInput, UnreadableOrMalformedUrdfNamesTheFile) {
   const auto missing = directory_ / "missing.urdf";
-  EXPECT_NE(message_of([&] { RobotModel(missing, "panda_link0", "panda_hand_tcp", limits_); })
-                .find(missing.string()),
+  EXPECT_NE(message_of([&] { RobotModel(missing, "panda_link0", "panda_hand_tcp", limits_); }).find(missing.string()),
             std::string::npos);
-  const auto garbage = write("garbage.urdf", "<robot name=\"x\"><link name=\"a\"/><joint name=\"j\" type=\"revolute\">");
+  const auto garbage =
+      write("garbage.urdf", "<robot name=\"x\"><link name=\"a\"/><joint name=\"j\" type=\"revolute\">");
   const std::string message = message_of([&] { RobotModel(garbage, "panda_link0", "panda_hand_tcp", limits_); });
   EXPECT_NE(message.find(garbage.string()), std::string::npos) << message;
   const auto not_xml = write("not_xml.urdf", "this is not XML");
@@ -290,8 +290,8 @@ TEST_F(BadModelInput, UnknownLinksAndChainsNameTheFileAndTheLink) {
 }
 
 TEST_F(BadModelInput, LimitsFileWithoutAnAccelerationNamesTheFileAndTheJoint) {
-  const auto limits = write("limits.yaml",
-                            "joint_limits:\n  panda_joint1: {max_acceleration: 3.75}\n  panda_joint2: {max_jerk: 10}\n");
+  const auto limits =
+      write("limits.yaml", "joint_limits:\n  panda_joint1: {max_acceleration: 3.75}\n  panda_joint2: {max_jerk: 10}\n");
   const std::string message = message_of([&] { RobotModel(urdf_, "panda_link0", "panda_hand_tcp", limits); });
   EXPECT_NE(message.find(limits.string()), std::string::npos) << message;
   EXPECT_NE(message.find("panda_joint2"), std::string::npos) << message;

@@ -134,8 +134,7 @@ Violations check(const JointTrajectory& trajectory, const VectorXd& v, const Vec
       // Second differences over the uniform 1 ms samples (the last interval may be shorter).
       if (k >= 1 && k + 2 < p.size()) {
         const double dt = p[k + 1].time_from_start - p[k].time_from_start;
-        const double fdd =
-            (p[k + 1].positions[i] - 2.0 * p[k].positions[i] + p[k - 1].positions[i]) / (dt * dt);
+        const double fdd = (p[k + 1].positions[i] - 2.0 * p[k].positions[i] + p[k - 1].positions[i]) / (dt * dt);
         out.fd_acceleration = std::max(out.fd_acceleration, std::abs(fdd) - a[j]);
       }
     }
@@ -173,9 +172,8 @@ double distance_to_segment(const VectorXd& x, const VectorXd& p, const VectorXd&
 
 // Dense samples (10 us) of the trajectory: the closest to every waypoint is within the max
 // deviation (plus 10 us of motion), and every sample lies within it of the waypoint polyline.
-void expect_within_deviation(const TimeOptimalTrajectory& trajectory,
-                             const std::vector<VectorXd>& w, double max_deviation,
-                             const VectorXd& v) {
+void expect_within_deviation(const TimeOptimalTrajectory& trajectory, const std::vector<VectorXd>& w,
+                             double max_deviation, const VectorXd& v) {
   constexpr double kDt = 1e-5;
   const double slack = kDt * v.norm() + 1e-9;
   std::vector<double> closest(w.size(), std::numeric_limits<double>::infinity());
@@ -256,8 +254,8 @@ std::vector<PlanarPiece> planar_path(const std::vector<VectorXd>& w, double devi
     const Eigen::Vector2d y_in = in.normalized();
     const Eigen::Vector2d y_out = outgoing.normalized();
     const double angle = std::acos(y_in.dot(y_out));
-    const double reach = std::min({in.norm() / 2, outgoing.norm() / 2,
-                                   deviation * std::sin(angle / 2) / (1 - std::cos(angle / 2))});
+    const double reach =
+        std::min({in.norm() / 2, outgoing.norm() / 2, deviation * std::sin(angle / 2) / (1 - std::cos(angle / 2))});
     PlanarPiece arc;
     arc.arc = true;
     arc.radius = reach / std::tan(angle / 2);
@@ -274,8 +272,7 @@ std::vector<PlanarPiece> planar_path(const std::vector<VectorXd>& w, double devi
   return out;
 }
 
-double planar_reference_time(const std::vector<PlanarPiece>& path, const VectorXd& v,
-                             const VectorXd& a) {
+double planar_reference_time(const std::vector<PlanarPiece>& path, const VectorXd& v, const VectorXd& a) {
   std::vector<double> step;  // ds to the next point
   std::vector<Eigen::Vector2d> d1s;
   std::vector<Eigen::Vector2d> d2s;
@@ -367,8 +364,7 @@ TEST(TimeParameterization, ShortStraightLineIsBangBang) {
   EXPECT_NEAR(trajectory.duration(), 2.0 * std::sqrt(length / a_path), 1e-12);
   const TrajectoryState middle = trajectory.sample(0.5 * trajectory.duration());
   EXPECT_NEAR(middle.velocity[1], std::sqrt(1.875 * 0.05), 1e-9);
-  expect_within_limits(sample_joint_trajectory(trajectory, names(7)), panda_velocity(),
-                       panda_acceleration());
+  expect_within_limits(sample_joint_trajectory(trajectory, names(7)), panda_velocity(), panda_acceleration());
 }
 
 TEST(TimeParameterization, ScalingFactorsScaleTheLimits) {
@@ -383,8 +379,7 @@ TEST(TimeParameterization, ScalingFactorsScaleTheLimits) {
   const auto trajectory = parameterize_time_optimal(w, panda_velocity(), panda_acceleration(), options);
   const double expected = line_time(w[0], w[1], v, a);
   EXPECT_NEAR(trajectory.duration(), expected, 1e-9 * expected);
-  EXPECT_GT(trajectory.duration(),
-            line_time(w[0], w[1], panda_velocity(), panda_acceleration()) * 1.5);
+  EXPECT_GT(trajectory.duration(), line_time(w[0], w[1], panda_velocity(), panda_acceleration()) * 1.5);
   const JointTrajectory sampled = sample_joint_trajectory(trajectory, names(7));
   expect_within_limits(sampled, v, a);
   // The scaled acceleration limit is reached: the scaled limits are the ones in force.
@@ -405,8 +400,7 @@ TEST(TimeParameterization, CornersAreBlendedWithinTheMaxDeviation) {
   for (const double deviation : {0.01, 0.1}) {
     TimeParameterizationOptions options;
     options.max_deviation = deviation;
-    const auto trajectory =
-        parameterize_time_optimal(w, panda_velocity(), panda_acceleration(), options);
+    const auto trajectory = parameterize_time_optimal(w, panda_velocity(), panda_acceleration(), options);
     const JointTrajectory sampled = sample_joint_trajectory(trajectory, names(7));
     expect_within_limits(sampled, panda_velocity(), panda_acceleration());
     expect_rest_at_ends(sampled, w);
@@ -423,8 +417,7 @@ TEST(TimeParameterization, ZeroDeviationStopsAtEveryCorner) {
   const std::vector<VectorXd> w{ready(), b, c};
   TimeParameterizationOptions options;
   options.max_deviation = 0.0;
-  const auto trajectory =
-      parameterize_time_optimal(w, panda_velocity(), panda_acceleration(), options);
+  const auto trajectory = parameterize_time_optimal(w, panda_velocity(), panda_acceleration(), options);
   const double expected = stop_and_go_time(w, panda_velocity(), panda_acceleration());
   EXPECT_NEAR(trajectory.duration(), expected, 1e-9 * expected);
   const JointTrajectory sampled = sample_joint_trajectory(trajectory, names(7));
@@ -443,8 +436,7 @@ TEST(TimeParameterization, ReversalStopsAtTheTurningWaypoint) {
   const TrajectoryState turn = trajectory.sample(half);
   EXPECT_LT((turn.position - b).norm(), 1e-12);
   EXPECT_LT(turn.velocity.norm(), 1e-9);
-  expect_within_limits(sample_joint_trajectory(trajectory, names(7)), panda_velocity(),
-                       panda_acceleration());
+  expect_within_limits(sample_joint_trajectory(trajectory, names(7)), panda_velocity(), panda_acceleration());
 }
 
 // Bang-bang: at every sample some joint is at its velocity or acceleration limit (to the 1 %
@@ -475,8 +467,7 @@ TEST(TimeParameterization, SomeLimitIsActiveAtEverySample) {
       double active = 0.0;
       for (std::size_t i = 0; i < 2; ++i) {
         const auto j = static_cast<Eigen::Index>(i);
-        active = std::max({active, std::abs(point.velocities[i]) / v[j],
-                           std::abs(point.accelerations[i]) / a[j]});
+        active = std::max({active, std::abs(point.velocities[i]) / v[j], std::abs(point.accelerations[i]) / a[j]});
       }
       least = std::min(least, active);
     }
@@ -485,9 +476,8 @@ TEST(TimeParameterization, SomeLimitIsActiveAtEverySample) {
     EXPECT_GT(trajectory.duration(), lower_bound_time(w, v, a));
     const double reference = planar_reference_time(planar_path(w, deviation), v, a);
     EXPECT_NEAR(trajectory.duration(), reference, 1e-4 * reference) << "max deviation " << deviation;
-    std::cout << "max deviation " << deviation << ": " << trajectory.duration()
-              << " s, dense reference " << reference << " s, stopping at the corners "
-              << stop_and_go_time(w, v, a) << " s\n";
+    std::cout << "max deviation " << deviation << ": " << trajectory.duration() << " s, dense reference " << reference
+              << " s, stopping at the corners " << stop_and_go_time(w, v, a) << " s\n";
   }
 }
 
@@ -517,9 +507,8 @@ TEST(TimeParameterization, RandomPandaPathsSucceedWithinLimits) {
   }
   RecordProperty("worst_velocity_excess", std::to_string(worst_velocity));
   RecordProperty("worst_acceleration_excess", std::to_string(worst_acceleration));
-  std::cout << "worst relative excess: velocity " << worst_velocity << ", acceleration "
-            << worst_acceleration << "; duration / stopping at every waypoint at most "
-            << worst_vs_stopping << "\n";
+  std::cout << "worst relative excess: velocity " << worst_velocity << ", acceleration " << worst_acceleration
+            << "; duration / stopping at every waypoint at most " << worst_vs_stopping << "\n";
 }
 
 TEST(TimeParameterization, OneWaypointOrEqualWaypointsTakeNoTime) {
@@ -528,8 +517,7 @@ TEST(TimeParameterization, OneWaypointOrEqualWaypointsTakeNoTime) {
   const JointTrajectory sampled = sample_joint_trajectory(single, names(7));
   ASSERT_EQ(sampled.points.size(), 1U);
   expect_rest_at_ends(sampled, {ready()});
-  const auto equal =
-      parameterize_time_optimal({ready(), ready(), ready()}, panda_velocity(), panda_acceleration());
+  const auto equal = parameterize_time_optimal({ready(), ready(), ready()}, panda_velocity(), panda_acceleration());
   EXPECT_EQ(equal.duration(), 0.0);
   EXPECT_EQ(equal.sample(1.0).position, ready());
   EXPECT_EQ(equal.sample(1.0).velocity, VectorXd::Zero(7));
@@ -538,10 +526,8 @@ TEST(TimeParameterization, OneWaypointOrEqualWaypointsTakeNoTime) {
 TEST(TimeParameterization, RepeatedWaypointsAreOne) {
   VectorXd b = ready();
   b[0] += 0.5;
-  const auto repeated = parameterize_time_optimal({ready(), ready(), b, b}, panda_velocity(),
-                                                  panda_acceleration());
-  EXPECT_NEAR(repeated.duration(), line_time(ready(), b, panda_velocity(), panda_acceleration()),
-              1e-12);
+  const auto repeated = parameterize_time_optimal({ready(), ready(), b, b}, panda_velocity(), panda_acceleration());
+  EXPECT_NEAR(repeated.duration(), line_time(ready(), b, panda_velocity(), panda_acceleration()), 1e-12);
 }
 
 TEST(TimeParameterization, BadInputIsInvalidInput) {
@@ -561,16 +547,13 @@ TEST(TimeParameterization, BadInputIsInvalidInput) {
   negative_deviation.max_deviation = -0.1;
   EXPECT_THROW((void)parameterize_time_optimal({}, v, a), InvalidInputError);
   EXPECT_THROW((void)parameterize_time_optimal({ready(), nan_point}, v, a), InvalidInputError);
-  EXPECT_THROW((void)parameterize_time_optimal({ready(), VectorXd::Zero(6)}, v, a),
-               InvalidInputError);
+  EXPECT_THROW((void)parameterize_time_optimal({ready(), VectorXd::Zero(6)}, v, a), InvalidInputError);
   EXPECT_THROW((void)parameterize_time_optimal({ready()}, v.head(6), a), InvalidInputError);
   EXPECT_THROW((void)parameterize_time_optimal({ready()}, zero_velocity, a), InvalidInputError);
-  EXPECT_THROW((void)parameterize_time_optimal({ready()}, v, negative_acceleration),
-               InvalidInputError);
+  EXPECT_THROW((void)parameterize_time_optimal({ready()}, v, negative_acceleration), InvalidInputError);
   EXPECT_THROW((void)parameterize_time_optimal({ready()}, v, a, no_speed), InvalidInputError);
   EXPECT_THROW((void)parameterize_time_optimal({ready()}, v, a, too_fast), InvalidInputError);
-  EXPECT_THROW((void)parameterize_time_optimal({ready()}, v, a, negative_deviation),
-               InvalidInputError);
+  EXPECT_THROW((void)parameterize_time_optimal({ready()}, v, a, negative_deviation), InvalidInputError);
   const auto trajectory = parameterize_time_optimal({ready()}, v, a);
   EXPECT_THROW((void)sample_joint_trajectory(trajectory, names(6)), InvalidInputError);
   EXPECT_THROW((void)sample_joint_trajectory(trajectory, names(7), 0.0), InvalidInputError);
@@ -582,28 +565,50 @@ TEST(TimeParameterization, BadInputIsInvalidInput) {
 TEST(TimeParameterization, BackwardPassAlongTheVelocityLimitKeepsTheProfileMonotone) {
   const std::vector<std::vector<double>> raw{
       {0, -0.785, 0, -2.356, 0, 1.571, 0.785},
-      {-0.008686353950081934, -0.5745052588850568, 0.20428978643106765, -2.1606646727237626, -0.21429587905542719, 1.4921765076682432, 0.513724425035485},
-      {0.25398052793177067, -0.5442785385882409, 0.4352623728739299, -2.051320947780005, -0.4580222788226227, 1.6526388188719319, 0.34156938616187804},
-      {0.6082496320963736, -0.6624163278580426, 0.31258960054179674, -1.876229418469673, -0.582152405659743, 1.8704990916464659, 0.29729947503730647},
-      {0.7600163888225101, -0.5985988021089157, -0.047418159351350686, -1.6892836895442995, -0.735809603769455, 1.8961653429573442, 0.11271726780679506},
-      {0.45981170920138104, -0.552060871224416, -0.3261089664844581, -1.501906928981099, -0.8626254013332775, 1.7530319120397149, 0.021266027329135267},
-      {0.1946587822045151, -0.47010321798717397, -0.5595819986988086, -1.7087770298689076, -1.0085892069501616, 1.532052596627668, -0.05312941996438435},
-      {0.27031620635339937, -0.575187768777472, -0.44761178842540233, -1.9092386103488483, -1.2886050228111858, 1.21980063388796, -0.12095915350400223},
-      {0.4754429768107423, -0.6381696635070901, -0.6168904007034313, -1.8508636156541518, -1.4286384015881293, 1.26788949017348, -0.50822071256595},
-      {0.11048808789160752, -0.762833070617935, -0.5356046064591035, -1.8581962980430449, -1.4138257278610573, 1.109242841728748, -0.7713131697723457},
-      {-0.15797054213589679, -0.4941820590113331, -0.41463584993503544, -1.6175386913337615, -1.377173455901042, 1.0455616664591076, -0.9380716570553982},
-      {-0.49787930261277596, -0.586315650655611, -0.6292766025992156, -1.5245409238689818, -1.5433338760174904, 1.2543746568589835, -0.9445561162544874},
-      {-0.837788063089655, -0.6784492422998889, -0.8439173552633957, -1.431543156404202, -1.7094942961339388, 1.4631876472588594, -0.9510405754535766},
-      {-1.1776968235665342, -0.7705828339441668, -1.0585581079275759, -1.3385453889394223, -1.8756547162503872, 1.6720006376587355, -0.9575250346526658},
-      {-1.5176055840434133, -0.8627164255884447, -1.2731988605917561, -1.2455476214746426, -2.0418151363668353, 1.8808136280586116, -0.9640094938517549},
-      {-1.8575143445202924, -0.9548500172327226, -1.4878396132559364, -1.1525498540098627, -2.2079755564832837, 2.0896266184584875, -0.9704939530508442},
-      {-2.1337851006464152, -1.0418037422489848, -1.6636654086149676, -1.1902268349824723, -1.8692754621207697, 1.9997964375387403, -0.8656510301556872},
-      {-2.3066383649936664, -0.7870318896079154, -1.4303148833144304, -1.114262512119716, -1.6551590482409262, 1.7781864551654953, -0.8598905510030107},
-      {-2.307038542426375, -0.7864420601574779, -1.4297746469787813, -1.114086644988624, -1.654663341335241, 1.7776733996895482, -0.8598772147564133},
-      {-2.297195128690409, -1.0932355725399563, -1.767663741820239, -1.2125122067810585, -1.6689394124629664, 1.9466632265209531, -0.8036380063715461},
-      {-2.308244206461838, -1.1217744288065412, -1.8793821706990346, -1.1191077591867578, -2.000647900309466, 2.2067237381162466, -1.027682784889672},
-      {-2.3393084695258834, -1.0854421888131214, -1.7920761191797498, -1.020732780686109, -2.443494976777869, 2.3856027264539517, -0.9796851676037628},
-      {-2.434978104259746, -1.308506766220258, -1.710263437413322, -1.051287681605044, -2.807387411562861, 2.55669087591513, -0.8321258932483901}};
+      {-0.008686353950081934, -0.5745052588850568, 0.20428978643106765, -2.1606646727237626, -0.21429587905542719,
+       1.4921765076682432, 0.513724425035485},
+      {0.25398052793177067, -0.5442785385882409, 0.4352623728739299, -2.051320947780005, -0.4580222788226227,
+       1.6526388188719319, 0.34156938616187804},
+      {0.6082496320963736, -0.6624163278580426, 0.31258960054179674, -1.876229418469673, -0.582152405659743,
+       1.8704990916464659, 0.29729947503730647},
+      {0.7600163888225101, -0.5985988021089157, -0.047418159351350686, -1.6892836895442995, -0.735809603769455,
+       1.8961653429573442, 0.11271726780679506},
+      {0.45981170920138104, -0.552060871224416, -0.3261089664844581, -1.501906928981099, -0.8626254013332775,
+       1.7530319120397149, 0.021266027329135267},
+      {0.1946587822045151, -0.47010321798717397, -0.5595819986988086, -1.7087770298689076, -1.0085892069501616,
+       1.532052596627668, -0.05312941996438435},
+      {0.27031620635339937, -0.575187768777472, -0.44761178842540233, -1.9092386103488483, -1.2886050228111858,
+       1.21980063388796, -0.12095915350400223},
+      {0.4754429768107423, -0.6381696635070901, -0.6168904007034313, -1.8508636156541518, -1.4286384015881293,
+       1.26788949017348, -0.50822071256595},
+      {0.11048808789160752, -0.762833070617935, -0.5356046064591035, -1.8581962980430449, -1.4138257278610573,
+       1.109242841728748, -0.7713131697723457},
+      {-0.15797054213589679, -0.4941820590113331, -0.41463584993503544, -1.6175386913337615, -1.377173455901042,
+       1.0455616664591076, -0.9380716570553982},
+      {-0.49787930261277596, -0.586315650655611, -0.6292766025992156, -1.5245409238689818, -1.5433338760174904,
+       1.2543746568589835, -0.9445561162544874},
+      {-0.837788063089655, -0.6784492422998889, -0.8439173552633957, -1.431543156404202, -1.7094942961339388,
+       1.4631876472588594, -0.9510405754535766},
+      {-1.1776968235665342, -0.7705828339441668, -1.0585581079275759, -1.3385453889394223, -1.8756547162503872,
+       1.6720006376587355, -0.9575250346526658},
+      {-1.5176055840434133, -0.8627164255884447, -1.2731988605917561, -1.2455476214746426, -2.0418151363668353,
+       1.8808136280586116, -0.9640094938517549},
+      {-1.8575143445202924, -0.9548500172327226, -1.4878396132559364, -1.1525498540098627, -2.2079755564832837,
+       2.0896266184584875, -0.9704939530508442},
+      {-2.1337851006464152, -1.0418037422489848, -1.6636654086149676, -1.1902268349824723, -1.8692754621207697,
+       1.9997964375387403, -0.8656510301556872},
+      {-2.3066383649936664, -0.7870318896079154, -1.4303148833144304, -1.114262512119716, -1.6551590482409262,
+       1.7781864551654953, -0.8598905510030107},
+      {-2.307038542426375, -0.7864420601574779, -1.4297746469787813, -1.114086644988624, -1.654663341335241,
+       1.7776733996895482, -0.8598772147564133},
+      {-2.297195128690409, -1.0932355725399563, -1.767663741820239, -1.2125122067810585, -1.6689394124629664,
+       1.9466632265209531, -0.8036380063715461},
+      {-2.308244206461838, -1.1217744288065412, -1.8793821706990346, -1.1191077591867578, -2.000647900309466,
+       2.2067237381162466, -1.027682784889672},
+      {-2.3393084695258834, -1.0854421888131214, -1.7920761191797498, -1.020732780686109, -2.443494976777869,
+       2.3856027264539517, -0.9796851676037628},
+      {-2.434978104259746, -1.308506766220258, -1.710263437413322, -1.051287681605044, -2.807387411562861,
+       2.55669087591513, -0.8321258932483901}};
   std::vector<VectorXd> w;
   for (const auto& r : raw) w.push_back(Eigen::Map<const VectorXd>(r.data(), 7));
   const auto trajectory = parameterize_time_optimal(w, panda_velocity(), panda_acceleration());

@@ -14,8 +14,8 @@ inline const std::filesystem::path kDemonstration = std::filesystem::path(SHOWME
 
 inline const analysis::AnalysisResult& bundled_analysis() {
   static const analysis::AnalysisResult result = analysis::analyze_demonstration(
-      read_pose_stream(kDemonstration / "poses.csv"), "poses.csv", read_scene_description(kDemonstration / "scene.yaml"),
-      analysis::AnalysisParameters{});
+      read_pose_stream(kDemonstration / "poses.csv"), "poses.csv",
+      read_scene_description(kDemonstration / "scene.yaml"), analysis::AnalysisParameters{});
   return result;
 }
 

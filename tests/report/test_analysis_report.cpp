@@ -69,11 +69,13 @@ TEST(AnalysisReport, ItsCurvesAreTheNumbersOfTheSignals) {
 
   std::map<std::pair<std::string, std::int64_t>, const infotheory::SignalRow*> rows;
   for (const auto& row : result.signals) {
-    if ((row.a == "right_hand" && row.b == "cup_1") || (row.a == "cup_1" && row.b == "right_hand")) rows[{"", row.frame}] = &row;
+    if ((row.a == "right_hand" && row.b == "cup_1") || (row.a == "cup_1" && row.b == "right_hand"))
+      rows[{"", row.frame}] = &row;
   }
   std::size_t compared = 0;
   const std::regex polyline("<polyline data-series=\"([^\"]+)\"[^>]* points=\"([^\"]*)\"");
-  for (auto match = std::sregex_iterator(chart.begin(), chart.end(), polyline); match != std::sregex_iterator(); ++match) {
+  for (auto match = std::sregex_iterator(chart.begin(), chart.end(), polyline); match != std::sregex_iterator();
+       ++match) {
     const std::string series = (*match)[1];
     ASSERT_TRUE(ranges.count(series)) << series;
     const auto [low, high] = ranges[series];
@@ -98,13 +100,16 @@ TEST(AnalysisReport, ItsCurvesAreTheNumbersOfTheSignals) {
 
 TEST(SvgChart, DecimatesForDisplayOnlyKeepingEnds) {
   std::vector<ChartPoint> points;
-  for (int i = 0; i < 9000; ++i) points.push_back({static_cast<double>(i), std::sin(i * 0.01) + (i == 4321 ? 5.0 : 0.0)});
+  for (int i = 0; i < 9000; ++i)
+    points.push_back({static_cast<double>(i), std::sin(i * 0.01) + (i == 4321 ? 5.0 : 0.0)});
   const auto shown = decimate_for_display(points);
   EXPECT_LE(shown.size(), kMaxDisplayPoints);
   EXPECT_EQ(shown.front().x, 0.0);
   EXPECT_EQ(shown.back().x, 8999.0);
-  EXPECT_TRUE(std::any_of(shown.begin(), shown.end(), [](const ChartPoint& p) { return p.x == 4321.0; })) << "a spike stays";
-  EXPECT_TRUE(std::is_sorted(shown.begin(), shown.end(), [](const ChartPoint& a, const ChartPoint& b) { return a.x < b.x; }));
+  EXPECT_TRUE(std::any_of(shown.begin(), shown.end(), [](const ChartPoint& p) { return p.x == 4321.0; }))
+      << "a spike stays";
+  EXPECT_TRUE(
+      std::is_sorted(shown.begin(), shown.end(), [](const ChartPoint& a, const ChartPoint& b) { return a.x < b.x; }));
   const std::vector<ChartPoint> few{{0, 1}, {1, 2}};
   EXPECT_EQ(decimate_for_display(few).size(), 2U);
 }

@@ -32,12 +32,14 @@ const bt::BehaviorTree& bundled_tree() {
 
 // 40 activities of MoveTo, Grasp, MoveTo, Release, as a long demonstration's plan would be.
 bt::BehaviorTree large_tree() {
-  const std::string pose = "0.084451184001850366;-0.016807363519507623;0.059834766690430523;0;0;0.038131606030435874;0.99927272584692306";
+  const std::string pose =
+      "0.084451184001850366;-0.016807363519507623;0.059834766690430523;0;0;0.038131606030435874;0.99927272584692306";
   bt::BehaviorTree tree{"showme_task", {"Sequence", "showme_task", {}, {}}};
   for (int a = 1; a <= 40; ++a) {
     const std::string object = "cup_" + std::to_string(a);
     bt::TreeNode activity{"Sequence", "activity_" + std::to_string(a) + "(right_hand, " + object + ")", {}, {}};
-    activity.children.push_back({"MoveTo", "move_to(" + object + ")", {{"target", object}, {"relative_pose", pose}}, {}});
+    activity.children.push_back(
+        {"MoveTo", "move_to(" + object + ")", {{"target", object}, {"relative_pose", pose}}, {}});
     activity.children.push_back({"Grasp", "grasp(" + object + ")", {{"object", object}}, {}});
     activity.children.push_back(
         {"MoveTo", "move_to(tray)", {{"target", "tray"}, {"object", object}, {"relative_pose", pose}}, {}});
@@ -106,7 +108,8 @@ Drawing read_drawing(const std::string& svg) {
     const auto title = content.find("<title>");
     if (title != std::string::npos) node.tooltip = content.substr(title + 7, content.find("</title>") - title - 7);
     const std::regex text("<text[^>]*>([^<]*)</text>");
-    for (auto match = std::sregex_iterator(content.begin(), content.end(), text); match != std::sregex_iterator(); ++match) {
+    for (auto match = std::sregex_iterator(content.begin(), content.end(), text); match != std::sregex_iterator();
+         ++match) {
       node.lines.push_back((*match)[1]);
     }
     drawing.nodes.push_back(std::move(node));
@@ -121,7 +124,8 @@ Drawing read_drawing(const std::string& svg) {
     std::istringstream path(attribute(tag, "d"));
     std::string move, curve;
     double ignored = 0.0;
-    path >> move >> drawn.from_x >> drawn.from_y >> curve >> ignored >> ignored >> ignored >> ignored >> drawn.to_x >> drawn.to_y;
+    path >> move >> drawn.from_x >> drawn.from_y >> curve >> ignored >> ignored >> ignored >> ignored >> drawn.to_x >>
+        drawn.to_y;
     EXPECT_TRUE(path && move == "M" && curve == "C") << tag;
     drawing.edges.push_back(drawn);
   }
@@ -148,7 +152,8 @@ std::size_t characters(const std::string& text) {
 // Text as the SVG holds it: escaped, and cut with an ellipsis.
 bool shows(const DrawnNode& node, const std::string& text) {
   const std::string escaped = escape_markup(text);
-  return std::any_of(node.lines.begin(), node.lines.end(), [&](const std::string& line) { return line.find(escaped) != std::string::npos; });
+  return std::any_of(node.lines.begin(), node.lines.end(),
+                     [&](const std::string& line) { return line.find(escaped) != std::string::npos; });
 }
 
 // The diagram draws exactly the tree: node by node in pre-order, edge by edge.
@@ -175,7 +180,8 @@ void expect_draws(const bt::BehaviorTree& tree, const Drawing& drawing) {
 void expect_laid_out(const Drawing& drawing) {
   ASSERT_TRUE(std::isfinite(drawing.width) && std::isfinite(drawing.height));
   for (const auto& node : drawing.nodes) {
-    ASSERT_TRUE(std::isfinite(node.x) && std::isfinite(node.y) && std::isfinite(node.width) && std::isfinite(node.height));
+    ASSERT_TRUE(std::isfinite(node.x) && std::isfinite(node.y) && std::isfinite(node.width) &&
+                std::isfinite(node.height));
     EXPECT_GT(node.width, 0.0);
     EXPECT_GT(node.height, 0.0);
     EXPECT_GE(node.x, 0.0);
@@ -222,7 +228,8 @@ void expect_laid_out(const Drawing& drawing) {
       }
       previous_leaf = node.centre();
     } else {
-      const double middle = (drawing.nodes[children[i].front()].centre() + drawing.nodes[children[i].back()].centre()) / 2.0;
+      const double middle =
+          (drawing.nodes[children[i].front()].centre() + drawing.nodes[children[i].back()].centre()) / 2.0;
       EXPECT_NEAR(node.centre(), middle, 0.21) << "parent " << i << " centred over its children";
     }
   }
@@ -295,8 +302,8 @@ TEST(BehaviorTreeDiagram, EscapesNamesKindsAndValues) {
   // Every '&' starts an entity, every '<' a tag: the markup is well formed as far as text goes.
   for (auto at = svg.find('&'); at != std::string::npos; at = svg.find('&', at + 1)) {
     const std::string rest = svg.substr(at, 6);
-    EXPECT_TRUE(rest.starts_with("&amp;") || rest.starts_with("&lt;") || rest.starts_with("&gt;") || rest.starts_with("&quot;") ||
-                rest.starts_with("&#39;"))
+    EXPECT_TRUE(rest.starts_with("&amp;") || rest.starts_with("&lt;") || rest.starts_with("&gt;") ||
+                rest.starts_with("&quot;") || rest.starts_with("&#39;"))
         << rest;
   }
   const Drawing drawing = read_drawing(svg);

@@ -24,8 +24,10 @@ using testing::kDemonstration;
 const analysis::AnalysisResult& bundled() { return testing::bundled_analysis(); }
 
 KeyframeVideo bundled_video() {
-  return {kDemonstration / "video.mp4", perception::read_camera_calibration(kDemonstration / "video_calibration.yaml"),
-          perception::read_marker_map(kDemonstration / "video_markers.yaml"), {}};
+  return {kDemonstration / "video.mp4",
+          perception::read_camera_calibration(kDemonstration / "video_calibration.yaml"),
+          perception::read_marker_map(kDemonstration / "video_markers.yaml"),
+          {}};
 }
 
 TEST(KeyframeFrames, EachUnitsStartAndMiddleAndEachActivitysEndThinnedEvenly) {
@@ -51,15 +53,15 @@ TEST(Keyframes, DrawTheFramesSceneGraphOverTheVideo) {
   for (std::size_t i = 0; i < keyframes.size(); ++i) {
     const Keyframe& keyframe = keyframes[i];
     EXPECT_EQ(keyframe.frame, wanted[i]);
-    const cv::Mat image = cv::imdecode(std::vector<unsigned char>(keyframe.jpeg.begin(), keyframe.jpeg.end()), cv::IMREAD_COLOR);
+    const cv::Mat image =
+        cv::imdecode(std::vector<unsigned char>(keyframe.jpeg.begin(), keyframe.jpeg.end()), cv::IMREAD_COLOR);
     ASSERT_FALSE(image.empty()) << "keyframe " << keyframe.frame << " is not a JPEG";
     EXPECT_EQ(image.cols, kKeyframeWidth);
     EXPECT_EQ(image.rows, kKeyframeWidth * 720 / 1280);
 
     // The same frame undecorated: what was drawn is where the two differ.
     std::optional<perception::VideoFrame> frame;
-    while ((frame = video.next()) && static_cast<std::uint64_t>(frame->index) < keyframe.frame) {
-    }
+    while ((frame = video.next()) && static_cast<std::uint64_t>(frame->index) < keyframe.frame) {}
     ASSERT_TRUE(frame) << "frame " << keyframe.frame;
     cv::Mat plain;
     cv::resize(frame->image, plain, image.size(), 0, 0, cv::INTER_AREA);
@@ -91,7 +93,8 @@ TEST(Keyframes, AreEmbeddedInTheReportByteForByte) {
   inputs.keyframes.push_back({9, std::string("ab"), "frame 9"});
   const std::string html = analysis_report_html(bundled(), inputs);
   // "\xff\xd8\xff\x00\x01" and "ab" in base64.
-  EXPECT_NE(html.find(R"(data-frame="7"><img alt="frame 7" src="data:image/jpeg;base64,/9j/AAE=">)"), std::string::npos);
+  EXPECT_NE(html.find(R"(data-frame="7"><img alt="frame 7" src="data:image/jpeg;base64,/9j/AAE=">)"),
+            std::string::npos);
   EXPECT_NE(html.find(R"(src="data:image/jpeg;base64,YWI=")"), std::string::npos);
   EXPECT_NE(html.find("frame 7 (&lt;caption&gt;)"), std::string::npos);
 }

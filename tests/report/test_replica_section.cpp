@@ -55,8 +55,9 @@ Json record() {
   table["shape"] = "box";
   table["dimensions"] = {1.6, 1.2, 0.8};
   json["cell"] = {{"robot_base", pose(-0.1, 0.0, 0.0, 0.0)}, {"table", table}, {"objects", {tray, cup}}};
-  json["paths"] = {{"tip", {{0.1, 0.0, 0.5}, {0.2, 0.2, 0.2}, {0.45, 0.52, 0.2}}},
-                   {"objects", {{"cup", {{0.2, 0.2, 0.05}, {0.3, 0.35, 0.2}, {0.45, 0.52, 0.07}}}, {"tray", {{0.4, 0.5, 0.01}}}}}};
+  json["paths"] = {
+      {"tip", {{0.1, 0.0, 0.5}, {0.2, 0.2, 0.2}, {0.45, 0.52, 0.2}}},
+      {"objects", {{"cup", {{0.2, 0.2, 0.05}, {0.3, 0.35, 0.2}, {0.45, 0.52, 0.07}}}, {"tray", {{0.4, 0.5, 0.01}}}}}};
   return json;
 }
 
@@ -76,9 +77,11 @@ TEST(ReplicaSection, DrawsEachPathWhereTheRecordPutsIt) {
   const double margin = std::stod(attribute(svg, "data-margin"));
   const double width = std::stod(attribute(svg, "width")), height = std::stod(attribute(svg, "height"));
   const double scale = (width - 2 * margin) / (x_max - x_min);
-  for (const auto& [name, expected] : {std::pair<std::string, Json>{"tip", replica["paths"]["tip"]}, {"cup", replica["paths"]["objects"]["cup"]}}) {
+  for (const auto& [name, expected] :
+       {std::pair<std::string, Json>{"tip", replica["paths"]["tip"]}, {"cup", replica["paths"]["objects"]["cup"]}}) {
     std::smatch match;
-    ASSERT_TRUE(std::regex_search(html, match, std::regex("<polyline data-path=\"" + name + "\" points=\"([^\"]*)\""))) << name;
+    ASSERT_TRUE(std::regex_search(html, match, std::regex("<polyline data-path=\"" + name + "\" points=\"([^\"]*)\"")))
+        << name;
     std::istringstream points(match[1].str());
     std::string point;
     std::size_t i = 0;
@@ -87,8 +90,10 @@ TEST(ReplicaSection, DrawsEachPathWhereTheRecordPutsIt) {
       const auto comma = point.find(',');
       const double x = x_min + (std::stod(point.substr(0, comma)) - margin) / scale;
       const double y = y_min + (height - margin - std::stod(point.substr(comma + 1))) / scale;
-      EXPECT_NEAR(x, expected[i][0].get<double>(), 0.011 / scale) << name << " point " << i;  // pixels and height to 0.01
-      EXPECT_NEAR(y, expected[i][1].get<double>(), 0.011 / scale) << name << " point " << i;  // pixels and height to 0.01
+      EXPECT_NEAR(x, expected[i][0].get<double>(), 0.011 / scale)
+          << name << " point " << i;  // pixels and height to 0.01
+      EXPECT_NEAR(y, expected[i][1].get<double>(), 0.011 / scale)
+          << name << " point " << i;  // pixels and height to 0.01
       ++i;
     }
     EXPECT_EQ(i, expected.size()) << name;
@@ -97,7 +102,8 @@ TEST(ReplicaSection, DrawsEachPathWhereTheRecordPutsIt) {
   // Both arrangements: each object's footprint at the start (dashed) and at the end (filled).
   for (const char* arrangement : {"initial", "final"}) {
     for (const char* object : {"tray", "cup"}) {
-      EXPECT_NE(html.find(std::string("class=\"") + arrangement + "\" data-object=\"" + object + "\""), std::string::npos)
+      EXPECT_NE(html.find(std::string("class=\"") + arrangement + "\" data-object=\"" + object + "\""),
+                std::string::npos)
           << arrangement << " " << object;
     }
   }
@@ -108,9 +114,10 @@ TEST(ReplicaSection, DrawsEachPathWhereTheRecordPutsIt) {
 TEST(ReplicaSection, TabulatesDemonstratedAgainstAchievedPoses) {
   const std::string html = detail::replica_section_html(record());
   EXPECT_NE(html.find("The replica succeeded (workcell cell.yaml)"), std::string::npos);
-  EXPECT_NE(html.find("<td>cup</td><td>tray</td><td>(50.0, 20.0, 60.0) mm, -15.0°</td><td>(52.0, 21.0, 60.0) mm, -14.5°</td>"
-                      "<td>2.10 mm</td><td>0.50 °</td>"),
-            std::string::npos)
+  EXPECT_NE(
+      html.find("<td>cup</td><td>tray</td><td>(50.0, 20.0, 60.0) mm, -15.0°</td><td>(52.0, 21.0, 60.0) mm, -14.5°</td>"
+                "<td>2.10 mm</td><td>0.50 °</td>"),
+      std::string::npos)
       << html;
 
   Json failed = record();
@@ -119,7 +126,8 @@ TEST(ReplicaSection, TabulatesDemonstratedAgainstAchievedPoses) {
   failed["placements"][0]["achieved"] = nullptr;
   failed["placements"][0]["position_error_m"] = nullptr;
   const std::string failed_html = detail::replica_section_html(failed);
-  EXPECT_NE(failed_html.find("The replica failed: move_to(cup): planner not available: &lt;none&gt;"), std::string::npos);
+  EXPECT_NE(failed_html.find("The replica failed: move_to(cup): planner not available: &lt;none&gt;"),
+            std::string::npos);
   EXPECT_NE(failed_html.find("<td>not seen</td><td>—</td>"), std::string::npos);
 }
 
@@ -149,7 +157,8 @@ TEST(ReplicaSection, NamesWhatARecordLacks) {
     (void)detail::replica_section_html(bad_point);
     ADD_FAILURE() << "a path point that is not a number was drawn";
   } catch (const InvalidInputError& error) {
-    EXPECT_NE(std::string(error.what()).find("paths.tip[1][1] is not a finite number"), std::string::npos) << error.what();
+    EXPECT_NE(std::string(error.what()).find("paths.tip[1][1] is not a finite number"), std::string::npos)
+        << error.what();
   }
   Json bad_shape = record();
   bad_shape["cell"]["objects"][1]["dimensions"] = {0.03};
@@ -157,7 +166,9 @@ TEST(ReplicaSection, NamesWhatARecordLacks) {
     (void)detail::replica_section_html(bad_shape);
     ADD_FAILURE() << "a cylinder with one dimension was drawn";
   } catch (const InvalidInputError& error) {
-    EXPECT_NE(std::string(error.what()).find("cell.objects[1].dimensions has 1 values for a cylinder"), std::string::npos) << error.what();
+    EXPECT_NE(std::string(error.what()).find("cell.objects[1].dimensions has 1 values for a cylinder"),
+              std::string::npos)
+        << error.what();
   }
 }
 

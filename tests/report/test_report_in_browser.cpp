@@ -30,23 +30,30 @@ class ReportInBrowser : public ::testing::Test {
     if (!fs::exists(kChromium)) GTEST_SKIP() << kChromium << " is not installed (deploy/install-deps.sh installs it)";
     report_ = directory_ / "report.html";
     const std::string poses = (kDemonstration / "poses.csv").string(), scene = (kDemonstration / "scene.yaml").string();
-    const CommandResult replayed =
-        run_command(SHOWME_BINARY, {"run", "--poses", poses, "--scene", scene, "--workcell", (kDemonstration / "workcells" / "tray_moved.yaml").string(),
-                                    "--out", (directory_ / "out").string()},
-                    kTimeout);
-    ASSERT_EQ(replayed.exit_status, 0) << replayed.standard_error;
-    const CommandResult reported = run_command(
-        SHOWME_BINARY, {"report", "--poses", poses, "--scene", scene, "--video", (kDemonstration / "video.mp4").string(), "--calib",
-                        (kDemonstration / "video_calibration.yaml").string(), "--markers", (kDemonstration / "video_markers.yaml").string(),
-                        "--replica", (directory_ / "out" / "replica.json").string(), "--out", report_.string()},
+    const CommandResult replayed = run_command(
+        SHOWME_BINARY,
+        {"run", "--poses", poses, "--scene", scene, "--workcell",
+         (kDemonstration / "workcells" / "tray_moved.yaml").string(), "--out", (directory_ / "out").string()},
         kTimeout);
+    ASSERT_EQ(replayed.exit_status, 0) << replayed.standard_error;
+    const CommandResult reported =
+        run_command(SHOWME_BINARY,
+                    {"report", "--poses", poses, "--scene", scene, "--video", (kDemonstration / "video.mp4").string(),
+                     "--calib", (kDemonstration / "video_calibration.yaml").string(), "--markers",
+                     (kDemonstration / "video_markers.yaml").string(), "--replica",
+                     (directory_ / "out" / "replica.json").string(), "--out", report_.string()},
+                    kTimeout);
     ASSERT_EQ(reported.exit_status, 0) << reported.standard_error;
   }
 
   // Chromium as the issue says it is started, with a profile of the test's own.
   [[nodiscard]] CommandResult chromium(std::vector<std::string> arguments) const {
-    std::vector<std::string> all{"--headless", "--no-sandbox", "--disable-gpu", "--user-data-dir=" + (directory_ / "profile").string(),
-                                 "--enable-logging=stderr", "--v=0"};
+    std::vector<std::string> all{"--headless",
+                                 "--no-sandbox",
+                                 "--disable-gpu",
+                                 "--user-data-dir=" + (directory_ / "profile").string(),
+                                 "--enable-logging=stderr",
+                                 "--v=0"};
     all.insert(all.end(), arguments.begin(), arguments.end());
     all.push_back("file://" + report_.string());
     return run_command(kChromium.string(), all, kTimeout);
@@ -80,18 +87,24 @@ TEST_F(ReportInBrowser, RendersEverySectionWithoutConsoleErrors) {
   for (auto at = html.find("class=\"chart\""); at != std::string::npos; at = html.find("class=\"chart\"", at + 1)) {
     ++charts;
     const std::string chart = html.substr(at, html.find("</svg>", at) - at);
-    EXPECT_TRUE(std::regex_search(chart, std::regex(R"(<polyline[^>]*points="[0-9.]+,[0-9.]+ )"))) << "chart " << charts << " is empty";
+    EXPECT_TRUE(std::regex_search(chart, std::regex(R"(<polyline[^>]*points="[0-9.]+,[0-9.]+ )")))
+        << "chart " << charts << " is empty";
   }
   EXPECT_EQ(charts, 4U) << "an HO and an OO chart for each of the two activities";
   EXPECT_NE(html.find("class=\"unit\""), std::string::npos) << "the units on the time axis";
   std::size_t keyframes = 0;
-  const std::regex keyframe(R"(<figure class="keyframe" data-frame="\d+"><img alt="frame \d+" src="data:image/jpeg;base64,/9j/[A-Za-z0-9+/=]{1000,}">)");
-  for (auto match = std::sregex_iterator(html.begin(), html.end(), keyframe); match != std::sregex_iterator(); ++match) ++keyframes;
+  const std::regex keyframe(
+      R"(<figure class="keyframe" data-frame="\d+"><img alt="frame \d+" src="data:image/jpeg;base64,/9j/[A-Za-z0-9+/=]{1000,}">)");
+  for (auto match = std::sregex_iterator(html.begin(), html.end(), keyframe); match != std::sregex_iterator(); ++match)
+    ++keyframes;
   EXPECT_GE(keyframes, 4U) << "JPEG keyframes of both activities";
-  EXPECT_TRUE(std::regex_search(html, std::regex(R"(<g class="bt-node" data-kind="MoveTo")"))) << "the tree's action nodes drawn";
+  EXPECT_TRUE(std::regex_search(html, std::regex(R"(<g class="bt-node" data-kind="MoveTo")")))
+      << "the tree's action nodes drawn";
   EXPECT_TRUE(std::regex_search(html, std::regex(R"(<path class="bt-edge")")));
-  EXPECT_TRUE(std::regex_search(html, std::regex(R"(<polyline data-path="tip" points="([0-9.]+,[0-9.]+ ){100})"))) << "the tip's path";
-  EXPECT_TRUE(std::regex_search(html, std::regex(R"(<polyline data-path="cup_1" points="([0-9.]+,[0-9.]+ ){20})"))) << "a carried cup's path";
+  EXPECT_TRUE(std::regex_search(html, std::regex(R"(<polyline data-path="tip" points="([0-9.]+,[0-9.]+ ){100})")))
+      << "the tip's path";
+  EXPECT_TRUE(std::regex_search(html, std::regex(R"(<polyline data-path="cup_1" points="([0-9.]+,[0-9.]+ ){20})")))
+      << "a carried cup's path";
   EXPECT_NE(html.find("class=\"final\" data-object=\"cup_2\""), std::string::npos) << "the final arrangement";
   EXPECT_NE(html.find("class=\"initial\" data-object=\"cup_2\""), std::string::npos) << "the initial arrangement";
   EXPECT_NE(html.find("<table class=\"placements\">"), std::string::npos) << "demonstrated against achieved poses";

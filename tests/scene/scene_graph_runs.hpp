@@ -27,7 +27,8 @@ inline scene::InteractionSignals signals_of(const ScriptedDemonstration& script,
   }
   std::vector<infotheory::NamedTrack> hands;
   std::vector<infotheory::NamedTrack> objects;
-  for (const auto& hand : scene.hands) hands.push_back({hand, infotheory::fill_gaps(tracks.at(hand), parameters.max_gap)});
+  for (const auto& hand : scene.hands)
+    hands.push_back({hand, infotheory::fill_gaps(tracks.at(hand), parameters.max_gap)});
   for (const auto& object : scene.objects) {
     objects.push_back({object.name, infotheory::fill_gaps(tracks.at(object.name), parameters.max_gap)});
   }
@@ -37,9 +38,12 @@ inline scene::InteractionSignals signals_of(const ScriptedDemonstration& script,
 inline std::string describe(const std::optional<SceneGraph>& graph) {
   if (!graph) return "none";
   static const char* kTopology[] = {"A", "B", "C", "D"};
-  std::string text = fmt::format("{} {}>{} {}", kTopology[static_cast<int>(graph->topology)], graph->hand, graph->ho.target,
-                                 graph->ho.type == HoType::kManipulation ? "manipulation" : "contact-only");
-  if (graph->oo) text += fmt::format(" >{} {}", graph->oo->target, graph->oo->type == OoType::kSignificant ? "significant" : "temporary");
+  std::string text =
+      fmt::format("{} {}>{} {}", kTopology[static_cast<int>(graph->topology)], graph->hand, graph->ho.target,
+                  graph->ho.type == HoType::kManipulation ? "manipulation" : "contact-only");
+  if (graph->oo)
+    text += fmt::format(" >{} {}", graph->oo->target,
+                        graph->oo->type == OoType::kSignificant ? "significant" : "temporary");
   return text;
 }
 

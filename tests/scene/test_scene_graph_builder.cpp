@@ -29,8 +29,7 @@ ScriptedDemonstration move_a_cup() {
 
 TEST(SceneGraphBuilder, CarryingIsManipulationAndHoldingStillAfterwardsIsContactOnly) {
   const auto graphs = graphs_for(move_a_cup(), scene_of({"hand"}, {"cup"}));
-  EXPECT_EQ(situations_of(graphs),
-            (Situations{"none", "A hand>cup manipulation", "A hand>cup contact-only", "none"}))
+  EXPECT_EQ(situations_of(graphs), (Situations{"none", "A hand>cup manipulation", "A hand>cup contact-only", "none"}))
       << printed(graphs);
 }
 
@@ -68,7 +67,9 @@ TEST(SceneGraphBuilder, TrayCarryingTwoCupsIsAUnityAndSetDownByTheCounterItIsTop
   EXPECT_NE(std::find(situations.begin(), situations.end(), "B hand>tray+cup_1+cup_2 manipulation"), situations.end())
       << printed(graphs);
   EXPECT_NE(std::find_if(situations.begin(), situations.end(),
-                         [](const std::string& s) { return s.rfind("D hand>tray+cup_1+cup_2", 0) == 0 && s.ends_with(">counter significant"); }),
+                         [](const std::string& s) {
+                           return s.rfind("D hand>tray+cup_1+cup_2", 0) == 0 && s.ends_with(">counter significant");
+                         }),
             situations.end())
       << printed(graphs);
   // The unity node carries its members, held object first.
@@ -91,9 +92,11 @@ TEST(SceneGraphBuilder, ObjectPutDownBesideAnotherIsASignificantStaticOO) {
   ASSERT_GE(situations.size(), 3u) << printed(graphs);
   EXPECT_EQ(situations.front(), "none");
   EXPECT_EQ(situations.back(), "none");
-  EXPECT_NE(std::find(situations.begin(), situations.end(), "C hand>cup contact-only >tray significant"), situations.end())
+  EXPECT_NE(std::find(situations.begin(), situations.end(), "C hand>cup contact-only >tray significant"),
+            situations.end())
       << printed(graphs);
-  EXPECT_EQ(std::find(situations.begin(), situations.end(), "C hand>cup contact-only >tray temporary"), situations.end())
+  EXPECT_EQ(std::find(situations.begin(), situations.end(), "C hand>cup contact-only >tray temporary"),
+            situations.end())
       << printed(graphs);
 }
 
@@ -122,8 +125,9 @@ TEST(SceneGraphBuilder, SignificantOOCanStartTemporary) {
   const auto situations = situations_of(graphs);
   const auto temporary = std::find(situations.begin(), situations.end(), "C hand>cup manipulation >tray temporary");
   ASSERT_NE(temporary, situations.end()) << printed(graphs);
-  EXPECT_NE(std::find_if(temporary, situations.end(), [](const std::string& s) { return s.ends_with(">tray significant"); }),
-            situations.end())
+  EXPECT_NE(
+      std::find_if(temporary, situations.end(), [](const std::string& s) { return s.ends_with(">tray significant"); }),
+      situations.end())
       << printed(graphs);
 }
 

@@ -30,10 +30,12 @@ std::vector<Primitives> primitives_of(const Segmentation& segmentation) {
 std::string printed(const Segmentation& segmentation) {
   std::string text;
   for (const auto& activity : segmentation.activities) {
-    text += fmt::format("activity {}-{} {} {}:\n", activity.start_frame, activity.end_frame, activity.hand, activity.object);
+    text += fmt::format("activity {}-{} {} {}:\n", activity.start_frame, activity.end_frame, activity.hand,
+                        activity.object);
     for (const auto& unit : activity.units) {
       text += fmt::format("  unit {}-{} {} {} bg={} complexity={}\n", unit.start_frame, unit.end_frame,
-                          unit.kind == UnitKind::kHOO ? "HOO" : "HO", unit.object, unit.background.value_or("-"), unit.complexity);
+                          unit.kind == UnitKind::kHOO ? "HOO" : "HO", unit.object, unit.background.value_or("-"),
+                          unit.complexity);
     }
     for (const auto& primitive : activity.primitives) text += "  " + primitive_notation(primitive) + "\n";
   }
@@ -41,7 +43,8 @@ std::string printed(const Segmentation& segmentation) {
 }
 
 Segmentation segment(const ScriptedDemonstration& script, const SceneDescription& scene) {
-  return analysis::analyze_demonstration(script.pose_stream(), "scripted", scene, analysis::AnalysisParameters{}).segmentation;
+  return analysis::analyze_demonstration(script.pose_stream(), "scripted", scene, analysis::AnalysisParameters{})
+      .segmentation;
 }
 
 TEST(TaskSegmenter, TwoCupsPutOnATrayAreTwoActivities) {
@@ -64,14 +67,18 @@ TEST(TaskSegmenter, WeighAndBoxIsTwoActivitiesOfOneObjectAndThePassedObjectIsFil
   // is let go, then is taken from the scale into the box beside the profiles already there.
   ScriptedDemonstration script;
   script.place("hand", 0.0, -0.5, 0.08).place("profile", 0.0, 0.0).place("drill", 0.1, 0.0);
-  script.place("scale", -0.45, 0.2).place("box", 0.45, 0.3).place("profile_b1", 0.55, 0.42).place("profile_b2", 0.55, 0.18);
+  script.place("scale", -0.45, 0.2)
+      .place("box", 0.45, 0.3)
+      .place("profile_b1", 0.55, 0.42)
+      .place("profile_b2", 0.55, 0.18);
   script.wait(30).move_to({"hand"}, "hand", 0.0, 0.0, 40).wait(15);
   script.move_to({"hand", "profile"}, "profile", -0.45, 0.22, 60).wait(40);
   script.move({"hand"}, 0.0, -0.35, 30).wait(30).move({"hand"}, 0.0, 0.35, 30).wait(15);
   script.move_to({"hand", "profile"}, "profile", 0.42, 0.3, 75).wait(40);
   script.move({"hand"}, 0.0, -0.5, 40).wait(30);
   const auto result = analysis::analyze_demonstration(
-      script.pose_stream(), "scripted", scene_of({"hand"}, {"profile", "drill", "scale", "box", "profile_b1", "profile_b2"}),
+      script.pose_stream(), "scripted",
+      scene_of({"hand"}, {"profile", "drill", "scale", "box", "profile_b1", "profile_b2"}),
       analysis::AnalysisParameters{});
   const auto& segmentation = result.segmentation;
   // The drill and then the scale were temporary OOs in the graphs, and are gone from the plan.
@@ -80,9 +87,10 @@ TEST(TaskSegmenter, WeighAndBoxIsTwoActivitiesOfOneObjectAndThePassedObjectIsFil
       return graph.oo && graph.oo->target == passed && graph.oo->type == OoType::kTemporary;
     })) << passed;
   }
-  EXPECT_EQ(primitives_of(segmentation),
-            (std::vector<Primitives>{{"move_to(profile)", "grasp(profile)", "move_to(profile, scale)", "release(profile)"},
-                                     {"move_to(profile)", "grasp(profile)", "move_to(profile, box)", "release(profile)"}}))
+  EXPECT_EQ(
+      primitives_of(segmentation),
+      (std::vector<Primitives>{{"move_to(profile)", "grasp(profile)", "move_to(profile, scale)", "release(profile)"},
+                               {"move_to(profile)", "grasp(profile)", "move_to(profile, box)", "release(profile)"}}))
       << printed(segmentation);
 }
 
@@ -94,8 +102,9 @@ TEST(TaskSegmenter, CashierScansABottleAndBagsIt) {
   script.strokes({"hand", "bottle"}, -0.16, 0.0, 3, 15);
   script.move_to({"hand", "bottle"}, "bottle", -0.5, 0.12, 60).wait(40);
   script.move({"hand"}, 0.0, -0.5, 40).wait(30);
-  const auto result = analysis::analyze_demonstration(script.pose_stream(), "scripted",
-                                                      scene_of({"hand"}, {"bottle", "scanner", "bag"}), analysis::AnalysisParameters{});
+  const auto result =
+      analysis::analyze_demonstration(script.pose_stream(), "scripted",
+                                      scene_of({"hand"}, {"bottle", "scanner", "bag"}), analysis::AnalysisParameters{});
   const auto& segmentation = result.segmentation;
   EXPECT_EQ(primitives_of(segmentation),
             (std::vector<Primitives>{{"move_to(bottle)", "grasp(bottle)", "move_to(bottle, scanner)",
@@ -117,7 +126,8 @@ TEST(TaskSegmenter, WipingASurfaceBackAndForthIsComplex) {
   const auto segmentation = segment(script, scene_of({"hand"}, {"sponge", "cooker"}));
   ASSERT_EQ(segmentation.activities.size(), 1u) << printed(segmentation);
   const auto& units = segmentation.activities.front().units;
-  const auto wiping = std::find_if(units.begin(), units.end(), [](const InteractionUnit& unit) { return unit.kind == UnitKind::kHOO; });
+  const auto wiping =
+      std::find_if(units.begin(), units.end(), [](const InteractionUnit& unit) { return unit.kind == UnitKind::kHOO; });
   ASSERT_NE(wiping, units.end()) << printed(segmentation);
   EXPECT_TRUE(wiping->complexity) << printed(segmentation);
   EXPECT_EQ(primitives_of(segmentation),
@@ -125,7 +135,6 @@ TEST(TaskSegmenter, WipingASurfaceBackAndForthIsComplex) {
                                       "move_pattern(sponge, cooker)", "move_away(sponge)", "release(sponge)"}}))
       << printed(segmentation);
 }
-
 
 namespace graphs {
 
@@ -149,7 +158,8 @@ segmentation::HandGraphs placement(const std::vector<double>& manipulation, cons
   segmentation::HandGraphs hand{"hand", {}};
   hand.graphs.resize(10);
   for (int i = 0; i < 20; ++i) hand.graphs.push_back(graph(hand.graphs.size(), false, HoType::kManipulation, 2.0));
-  for (const double mi : manipulation) hand.graphs.push_back(graph(hand.graphs.size(), true, HoType::kManipulation, mi));
+  for (const double mi : manipulation)
+    hand.graphs.push_back(graph(hand.graphs.size(), true, HoType::kManipulation, mi));
   for (const double mi : letting_go) hand.graphs.push_back(graph(hand.graphs.size(), true, HoType::kContactOnly, mi));
   hand.graphs.resize(hand.graphs.size() + 10);
   return hand;
@@ -174,7 +184,8 @@ TEST(TaskSegmenter, MiRisingWhileTheHandLetsGoIsNoPatternWhenComplexityIsJudgedO
   // MI_ho falls as the cup is set down, then rises 0.5 bit while the hand moves off the resting cup.
   const auto hand = graphs::placement(graphs::ramp(2.0, 0.3, 30), graphs::ramp(0.3, 0.8, 20));
   const Primitives placed{"move_to(cup)", "grasp(cup)", "move_to(cup, tray)", "release(cup)"};
-  const Primitives patterned{"move_to(cup)", "grasp(cup)", "move_to(cup, tray)", "move_pattern(cup, tray)", "release(cup)"};
+  const Primitives patterned{"move_to(cup)", "grasp(cup)", "move_to(cup, tray)", "move_pattern(cup, tray)",
+                             "release(cup)"};
   EXPECT_EQ(graphs::segmented(hand, true), (std::vector<Primitives>{placed}));
   // The paper's rule looks at the whole unit, the rise included.
   EXPECT_EQ(graphs::segmented(hand, false), (std::vector<Primitives>{patterned}));
@@ -184,7 +195,8 @@ TEST(TaskSegmenter, StrokesWhileManipulatingStayComplexWhenComplexityIsJudgedOve
   std::vector<double> strokes;
   for (int i = 0; i < 60; ++i) strokes.push_back(1.5 + 0.6 * std::sin(i * 0.3));
   const auto hand = graphs::placement(strokes, graphs::ramp(0.8, 0.3, 10));
-  const Primitives patterned{"move_to(cup)", "grasp(cup)", "move_to(cup, tray)", "move_pattern(cup, tray)", "release(cup)"};
+  const Primitives patterned{"move_to(cup)", "grasp(cup)", "move_to(cup, tray)", "move_pattern(cup, tray)",
+                             "release(cup)"};
   EXPECT_EQ(graphs::segmented(hand, true), (std::vector<Primitives>{patterned}));
   EXPECT_EQ(graphs::segmented(hand, false), (std::vector<Primitives>{patterned}));
 }

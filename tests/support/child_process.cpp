@@ -43,7 +43,8 @@ std::optional<std::string> ChildProcess::read_line(std::chrono::milliseconds tim
       lines_.push_back(line);
       return line;
     }
-    const auto remaining = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
+    const auto remaining =
+        std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
     if (remaining.count() <= 0 || process_.stdout_fd() < 0) return std::nullopt;
     pollfd descriptor{process_.stdout_fd(), POLLIN, 0};
     const int ready = poll(&descriptor, 1, static_cast<int>(remaining.count()));
@@ -61,7 +62,8 @@ std::optional<std::string> ChildProcess::read_line(std::chrono::milliseconds tim
 bool ChildProcess::wait_for_line(const std::string& line, std::chrono::milliseconds timeout) {
   const auto deadline = std::chrono::steady_clock::now() + timeout;
   while (true) {
-    const auto remaining = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
+    const auto remaining =
+        std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
     if (remaining.count() <= 0) return false;
     const auto next = read_line(remaining);
     if (!next) return false;
@@ -91,8 +93,6 @@ std::vector<pid_t> child_processes_of_this_process() {
   return children;
 }
 
-void use_loopback_dds_configuration() {
-  setenv("CYCLONEDDS_URI", "file://" SHOWME_LOOPBACK_CONFIG, 1);
-}
+void use_loopback_dds_configuration() { setenv("CYCLONEDDS_URI", "file://" SHOWME_LOOPBACK_CONFIG, 1); }
 
 }  // namespace showme::testing

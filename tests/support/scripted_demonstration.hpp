@@ -49,7 +49,8 @@ class ScriptedDemonstration {
   }
 
   // Back-and-forth strokes of the group along (dx, dy), returning to where it started.
-  ScriptedDemonstration& strokes(const std::vector<std::string>& group, double dx, double dy, int count, int frames_each) {
+  ScriptedDemonstration& strokes(const std::vector<std::string>& group, double dx, double dy, int count,
+                                 int frames_each) {
     for (int i = 0; i < count; ++i) {
       move(group, dx, dy, frames_each);
       move(group, -dx, -dy, frames_each);

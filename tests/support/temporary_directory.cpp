@@ -11,8 +11,8 @@ namespace showme::testing {
 TemporaryDirectory::TemporaryDirectory(const std::string& stem) {
   std::random_device random;
   for (int attempt = 0; attempt < 100; ++attempt) {
-    const auto candidate =
-        std::filesystem::temp_directory_path() / (stem + "-" + std::to_string(::getpid()) + "-" + std::to_string(random()));
+    const auto candidate = std::filesystem::temp_directory_path() /
+                           (stem + "-" + std::to_string(::getpid()) + "-" + std::to_string(random()));
     std::error_code error;
     if (std::filesystem::create_directory(candidate, error)) {
       path_ = candidate;

@@ -36,7 +36,8 @@ inline Pose marker_pose_in_table(const Detection& detection, double side, const 
   const std::vector<cv::Point3f> object{{-h, h, 0.0F}, {h, h, 0.0F}, {h, -h, 0.0F}, {-h, -h, 0.0F}};
   cv::Vec3d rvec;
   cv::Vec3d tvec;
-  cv::solvePnP(object, detection.corners, camera.camera_matrix, camera.distortion, rvec, tvec, false, cv::SOLVEPNP_IPPE_SQUARE);
+  cv::solvePnP(object, detection.corners, camera.camera_matrix, camera.distortion, rvec, tvec, false,
+               cv::SOLVEPNP_IPPE_SQUARE);
   cv::Matx33d rotation;
   cv::Rodrigues(rvec, rotation);
   Eigen::Isometry3d camera_from_marker = Eigen::Isometry3d::Identity();
@@ -61,7 +62,8 @@ inline double angle_difference_deg(double a, double b) {
 inline Pose pose_at(double x, double y, double z, double yaw_deg) {
   Pose pose;
   pose.position = Eigen::Vector3d(x, y, z);
-  pose.orientation = Eigen::Quaterniond(Eigen::AngleAxisd(yaw_deg * std::numbers::pi / 180.0, Eigen::Vector3d::UnitZ()));
+  pose.orientation =
+      Eigen::Quaterniond(Eigen::AngleAxisd(yaw_deg * std::numbers::pi / 180.0, Eigen::Vector3d::UnitZ()));
   return pose;
 }
 

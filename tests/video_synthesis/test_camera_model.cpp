@@ -4,10 +4,10 @@
 
 #include <opencv2/core/persistence.hpp>
 
+#include <unistd.h>
 #include <filesystem>
 #include <fstream>
 #include <string>
-#include <unistd.h>
 
 #include "showme/core/error.hpp"
 #include "showme/video_synthesis/camera_model.hpp"

@@ -4,11 +4,11 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include <unistd.h>
 #include <chrono>
 #include <filesystem>
 #include <iostream>
 #include <string>
-#include <unistd.h>
 
 #include "marker_measurement.hpp"
 #include "showme/core/error.hpp"
@@ -36,7 +36,8 @@ struct Placement {
 };
 
 // Frames 0..n-1; element i moves by velocity[i] metres per frame from its pose at the middle frame.
-PoseStream stream_of(const std::vector<Placement>& placements, int frames = 1, const Eigen::Vector3d& velocity = Eigen::Vector3d::Zero()) {
+PoseStream stream_of(const std::vector<Placement>& placements, int frames = 1,
+                     const Eigen::Vector3d& velocity = Eigen::Vector3d::Zero()) {
   PoseStream stream;
   for (int frame = 0; frame < frames; ++frame) {
     for (const auto& placement : placements) {
@@ -69,7 +70,8 @@ struct Accuracy {
 };
 
 // Every marker of the map, and the table reference, compared with where the stream puts it.
-Accuracy measure(const cv::Mat& image, const PoseStream& stream, std::int64_t frame, const perception::MarkerMap& map, const CameraModel& camera) {
+Accuracy measure(const cv::Mat& image, const PoseStream& stream, std::int64_t frame, const perception::MarkerMap& map,
+                 const CameraModel& camera) {
   const auto detections = detect_markers(image);
   Accuracy accuracy;
   const auto compare = [&](int id, double side, const Pose& truth, const std::string& what) {
@@ -80,8 +82,8 @@ Accuracy measure(const cv::Mat& image, const PoseStream& stream, std::int64_t fr
     const Pose measured = marker_pose_in_table(found->second, side, camera);
     const Eigen::Vector3d error = measured.position - truth.position;
     const double yaw_error = angle_difference_deg(yaw_of(measured), yaw_of(truth));
-    std::cout << "  marker " << id << " (" << what << "): position error " << error.transpose() * 1000.0 << " mm, yaw error "
-              << yaw_error << " deg\n";
+    std::cout << "  marker " << id << " (" << what << "): position error " << error.transpose() * 1000.0
+              << " mm, yaw error " << yaw_error << " deg\n";
     accuracy.worst_position_m = std::max(accuracy.worst_position_m, error.norm());
     accuracy.worst_lateral_m = std::max(accuracy.worst_lateral_m, error.head<2>().norm());
     accuracy.worst_yaw_deg = std::max(accuracy.worst_yaw_deg, yaw_error);
@@ -93,12 +95,14 @@ Accuracy measure(const cv::Mat& image, const PoseStream& stream, std::int64_t fr
       }
     }
   }
-  if (map.table_reference) compare(map.table_reference->id, map.table_reference->side, map.table_reference->table_from_marker, "table");
+  if (map.table_reference)
+    compare(map.table_reference->id, map.table_reference->side, map.table_reference->table_from_marker, "table");
   return accuracy;
 }
 
 std::filesystem::path written_calibration(const CameraModel& camera) {
-  const auto path = std::filesystem::temp_directory_path() / ("showme_vs_renderer_" + std::to_string(::getpid()) + ".yaml");
+  const auto path =
+      std::filesystem::temp_directory_path() / ("showme_vs_renderer_" + std::to_string(::getpid()) + ".yaml");
   write_calibration(camera, path);
   return path;
 }
@@ -150,7 +154,8 @@ TEST(DemonstrationRenderer, FastMotionSmearsTheMarkerAlongItsPath) {
   const std::vector<Placement> cup_only = {{"cup", pose_at(0.0, 0.0, 0.0, 0.0)}};
   const cv::Mat still = render_frame(stream_of(cup_only, 3), three_element_scene(), options, 1);
   // 1 m/s along table x: 30 px/frame, a 15 px smear along the image rows.
-  const cv::Mat moving = render_frame(stream_of(cup_only, 3, Eigen::Vector3d(0.033, 0.0, 0.0)), three_element_scene(), options, 1);
+  const cv::Mat moving =
+      render_frame(stream_of(cup_only, 3, Eigen::Vector3d(0.033, 0.0, 0.0)), three_element_scene(), options, 1);
   cv::Mat gx_still;
   cv::Mat gx_moving;
   cv::Mat grey_still;
@@ -178,13 +183,15 @@ TEST(DemonstrationRenderer, AHandOverAnObjectHidesItsMarker) {
   const cv::Mat uncovered = render_frame(stream_of({{"cup", cup}}), scene, options, 0);
   ASSERT_TRUE(detect_markers(uncovered).contains(kCupId));
   // The hand hovers just above the cup, its palm over the cup's marker.
-  const cv::Mat covered = render_frame(stream_of({{"cup", cup}, {"hand", pose_at(0.05, 0.0, 0.15, 80.0)}}), scene, options, 0);
+  const cv::Mat covered =
+      render_frame(stream_of({{"cup", cup}, {"hand", pose_at(0.05, 0.0, 0.15, 80.0)}}), scene, options, 0);
   const auto detections = detect_markers(covered);
   EXPECT_FALSE(detections.contains(kCupId));
   EXPECT_TRUE(detections.contains(kHandId));  // the hand's own marker is on top
   // Half covered by the fingers (the hand 6 cm to the side, fingers over the cup): still hidden,
   // because a marker with a cut-off border is not a marker.
-  const cv::Mat fingers = render_frame(stream_of({{"cup", cup}, {"hand", pose_at(-0.04, 0.0, 0.15, 0.0)}}), scene, options, 0);
+  const cv::Mat fingers =
+      render_frame(stream_of({{"cup", cup}, {"hand", pose_at(-0.04, 0.0, 0.15, 0.0)}}), scene, options, 0);
   EXPECT_FALSE(detect_markers(fingers).contains(kCupId));
 }
 
@@ -223,7 +230,8 @@ TEST(DemonstrationRenderer, ElementsFarOutsideTheFieldAreNotFoldedBackIntoTheIma
     const cv::Mat far = render_frame(stream_of({{"book", pose_at(x, 0.3, 0.0, 0.0)}}), scene, options, 0);
     EXPECT_EQ(cv::norm(far, empty, cv::NORM_INF), 0.0) << "at x = " << x;
   }
-  const cv::Mat above = render_frame(stream_of({{"book", pose_at(0.0, 0.0, 1.5, 0.0)}}), scene, options, 0);  // behind the camera
+  const cv::Mat above =
+      render_frame(stream_of({{"book", pose_at(0.0, 0.0, 1.5, 0.0)}}), scene, options, 0);  // behind the camera
   EXPECT_EQ(cv::norm(above, empty, cv::NORM_INF), 0.0);
 }
 

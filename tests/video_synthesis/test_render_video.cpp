@@ -4,10 +4,10 @@
 
 #include <opencv2/videoio.hpp>
 
+#include <unistd.h>
 #include <filesystem>
 #include <iostream>
 #include <string>
-#include <unistd.h>
 
 #include "marker_measurement.hpp"
 #include "showme/core/error.hpp"
@@ -61,7 +61,8 @@ void expect_readable(const RenderedVideo& written, int frames) {
   EXPECT_EQ(read, frames);
   // The codec's compression leaves every marker detectable (the last frame shows them all).
   const auto found = detect_markers(last);
-  EXPECT_TRUE(found.contains(0) && found.contains(1) && found.contains(49)) << written.video << ": " << found.size() << " markers";
+  EXPECT_TRUE(found.contains(0) && found.contains(1) && found.contains(49))
+      << written.video << ": " << found.size() << " markers";
   EXPECT_TRUE(std::filesystem::exists(written.calibration));
   EXPECT_TRUE(std::filesystem::exists(written.marker_map));
   EXPECT_EQ(written.frames, frames);

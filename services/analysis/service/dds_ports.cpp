@@ -9,8 +9,7 @@
 
 namespace showme::analysis {
 
-DdsFrameSource::DdsFrameSource(const dds::Participant& participant)
-    : poses_(participant, dds::topics::kElementPoses) {}
+DdsFrameSource::DdsFrameSource(const dds::Participant& participant) : poses_(participant, dds::topics::kElementPoses) {}
 
 std::vector<Sourced<FramePoses>> DdsFrameSource::take(std::chrono::milliseconds timeout) {
   (void)poses_.wait_for_data(timeout);

@@ -19,19 +19,26 @@ namespace {
 
 const char* name_of(Topology topology) {
   switch (topology) {
-    case Topology::kA: return "A";
-    case Topology::kB: return "B";
-    case Topology::kC: return "C";
-    case Topology::kD: return "D";
+    case Topology::kA:
+      return "A";
+    case Topology::kB:
+      return "B";
+    case Topology::kC:
+      return "C";
+    case Topology::kD:
+      return "D";
   }
   return "?";
 }
 
 const char* name_of(NodeKind kind) {
   switch (kind) {
-    case NodeKind::kHand: return "hand";
-    case NodeKind::kObject: return "object";
-    case NodeKind::kUnity: return "unity";
+    case NodeKind::kHand:
+      return "hand";
+    case NodeKind::kObject:
+      return "object";
+    case NodeKind::kUnity:
+      return "unity";
   }
   return "?";
 }
@@ -40,14 +47,18 @@ const char* name_of(HoType type) { return type == HoType::kManipulation ? "manip
 
 nlohmann::ordered_json name_of(OoType type) {
   switch (type) {
-    case OoType::kNone: return nullptr;
-    case OoType::kSignificant: return "significant";
-    case OoType::kTemporary: return "temporary";
+    case OoType::kNone:
+      return nullptr;
+    case OoType::kSignificant:
+      return "significant";
+    case OoType::kTemporary:
+      return "temporary";
   }
   return nullptr;
 }
 
-constexpr std::array<std::string_view, 4> kOutputFiles{"segmentation.json", "task.xml", "scene_graphs.jsonl", "signals.csv"};
+constexpr std::array<std::string_view, 4> kOutputFiles{"segmentation.json", "task.xml", "scene_graphs.jsonl",
+                                                       "signals.csv"};
 
 bool holds_only_outputs(const std::filesystem::path& directory) {
   for (const auto& entry : std::filesystem::directory_iterator(directory)) {
@@ -75,13 +86,15 @@ nlohmann::ordered_json to_json(const SceneGraph& graph) {
   }
   nlohmann::ordered_json oo = nullptr;
   if (graph.oo) oo = {{"source", graph.oo->source}, {"target", graph.oo->target}, {"type", name_of(graph.oo->type)}};
-  return {{"frame", graph.frame},
-          {"time_s", graph.time_s},
-          {"hand", graph.hand},
-          {"topology", name_of(graph.topology)},
-          {"nodes", nodes},
-          {"ho", {{"hand", graph.ho.hand}, {"target", graph.ho.target}, {"type", name_of(graph.ho.type)}, {"mi", graph.ho.mi}}},
-          {"oo", oo}};
+  return {
+      {"frame", graph.frame},
+      {"time_s", graph.time_s},
+      {"hand", graph.hand},
+      {"topology", name_of(graph.topology)},
+      {"nodes", nodes},
+      {"ho",
+       {{"hand", graph.ho.hand}, {"target", graph.ho.target}, {"type", name_of(graph.ho.type)}, {"mi", graph.ho.mi}}},
+      {"oo", oo}};
 }
 
 std::string signals_csv(const AnalysisResult& result) {
@@ -138,11 +151,13 @@ void write_analysis_outputs(const AnalysisResult& result, const std::filesystem:
     // the user's keeps them: then each output is renamed in on its own.
     const bool replacing = fs::exists(target);
     if (replacing && !holds_only_outputs(target)) {
-      for (const auto& entry : fs::directory_iterator(staging)) fs::rename(entry.path(), target / entry.path().filename());
+      for (const auto& entry : fs::directory_iterator(staging))
+        fs::rename(entry.path(), target / entry.path().filename());
       fs::remove(staging);
       return;
     }
-    const fs::path previous = target.parent_path() / fmt::format(".{}.previous-{}", target.filename().string(), getpid());
+    const fs::path previous =
+        target.parent_path() / fmt::format(".{}.previous-{}", target.filename().string(), getpid());
     if (replacing) fs::rename(target, previous);
     try {
       fs::rename(staging, target);

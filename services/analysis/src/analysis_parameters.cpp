@@ -17,7 +17,9 @@ using Setter = std::function<void(AnalysisParameters&, const YAML::Node&)>;
 
 template <class Group, class Value>
 Setter member(Group AnalysisParameters::*group, Value Group::*field) {
-  return [group, field](AnalysisParameters& parameters, const YAML::Node& node) { parameters.*group.*field = node.as<Value>(); };
+  return [group, field](AnalysisParameters& parameters, const YAML::Node& node) {
+    parameters.*group.*field = node.as<Value>();
+  };
 }
 
 }  // namespace
@@ -100,7 +102,8 @@ AnalysisParameters parse_analysis_parameters(const std::string& yaml_text, const
     throw InvalidInputError(fmt::format("{}:{}: {}", source_name, error.mark.line + 1, error.msg));
   }
   if (root.IsNull()) return defaults;
-  if (!root.IsMap()) throw InvalidInputError(fmt::format("{}:1: parameters must be a mapping of name: value", source_name));
+  if (!root.IsMap())
+    throw InvalidInputError(fmt::format("{}:1: parameters must be a mapping of name: value", source_name));
   for (const auto& entry : root) {
     const auto name = entry.first.as<std::string>();
     const auto line = entry.first.Mark().line + 1;

@@ -18,8 +18,7 @@ namespace showme::analysis {
 namespace {
 
 std::vector<infotheory::NamedTrack> tracks_of(const std::vector<std::string>& names,
-                                              const std::map<std::string, infotheory::Track>& detections,
-                                              int max_gap) {
+                                              const std::map<std::string, infotheory::Track>& detections, int max_gap) {
   std::vector<infotheory::NamedTrack> tracks;
   for (const auto& name : names) tracks.push_back({name, infotheory::fill_gaps(detections.at(name), max_gap)});
   return tracks;
@@ -55,7 +54,8 @@ AnalysisResult detect_interactions(const PoseStream& poses, const std::string& s
       }
       continue;
     }
-    track->second[static_cast<std::size_t>(sample.frame)] = infotheory::Pose{sample.pose.position, sample.pose.orientation};
+    track->second[static_cast<std::size_t>(sample.frame)] =
+        infotheory::Pose{sample.pose.position, sample.pose.orientation};
   }
   result.ignored_elements.assign(ignored.begin(), ignored.end());
 
@@ -81,17 +81,16 @@ AnalysisResult detect_interactions(const PoseStream& poses, const std::string& s
     spdlog::debug("{}: {} sightings at the edges of gaps dropped as half covered", source_name, suspect_edges);
     hand_tracks = tracks_of(scene.hands, trusted, parameters.information.max_gap);
     object_tracks = tracks_of(scene.object_names(), trusted, parameters.information.max_gap);
-    result.occlusion_bridges =
-        bridge_hand_occlusions(object_tracks, hand_tracks, scene_graph_parameters.hand_object_distance,
-                               parameters.robust.minimum_motion_m, parameters.information.max_gap + 1,
-                               scene_graph_parameters.frame_rate_hz);
+    result.occlusion_bridges = bridge_hand_occlusions(
+        object_tracks, hand_tracks, scene_graph_parameters.hand_object_distance, parameters.robust.minimum_motion_m,
+        parameters.information.max_gap + 1, scene_graph_parameters.frame_rate_hz);
     // A hand that loses its marker for a moment (turned over the object it grasps, blurred in a
     // fast reach) still holds what it held: up to kHandGapFrames are interpolated for the
     // decisions too, or one activity falls apart into two.
     for (auto& hand : hand_tracks) hand.track = infotheory::fill_gaps(hand.track, kHandGapFrames);
     for (const auto& bridge : result.occlusion_bridges) {
-      spdlog::debug("{}: {} hidden in frames {}-{}, {}", source_name, bridge.object, bridge.first_frame, bridge.last_frame,
-                    bridge.hand.empty() ? std::string("still") : "carried by " + bridge.hand);
+      spdlog::debug("{}: {} hidden in frames {}-{}, {}", source_name, bridge.object, bridge.first_frame,
+                    bridge.last_frame, bridge.hand.empty() ? std::string("still") : "carried by " + bridge.hand);
     }
     std::vector<double> jitters;
     for (const auto* tracks : {&hand_tracks, &object_tracks}) {
@@ -119,7 +118,8 @@ AnalysisResult detect_interactions(const PoseStream& poses, const std::string& s
   report("scene graphs");
   std::vector<segmentation::HandGraphs> hands;
   for (std::size_t hand = 0; hand < scene.hands.size(); ++hand) {
-    hands.push_back({scene.hands[hand], scene::build_scene_graphs(deciding, hand, scene_graph_parameters, object_sizes)});
+    hands.push_back(
+        {scene.hands[hand], scene::build_scene_graphs(deciding, hand, scene_graph_parameters, object_sizes)});
   }
   for (std::size_t frame = 0; frame < frames; ++frame) {
     for (const auto& hand : hands) {
@@ -142,8 +142,9 @@ AnalysisResult analyze_demonstration(const PoseStream& poses, const std::string&
                                      const ProgressCallback& progress) {
   AnalysisResult result = detect_interactions(poses, source_name, scene, parameters, progress);
   if (result.segmentation.activities.empty()) {
-    throw InvalidInputError(fmt::format("{}: no hand manipulates any object of the scene in {} frames: nothing to program",
-                                        source_name, result.segmentation.frames));
+    throw InvalidInputError(
+        fmt::format("{}: no hand manipulates any object of the scene in {} frames: nothing to program", source_name,
+                    result.segmentation.frames));
   }
   if (progress) progress("behavior tree");
   result.task_plan = task_plan_of(result.segmentation);

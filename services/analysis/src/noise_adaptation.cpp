@@ -29,7 +29,8 @@ infotheory::Track smooth_track(const infotheory::Track& track, int half_width) {
     if (!track[static_cast<std::size_t>(i)]) continue;
     Eigen::Vector3d sum = Eigen::Vector3d::Zero();
     int count = 0;
-    for (std::ptrdiff_t j = std::max<std::ptrdiff_t>(0, i - half_width); j <= std::min(length - 1, i + half_width); ++j) {
+    for (std::ptrdiff_t j = std::max<std::ptrdiff_t>(0, i - half_width); j <= std::min(length - 1, i + half_width);
+         ++j) {
       if (!track[static_cast<std::size_t>(j)]) continue;
       sum += track[static_cast<std::size_t>(j)]->position;
       ++count;

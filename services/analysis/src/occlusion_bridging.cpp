@@ -21,7 +21,8 @@ std::vector<Gap> inner_gaps(const infotheory::Track& track, int minimum_gap_fram
   std::optional<std::size_t> last_seen;
   for (std::size_t frame = 0; frame < track.size(); ++frame) {
     if (!track[frame]) continue;
-    if (last_seen && frame - *last_seen - 1 >= static_cast<std::size_t>(minimum_gap_frames)) gaps.push_back({*last_seen, frame});
+    if (last_seen && frame - *last_seen - 1 >= static_cast<std::size_t>(minimum_gap_frames))
+      gaps.push_back({*last_seen, frame});
     last_seen = frame;
   }
   return gaps;
@@ -81,7 +82,8 @@ std::vector<std::pair<std::size_t, std::size_t>> visits(const infotheory::Track&
 }
 
 // The frame of a run where the hand comes nearest `point`.
-std::size_t nearest_in(const infotheory::Track& hand, std::pair<std::size_t, std::size_t> run, const Eigen::Vector3d& point) {
+std::size_t nearest_in(const infotheory::Track& hand, std::pair<std::size_t, std::size_t> run,
+                       const Eigen::Vector3d& point) {
   std::size_t best = run.first;
   for (std::size_t frame = run.first; frame <= run.second; ++frame) {
     if ((hand[frame]->position - point).norm() < (hand[best]->position - point).norm()) best = frame;
@@ -99,8 +101,8 @@ struct Carry {
   double nearness{std::numeric_limits<double>::infinity()};
 };
 
-std::optional<Carry> carry_by(const infotheory::NamedTrack& hand, const Gap& gap, const Pose& vanished, const Pose& reappeared,
-                              double reach_m) {
+std::optional<Carry> carry_by(const infotheory::NamedTrack& hand, const Gap& gap, const Pose& vanished,
+                              const Pose& reappeared, double reach_m) {
   const auto at_vanish = visits(hand.track, gap, vanished.position, reach_m);
   const auto at_reappear = visits(hand.track, gap, reappeared.position, reach_m);
   if (at_vanish.empty() || at_reappear.empty()) return std::nullopt;
@@ -117,9 +119,10 @@ constexpr double kCoverHeight = 0.01;
 
 // No element but `object` and `hand` within `reach_m` of `spot` and above it in frames [from,
 // to): nothing else could have hidden the object there (a hand over it, an object put on it).
-bool nothing_else_near(const std::vector<infotheory::NamedTrack>& hands, const std::vector<infotheory::NamedTrack>& objects,
-                       const std::string& object, const std::string& hand, std::size_t from, std::size_t to,
-                       const Eigen::Vector3d& spot, double reach_m) {
+bool nothing_else_near(const std::vector<infotheory::NamedTrack>& hands,
+                       const std::vector<infotheory::NamedTrack>& objects, const std::string& object,
+                       const std::string& hand, std::size_t from, std::size_t to, const Eigen::Vector3d& spot,
+                       double reach_m) {
   for (std::size_t frame = from; frame < to; ++frame) {
     for (const auto* elements : {&hands, &objects}) {
       for (const auto& other : *elements) {
@@ -210,7 +213,8 @@ std::optional<OcclusionBridge> bridge_carried_out_of_sight(infotheory::NamedTrac
       const std::size_t away_from = runs.front().second + 1;
       const std::size_t away_to = runs.size() > 1 ? runs[1].first : track.size();
       if (away_to < away_from + static_cast<std::size_t>(minimum_gap_frames)) continue;
-      if (!nothing_else_near(carriers, objects, object.name, hand.name, away_from, away_to, lay.position, reach_m)) continue;
+      if (!nothing_else_near(carriers, objects, object.name, hand.name, away_from, away_to, lay.position, reach_m))
+        continue;
       const std::size_t pick = nearest_in(hand.track, runs.front(), lay.position);
       const auto put_down = first_put_down(hand.track, away_from, frame_rate_hz);
       if (!put_down) continue;
@@ -239,15 +243,19 @@ std::size_t drop_suspect_gap_edges(infotheory::Track& track, double jitter_m) {
   constexpr double kMinDeviation = 0.01;
   const double limit = std::max(kMinDeviation, 4.0 * std::sqrt(6.0) * jitter_m);
   const auto seen = [&track](std::ptrdiff_t frame) {
-    return frame >= 0 && frame < static_cast<std::ptrdiff_t>(track.size()) && track[static_cast<std::size_t>(frame)].has_value();
+    return frame >= 0 && frame < static_cast<std::ptrdiff_t>(track.size()) &&
+           track[static_cast<std::size_t>(frame)].has_value();
   };
-  const auto position = [&track](std::ptrdiff_t frame) -> const Eigen::Vector3d& { return track[static_cast<std::size_t>(frame)]->position; };
+  const auto position = [&track](std::ptrdiff_t frame) -> const Eigen::Vector3d& {
+    return track[static_cast<std::size_t>(frame)]->position;
+  };
   // Edges of the gaps as they are now (a drop widens a gap; the inner sightings are judged next).
   std::vector<std::pair<std::ptrdiff_t, std::ptrdiff_t>> edges;  // (edge frame, direction into the track)
   for (std::ptrdiff_t frame = 0; frame < static_cast<std::ptrdiff_t>(track.size()); ++frame) {
     if (!seen(frame)) continue;
     if (frame > 0 && !seen(frame - 1)) edges.emplace_back(frame, 1);  // the first sighting after a gap
-    if (frame + 1 < static_cast<std::ptrdiff_t>(track.size()) && !seen(frame + 1)) edges.emplace_back(frame, -1);  // the last before one
+    if (frame + 1 < static_cast<std::ptrdiff_t>(track.size()) && !seen(frame + 1))
+      edges.emplace_back(frame, -1);  // the last before one
   }
   std::size_t dropped = 0;
   for (const auto& [edge, inward] : edges) {
@@ -286,7 +294,8 @@ std::vector<OcclusionBridge> bridge_hand_occlusions(std::vector<infotheory::Name
       for (const auto& hand : carriers) {
         if (!known_throughout(hand.track, gap)) continue;
         if (same_place && !taken_and_returned(hand, carriers, objects, object.name, gap, vanished.position, reach_m,
-                                              minimum_gap_frames)) continue;
+                                              minimum_gap_frames))
+          continue;
         const auto candidate = carry_by(hand, gap, vanished, reappeared, reach_m);
         if (candidate && (!carry || candidate->nearness < carry->nearness)) carry = candidate;
       }
@@ -324,7 +333,8 @@ std::vector<OcclusionBridge> bridge_hand_occlusions(std::vector<infotheory::Name
       }
       bridges.push_back({object.name, holder.name, gap.before + 1, gap.after - 1});
     }
-    if (auto bridge = bridge_carried_out_of_sight(object, carriers, objects, reach_m, still_m, minimum_gap_frames, frame_rate_hz)) {
+    if (auto bridge = bridge_carried_out_of_sight(object, carriers, objects, reach_m, still_m, minimum_gap_frames,
+                                                  frame_rate_hz)) {
       bridges.push_back(std::move(*bridge));
     }
   }

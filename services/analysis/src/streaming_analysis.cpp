@@ -37,9 +37,10 @@ StreamingAnalysis::StreamingAnalysis(SceneDescription scene, AnalysisParameters 
 
 std::uint64_t StreamingAnalysis::lag_frames() const noexcept {
   const auto& information = parameters_.information;
-  std::uint64_t lag = 2 * static_cast<std::uint64_t>(information.window_after()) +
-                      static_cast<std::uint64_t>(information.max_gap) + 1;
-  if (parameters_.mode == DetectionMode::kRobust) lag += static_cast<std::uint64_t>(parameters_.robust.max_smoothing_half_width);
+  std::uint64_t lag =
+      2 * static_cast<std::uint64_t>(information.window_after()) + static_cast<std::uint64_t>(information.max_gap) + 1;
+  if (parameters_.mode == DetectionMode::kRobust)
+    lag += static_cast<std::uint64_t>(parameters_.robust.max_smoothing_half_width);
   return lag;
 }
 
@@ -76,8 +77,8 @@ bool StreamingAnalysis::accept_frame(const FramePoses& frame) {
   }
   const std::uint64_t previous = last_frame_.value_or(0);
   if (frame.frame - previous > kMaxFrameJump) {
-    spdlog::warn("{}: frame {} is more than {} frames after frame {}; ignored", demonstration_, frame.frame, kMaxFrameJump,
-                 previous);
+    spdlog::warn("{}: frame {} is more than {} frames after frame {}; ignored", demonstration_, frame.frame,
+                 kMaxFrameJump, previous);
     return false;
   }
   std::set<std::string> seen;
@@ -144,7 +145,8 @@ std::vector<SceneGraph> StreamingAnalysis::add(const FramePoses& frame) {
     if (graph.frame >= final_frames_ && graph.frame < horizon) ready.push_back(std::move(graph));
   }
   for (std::uint64_t f = horizon; f-- > final_frames_;) {
-    const bool busy = std::any_of(ready.begin(), ready.end(), [f](const SceneGraph& graph) { return graph.frame == f; });
+    const bool busy =
+        std::any_of(ready.begin(), ready.end(), [f](const SceneGraph& graph) { return graph.frame == f; });
     if (!busy) {
       last_idle_frame_ = f;
       break;
@@ -156,8 +158,9 @@ std::vector<SceneGraph> StreamingAnalysis::add(const FramePoses& frame) {
 
 std::vector<SceneGraph> StreamingAnalysis::graphs_of_context(std::uint64_t start) {
   PoseStream context;
-  const auto first = std::lower_bound(poses_.samples.begin(), poses_.samples.end(), static_cast<std::int64_t>(start),
-                                      [](const PoseSample& sample, std::int64_t frame) { return sample.frame < frame; });
+  const auto first =
+      std::lower_bound(poses_.samples.begin(), poses_.samples.end(), static_cast<std::int64_t>(start),
+                       [](const PoseSample& sample, std::int64_t frame) { return sample.frame < frame; });
   for (auto sample = first; sample != poses_.samples.end(); ++sample) {
     context.samples.push_back(*sample);
     context.samples.back().frame -= static_cast<std::int64_t>(start);

@@ -21,14 +21,13 @@ void check_element_name(std::string_view role, const std::string& name) {
     throw InvalidInputError(fmt::format("activity {} name is empty", role));
   }
   const auto reserved = [](char c) {
-    return kReservedCharacters.find(c) != std::string_view::npos ||
-           static_cast<unsigned char>(c) < 0x20 || c == 0x7f;
+    return kReservedCharacters.find(c) != std::string_view::npos || static_cast<unsigned char>(c) < 0x20 || c == 0x7f;
   };
   if (std::any_of(name.begin(), name.end(), reserved)) {
-    throw InvalidInputError(fmt::format(
-        "activity {} name \"{}\" contains '(', ')', ',' or a control character, which the "
-        "activity Sequence's name cannot carry",
-        role, name));
+    throw InvalidInputError(
+        fmt::format("activity {} name \"{}\" contains '(', ')', ',' or a control character, which the "
+                    "activity Sequence's name cannot carry",
+                    role, name));
   }
 }
 
@@ -66,8 +65,7 @@ bool parse_activity_name(std::string_view name, ActivityPlan& activity) {
 std::string activity_sequence_name(std::size_t number, const ActivityPlan& activity) {
   check_element_name("hand", activity.hand);
   check_element_name("object", activity.object);
-  return fmt::format("{}{}({}{}{})", kActivityPrefix, number, activity.hand, kNameSeparator,
-                     activity.object);
+  return fmt::format("{}{}({}{}{})", kActivityPrefix, number, activity.hand, kNameSeparator, activity.object);
 }
 
 BehaviorTree build_behavior_tree(const std::vector<ActivityPlan>& activities, std::string tree_id,
@@ -76,8 +74,7 @@ BehaviorTree build_behavior_tree(const std::vector<ActivityPlan>& activities, st
     throw InvalidInputError("a Behavior Tree needs a non-empty ID");
   }
   if (activities.empty()) {
-    throw InvalidInputError(
-        "no activities: a Behavior Tree needs at least one (BT.CPP rejects an empty Sequence)");
+    throw InvalidInputError("no activities: a Behavior Tree needs at least one (BT.CPP rejects an empty Sequence)");
   }
   BehaviorTree tree;
   tree.id = std::move(tree_id);
@@ -113,15 +110,14 @@ std::vector<ActivityPlan> activities_of(const BehaviorTree& tree, const NodeRegi
     return InvalidInputError(fmt::format("Behavior Tree '{}': {}", tree.id, problem));
   };
   if (tree.root.kind != kSequence || !tree.root.ports.empty()) {
-    throw fail(fmt::format("the root is a {} with {} ports, not the Sequence of activities",
-                           tree.root.kind, tree.root.ports.size()));
+    throw fail(fmt::format("the root is a {} with {} ports, not the Sequence of activities", tree.root.kind,
+                           tree.root.ports.size()));
   }
   std::vector<ActivityPlan> activities;
   for (std::size_t a = 0; a < tree.root.children.size(); ++a) {
     const auto& sequence = tree.root.children[a];
     ActivityPlan activity;
-    if (sequence.kind != kSequence || !sequence.ports.empty() ||
-        !parse_activity_name(sequence.name, activity)) {
+    if (sequence.kind != kSequence || !sequence.ports.empty() || !parse_activity_name(sequence.name, activity)) {
       throw fail(
           fmt::format("child {} of the root ({} \"{}\") is not an activity Sequence named "
                       "\"activity_<n>(<hand>, <object>)\"",
@@ -131,8 +127,7 @@ std::vector<ActivityPlan> activities_of(const BehaviorTree& tree, const NodeRegi
       const auto& action = sequence.children[p];
       const auto* model = registry.find(action.kind);
       if (model == nullptr) {
-        throw fail(fmt::format("activity {}, node {}: {} is not a showme action node", a + 1, p + 1,
-                               action.kind));
+        throw fail(fmt::format("activity {}, node {}: {} is not a showme action node", a + 1, p + 1, action.kind));
       }
       try {
         activity.primitives.push_back(model->read(action));

@@ -17,12 +17,12 @@ using namespace detail::xml_vocabulary;
 void check_node(const TreeNode& node, const NodeRegistry& registry) {
   if (detail::is_control_node(node.kind)) {
     if (!node.ports.empty()) {
-      throw InvalidInputError(fmt::format("control node {} \"{}\" takes no ports, has '{}'",
-                                          node.kind, node.name, node.ports.front().name));
+      throw InvalidInputError(fmt::format("control node {} \"{}\" takes no ports, has '{}'", node.kind, node.name,
+                                          node.ports.front().name));
     }
     if (node.children.empty()) {
-      throw InvalidInputError(fmt::format(
-          "control node {} \"{}\" has no children (BT.CPP rejects it)", node.kind, node.name));
+      throw InvalidInputError(
+          fmt::format("control node {} \"{}\" has no children (BT.CPP rejects it)", node.kind, node.name));
     }
     for (const auto& child : node.children) {
       check_node(child, registry);
@@ -31,8 +31,8 @@ void check_node(const TreeNode& node, const NodeRegistry& registry) {
   }
   const auto* model = registry.find(node.kind);
   if (model == nullptr) {
-    throw InvalidInputError(fmt::format(
-        "node {} is neither a built-in control node nor a registered action node", node.kind));
+    throw InvalidInputError(
+        fmt::format("node {} is neither a built-in control node nor a registered action node", node.kind));
   }
   try {
     static_cast<void>(model->read(node));
@@ -55,8 +55,7 @@ tinyxml2::XMLElement* write_node(tinyxml2::XMLDocument& document, const TreeNode
   return element;
 }
 
-tinyxml2::XMLElement* write_nodes_model(tinyxml2::XMLDocument& document,
-                                        const NodeRegistry& registry) {
+tinyxml2::XMLElement* write_nodes_model(tinyxml2::XMLDocument& document, const NodeRegistry& registry) {
   auto* nodes_model = document.NewElement(kTreeNodesModel);
   for (const auto& model : registry.models()) {
     auto* declaration = document.NewElement(kActionElement);

@@ -12,9 +12,8 @@
 namespace showme::bt {
 namespace {
 
-constexpr std::array<PrimitiveField, 4> kAllFields = {
-    PrimitiveField::kObject, PrimitiveField::kTarget, PrimitiveField::kRelativePose,
-    PrimitiveField::kPattern};
+constexpr std::array<PrimitiveField, 4> kAllFields = {PrimitiveField::kObject, PrimitiveField::kTarget,
+                                                      PrimitiveField::kRelativePose, PrimitiveField::kPattern};
 
 std::string_view field_description(PrimitiveField field) {
   switch (field) {
@@ -95,15 +94,14 @@ void check_bindings(const std::string& id, const std::vector<PortModel>& ports) 
   for (const auto& port : ports) {
     const bool fits = port.field == PrimitiveField::kRelativePose ? port.type == PortType::kPose
                       : port.field == PrimitiveField::kPattern    ? port.type == PortType::kPoseList
-                                                               : port.type == PortType::kObjectName;
+                                                                  : port.type == PortType::kObjectName;
     if (!fits) {
-      throw Error(fmt::format("node model {}: port '{}' has a type that cannot carry {}", id,
-                              port.name, field_description(port.field)));
+      throw Error(fmt::format("node model {}: port '{}' has a type that cannot carry {}", id, port.name,
+                              field_description(port.field)));
     }
     const auto same_field = [&](const PortModel& other) { return other.field == port.field; };
     if (std::count_if(ports.begin(), ports.end(), same_field) != 1) {
-      throw Error(
-          fmt::format("node model {}: two ports carry {}", id, field_description(port.field)));
+      throw Error(fmt::format("node model {}: two ports carry {}", id, field_description(port.field)));
     }
   }
 }
@@ -139,13 +137,12 @@ std::string_view primitive_type_name(PrimitiveType type) {
 }
 
 const PortModel* NodeModel::find_port(std::string_view port_name) const {
-  const auto found = std::find_if(ports.begin(), ports.end(),
-                                  [&](const PortModel& port) { return port.name == port_name; });
+  const auto found =
+      std::find_if(ports.begin(), ports.end(), [&](const PortModel& port) { return port.name == port_name; });
   return found == ports.end() ? nullptr : &*found;
 }
 
-NodeModel make_primitive_node_model(std::string id, PrimitiveType primitive,
-                                    std::vector<PortModel> ports) {
+NodeModel make_primitive_node_model(std::string id, PrimitiveType primitive, std::vector<PortModel> ports) {
   check_bindings(id, ports);
   NodeModel model;
   model.id = std::move(id);
@@ -155,14 +152,14 @@ NodeModel make_primitive_node_model(std::string id, PrimitiveType primitive,
   model.build = [id = model.id, primitive, ports = model.ports](const Primitive& source) {
     const auto type_name = primitive_type_name(primitive);
     if (source.type != primitive) {
-      throw InvalidInputError(fmt::format("{} builds {} primitives, not {}", id, type_name,
-                                          primitive_type_name(source.type)));
+      throw InvalidInputError(
+          fmt::format("{} builds {} primitives, not {}", id, type_name, primitive_type_name(source.type)));
     }
     for (const auto field : kAllFields) {
       const auto bound = [&](const PortModel& port) { return port.field == field; };
       if (field_is_set(source, field) && std::none_of(ports.begin(), ports.end(), bound)) {
-        throw InvalidInputError(fmt::format("{} carries {}, which {} has no port for", type_name,
-                                            field_description(field), id));
+        throw InvalidInputError(
+            fmt::format("{} carries {}, which {} has no port for", type_name, field_description(field), id));
       }
     }
     TreeNode node;
@@ -172,9 +169,8 @@ NodeModel make_primitive_node_model(std::string id, PrimitiveType primitive,
       auto text = field_text(source, port.field);
       if (text.empty()) {
         if (port.required) {
-          throw InvalidInputError(fmt::format("{} lacks {} (port '{}' of {} is required)",
-                                              type_name, field_description(port.field), port.name,
-                                              id));
+          throw InvalidInputError(fmt::format("{} lacks {} (port '{}' of {} is required)", type_name,
+                                              field_description(port.field), port.name, id));
         }
         continue;
       }
@@ -198,12 +194,11 @@ NodeModel make_primitive_node_model(std::string id, PrimitiveType primitive,
     Primitive result;
     result.type = primitive;
     for (const auto& port : node.ports) {
-      const auto known = std::find_if(ports.begin(), ports.end(), [&](const PortModel& model_port) {
-        return model_port.name == port.name;
-      });
+      const auto known = std::find_if(ports.begin(), ports.end(),
+                                      [&](const PortModel& model_port) { return model_port.name == port.name; });
       if (known == ports.end()) {
-        throw InvalidInputError(fmt::format("unknown port '{}' on {} (its ports: {})", port.name,
-                                            id, declared_ports(ports)));
+        throw InvalidInputError(
+            fmt::format("unknown port '{}' on {} (its ports: {})", port.name, id, declared_ports(ports)));
       }
       if (&port.value != node.find_port(port.name)) {
         throw InvalidInputError(fmt::format("port '{}' of {} is set twice", port.name, id));
@@ -217,8 +212,8 @@ NodeModel make_primitive_node_model(std::string id, PrimitiveType primitive,
     for (const auto& port : ports) {
       const auto* value = node.find_port(port.name);
       if (port.required && (value == nullptr || value->empty())) {
-        throw InvalidInputError(fmt::format("{} required port '{}' of {}",
-                                            value == nullptr ? "missing" : "empty", port.name, id));
+        throw InvalidInputError(
+            fmt::format("{} required port '{}' of {}", value == nullptr ? "missing" : "empty", port.name, id));
       }
     }
     return result;

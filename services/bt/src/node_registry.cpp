@@ -21,20 +21,16 @@ NodeRegistry make_default_registry() {
   NodeRegistry registry;
   registry.register_node(make_primitive_node_model(
       "MoveTo", PrimitiveType::kMoveTo,
-      {{"target", kName, "Object to move to (the reference of relative_pose)", kRequired,
-        Field::kTarget},
-       {"object", kName, "Object held while moving; omitted when approaching a grasp", kOptional,
-        Field::kObject},
+      {{"target", kName, "Object to move to (the reference of relative_pose)", kRequired, Field::kTarget},
+       {"object", kName, "Object held while moving; omitted when approaching a grasp", kOptional, Field::kObject},
        {"relative_pose", kPose,
         "Demonstrated transform x;y;z;qx;qy;qz;qw: hand w.r.t. target for a grasp, held object "
         "w.r.t. target for a placement",
         kRequired, Field::kRelativePose}}));
-  registry.register_node(
-      make_primitive_node_model("Grasp", PrimitiveType::kGrasp,
-                                {{"object", kName, "Object to grasp", kRequired, Field::kObject}}));
+  registry.register_node(make_primitive_node_model("Grasp", PrimitiveType::kGrasp,
+                                                   {{"object", kName, "Object to grasp", kRequired, Field::kObject}}));
   registry.register_node(make_primitive_node_model(
-      "Release", PrimitiveType::kRelease,
-      {{"object", kName, "Object to release", kRequired, Field::kObject}}));
+      "Release", PrimitiveType::kRelease, {{"object", kName, "Object to release", kRequired, Field::kObject}}));
   registry.register_node(make_primitive_node_model(
       "MovePattern", PrimitiveType::kMovePattern,
       {{"object", kName, "Object held while following the pattern", kRequired, Field::kObject},
@@ -45,10 +41,9 @@ NodeRegistry make_default_registry() {
         kRequired, Field::kPattern}}));
   registry.register_node(make_primitive_node_model(
       "MoveAway", PrimitiveType::kMoveAway,
-      {{"object", kName, "Object held, put down away from any background object", kRequired,
-        Field::kObject},
-       {"release_pose", kPose, "Demonstrated release pose x;y;z;qx;qy;qz;qw of the held object",
-        kRequired, Field::kRelativePose}}));
+      {{"object", kName, "Object held, put down away from any background object", kRequired, Field::kObject},
+       {"release_pose", kPose, "Demonstrated release pose x;y;z;qx;qy;qz;qw of the held object", kRequired,
+        Field::kRelativePose}}));
   return registry;
 }
 
@@ -61,28 +56,25 @@ void NodeRegistry::register_node(NodeModel model) {
   if (find(model.id) != nullptr) {
     throw Error(fmt::format("node {} is already registered", model.id));
   }
-  const auto same_primitive = [&](const NodeModel& other) {
-    return other.primitive == model.primitive;
-  };
+  const auto same_primitive = [&](const NodeModel& other) { return other.primitive == model.primitive; };
   if (std::any_of(models_.begin(), models_.end(), same_primitive)) {
-    throw Error(fmt::format("node {}: {} primitives already have a node", model.id,
-                            primitive_type_name(model.primitive)));
+    throw Error(
+        fmt::format("node {}: {} primitives already have a node", model.id, primitive_type_name(model.primitive)));
   }
   models_.push_back(std::move(model));
 }
 
 const NodeModel* NodeRegistry::find(std::string_view id) const {
-  const auto found = std::find_if(models_.begin(), models_.end(),
-                                  [&](const NodeModel& model) { return model.id == id; });
+  const auto found =
+      std::find_if(models_.begin(), models_.end(), [&](const NodeModel& model) { return model.id == id; });
   return found == models_.end() ? nullptr : &*found;
 }
 
 const NodeModel& NodeRegistry::model_for(PrimitiveType type) const {
-  const auto found = std::find_if(models_.begin(), models_.end(),
-                                  [&](const NodeModel& model) { return model.primitive == type; });
+  const auto found =
+      std::find_if(models_.begin(), models_.end(), [&](const NodeModel& model) { return model.primitive == type; });
   if (found == models_.end()) {
-    throw InvalidInputError(
-        fmt::format("no Behavior Tree node builds {} primitives", primitive_type_name(type)));
+    throw InvalidInputError(fmt::format("no Behavior Tree node builds {} primitives", primitive_type_name(type)));
   }
   return *found;
 }

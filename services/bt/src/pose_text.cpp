@@ -45,12 +45,10 @@ double parse_number(std::string_view text, std::string_view whole) {
   const auto* const end = number.data() + number.size();
   const auto [stop, error] = std::from_chars(number.data(), end, value);
   if (number.empty() || error != std::errc{} || stop != end) {
-    throw InvalidInputError(
-        fmt::format("malformed pose \"{}\": \"{}\" is not a number", whole, text));
+    throw InvalidInputError(fmt::format("malformed pose \"{}\": \"{}\" is not a number", whole, text));
   }
   if (!std::isfinite(value)) {
-    throw InvalidInputError(
-        fmt::format("malformed pose \"{}\": \"{}\" is not a finite number", whole, text));
+    throw InvalidInputError(fmt::format("malformed pose \"{}\": \"{}\" is not a finite number", whole, text));
   }
   return value;
 }
@@ -62,8 +60,8 @@ std::string format_pose(const Pose& pose) {
     throw InvalidInputError("cannot encode pose: " + problem);
   }
   const auto& q = pose.orientation;
-  return fmt::format("{:.17g};{:.17g};{:.17g};{:.17g};{:.17g};{:.17g};{:.17g}", pose.position.x(),
-                     pose.position.y(), pose.position.z(), q.x(), q.y(), q.z(), q.w());
+  return fmt::format("{:.17g};{:.17g};{:.17g};{:.17g};{:.17g};{:.17g};{:.17g}", pose.position.x(), pose.position.y(),
+                     pose.position.z(), q.x(), q.y(), q.z(), q.w());
 }
 
 std::string format_pose_list(const std::vector<Pose>& poses) {
@@ -85,8 +83,8 @@ Pose parse_pose(std::string_view text) {
     const auto stop = text.find(kNumberSeparator, start);
     const auto field = text.substr(start, stop == std::string_view::npos ? stop : stop - start);
     if (count == kPoseNumbers) {
-      throw InvalidInputError(fmt::format(
-          "malformed pose \"{}\": more than {} ';'-separated numbers", text, kPoseNumbers));
+      throw InvalidInputError(
+          fmt::format("malformed pose \"{}\": more than {} ';'-separated numbers", text, kPoseNumbers));
     }
     numbers[count++] = parse_number(field, text);
     if (stop == std::string_view::npos) {
@@ -95,8 +93,7 @@ Pose parse_pose(std::string_view text) {
     start = stop + 1;
   }
   if (count != kPoseNumbers) {
-    throw InvalidInputError(
-        fmt::format("malformed pose \"{}\": {} numbers, expected x;y;z;qx;qy;qz;qw", text, count));
+    throw InvalidInputError(fmt::format("malformed pose \"{}\": {} numbers, expected x;y;z;qx;qy;qz;qw", text, count));
   }
   Pose pose;
   pose.position = {numbers[0], numbers[1], numbers[2]};
@@ -116,8 +113,7 @@ std::vector<Pose> parse_pose_list(std::string_view text) {
   std::size_t start = 0;
   while (true) {
     const auto stop = text.find(kPoseSeparator, start);
-    poses.push_back(
-        parse_pose(text.substr(start, stop == std::string_view::npos ? stop : stop - start)));
+    poses.push_back(parse_pose(text.substr(start, stop == std::string_view::npos ? stop : stop - start)));
     if (stop == std::string_view::npos) {
       return poses;
     }

@@ -38,7 +38,8 @@ int run(const ServiceOptions& options) {
   const auto statistics = controller::run_in_real_time(service, [&runtime] { return runtime.stop_requested(); });
   service.shut_down();
   if (!publisher.wait_for_acknowledgments(std::chrono::seconds(2))) {
-    spdlog::warn("not every reader of {} acknowledged the last results within 2 s", dds::topics::kTrajectoryResults.name);
+    spdlog::warn("not every reader of {} acknowledged the last results within 2 s",
+                 dds::topics::kTrajectoryResults.name);
   }
   fmt::print(
       "showme-controller: stopped by a signal after {:.3f} s simulated ({} late wake-ups, {} ticks stepped late)\n",

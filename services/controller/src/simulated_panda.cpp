@@ -22,10 +22,13 @@ Eigen::VectorXd to_vector(const std::vector<double>& values) {
 
 }  // namespace
 
-SimulatedPanda::SimulatedPanda(planner::RobotModel model, const Eigen::VectorXd& initial_positions, SimulatedWorld world,
-                               SimulationOptions options)
-    : validator_(std::move(model), options.tolerances), world_(std::move(world)), options_(std::move(options)),
-      q_(initial_positions), width_(options_.gripper_width.value_or(validator_.model().hand().max_opening())) {
+SimulatedPanda::SimulatedPanda(planner::RobotModel model, const Eigen::VectorXd& initial_positions,
+                               SimulatedWorld world, SimulationOptions options)
+    : validator_(std::move(model), options.tolerances),
+      world_(std::move(world)),
+      options_(std::move(options)),
+      q_(initial_positions),
+      width_(options_.gripper_width.value_or(validator_.model().hand().max_opening())) {
   const auto& arm = validator_.model();
   if (static_cast<std::size_t>(q_.size()) != arm.dof()) {
     throw InvalidInputError(fmt::format("simulated panda: {} initial positions for {} joints", q_.size(), arm.dof()));
@@ -46,7 +49,8 @@ SimulatedPanda::SimulatedPanda(planner::RobotModel model, const Eigen::VectorXd&
 TrajectoryResult SimulatedPanda::execute(const TrajectoryCommand& command) {
   TrajectoryResult result{options_.robot, command.id, TrajectoryOutcome::kRejected, ""};
   if (!command.robot.empty() && command.robot != options_.robot) {
-    result.message = fmt::format("trajectory {} is for robot '{}', this is '{}'", command.id, command.robot, options_.robot);
+    result.message =
+        fmt::format("trajectory {} is for robot '{}', this is '{}'", command.id, command.robot, options_.robot);
     return result;
   }
   if (active_) abort_trajectory(fmt::format("pre-empted by trajectory {}", command.id));
@@ -70,7 +74,8 @@ void SimulatedPanda::stop(const std::string& reason) {
 void SimulatedPanda::abort_trajectory(const std::string& reason) {
   if (!active_) return;
   results_.push_back({options_.robot, active_->id, TrajectoryOutcome::kAborted,
-                      fmt::format("{} at {:.3f} s of {:.3f} s", reason, static_cast<double>(tick_ - active_->start_tick) * kControlPeriod,
+                      fmt::format("{} at {:.3f} s of {:.3f} s", reason,
+                                  static_cast<double>(tick_ - active_->start_tick) * kControlPeriod,
                                   active_->trajectory.points.back().time_from_start)});
   active_.reset();
   qdot_.setZero();
@@ -83,7 +88,8 @@ void SimulatedPanda::abort_gripper(const std::string& reason) {
 GripperResult SimulatedPanda::move_gripper(const GripperCommand& command) {
   GripperResult result{command.id, TrajectoryOutcome::kRejected, "", width_, world_.held()};
   if (!command.robot.empty() && command.robot != options_.robot) {
-    result.message = fmt::format("gripper command {} is for robot '{}', this is '{}'", command.id, command.robot, options_.robot);
+    result.message =
+        fmt::format("gripper command {} is for robot '{}', this is '{}'", command.id, command.robot, options_.robot);
     return result;
   }
   const planner::Hand& hand = model().hand();
@@ -154,7 +160,8 @@ void SimulatedPanda::step_arm() {
   for (Eigen::Index j = 0; j < q_.size(); ++j) {
     const auto u = static_cast<std::size_t>(j);
     q_[j] = h00 * a.positions[u] + h10 * h * a.velocities[u] + h01 * b.positions[u] + h11 * h * b.velocities[u];
-    qdot_[j] = (d00 * a.positions[u] + d10 * h * a.velocities[u] - d00 * b.positions[u] + d11 * h * b.velocities[u]) / h;
+    qdot_[j] =
+        (d00 * a.positions[u] + d10 * h * a.velocities[u] - d00 * b.positions[u] + d11 * h * b.velocities[u]) / h;
   }
 }
 
@@ -169,13 +176,15 @@ void SimulatedPanda::step_gripper() {
       if (std::abs(contact - command.width) <= kGraspEpsilon) {
         finish_gripper(TrajectoryOutcome::kSucceeded, fmt::format("grasped '{}' at {:.4f} m", name, contact));
       } else {
-        finish_gripper(TrajectoryOutcome::kAborted, fmt::format("grasped '{}' at {:.4f} m, expected {:.4f} m (within {} m)", name,
-                                                                contact, command.width, kGraspEpsilon));
+        finish_gripper(TrajectoryOutcome::kAborted,
+                       fmt::format("grasped '{}' at {:.4f} m, expected {:.4f} m (within {} m)", name, contact,
+                                   command.width, kGraspEpsilon));
       }
     } else if (std::abs(contact - target) <= kWidthReached) {
       finish_gripper(TrajectoryOutcome::kSucceeded, fmt::format("at {:.4f} m, holding '{}'", contact, name));
     } else {
-      finish_gripper(TrajectoryOutcome::kAborted, fmt::format("blocked by '{}' at {:.4f} m on the way to {:.4f} m", name, contact, target));
+      finish_gripper(TrajectoryOutcome::kAborted,
+                     fmt::format("blocked by '{}' at {:.4f} m on the way to {:.4f} m", name, contact, target));
     }
   };
 
@@ -201,7 +210,8 @@ void SimulatedPanda::step_gripper() {
   }
   if (width_ == target) {
     if (grasp) {
-      finish_gripper(TrajectoryOutcome::kAborted, fmt::format("closed on nothing (expected an object {:.4f} m wide)", command.width));
+      finish_gripper(TrajectoryOutcome::kAborted,
+                     fmt::format("closed on nothing (expected an object {:.4f} m wide)", command.width));
     } else {
       finish_gripper(TrajectoryOutcome::kSucceeded, fmt::format("at {:.4f} m", width_));
     }

@@ -14,7 +14,6 @@
 namespace showme::controller {
 namespace {
 
-
 // The highest z (base frame) of the object's shape on the vertical line through (x, y), or
 // nothing when the line misses it. A cylinder counts as its bounding box (a small overestimate
 // near its rim, for a rule that only decides where a released object comes to rest).
@@ -63,14 +62,16 @@ SimulatedWorld::SimulatedWorld(std::vector<SceneObject> objects, WorldOptions op
   std::set<std::string> names;
   for (auto& object : objects_) {
     if (object.name.empty()) throw InvalidInputError("simulated world: an object without a name");
-    if (!names.insert(object.name).second) throw InvalidInputError(fmt::format("simulated world: two objects named '{}'", object.name));
+    if (!names.insert(object.name).second)
+      throw InvalidInputError(fmt::format("simulated world: two objects named '{}'", object.name));
     if (!object.pose.is_finite() || object.pose.orientation.norm() < 1e-6) {
       throw InvalidInputError(fmt::format("simulated world: '{}' has a non-finite or zero pose", object.name));
     }
     const std::size_t used = object.shape == ShapeType::kBox ? 3 : object.shape == ShapeType::kCylinder ? 2 : 1;
     for (std::size_t k = 0; k < used; ++k) {
       if (!std::isfinite(object.dimensions[k]) || object.dimensions[k] <= 0.0) {
-        throw InvalidInputError(fmt::format("simulated world: '{}' has dimension {} = {}", object.name, k, object.dimensions[k]));
+        throw InvalidInputError(
+            fmt::format("simulated world: '{}' has dimension {} = {}", object.name, k, object.dimensions[k]));
       }
     }
     // Only a quaternion that is not unit already is touched, so poses given come back bit for bit.
@@ -127,7 +128,9 @@ std::optional<FingerContact> SimulatedWorld::contact(const Eigen::Isometry3d& ti
 }
 
 void SimulatedWorld::grip(const std::string& name, const Eigen::Isometry3d& tip) {
-  if (held_) throw InvalidInputError(fmt::format("simulated world: cannot grip '{}' while holding '{}'", name, objects_[*held_].name));
+  if (held_)
+    throw InvalidInputError(
+        fmt::format("simulated world: cannot grip '{}' while holding '{}'", name, objects_[*held_].name));
   const auto it = std::find_if(objects_.begin(), objects_.end(), [&](const SceneObject& o) { return o.name == name; });
   if (it == objects_.end()) throw InvalidInputError(fmt::format("simulated world: no object '{}' to grip", name));
   const Eigen::Vector3d across = tip.linear().col(1);
@@ -140,13 +143,17 @@ void SimulatedWorld::place(const std::string& name, const Pose& pose) {
   if (!pose.is_finite()) throw InvalidInputError(fmt::format("simulated world: the pose of '{}' is not finite", name));
   const auto it = std::find_if(objects_.begin(), objects_.end(), [&](const SceneObject& o) { return o.name == name; });
   if (it == objects_.end()) throw InvalidInputError(fmt::format("simulated world: no object '{}' to place", name));
-  if (held_ && objects_[*held_].name == name) throw InvalidInputError(fmt::format("simulated world: '{}' is held", name));
+  if (held_ && objects_[*held_].name == name)
+    throw InvalidInputError(fmt::format("simulated world: '{}' is held", name));
   it->pose = pose;
 }
 
 void SimulatedWorld::hold(const std::string& name, const Pose& in_tip) {
-  if (!in_tip.is_finite()) throw InvalidInputError(fmt::format("simulated world: the held pose of '{}' is not finite", name));
-  if (held_) throw InvalidInputError(fmt::format("simulated world: cannot hold '{}' while holding '{}'", name, objects_[*held_].name));
+  if (!in_tip.is_finite())
+    throw InvalidInputError(fmt::format("simulated world: the held pose of '{}' is not finite", name));
+  if (held_)
+    throw InvalidInputError(
+        fmt::format("simulated world: cannot hold '{}' while holding '{}'", name, objects_[*held_].name));
   const auto it = std::find_if(objects_.begin(), objects_.end(), [&](const SceneObject& o) { return o.name == name; });
   if (it == objects_.end()) throw InvalidInputError(fmt::format("simulated world: no object '{}' to hold", name));
   held_ = static_cast<std::size_t>(it - objects_.begin());
@@ -167,7 +174,8 @@ void SimulatedWorld::release() {
     if (&other == &object) continue;
     const auto open = std::find_if(options_.open_boxes.begin(), options_.open_boxes.end(),
                                    [&](const OpenBox& box) { return box.name == other.name; });
-    for (const auto& shape : open == options_.open_boxes.end() ? std::vector<SceneObject>{other} : open_box_shapes(other, open->wall)) {
+    for (const auto& shape :
+         open == options_.open_boxes.end() ? std::vector<SceneObject>{other} : open_box_shapes(other, open->wall)) {
       const auto top = top_on_vertical(shape, object.pose.position.x(), object.pose.position.y());
       // Only what is below the object's centre can catch it; something it stands beside (a wall,
       // a taller neighbour) does not.

@@ -33,13 +33,16 @@ SimulationState parse_state(const Json& json) {
   }
   SimulationState state;
   state.robot = json.value("robot", "");
-  if (!json.contains("positions") || !json.at("positions").is_array()) throw InvalidInputError("'positions' must be an array");
+  if (!json.contains("positions") || !json.at("positions").is_array())
+    throw InvalidInputError("'positions' must be an array");
   for (const auto& value : json.at("positions")) {
-    if (!value.is_number() || !std::isfinite(value.get<double>())) throw InvalidInputError("'positions' must be finite numbers");
+    if (!value.is_number() || !std::isfinite(value.get<double>()))
+      throw InvalidInputError("'positions' must be finite numbers");
     state.positions.push_back(value.get<double>());
   }
   state.gripper_width = finite_number(json, "gripper_width", "state");
-  if (!json.contains("objects") || !json.at("objects").is_array()) throw InvalidInputError("'objects' must be an array");
+  if (!json.contains("objects") || !json.at("objects").is_array())
+    throw InvalidInputError("'objects' must be an array");
   for (std::size_t i = 0; i < json.at("objects").size(); ++i) {
     const auto& object = json.at("objects")[i];
     const std::string where = fmt::format("objects[{}]", i);
@@ -82,7 +85,8 @@ SimulatedPanda restore_simulation(planner::RobotModel model, SimulatedWorld worl
                                   SimulationOptions options) {
   std::set<std::string> restored;
   for (const ElementPose& object : state.objects) {
-    if (!restored.insert(object.name).second) throw InvalidInputError(fmt::format("the state has object '{}' twice", object.name));
+    if (!restored.insert(object.name).second)
+      throw InvalidInputError(fmt::format("the state has object '{}' twice", object.name));
     if (state.held != object.name) world.place(object.name, object.pose);
   }
   for (const SceneObject& object : world.objects()) {

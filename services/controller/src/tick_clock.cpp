@@ -31,7 +31,8 @@ TickClock::Clock::time_point TickClock::next_due() const {
 
 PublishRate::PublishRate(double rate_hz, double period_s) {
   if (!std::isfinite(rate_hz) || !std::isfinite(period_s) || rate_hz <= 0.0 || period_s <= 0.0) {
-    throw InvalidInputError(fmt::format("publication rate {} Hz with tick period {} s: both must be positive", rate_hz, period_s));
+    throw InvalidInputError(
+        fmt::format("publication rate {} Hz with tick period {} s: both must be positive", rate_hz, period_s));
   }
   ticks_per_publication_ = 1.0 / (rate_hz * period_s);
 }

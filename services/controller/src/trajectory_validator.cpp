@@ -23,22 +23,38 @@ std::string sample_text(const JointTrajectory& trajectory, std::size_t i) {
 
 const char* fault_name(TrajectoryFault fault) {
   switch (fault) {
-    case TrajectoryFault::kNone: return "none";
-    case TrajectoryFault::kEmpty: return "empty";
-    case TrajectoryFault::kJointNames: return "joint names";
-    case TrajectoryFault::kSizes: return "sizes";
-    case TrajectoryFault::kNonFinite: return "non-finite value";
-    case TrajectoryFault::kTime: return "time";
-    case TrajectoryFault::kArmMoving: return "arm moving";
-    case TrajectoryFault::kStartAway: return "start away from the current state";
-    case TrajectoryFault::kStartMoving: return "start not at rest";
-    case TrajectoryFault::kPositionLimit: return "position limit";
-    case TrajectoryFault::kVelocityLimit: return "velocity limit";
-    case TrajectoryFault::kAccelerationLimit: return "acceleration limit";
-    case TrajectoryFault::kStepTooFast: return "step faster than the velocity limit";
-    case TrajectoryFault::kStepAcceleration: return "steps accelerating faster than the limit";
-    case TrajectoryFault::kVelocityMismatch: return "velocities disagree with positions";
-    case TrajectoryFault::kEndMoving: return "end not at rest";
+    case TrajectoryFault::kNone:
+      return "none";
+    case TrajectoryFault::kEmpty:
+      return "empty";
+    case TrajectoryFault::kJointNames:
+      return "joint names";
+    case TrajectoryFault::kSizes:
+      return "sizes";
+    case TrajectoryFault::kNonFinite:
+      return "non-finite value";
+    case TrajectoryFault::kTime:
+      return "time";
+    case TrajectoryFault::kArmMoving:
+      return "arm moving";
+    case TrajectoryFault::kStartAway:
+      return "start away from the current state";
+    case TrajectoryFault::kStartMoving:
+      return "start not at rest";
+    case TrajectoryFault::kPositionLimit:
+      return "position limit";
+    case TrajectoryFault::kVelocityLimit:
+      return "velocity limit";
+    case TrajectoryFault::kAccelerationLimit:
+      return "acceleration limit";
+    case TrajectoryFault::kStepTooFast:
+      return "step faster than the velocity limit";
+    case TrajectoryFault::kStepAcceleration:
+      return "steps accelerating faster than the limit";
+    case TrajectoryFault::kVelocityMismatch:
+      return "velocities disagree with positions";
+    case TrajectoryFault::kEndMoving:
+      return "end not at rest";
   }
   return "unknown";
 }
@@ -58,9 +74,11 @@ TrajectoryCheck TrajectoryValidator::check(const JointTrajectory& trajectory, co
   const std::size_t dof = model_.dof();
   const auto& names = model_.joint_names();
   const auto& limits = model_.limits();
-  if (static_cast<std::size_t>(current_positions.size()) != dof || static_cast<std::size_t>(current_velocities.size()) != dof) {
-    throw InvalidInputError(fmt::format("trajectory validator: the current state has {} positions and {} velocities, the arm {} joints",
-                                        current_positions.size(), current_velocities.size(), dof));
+  if (static_cast<std::size_t>(current_positions.size()) != dof ||
+      static_cast<std::size_t>(current_velocities.size()) != dof) {
+    throw InvalidInputError(
+        fmt::format("trajectory validator: the current state has {} positions and {} velocities, the arm {} joints",
+                    current_positions.size(), current_velocities.size(), dof));
   }
   const auto& points = trajectory.points;
   const double grow = 1.0 + tolerances_.limit_fraction;
@@ -69,21 +87,23 @@ TrajectoryCheck TrajectoryValidator::check(const JointTrajectory& trajectory, co
   // Structure first: nothing below may index past a vector or meet a NaN.
   if (points.empty()) return refuse(TrajectoryFault::kEmpty, "the trajectory has no points");
   if (trajectory.joint_names.size() != dof) {
-    return refuse(TrajectoryFault::kJointNames, fmt::format("the trajectory names {} joints, the arm has {} ({})", trajectory.joint_names.size(),
-                                                            dof, fmt::join(names, ", ")));
+    return refuse(TrajectoryFault::kJointNames,
+                  fmt::format("the trajectory names {} joints, the arm has {} ({})", trajectory.joint_names.size(), dof,
+                              fmt::join(names, ", ")));
   }
   for (std::size_t j = 0; j < dof; ++j) {
     if (trajectory.joint_names[j] != names[j]) {
-      return refuse(TrajectoryFault::kJointNames,
-                    fmt::format("joint {} of the trajectory is '{}', expected '{}'", j, trajectory.joint_names[j], names[j]));
+      return refuse(TrajectoryFault::kJointNames, fmt::format("joint {} of the trajectory is '{}', expected '{}'", j,
+                                                              trajectory.joint_names[j], names[j]));
     }
   }
   for (std::size_t i = 0; i < points.size(); ++i) {
     const auto& p = points[i];
     if (p.positions.size() != dof || p.velocities.size() != dof || p.accelerations.size() != dof) {
-      return refuse(TrajectoryFault::kSizes, fmt::format("{}: {} positions, {} velocities, {} accelerations for {} joints",
-                                                         sample_text(trajectory, i), p.positions.size(), p.velocities.size(),
-                                                         p.accelerations.size(), dof));
+      return refuse(
+          TrajectoryFault::kSizes,
+          fmt::format("{}: {} positions, {} velocities, {} accelerations for {} joints", sample_text(trajectory, i),
+                      p.positions.size(), p.velocities.size(), p.accelerations.size(), dof));
     }
   }
   for (std::size_t i = 0; i < points.size(); ++i) {
@@ -106,8 +126,9 @@ TrajectoryCheck TrajectoryValidator::check(const JointTrajectory& trajectory, co
   }
   for (std::size_t i = 1; i < points.size(); ++i) {
     if (!(points[i].time_from_start > points[i - 1].time_from_start)) {
-      return refuse(TrajectoryFault::kTime, fmt::format("{}: time_from_start does not increase (sample {} is at {:.6f} s)",
-                                                        sample_text(trajectory, i), i - 1, points[i - 1].time_from_start));
+      return refuse(TrajectoryFault::kTime,
+                    fmt::format("{}: time_from_start does not increase (sample {} is at {:.6f} s)",
+                                sample_text(trajectory, i), i - 1, points[i - 1].time_from_start));
     }
   }
 
@@ -115,23 +136,26 @@ TrajectoryCheck TrajectoryValidator::check(const JointTrajectory& trajectory, co
   for (std::size_t j = 0; j < dof; ++j) {
     const auto jj = static_cast<Eigen::Index>(j);
     if (std::abs(current_velocities[jj]) > tolerances_.rest_velocity) {
-      return refuse(TrajectoryFault::kArmMoving, fmt::format("the arm is moving: {} at {:.6f} rad/s (at rest below {} rad/s)", names[j],
-                                                             current_velocities[jj], tolerances_.rest_velocity));
+      return refuse(TrajectoryFault::kArmMoving,
+                    fmt::format("the arm is moving: {} at {:.6f} rad/s (at rest below {} rad/s)", names[j],
+                                current_velocities[jj], tolerances_.rest_velocity));
     }
   }
   for (std::size_t j = 0; j < dof; ++j) {
     const double away = points.front().positions[j] - current_positions[static_cast<Eigen::Index>(j)];
     if (std::abs(away) > tolerances_.start_position) {
-      return refuse(TrajectoryFault::kStartAway,
-                    fmt::format("{}, {}: starts at {:.6f} rad, {:.6f} rad from the current {:.6f} rad (tolerance {} rad)",
-                                sample_text(trajectory, 0), names[j], points.front().positions[j], away,
-                                current_positions[static_cast<Eigen::Index>(j)], tolerances_.start_position));
+      return refuse(
+          TrajectoryFault::kStartAway,
+          fmt::format("{}, {}: starts at {:.6f} rad, {:.6f} rad from the current {:.6f} rad (tolerance {} rad)",
+                      sample_text(trajectory, 0), names[j], points.front().positions[j], away,
+                      current_positions[static_cast<Eigen::Index>(j)], tolerances_.start_position));
     }
   }
   for (std::size_t j = 0; j < dof; ++j) {
     if (std::abs(points.front().velocities[j]) > tolerances_.rest_velocity) {
-      return refuse(TrajectoryFault::kStartMoving, fmt::format("{}, {}: starts at {:.6f} rad/s, not at rest", sample_text(trajectory, 0),
-                                                               names[j], points.front().velocities[j]));
+      return refuse(TrajectoryFault::kStartMoving,
+                    fmt::format("{}, {}: starts at {:.6f} rad/s, not at rest", sample_text(trajectory, 0), names[j],
+                                points.front().velocities[j]));
     }
   }
 
@@ -140,10 +164,11 @@ TrajectoryCheck TrajectoryValidator::check(const JointTrajectory& trajectory, co
     const auto& p = points[i];
     for (std::size_t j = 0; j < dof; ++j) {
       const auto& limit = limits[j];
-      if (p.positions[j] < limit.lower - tolerances_.position_limit || p.positions[j] > limit.upper + tolerances_.position_limit) {
-        return refuse(TrajectoryFault::kPositionLimit, fmt::format("{}, {}: position {:.6f} rad outside [{:.4f}, {:.4f}] rad",
-                                                                   sample_text(trajectory, i), names[j], p.positions[j], limit.lower,
-                                                                   limit.upper));
+      if (p.positions[j] < limit.lower - tolerances_.position_limit ||
+          p.positions[j] > limit.upper + tolerances_.position_limit) {
+        return refuse(TrajectoryFault::kPositionLimit,
+                      fmt::format("{}, {}: position {:.6f} rad outside [{:.4f}, {:.4f}] rad",
+                                  sample_text(trajectory, i), names[j], p.positions[j], limit.lower, limit.upper));
       }
     }
   }
@@ -151,8 +176,9 @@ TrajectoryCheck TrajectoryValidator::check(const JointTrajectory& trajectory, co
     for (std::size_t j = 0; j < dof; ++j) {
       const double v = points[i].velocities[j];
       if (std::abs(v) > limits[j].velocity * grow) {
-        return refuse(TrajectoryFault::kVelocityLimit, fmt::format("{}, {}: velocity {:.4f} rad/s over the limit {:.4f} rad/s",
-                                                                   sample_text(trajectory, i), names[j], v, limits[j].velocity));
+        return refuse(TrajectoryFault::kVelocityLimit,
+                      fmt::format("{}, {}: velocity {:.4f} rad/s over the limit {:.4f} rad/s",
+                                  sample_text(trajectory, i), names[j], v, limits[j].velocity));
       }
     }
   }
@@ -161,8 +187,8 @@ TrajectoryCheck TrajectoryValidator::check(const JointTrajectory& trajectory, co
       const double a = points[i].accelerations[j];
       if (std::abs(a) > limits[j].acceleration * grow) {
         return refuse(TrajectoryFault::kAccelerationLimit,
-                      fmt::format("{}, {}: acceleration {:.4f} rad/s^2 over the limit {:.4f} rad/s^2", sample_text(trajectory, i), names[j],
-                                  a, limits[j].acceleration));
+                      fmt::format("{}, {}: acceleration {:.4f} rad/s^2 over the limit {:.4f} rad/s^2",
+                                  sample_text(trajectory, i), names[j], a, limits[j].acceleration));
       }
     }
   }
@@ -176,9 +202,10 @@ TrajectoryCheck TrajectoryValidator::check(const JointTrajectory& trajectory, co
     for (std::size_t j = 0; j < dof; ++j) {
       const double step = points[i].positions[j] - points[i - 1].positions[j];
       if (std::abs(step) > limits[j].velocity * grow * h + 2.0 * rounding) {
-        return refuse(TrajectoryFault::kStepTooFast,
-                      fmt::format("{}, {}: moves {:.6f} rad in {:.6f} s from sample {}, {:.4f} rad/s over the limit {:.4f} rad/s",
-                                  sample_text(trajectory, i), names[j], step, h, i - 1, step / h, limits[j].velocity));
+        return refuse(
+            TrajectoryFault::kStepTooFast,
+            fmt::format("{}, {}: moves {:.6f} rad in {:.6f} s from sample {}, {:.4f} rad/s over the limit {:.4f} rad/s",
+                        sample_text(trajectory, i), names[j], step, h, i - 1, step / h, limits[j].velocity));
       }
     }
   }
@@ -191,9 +218,11 @@ TrajectoryCheck TrajectoryValidator::check(const JointTrajectory& trajectory, co
       const double a = 2.0 * (d2 - d1) / (h1 + h2);
       const double slack = 2.0 * (2.0 * rounding / h1 + 2.0 * rounding / h2) / (h1 + h2);
       if (std::abs(a) > limits[j].acceleration * grow + slack) {
-        return refuse(TrajectoryFault::kStepAcceleration,
-                      fmt::format("{}, {}: samples {}-{} bend at {:.4f} rad/s^2 by their positions, over the limit {:.4f} rad/s^2",
-                                  sample_text(trajectory, i), names[j], i - 1, i + 1, a, limits[j].acceleration));
+        return refuse(
+            TrajectoryFault::kStepAcceleration,
+            fmt::format(
+                "{}, {}: samples {}-{} bend at {:.4f} rad/s^2 by their positions, over the limit {:.4f} rad/s^2",
+                sample_text(trajectory, i), names[j], i - 1, i + 1, a, limits[j].acceleration));
       }
     }
   }
@@ -205,12 +234,14 @@ TrajectoryCheck TrajectoryValidator::check(const JointTrajectory& trajectory, co
     for (std::size_t j = 0; j < dof; ++j) {
       const double quotient = (points[i].positions[j] - points[i - 1].positions[j]) / h;
       const double mean = 0.5 * (points[i].velocities[j] + points[i - 1].velocities[j]);
-      const double allowed = 0.5 * limits[j].acceleration * grow * h + tolerances_.limit_fraction * limits[j].velocity + 2.0 * rounding / h;
+      const double allowed = 0.5 * limits[j].acceleration * grow * h + tolerances_.limit_fraction * limits[j].velocity +
+                             2.0 * rounding / h;
       if (std::abs(quotient - mean) > allowed) {
         return refuse(TrajectoryFault::kVelocityMismatch,
-                      fmt::format("{}, {}: declared velocities {:.4f} and {:.4f} rad/s (from sample {}) but the positions move at {:.4f} rad/s",
-                                  sample_text(trajectory, i), names[j], points[i - 1].velocities[j], points[i].velocities[j], i - 1,
-                                  quotient));
+                      fmt::format("{}, {}: declared velocities {:.4f} and {:.4f} rad/s (from sample {}) but the "
+                                  "positions move at {:.4f} rad/s",
+                                  sample_text(trajectory, i), names[j], points[i - 1].velocities[j],
+                                  points[i].velocities[j], i - 1, quotient));
       }
     }
   }
@@ -218,8 +249,9 @@ TrajectoryCheck TrajectoryValidator::check(const JointTrajectory& trajectory, co
   const std::size_t last = points.size() - 1;
   for (std::size_t j = 0; j < dof; ++j) {
     if (std::abs(points[last].velocities[j]) > tolerances_.rest_velocity) {
-      return refuse(TrajectoryFault::kEndMoving, fmt::format("{}, {}: ends at {:.6f} rad/s, not at rest", sample_text(trajectory, last),
-                                                             names[j], points[last].velocities[j]));
+      return refuse(TrajectoryFault::kEndMoving,
+                    fmt::format("{}, {}: ends at {:.6f} rad/s, not at rest", sample_text(trajectory, last), names[j],
+                                points[last].velocities[j]));
     }
   }
   return {};

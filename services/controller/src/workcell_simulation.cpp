@@ -13,7 +13,8 @@ SimulatedWorld simulated_world_of(const Workcell& cell) {
 
 Eigen::VectorXd initial_positions_of(const Workcell& cell) {
   if (cell.initial_joints.empty()) return planner::ready_positions();
-  return Eigen::Map<const Eigen::VectorXd>(cell.initial_joints.data(), static_cast<Eigen::Index>(cell.initial_joints.size()));
+  return Eigen::Map<const Eigen::VectorXd>(cell.initial_joints.data(),
+                                           static_cast<Eigen::Index>(cell.initial_joints.size()));
 }
 
 std::vector<ElementPose> object_poses_in_table(const SimulatedWorld& world, const Workcell& cell) {

@@ -30,8 +30,6 @@ Pose Pose::inverse() const {
   return result;
 }
 
-bool Pose::is_finite() const {
-  return position.allFinite() && orientation.coeffs().allFinite();
-}
+bool Pose::is_finite() const { return position.allFinite() && orientation.coeffs().allFinite(); }
 
 }  // namespace showme

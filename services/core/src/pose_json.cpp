@@ -28,7 +28,8 @@ Pose read_pose_json(const nlohmann::ordered_json& json, const std::string& where
         }
       }
     } else {
-      throw InvalidInputError(fmt::format("{}: a pose is {{\"position\": [x, y, z], \"orientation\": [qx, qy, qz, qw]}}", where));
+      throw InvalidInputError(
+          fmt::format("{}: a pose is {{\"position\": [x, y, z], \"orientation\": [qx, qy, qz, qw]}}", where));
     }
     return json.at(key);
   };
@@ -36,10 +37,11 @@ Pose read_pose_json(const nlohmann::ordered_json& json, const std::string& where
   const auto& orientation = numbers("orientation", 4);
   Pose pose;
   pose.position = Eigen::Vector3d(position[0].get<double>(), position[1].get<double>(), position[2].get<double>());
-  pose.orientation = Eigen::Quaterniond(orientation[3].get<double>(), orientation[0].get<double>(), orientation[1].get<double>(),
-                                        orientation[2].get<double>());
+  pose.orientation = Eigen::Quaterniond(orientation[3].get<double>(), orientation[0].get<double>(),
+                                        orientation[1].get<double>(), orientation[2].get<double>());
   if (std::abs(pose.orientation.norm() - 1.0) > kUnitNormTolerance) {
-    throw InvalidInputError(fmt::format("{}: the orientation is not a unit quaternion (norm {})", where, pose.orientation.norm()));
+    throw InvalidInputError(
+        fmt::format("{}: the orientation is not a unit quaternion (norm {})", where, pose.orientation.norm()));
   }
   return pose;
 }

@@ -30,7 +30,8 @@ std::vector<std::string_view> split_fields(std::string_view line) {
   std::size_t start = 0;
   while (true) {
     const std::size_t comma = line.find(',', start);
-    fields.push_back(trim(line.substr(start, comma == std::string_view::npos ? std::string_view::npos : comma - start)));
+    fields.push_back(
+        trim(line.substr(start, comma == std::string_view::npos ? std::string_view::npos : comma - start)));
     if (comma == std::string_view::npos) return fields;
     start = comma + 1;
   }
@@ -90,12 +91,14 @@ PoseStream read_pose_stream(std::istream& input, const std::string& source_name)
           reader.fail(fmt::format("header: column {} is '{}', expected '{}'", i + 1, fields[i], kColumns[i]));
         }
       }
-      if (fields.size() > kColumns.size()) reader.fail(fmt::format("header: unexpected column '{}'", fields[kColumns.size()]));
+      if (fields.size() > kColumns.size())
+        reader.fail(fmt::format("header: unexpected column '{}'", fields[kColumns.size()]));
       header_seen = true;
       continue;
     }
     if (fields.size() != kColumns.size()) {
-      reader.fail(fmt::format("{} fields, expected {} (frame,time_s,element,x,y,z,qx,qy,qz,qw)", fields.size(), kColumns.size()));
+      reader.fail(fmt::format("{} fields, expected {} (frame,time_s,element,x,y,z,qx,qy,qz,qw)", fields.size(),
+                              kColumns.size()));
     }
     PoseSample sample;
     sample.source_line = line_number;
@@ -104,7 +107,8 @@ PoseStream read_pose_stream(std::istream& input, const std::string& source_name)
     sample.time_s = reader.number(fields[1], "time_s");
     sample.element = std::string(fields[2]);
     if (sample.element.empty()) reader.fail("column element: empty name");
-    sample.pose.position = {reader.number(fields[3], "x"), reader.number(fields[4], "y"), reader.number(fields[5], "z")};
+    sample.pose.position = {reader.number(fields[3], "x"), reader.number(fields[4], "y"),
+                            reader.number(fields[5], "z")};
     const Eigen::Quaterniond orientation(reader.number(fields[9], "qw"), reader.number(fields[6], "qx"),
                                          reader.number(fields[7], "qy"), reader.number(fields[8], "qz"));
     if (std::abs(orientation.norm() - 1.0) > kUnitQuaternionTolerance) {
@@ -125,7 +129,8 @@ PoseStream read_pose_stream(std::istream& input, const std::string& source_name)
   }
   if (input.bad()) throw InvalidInputError(fmt::format("{}: read error", source_name));
   if (!header_seen) throw InvalidInputError(fmt::format("{}: empty pose stream (no header line)", source_name));
-  if (stream.samples.empty()) throw InvalidInputError(fmt::format("{}:{}: pose stream has no rows", source_name, line_number));
+  if (stream.samples.empty())
+    throw InvalidInputError(fmt::format("{}:{}: pose stream has no rows", source_name, line_number));
   return stream;
 }
 

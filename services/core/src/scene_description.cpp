@@ -29,7 +29,8 @@ class SceneParser {
   }
 
   std::array<double, 3> size(const YAML::Node& node, const std::string& object) const {
-    if (!node.IsSequence() || node.size() != 3) fail(node, fmt::format("object '{}': size must be [dx, dy, dz]", object));
+    if (!node.IsSequence() || node.size() != 3)
+      fail(node, fmt::format("object '{}': size must be [dx, dy, dz]", object));
     std::array<double, 3> size{};
     for (std::size_t i = 0; i < 3; ++i) {
       try {
@@ -73,7 +74,9 @@ SceneDescription parse_scene_description(const std::string& yaml_text, const std
     throw InvalidInputError(fmt::format("{}:{}: {}", source_name, error.mark.line + 1, error.msg));
   }
   SceneParser parser(source_name);
-  if (!root.IsMap()) throw InvalidInputError(fmt::format("{}:1: the scene file must be a mapping with 'hands' and 'objects'", source_name));
+  if (!root.IsMap())
+    throw InvalidInputError(
+        fmt::format("{}:1: the scene file must be a mapping with 'hands' and 'objects'", source_name));
   SceneDescription scene;
   const YAML::Node hands = root["hands"];
   if (!hands || !hands.IsSequence() || hands.size() == 0) {

@@ -18,7 +18,8 @@ double half_extent(const SceneObject& object, const Eigen::Vector3d& d) {
       const double axial = std::min(1.0, std::abs(local.z()));
       return size[0] * std::sqrt(1.0 - axial * axial) + 0.5 * size[1] * axial;
     }
-    case ShapeType::kSphere: return size[0];
+    case ShapeType::kSphere:
+      return size[0];
   }
   return 0.0;
 }
@@ -31,8 +32,11 @@ double outside_by(const SceneObject& object, const Eigen::Vector3d& p) {
     case ShapeType::kBox:
       return (local.cwiseAbs() - 0.5 * Eigen::Vector3d(size[0], size[1], size[2])).cwiseMax(0.0).norm();
     case ShapeType::kCylinder:
-      return Eigen::Vector2d(std::max(0.0, local.head<2>().norm() - size[0]), std::max(0.0, std::abs(local.z()) - 0.5 * size[1])).norm();
-    case ShapeType::kSphere: return std::max(0.0, local.norm() - size[0]);
+      return Eigen::Vector2d(std::max(0.0, local.head<2>().norm() - size[0]),
+                             std::max(0.0, std::abs(local.z()) - 0.5 * size[1]))
+          .norm();
+    case ShapeType::kSphere:
+      return std::max(0.0, local.norm() - size[0]);
   }
   return 0.0;
 }

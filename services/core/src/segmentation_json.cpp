@@ -29,12 +29,14 @@ std::string_view name_of(PrimitiveType type) {
   return "?";
 }
 
-
 Json oo_json(OoType type) {
   switch (type) {
-    case OoType::kNone: return nullptr;
-    case OoType::kSignificant: return "significant";
-    case OoType::kTemporary: return "temporary";
+    case OoType::kNone:
+      return nullptr;
+    case OoType::kSignificant:
+      return "significant";
+    case OoType::kTemporary:
+      return "temporary";
   }
   return nullptr;
 }
@@ -119,7 +121,8 @@ class Reader {
         result.unity.push_back(member.get<std::string>());
       }
     }
-    if (const auto background = optional_text(json, "background", where); !background.empty()) result.background = background;
+    if (const auto background = optional_text(json, "background", where); !background.empty())
+      result.background = background;
     const auto oo = optional_text(json, "oo", where);
     if (oo == "significant") {
       result.oo = OoType::kSignificant;
@@ -128,7 +131,8 @@ class Reader {
     } else if (!oo.empty()) {
       fail(where, fmt::format("unit oo '{}' is neither significant nor temporary", oo));
     }
-    if (json.contains("complexity") && json.at("complexity").is_boolean()) result.complexity = json.at("complexity").get<bool>();
+    if (json.contains("complexity") && json.at("complexity").is_boolean())
+      result.complexity = json.at("complexity").get<bool>();
     return result;
   }
 
@@ -204,7 +208,8 @@ Segmentation parse_segmentation_json(const std::string& text, const std::string&
     if (json.contains("units")) {
       const auto& units = json.at("units");
       if (!units.is_array()) reader.fail(where, "'units' must be a list");
-      for (std::size_t u = 0; u < units.size(); ++u) activity.units.push_back(reader.unit(units[u], fmt::format("{}.units[{}]", where, u)));
+      for (std::size_t u = 0; u < units.size(); ++u)
+        activity.units.push_back(reader.unit(units[u], fmt::format("{}.units[{}]", where, u)));
     }
     const auto& primitives = reader.field(json, "primitives", where);
     if (!primitives.is_array()) reader.fail(where, "'primitives' must be a list");

@@ -39,8 +39,9 @@ class WorkcellParser {
   std::vector<double> numbers(const YAML::Node& node, std::size_t min_count, std::size_t max_count,
                               const std::string& what) const {
     if (!node.IsSequence() || node.size() < min_count || node.size() > max_count) {
-      fail(node, min_count == max_count ? fmt::format("{} must be a list of {} numbers", what, min_count)
-                                        : fmt::format("{} must be a list of {} to {} numbers", what, min_count, max_count));
+      fail(node, min_count == max_count
+                     ? fmt::format("{} must be a list of {} numbers", what, min_count)
+                     : fmt::format("{} must be a list of {} to {} numbers", what, min_count, max_count));
     }
     std::vector<double> values;
     for (const auto& entry : node) values.push_back(number(entry, what));
@@ -53,7 +54,8 @@ class WorkcellParser {
     const auto position = numbers(node["position"], 2, 3, what + " position");
     Pose pose;
     pose.position = Eigen::Vector3d(position[0], position[1], position.size() == 3 ? position[2] : default_z);
-    if (node["yaw_deg"] && node["orientation"]) fail(node, fmt::format("{}: give yaw_deg or orientation, not both", what));
+    if (node["yaw_deg"] && node["orientation"])
+      fail(node, fmt::format("{}: give yaw_deg or orientation, not both", what));
     if (node["yaw_deg"]) {
       const double yaw = number(node["yaw_deg"], what + " yaw_deg") * std::numbers::pi / 180.0;
       pose.orientation = Eigen::Quaterniond(Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()));
@@ -61,8 +63,8 @@ class WorkcellParser {
       const auto q = numbers(node["orientation"], 4, 4, what + " orientation [qx, qy, qz, qw]");
       pose.orientation = Eigen::Quaterniond(q[3], q[0], q[1], q[2]);
       if (std::abs(pose.orientation.norm() - 1.0) > 1e-6) {
-        fail(node["orientation"], fmt::format("{}: the orientation is not a unit quaternion (norm {})", what,
-                                              pose.orientation.norm()));
+        fail(node["orientation"],
+             fmt::format("{}: the orientation is not a unit quaternion (norm {})", what, pose.orientation.norm()));
       }
       pose.orientation.normalize();
     }
@@ -144,7 +146,8 @@ std::vector<SceneObject> open_box_shapes(const SceneObject& object, double wall)
 }
 
 std::vector<SceneObject> Workcell::collision_shapes(const SceneObject& object) const {
-  const auto open = std::find_if(open_boxes.begin(), open_boxes.end(), [&](const OpenBox& box) { return box.name == object.name; });
+  const auto open =
+      std::find_if(open_boxes.begin(), open_boxes.end(), [&](const OpenBox& box) { return box.name == object.name; });
   if (open == open_boxes.end()) return {object};
   return open_box_shapes(object, open->wall);
 }
@@ -157,7 +160,8 @@ Workcell parse_workcell(const std::string& yaml_text, const std::string& source_
     throw InvalidInputError(fmt::format("{}:{}: {}", source_name, error.mark.line + 1, error.msg));
   }
   if (!root.IsMap()) {
-    throw InvalidInputError(fmt::format("{}:1: the workcell file must be a mapping with 'robot_base' and 'objects'", source_name));
+    throw InvalidInputError(
+        fmt::format("{}:1: the workcell file must be a mapping with 'robot_base' and 'objects'", source_name));
   }
   WorkcellParser parser(source_name);
   Workcell cell;
@@ -203,7 +207,9 @@ Workcell parse_workcell(const std::string& yaml_text, const std::string& source_
       const double wall = parser.number(open, fmt::format("object '{}' open_top (wall thickness)", object.name));
       const double smallest = std::min({object.dimensions[0], object.dimensions[1], object.dimensions[2]});
       if (wall <= 0.0 || 2.0 * wall >= smallest) {
-        parser.fail(open, fmt::format("object '{}': open_top wall thickness must be positive and under half its smallest side", object.name));
+        parser.fail(
+            open, fmt::format("object '{}': open_top wall thickness must be positive and under half its smallest side",
+                              object.name));
       }
       cell.open_boxes.push_back({object.name, wall});
     }

@@ -51,7 +51,9 @@ BenchmarkDefinition parse_benchmark_definition(const std::string& yaml_text, con
     throw InvalidInputError(fmt::format("{}:{}: {}", source_name, error.mark.line + 1, error.msg));
   }
   const EntryReader reader(source_name);
-  if (!root.IsMap()) throw InvalidInputError(fmt::format("{}:1: a benchmark is a mapping with 'name' and 'demonstrations'", source_name));
+  if (!root.IsMap())
+    throw InvalidInputError(
+        fmt::format("{}:1: a benchmark is a mapping with 'name' and 'demonstrations'", source_name));
   BenchmarkDefinition benchmark;
   benchmark.name = reader.value<std::string>(root, "name", "a string");
   const YAML::Node entries = root["demonstrations"];
@@ -76,8 +78,10 @@ BenchmarkDefinition parse_benchmark_definition(const std::string& yaml_text, con
     spec.dropout_rate = reader.optional<double>(entry, "dropout", "a number in [0, 1)", 0.0);
     if (spec.subject < 1) reader.fail(entry["subject"], "subject must be 1 or more");
     if (spec.repetition < 1) reader.fail(entry["repetition"], "repetition must be 1 or more");
-    if (!std::isfinite(spec.noise_sigma_m) || spec.noise_sigma_m < 0.0) reader.fail(entry["noise"], "noise must be 0 or more metres");
-    if (!(spec.dropout_rate >= 0.0 && spec.dropout_rate < 1.0)) reader.fail(entry["dropout"], "dropout must be in [0, 1)");
+    if (!std::isfinite(spec.noise_sigma_m) || spec.noise_sigma_m < 0.0)
+      reader.fail(entry["noise"], "noise must be 0 or more metres");
+    if (!(spec.dropout_rate >= 0.0 && spec.dropout_rate < 1.0))
+      reader.fail(entry["dropout"], "dropout must be in [0, 1)");
     if (!seen.emplace(demonstration_id(spec), spec.noise_sigma_m, spec.dropout_rate).second) {
       reader.fail(entry, fmt::format("{} is listed twice", demonstration_id(spec)));
     }

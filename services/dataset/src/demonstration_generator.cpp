@@ -19,7 +19,8 @@ Demonstration generate_demonstration(const DemonstrationSpec& spec) {
   if (spec.subject < 1) throw InvalidInputError(fmt::format("subject {} must be 1 or more", spec.subject));
   if (spec.repetition < 1) throw InvalidInputError(fmt::format("repetition {} must be 1 or more", spec.repetition));
   if (!std::isfinite(spec.noise_sigma_m) || spec.noise_sigma_m < 0.0) {
-    throw InvalidInputError(fmt::format("noise sigma {} must be a finite number of metres, 0 or more", spec.noise_sigma_m));
+    throw InvalidInputError(
+        fmt::format("noise sigma {} must be a finite number of metres, 0 or more", spec.noise_sigma_m));
   }
   if (!(spec.dropout_rate >= 0.0 && spec.dropout_rate < 1.0)) {
     throw InvalidInputError(fmt::format("dropout rate {} must be in [0, 1)", spec.dropout_rate));

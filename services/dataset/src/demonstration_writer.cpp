@@ -43,8 +43,9 @@ std::string scene_yaml(const Demonstration& demonstration) {
                                  context_name(info.context), info.number, info.description);
   text += fmt::format("# subject {}, repetition {}, seed {}, noise sigma {} m, dropout rate {}\n", spec.subject,
                       spec.repetition, spec.seed, spec.noise_sigma_m, spec.dropout_rate);
-  text += "# table frame: x to the subject's right, y away, z up from the table top; an object's pose is its box\n"
-          "# centre, so one resting on the table has z = dz / 2\n";
+  text +=
+      "# table frame: x to the subject's right, y away, z up from the table top; an object's pose is its box\n"
+      "# centre, so one resting on the table has z = dz / 2\n";
   if (!demonstration.distractors.empty()) {
     text += fmt::format("# distractors, never touched: {}\n", fmt::join(demonstration.distractors, ", "));
   }

@@ -42,7 +42,8 @@ struct Quintic {
 
 Eigen::Vector3d HandPath::at(double u) const {
   const double bulge = std::sin(kPi * u);
-  return start + (end - start) * u + sideways(start, end) * (bow_m * bulge) + Eigen::Vector3d::UnitZ() * (lift_m * bulge);
+  return start + (end - start) * u + sideways(start, end) * (bow_m * bulge) +
+         Eigen::Vector3d::UnitZ() * (lift_m * bulge);
 }
 
 Eigen::Vector3d HandPath::derivative(double u) const {
@@ -95,9 +96,10 @@ void MotionScript::step(const Eigen::Vector3d& nominal_hand) {
   const double w = 2.0 * kPi * tremor_.frequency_hz * t;
   // Two incommensurate components per axis, so the tremor never repeats exactly.
   const Eigen::Vector3d tremor =
-      tremor_.amplitude_m * Eigen::Vector3d(0.7 * std::sin(w + tremor_.phases.x()) + 0.3 * std::sin(1.37 * w + tremor_.phases.y()),
-                                            0.7 * std::sin(w + tremor_.phases.y()) + 0.3 * std::sin(1.61 * w + tremor_.phases.z()),
-                                            0.4 * std::sin(w + tremor_.phases.z()));
+      tremor_.amplitude_m *
+      Eigen::Vector3d(0.7 * std::sin(w + tremor_.phases.x()) + 0.3 * std::sin(1.37 * w + tremor_.phases.y()),
+                      0.7 * std::sin(w + tremor_.phases.y()) + 0.3 * std::sin(1.61 * w + tremor_.phases.z()),
+                      0.4 * std::sin(w + tremor_.phases.z()));
   const double lean = std::clamp(kYawPerLateralSpeed * velocity.x(), -kMaximumYawLean, kMaximumYawLean);
   Pose hand;
   hand.position = nominal_hand + tremor;
@@ -183,9 +185,7 @@ void MotionScript::travel_timed(const HandPath& requested, double seconds) {
   run_leg(path, 0.0, 0.0, 1.0, 0.0, seconds);
 }
 
-void MotionScript::grip(const std::string& object) {
-  grips_[object] = hand_track_.back().inverse() * pose_of(object);
-}
+void MotionScript::grip(const std::string& object) { grips_[object] = hand_track_.back().inverse() * pose_of(object); }
 
 void MotionScript::let_go(const std::string& object) { grips_.erase(object); }
 

@@ -71,7 +71,8 @@ class MotionScript {
  private:
   void step(const Eigen::Vector3d& nominal_hand);
   void run_leg(const HandPath& path, double u0, double v0, double u1, double v1, double seconds);
-  [[nodiscard]] double leg_duration(const HandPath& path, double u0, double v0, double u1, double v1, double peak) const;
+  [[nodiscard]] double leg_duration(const HandPath& path, double u0, double v0, double u1, double v1,
+                                    double peak) const;
 
   double fps_;
   std::string hand_;

@@ -16,7 +16,8 @@ const std::vector<TaskInfo>& all_tasks() {
       {Task::kToast, Context::kKitchen, 3, "toast", "clink glass_1 against glass_2 and put it back"},
       {Task::kCupsOnTray, Context::kKitchen, 4, "cups_on_tray", "put two cups on a tray, one after the other"},
       {Task::kCleanCooker, Context::kKitchen, 5, "clean_cooker", "wipe a cooker with a sponge, back and forth"},
-      {Task::kMoveProfile, Context::kWorkshop, 1, "move_profile", "move a profile and put it down away from the other objects"},
+      {Task::kMoveProfile, Context::kWorkshop, 1, "move_profile",
+       "move a profile and put it down away from the other objects"},
       {Task::kMoveAssembly, Context::kWorkshop, 2, "move_assembly", "move a profile fitted in an angle joint"},
       {Task::kMarkProfile, Context::kWorkshop, 3, "mark_profile", "press a profile onto an ink pad and put it back"},
       {Task::kWeighAndBox, Context::kWorkshop, 4, "weigh_and_box",
@@ -28,7 +29,8 @@ const std::vector<TaskInfo>& all_tasks() {
 
 const TaskInfo& task_info(Task task) {
   const auto& tasks = all_tasks();
-  const auto found = std::find_if(tasks.begin(), tasks.end(), [task](const TaskInfo& info) { return info.task == task; });
+  const auto found =
+      std::find_if(tasks.begin(), tasks.end(), [task](const TaskInfo& info) { return info.task == task; });
   if (found == tasks.end()) throw Error(fmt::format("unknown task value {}", static_cast<int>(task)));
   return *found;
 }

@@ -32,7 +32,9 @@ constexpr double kMinimumDwellBeforeGrasp = 0.5;
 constexpr double kMinimumRetreat = 0.25;
 constexpr double kPassByProbability = 0.5;
 
-Eigen::Quaterniond yaw_rotation(double yaw) { return Eigen::Quaterniond(Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ())); }
+Eigen::Quaterniond yaw_rotation(double yaw) {
+  return Eigen::Quaterniond(Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()));
+}
 
 double yaw_of(const Pose& pose) {
   const Eigen::Vector3d x = pose.orientation * Eigen::Vector3d::UnitX();
@@ -70,7 +72,8 @@ struct CarryPlan {
 double min_distance_to_path(const HandPath& path, const Eigen::Vector2d& point) {
   constexpr int kSamples = 200;
   double best = std::numeric_limits<double>::infinity();
-  for (int i = 0; i <= kSamples; ++i) best = std::min(best, (path.at(static_cast<double>(i) / kSamples).head<2>() - point).norm());
+  for (int i = 0; i <= kSamples; ++i)
+    best = std::min(best, (path.at(static_cast<double>(i) / kSamples).head<2>() - point).norm());
   return best;
 }
 
@@ -113,7 +116,8 @@ class TaskRun {
   }
 
   [[nodiscard]] const TableObject& object(const std::string& name) const {
-    const auto found = std::find_if(objects_.begin(), objects_.end(), [&](const TableObject& o) { return o.name == name; });
+    const auto found =
+        std::find_if(objects_.begin(), objects_.end(), [&](const TableObject& o) { return o.name == name; });
     if (found == objects_.end()) throw Error(fmt::format("task script: no object '{}'", name));
     return *found;
   }
@@ -140,7 +144,8 @@ class TaskRun {
     const std::vector<Candidate> candidates =
         info_.context == Context::kKitchen
             ? std::vector<Candidate>{{"bottle", {0.07, 0.07, 0.25}, true}, {"plate", {0.22, 0.22, 0.02}, false}}
-            : std::vector<Candidate>{{"tape_measure", {0.07, 0.07, 0.04}, true}, {"screwdriver", {0.20, 0.03, 0.03}, false}};
+            : std::vector<Candidate>{{"tape_measure", {0.07, 0.07, 0.04}, true},
+                                     {"screwdriver", {0.20, 0.03, 0.03}, false}};
     const std::size_t task_objects = objects_.size();
     std::vector<std::size_t> eligible;
     for (std::size_t i = 0; i < plans_.size(); ++i) {
@@ -150,7 +155,8 @@ class TaskRun {
     for (const auto& candidate : candidates) {
       const double yaw = random_.uniform(-kPi, kPi);
       if (pass_by && candidate.can_be_passed) {
-        auto& plan = plans_[eligible[static_cast<std::size_t>(random_.integer(0, static_cast<int>(eligible.size()) - 1))]];
+        auto& plan =
+            plans_[eligible[static_cast<std::size_t>(random_.integer(0, static_cast<int>(eligible.size()) - 1))]];
         if (const auto xy = pass_position(plan, candidate.size, task_objects)) {
           place(candidate.name, candidate.size, *xy, yaw);
           distractors_.push_back(candidate.name);
@@ -167,7 +173,8 @@ class TaskRun {
     Tremor tremor;
     tremor.amplitude_m = habits_.tremor_amplitude_m;
     tremor.frequency_hz = habits_.tremor_frequency_hz;
-    tremor.phases = Eigen::Vector3d(random_.uniform(0, 2 * kPi), random_.uniform(0, 2 * kPi), random_.uniform(0, 2 * kPi));
+    tremor.phases =
+        Eigen::Vector3d(random_.uniform(0, 2 * kPi), random_.uniform(0, 2 * kPi), random_.uniform(0, 2 * kPi));
     const double hand_yaw = kPi / 2 + (habits_.left_handed ? -0.35 : 0.35);
     script_.emplace(kFramesPerSecond, hand_name_, home_, hand_yaw, tremor);
     for (const auto& object : objects_) script_->add_object(object.name, object.pose);
@@ -259,7 +266,8 @@ class TaskRun {
     result.poses = script_->pose_stream();
     result.scene.hands = {hand_name_};
     for (const auto& object : objects_) {
-      result.scene.objects.push_back({object.name, std::array<double, 3>{object.size.x(), object.size.y(), object.size.z()}});
+      result.scene.objects.push_back(
+          {object.name, std::array<double, 3>{object.size.x(), object.size.y(), object.size.z()}});
     }
     truth_.fps = kFramesPerSecond;
     truth_.frames = script_->frame() + 1;
@@ -301,16 +309,19 @@ class TaskRun {
 
   [[nodiscard]] double clearance_score(const Eigen::Vector2d& xy, double radius, std::size_t objects_to_check,
                                        double path_clearance) const {
-    double score = std::min({xy.x() - radius - 0.02, kTableWidth - radius - 0.02 - xy.x(), xy.y() - 0.05 - radius,
-                             0.9 - radius - xy.y()});
+    double score = std::min(
+        {xy.x() - radius - 0.02, kTableWidth - radius - 0.02 - xy.x(), xy.y() - 0.05 - radius, 0.9 - radius - xy.y()});
     for (std::size_t i = 0; i < objects_to_check && i < objects_.size(); ++i) {
-      score = std::min(score, (xy - objects_[i].xy()).norm() - std::max(kClearOfRestingPlaces, objects_[i].footprint_radius() + radius + 0.03));
+      score = std::min(score, (xy - objects_[i].xy()).norm() -
+                                  std::max(kClearOfRestingPlaces, objects_[i].footprint_radius() + radius + 0.03));
     }
     for (std::size_t i = objects_to_check; i < objects_.size(); ++i) {
       score = std::min(score, (xy - objects_[i].xy()).norm() - (objects_[i].footprint_radius() + radius + 0.05));
     }
-    for (const auto& [place, reach] : resting_places()) score = std::min(score, (xy - place).norm() - kClearOfRestingPlaces - reach);
-    for (const auto& plan : plans_) score = std::min(score, min_distance_to_path(plan.path, xy) - path_clearance - plan.reach_m);
+    for (const auto& [place, reach] : resting_places())
+      score = std::min(score, (xy - place).norm() - kClearOfRestingPlaces - reach);
+    for (const auto& plan : plans_)
+      score = std::min(score, min_distance_to_path(plan.path, xy) - path_clearance - plan.reach_m);
     return score;
   }
 
@@ -320,7 +331,8 @@ class TaskRun {
     for (int attempt = 0; attempt < 40; ++attempt) {
       const double u = random_.uniform(0.35, 0.65);
       const double side = random_.sign();
-      const double clearance = std::clamp(habits_.pass_clearance_m + random_.uniform(-0.02, 0.02), kMinimumPassClearance, 0.19);
+      const double clearance =
+          std::clamp(habits_.pass_clearance_m + random_.uniform(-0.02, 0.02), kMinimumPassClearance, 0.19);
       const Eigen::Vector2d on_path = plan.path.at(u).head<2>();
       const Eigen::Vector2d tangent = plan.path.derivative(u).head<2>().normalized();
       const Eigen::Vector2d normal = Eigen::Vector2d(-tangent.y(), tangent.x()) * side;
@@ -338,9 +350,12 @@ class TaskRun {
         if (&other != &plan && min_distance_to_path(other.path, xy) < kMinimumPassClearance) clear = false;
       }
       if (!clear || min_distance_to_path(plan.path, xy) < kMinimumPassClearance - 1e-4) continue;
-      double score = std::min({xy.x() - radius - 0.02, kTableWidth - radius - 0.02 - xy.x(), xy.y() - 0.05 - radius, 0.9 - radius - xy.y()});
+      double score = std::min({xy.x() - radius - 0.02, kTableWidth - radius - 0.02 - xy.x(), xy.y() - 0.05 - radius,
+                               0.9 - radius - xy.y()});
       for (std::size_t i = 0; i < task_objects; ++i) {
-        score = std::min(score, (xy - objects_[i].xy()).norm() - std::max(kClearOfRestingPlaces - 0.03, objects_[i].footprint_radius() + radius + 0.03));
+        score =
+            std::min(score, (xy - objects_[i].xy()).norm() -
+                                std::max(kClearOfRestingPlaces - 0.03, objects_[i].footprint_radius() + radius + 0.03));
       }
       for (const auto& [place, reach] : resting_places()) {
         score = std::min(score, (xy - place).norm() - (kClearOfRestingPlaces - 0.03) - reach);
@@ -373,7 +388,8 @@ class TaskRun {
     std::vector<PassBy> found;
     std::vector<std::string> carried;
     for (const auto& activity : truth_.activities) {
-      if (std::find(carried.begin(), carried.end(), activity.object) == carried.end()) carried.push_back(activity.object);
+      if (std::find(carried.begin(), carried.end(), activity.object) == carried.end())
+        carried.push_back(activity.object);
     }
     for (const auto& name : carried) {
       const auto& track = script_->track(name);
@@ -381,7 +397,8 @@ class TaskRun {
         const auto& still = script_->track(passed).front().position.head<2>();
         std::size_t closest = 0;
         for (std::size_t f = 0; f < track.size(); ++f) {
-          if ((track[f].position.head<2>() - still).norm() < (track[closest].position.head<2>() - still).norm()) closest = f;
+          if ((track[f].position.head<2>() - still).norm() < (track[closest].position.head<2>() - still).norm())
+            closest = f;
         }
         const double distance = (track[closest].position.head<2>() - still).norm();
         if (distance >= 0.2) continue;
@@ -416,7 +433,9 @@ Eigen::Vector2d mirrored(const Eigen::Vector2d& xy, bool mirror) {
   return mirror ? Eigen::Vector2d(kTableWidth - xy.x(), xy.y()) : xy;
 }
 
-double heading(const Eigen::Vector2d& from, const Eigen::Vector2d& to) { return std::atan2(to.y() - from.y(), to.x() - from.x()); }
+double heading(const Eigen::Vector2d& from, const Eigen::Vector2d& to) {
+  return std::atan2(to.y() - from.y(), to.x() - from.x());
+}
 
 Eigen::Vector3d at_height(const Eigen::Vector2d& xy, double z) { return {xy.x(), xy.y(), z}; }
 
@@ -448,7 +467,7 @@ void move_to_free_spot(TaskRun& run, Task task) {
       run.place("cup_2", {0.08, 0.08, 0.10}, second.head<2>(), run.jitter(kPi), tray.top());
       along = {"cup_1", "cup_2"};
       grasp_extra = Eigen::Vector2d(0.0, -0.07);  // by the rim nearest the subject
-      may_pass_by = false;  // a 40 cm tray cannot pass within d_oo of a standing object
+      may_pass_by = false;                        // a 40 cm tray cannot pass within d_oo of a standing object
       break;
     }
     case Task::kMoveAssembly: {
@@ -459,7 +478,8 @@ void move_to_free_spot(TaskRun& run, Task task) {
       may_pass_by = false;  // the joint at the profile's end would sweep over a passed object
       break;
     }
-    default: throw Error("move_to_free_spot: not a task 1 or 2");
+    default:
+      throw Error("move_to_free_spot: not a task 1 or 2");
   }
   const Eigen::Vector3d start = run.object(held).pose.position;
   const double reach = task == Task::kMoveTrayWithCups ? 0.13 : task == Task::kMoveAssembly ? 0.17 : 0.0;
@@ -485,7 +505,8 @@ void pattern_and_back(TaskRun& run, Task task) {
     const TableObject glass = run.place(other, {0.07, 0.07, 0.15}, other_xy, run.jitter(kPi));
     // Just short of touching (the glasses are 7 cm wide), slightly raised as in a toast.
     const Eigen::Vector2d away = (from - other_xy).normalized();
-    stop = at_height(other_xy + away * run.random().uniform(0.10, 0.12), glass.pose.position.z() + run.random().uniform(0.01, 0.03));
+    stop = at_height(other_xy + away * run.random().uniform(0.10, 0.12),
+                     glass.pose.position.z() + run.random().uniform(0.01, 0.03));
   } else {
     run.place(held, {0.30, 0.03, 0.03}, from, heading(from, other_xy) + run.jitter(0.3));
     const TableObject pad = run.place(other, {0.11, 0.07, 0.015}, other_xy, run.jitter(0.3));
@@ -531,9 +552,12 @@ void pattern_and_back(TaskRun& run, Task task) {
 void cups_on_tray(TaskRun& run) {
   // The first cup stands on the side of the subject's hand.
   const bool mirror = run.left_handed();
-  const TableObject tray = run.place("tray", {0.40, 0.30, 0.02}, mirrored(run.jittered(0.60, 0.60), mirror), run.jitter(0.12));
-  const TableObject first = run.place("cup_1", {0.08, 0.08, 0.10}, mirrored(run.jittered(1.05, 0.18), mirror), run.jitter(kPi));
-  const TableObject second = run.place("cup_2", {0.08, 0.08, 0.10}, mirrored(run.jittered(0.15, 0.18), mirror), run.jitter(kPi));
+  const TableObject tray =
+      run.place("tray", {0.40, 0.30, 0.02}, mirrored(run.jittered(0.60, 0.60), mirror), run.jitter(0.12));
+  const TableObject first =
+      run.place("cup_1", {0.08, 0.08, 0.10}, mirrored(run.jittered(1.05, 0.18), mirror), run.jitter(kPi));
+  const TableObject second =
+      run.place("cup_2", {0.08, 0.08, 0.10}, mirrored(run.jittered(0.15, 0.18), mirror), run.jitter(kPi));
   const double side = mirror ? -1.0 : 1.0;
   const double cup_z = tray.top() + 0.05;
   const Eigen::Vector3d first_target = tray.point({side * 0.09 + run.jitter(0.01), run.jitter(0.02)}, cup_z);
@@ -559,10 +583,13 @@ void weigh_and_box(TaskRun& run) {
   const Eigen::Vector2d from = mirrored(run.jittered(0.20, 0.22), mirror);
   const Eigen::Vector2d scale_xy = mirrored(run.jittered(0.58, 0.62), mirror);
   const TableObject scale = run.place("scale", {0.20, 0.20, 0.04}, scale_xy, run.jitter(0.2));
-  const TableObject box = run.place("box", {0.36, 0.26, 0.08}, mirrored(run.jittered(1.00, 0.30), mirror), run.jitter(0.15));
+  const TableObject box =
+      run.place("box", {0.36, 0.26, 0.08}, mirrored(run.jittered(1.00, 0.30), mirror), run.jitter(0.15));
   const double in_box_z = box.pose.position.z() - 0.5 * box.size.z() + 0.01 + 0.015;  // on its 1 cm floor
-  run.place("profile_b1", {0.30, 0.03, 0.03}, box.point({run.jitter(0.01), -0.07}, 0).head<2>(), yaw_of(box.pose), in_box_z - 0.015);
-  run.place("profile_b2", {0.30, 0.03, 0.03}, box.point({run.jitter(0.01), 0.07}, 0).head<2>(), yaw_of(box.pose), in_box_z - 0.015);
+  run.place("profile_b1", {0.30, 0.03, 0.03}, box.point({run.jitter(0.01), -0.07}, 0).head<2>(), yaw_of(box.pose),
+            in_box_z - 0.015);
+  run.place("profile_b2", {0.30, 0.03, 0.03}, box.point({run.jitter(0.01), 0.07}, 0).head<2>(), yaw_of(box.pose),
+            in_box_z - 0.015);
   // Lying parallel to the box, as stock does: it goes in without turning (nothing turns a carried
   // object here), and a 0.3 m profile fits the 0.26 m wide box only along it.
   const TableObject profile = run.place("profile_c", {0.30, 0.03, 0.03}, from, yaw_of(box.pose) + run.jitter(0.05));
@@ -593,7 +620,8 @@ void wipe_surface(TaskRun& run, Task task) {
   const std::string surface_name = kitchen ? "cooker" : "stone";
   const Eigen::Vector3d surface_size = kitchen ? Eigen::Vector3d(0.52, 0.30, 0.06) : Eigen::Vector3d(0.18, 0.14, 0.10);
   const Eigen::Vector3d tool_size = kitchen ? Eigen::Vector3d(0.10, 0.07, 0.04) : Eigen::Vector3d(0.12, 0.12, 0.01);
-  const TableObject surface = run.place(surface_name, surface_size, mirrored(run.jittered(0.48, 0.60), mirror), run.jitter(0.1));
+  const TableObject surface =
+      run.place(surface_name, surface_size, mirrored(run.jittered(0.48, 0.60), mirror), run.jitter(0.1));
   const Eigen::Vector2d from = mirrored(run.jittered(1.02, 0.20), mirror);
   run.place(tool, tool_size, from, run.jitter(0.4));
   // The strokes stay within d_oo of the surface centre: centre shift + half stroke + drift < 0.18 m.
@@ -619,7 +647,8 @@ void wipe_surface(TaskRun& run, Task task) {
   run.pause(0.2);
   const double half_period = 0.5 / (run.habits().stroke_frequency_hz * (kitchen ? 1.0 : 1.3));
   for (int cycle = 0; cycle < cycles; ++cycle) {
-    run.nudge(stroke_point(half_stroke * run.random().uniform(0.9, 1.0), cycle), half_period * run.random().uniform(0.9, 1.1));
+    run.nudge(stroke_point(half_stroke * run.random().uniform(0.9, 1.0), cycle),
+              half_period * run.random().uniform(0.9, 1.1));
     run.nudge(stroke_point(-half_stroke, cycle), half_period * run.random().uniform(0.9, 1.1));
   }
   run.patterned(surface_name);
@@ -636,13 +665,23 @@ PerformedTask perform_task(Task task, int subject, int repetition, std::uint64_t
     case Task::kMoveCup:
     case Task::kMoveTrayWithCups:
     case Task::kMoveProfile:
-    case Task::kMoveAssembly: move_to_free_spot(run, task); break;
+    case Task::kMoveAssembly:
+      move_to_free_spot(run, task);
+      break;
     case Task::kToast:
-    case Task::kMarkProfile: pattern_and_back(run, task); break;
-    case Task::kCupsOnTray: cups_on_tray(run); break;
-    case Task::kWeighAndBox: weigh_and_box(run); break;
+    case Task::kMarkProfile:
+      pattern_and_back(run, task);
+      break;
+    case Task::kCupsOnTray:
+      cups_on_tray(run);
+      break;
+    case Task::kWeighAndBox:
+      weigh_and_box(run);
+      break;
     case Task::kCleanCooker:
-    case Task::kPolishStone: wipe_surface(run, task); break;
+    case Task::kPolishStone:
+      wipe_surface(run, task);
+      break;
   }
   return run.finish();
 }

@@ -53,7 +53,8 @@ void to_c(const Pose& value, showme_v2_Pose& out) {
 
 void from_c(const showme_v2_Pose& value, Pose& out) {
   out.position = {value.position.x, value.position.y, value.position.z};
-  out.orientation = Eigen::Quaterniond(value.orientation.w, value.orientation.x, value.orientation.y, value.orientation.z);
+  out.orientation =
+      Eigen::Quaterniond(value.orientation.w, value.orientation.x, value.orientation.y, value.orientation.z);
 }
 
 void to_c(const ElementPose& value, showme_v2_ElementPose& out) {
@@ -241,7 +242,8 @@ void to_c(const TaskPlan& value, showme_v2_TaskPlan& out) {
 void from_c(const showme_v2_TaskPlan& value, TaskPlan& out) {
   out.demonstration = read_string(value.demonstration);
   out.behavior_tree_xml = read_string(value.behavior_tree_xml);
-  out.activities = read_sequence<ActivityPlan>(value.activities, from_c_element<showme_v2_ActivityPlan, ActivityPlan>());
+  out.activities =
+      read_sequence<ActivityPlan>(value.activities, from_c_element<showme_v2_ActivityPlan, ActivityPlan>());
 }
 
 void to_c(const JointTrajectoryPoint& value, showme_v2_JointTrajectoryPoint& out) {

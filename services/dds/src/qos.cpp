@@ -6,11 +6,16 @@ namespace showme::dds {
 
 std::string_view to_string(QosProfile profile) {
   switch (profile) {
-    case QosProfile::kStream: return "stream";
-    case QosProfile::kLive: return "live";
-    case QosProfile::kLatched: return "latched";
-    case QosProfile::kCommand: return "command";
-    case QosProfile::kRequestReply: return "request_reply";
+    case QosProfile::kStream:
+      return "stream";
+    case QosProfile::kLive:
+      return "live";
+    case QosProfile::kLatched:
+      return "latched";
+    case QosProfile::kCommand:
+      return "command";
+    case QosProfile::kRequestReply:
+      return "request_reply";
   }
   return "unknown";
 }
@@ -40,7 +45,8 @@ Qos::Qos(QosProfile profile) : qos_(dds_create_qos()) {
       // A commander that dies (kill -9, a cable pulled) is noticed within a lease, not the
       // participant's 10 s: the controller holds the arm rather than finish a trajectory nobody
       // watches any more.
-      dds_qset_liveliness(qos, DDS_LIVELINESS_AUTOMATIC, std::chrono::duration_cast<std::chrono::nanoseconds>(kCommandLivelinessLease).count());
+      dds_qset_liveliness(qos, DDS_LIVELINESS_AUTOMATIC,
+                          std::chrono::duration_cast<std::chrono::nanoseconds>(kCommandLivelinessLease).count());
       break;
     case QosProfile::kRequestReply:
       // No lease: a reader asking for one matches only writers that offer it, and a client with

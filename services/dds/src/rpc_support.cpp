@@ -66,14 +66,15 @@ bool wait_for_client_reader(dds_entity_t writer, const Guid& client, std::chrono
   const auto deadline = std::chrono::steady_clock::now() + timeout;
   std::vector<dds_instance_handle_t> readers(16);
   while (true) {
-    const dds_return_t count = check(dds_get_matched_subscriptions(writer, readers.data(), readers.size()),
-                                     "get matched subscriptions");
+    const dds_return_t count =
+        check(dds_get_matched_subscriptions(writer, readers.data(), readers.size()), "get matched subscriptions");
     if (static_cast<std::size_t>(count) > readers.size()) {
       readers.resize(static_cast<std::size_t>(count));
       continue;
     }
     for (dds_return_t i = 0; i < count; ++i) {
-      dds_builtintopic_endpoint_t* endpoint = dds_get_matched_subscription_data(writer, readers[static_cast<std::size_t>(i)]);
+      dds_builtintopic_endpoint_t* endpoint =
+          dds_get_matched_subscription_data(writer, readers[static_cast<std::size_t>(i)]);
       if (endpoint == nullptr) continue;
       const bool same_participant =
           std::equal(client.begin(), client.begin() + kGuidPrefixLength, std::begin(endpoint->participant_key.v));
@@ -87,12 +88,18 @@ bool wait_for_client_reader(dds_entity_t writer, const Guid& client, std::chrono
 
 std::string remote_exception_name(showme_v2_RemoteExceptionCode code) {
   switch (code) {
-    case showme_v2_REMOTE_EX_OK: return "REMOTE_EX_OK";
-    case showme_v2_REMOTE_EX_UNSUPPORTED: return "REMOTE_EX_UNSUPPORTED";
-    case showme_v2_REMOTE_EX_INVALID_ARGUMENT: return "REMOTE_EX_INVALID_ARGUMENT (the request was refused as invalid)";
-    case showme_v2_REMOTE_EX_OUT_OF_RESOURCES: return "REMOTE_EX_OUT_OF_RESOURCES";
-    case showme_v2_REMOTE_EX_UNKNOWN_OPERATION: return "REMOTE_EX_UNKNOWN_OPERATION";
-    case showme_v2_REMOTE_EX_UNKNOWN_EXCEPTION: return "REMOTE_EX_UNKNOWN_EXCEPTION (the handler failed)";
+    case showme_v2_REMOTE_EX_OK:
+      return "REMOTE_EX_OK";
+    case showme_v2_REMOTE_EX_UNSUPPORTED:
+      return "REMOTE_EX_UNSUPPORTED";
+    case showme_v2_REMOTE_EX_INVALID_ARGUMENT:
+      return "REMOTE_EX_INVALID_ARGUMENT (the request was refused as invalid)";
+    case showme_v2_REMOTE_EX_OUT_OF_RESOURCES:
+      return "REMOTE_EX_OUT_OF_RESOURCES";
+    case showme_v2_REMOTE_EX_UNKNOWN_OPERATION:
+      return "REMOTE_EX_UNKNOWN_OPERATION";
+    case showme_v2_REMOTE_EX_UNKNOWN_EXCEPTION:
+      return "REMOTE_EX_UNKNOWN_EXCEPTION (the handler failed)";
   }
   return fmt::format("remote exception {}", static_cast<int>(code));
 }

@@ -9,8 +9,8 @@
 #include <string>
 #include <thread>
 
-#include "showme/dataset/demonstration_generator.hpp"
 #include "showme/core/error.hpp"
+#include "showme/dataset/demonstration_generator.hpp"
 #include "showme/dataset/task_catalog.hpp"
 #include "showme/evaluation/perceived_demonstration.hpp"
 
@@ -38,7 +38,8 @@ void for_each_index(std::size_t count, int threads, Function&& fn) {
 
 int task_order(dataset::Task task) {
   const auto& tasks = dataset::all_tasks();
-  const auto found = std::find_if(tasks.begin(), tasks.end(), [task](const dataset::TaskInfo& info) { return info.task == task; });
+  const auto found =
+      std::find_if(tasks.begin(), tasks.end(), [task](const dataset::TaskInfo& info) { return info.task == task; });
   return static_cast<int>(found - tasks.begin());
 }
 
@@ -67,7 +68,8 @@ DemonstrationInput input_of(const dataset::DemonstrationSpec& spec) {
   return input;
 }
 
-DemonstrationInput perceived_input_of(const dataset::DemonstrationSpec& spec, const std::filesystem::path& work_directory) {
+DemonstrationInput perceived_input_of(const dataset::DemonstrationSpec& spec,
+                                      const std::filesystem::path& work_directory) {
   auto demonstration = dataset::generate_demonstration(at_level(spec, 0.0, 0.0));
   DemonstrationInput input;
   input.labels = labels_of(spec);
@@ -113,10 +115,9 @@ EvaluationReport evaluate_benchmark(const dataset::BenchmarkDefinition& definiti
   return report;
 }
 
-std::vector<VelocityTuningPoint> tune_velocity_parameters(const dataset::BenchmarkDefinition& definition,
-                                                          const std::vector<double>& noise_levels_m, double dropout_rate,
-                                                          const VelocityTuningGrid& grid, int threads,
-                                                          const std::function<void(std::size_t, std::size_t)>& progress) {
+std::vector<VelocityTuningPoint> tune_velocity_parameters(
+    const dataset::BenchmarkDefinition& definition, const std::vector<double>& noise_levels_m, double dropout_rate,
+    const VelocityTuningGrid& grid, int threads, const std::function<void(std::size_t, std::size_t)>& progress) {
   const auto& specs = definition.demonstrations;
   std::vector<std::vector<DemonstrationInput>> inputs;
   for (const double noise : noise_levels_m) {
@@ -166,7 +167,8 @@ std::vector<VelocityTuningPoint> tune_velocity_parameters(const dataset::Benchma
       });
       const auto successes = std::count(succeeded.begin(), succeeded.end(), 1);
       result.successes += static_cast<std::size_t>(successes);
-      result.success_rates.push_back(level.empty() ? 0.0 : static_cast<double>(successes) / static_cast<double>(level.size()));
+      result.success_rates.push_back(
+          level.empty() ? 0.0 : static_cast<double>(successes) / static_cast<double>(level.size()));
     }
     result.mean_success_rate = result.success_rates.empty()
                                    ? 0.0

@@ -91,18 +91,20 @@ DemonstrationOutcome evaluate_demonstration(const DemonstrationInput& input, con
   outcome.pass_bys = input.pass_bys;
   const PositionTable positions(input.reference_poses ? *input.reference_poses : input.poses);
   const double distance = settings.analysis.scene_graph.object_object_distance;
-  const Judge judge{input.ground_truth,
-                    [&positions, distance](const std::string& object, const std::string& background, std::uint64_t frame) {
-                      return positions.near(object, background, frame, distance);
-                    },
-                    input.pass_bys};
+  const Judge judge{
+      input.ground_truth,
+      [&positions, distance](const std::string& object, const std::string& background, std::uint64_t frame) {
+        return positions.near(object, background, frame, distance);
+      },
+      input.pass_bys};
   if (settings.run_showme) {
     outcome.showme = judge.run([&] {
       return analysis::analyze_demonstration(input.poses, input.labels.id, input.scene, settings.analysis).segmentation;
     });
   }
   if (settings.run_velocity) {
-    outcome.velocity = judge.run([&] { return analyze_by_velocity(input.poses, input.scene, settings.velocity).segmentation; });
+    outcome.velocity =
+        judge.run([&] { return analyze_by_velocity(input.poses, input.scene, settings.velocity).segmentation; });
   }
   return outcome;
 }

@@ -101,17 +101,23 @@ Table group_table(const EvaluationReport& report, const NoiseLevelSummary& level
 }
 
 std::string share(std::size_t part, std::size_t whole) {
-  return whole == 0 ? "-" : fmt::format("{:.1f}% ({}/{})", 100.0 * static_cast<double>(part) / static_cast<double>(whole), part, whole);
+  return whole == 0 ? "-"
+                    : fmt::format("{:.1f}% ({}/{})", 100.0 * static_cast<double>(part) / static_cast<double>(whole),
+                                  part, whole);
 }
 
 Table pass_by_table(const EvaluationReport& report, const NoiseLevelSummary& level) {
   Table table{{"carrying speed (m/s)", "pass-bys"}};
-  for (const auto method : report.methods) table.front().push_back(fmt::format("{}: passed object absent", to_string(method)));
-  for (const auto method : report.methods) table.front().push_back(fmt::format("{}: demonstration right", to_string(method)));
+  for (const auto method : report.methods)
+    table.front().push_back(fmt::format("{}: passed object absent", to_string(method)));
+  for (const auto method : report.methods)
+    table.front().push_back(fmt::format("{}: demonstration right", to_string(method)));
   for (const auto& band : level.pass_by_bands) {
-    std::vector<std::string> row{fmt::format("{:.1f}-{:.1f}", band.low_mps, band.high_mps), fmt::format("{}", band.pass_bys)};
+    std::vector<std::string> row{fmt::format("{:.1f}-{:.1f}", band.low_mps, band.high_mps),
+                                 fmt::format("{}", band.pass_bys)};
     for (const auto method : report.methods) row.push_back(share(band.of(method).passed_object_absent, band.pass_bys));
-    for (const auto method : report.methods) row.push_back(share(band.of(method).demonstration_successes, band.pass_bys));
+    for (const auto method : report.methods)
+      row.push_back(share(band.of(method).demonstration_successes, band.pass_bys));
     table.push_back(std::move(row));
   }
   return table;
@@ -143,7 +149,8 @@ std::string text_pass_bys(const EvaluationReport& report) {
   std::string text;
   for (const auto& level : report.levels) {
     if (level.pass_by_bands.empty()) continue;
-    text += fmt::format("pass-bys by carrying speed, {}:\n", level_title(level)) + text_of(pass_by_table(report, level)) + "\n";
+    text += fmt::format("pass-bys by carrying speed, {}:\n", level_title(level)) +
+            text_of(pass_by_table(report, level)) + "\n";
   }
   return text;
 }
@@ -152,7 +159,8 @@ std::string markdown_pass_bys(const EvaluationReport& report) {
   std::string text;
   for (const auto& level : report.levels) {
     if (level.pass_by_bands.empty()) continue;
-    text += fmt::format("#### pass-bys by carrying speed, {}\n\n", level_title(level)) + markdown_of(pass_by_table(report, level)) + "\n";
+    text += fmt::format("#### pass-bys by carrying speed, {}\n\n", level_title(level)) +
+            markdown_of(pass_by_table(report, level)) + "\n";
   }
   return text;
 }
@@ -195,8 +203,8 @@ std::string explanations(const EvaluationReport& report) {
         const auto& result = outcome.of(method);
         if (!result || result->comparison.success) continue;
         const std::string where = level.through_video ? std::string("through video")
-                                                      : fmt::format("sigma {:.3f} m, dropouts {:.1f}%", level.noise_sigma_m,
-                                                                    100.0 * level.dropout_rate);
+                                                      : fmt::format("sigma {:.3f} m, dropouts {:.1f}%",
+                                                                    level.noise_sigma_m, 100.0 * level.dropout_rate);
         text += fmt::format("{}: {} [{}]: {}\n", where, outcome.labels.id, to_string(method),
                             result->comparison.first_difference);
       }
@@ -226,7 +234,8 @@ std::vector<FailureReason> failure_reasons(const NoiseLevelSummary& level, Metho
     const auto& result = outcome.of(method);
     if (!result || result->comparison.success) continue;
     std::string reason = result->comparison.first_difference;
-    for (const auto& [pattern, replacement] : kGeneralizations) reason = std::regex_replace(reason, pattern, replacement);
+    for (const auto& [pattern, replacement] : kGeneralizations)
+      reason = std::regex_replace(reason, pattern, replacement);
     // The same action on both sides once names are dropped: what differed was a name.
     static const std::regex kSameShape(R"(expected ([a-z_]+\([^()]*\)), got \1$)");
     reason = std::regex_replace(reason, kSameShape, "expected $1, got $1 with another name");
@@ -277,8 +286,9 @@ nlohmann::ordered_json to_json(const EvaluationReport& report) {
   for (const auto method : report.methods) json["methods"].push_back(to_string(method));
   json["levels"] = nlohmann::ordered_json::array();
   for (const auto& level : report.levels) {
-    nlohmann::ordered_json entry{
-        {"noise_sigma_m", level.noise_sigma_m}, {"dropout_rate", level.dropout_rate}, {"through_video", level.through_video}};
+    nlohmann::ordered_json entry{{"noise_sigma_m", level.noise_sigma_m},
+                                 {"dropout_rate", level.dropout_rate},
+                                 {"through_video", level.through_video}};
     const auto groups = [&](const std::vector<GroupSummary>& list) {
       nlohmann::ordered_json array = nlohmann::ordered_json::array();
       for (const auto& group : list) array.push_back(to_json(report, group));
@@ -299,7 +309,8 @@ nlohmann::ordered_json to_json(const EvaluationReport& report) {
     }
     nlohmann::ordered_json demonstrations = nlohmann::ordered_json::array();
     for (const auto& outcome : level.demonstrations) {
-      nlohmann::ordered_json item{{"id", outcome.labels.id}, {"task", outcome.labels.task}, {"context", outcome.labels.context}};
+      nlohmann::ordered_json item{
+          {"id", outcome.labels.id}, {"task", outcome.labels.task}, {"context", outcome.labels.context}};
       for (const auto method : report.methods) {
         const auto& result = outcome.of(method);
         if (!result) continue;

@@ -52,7 +52,8 @@ std::optional<double> MethodSummary::boundary_error_p95() const {
   return bench::percentile(std::vector<double>(boundary_errors_frames.begin(), boundary_errors_frames.end()), 95.0);
 }
 
-NoiseLevelSummary summarize(double noise_sigma_m, double dropout_rate, std::vector<DemonstrationOutcome> demonstrations) {
+NoiseLevelSummary summarize(double noise_sigma_m, double dropout_rate,
+                            std::vector<DemonstrationOutcome> demonstrations) {
   NoiseLevelSummary summary;
   summary.noise_sigma_m = noise_sigma_m;
   summary.dropout_rate = dropout_rate;

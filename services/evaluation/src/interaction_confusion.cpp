@@ -7,7 +7,8 @@ namespace {
 
 std::size_t index_of(InteractionClass interaction) { return static_cast<std::size_t>(interaction); }
 
-void raise(std::vector<InteractionClass>& classes, std::uint64_t start, std::uint64_t end, InteractionClass interaction) {
+void raise(std::vector<InteractionClass>& classes, std::uint64_t start, std::uint64_t end,
+           InteractionClass interaction) {
   for (auto frame = start; frame <= end && frame < classes.size(); ++frame) {
     classes[frame] = std::max(classes[frame], interaction);
   }
@@ -30,9 +31,12 @@ std::vector<std::string> backgrounds_of(const Activity& activity) {
 
 std::string_view to_string(InteractionClass interaction) {
   switch (interaction) {
-    case InteractionClass::kIdle: return "idle";
-    case InteractionClass::kHO: return "HO";
-    case InteractionClass::kHOO: return "HOO";
+    case InteractionClass::kIdle:
+      return "idle";
+    case InteractionClass::kHO:
+      return "HO";
+    case InteractionClass::kHOO:
+      return "HOO";
   }
   return "?";
 }
@@ -44,7 +48,8 @@ std::vector<InteractionClass> frame_classes(const Segmentation& segmentation, st
     if (activity.units.empty()) {
       raise(classes, activity.start_frame, activity.end_frame, InteractionClass::kHO);
       const auto backgrounds = near_background ? backgrounds_of(activity) : std::vector<std::string>{};
-      for (auto frame = activity.start_frame; !backgrounds.empty() && frame <= activity.end_frame && frame < frames; ++frame) {
+      for (auto frame = activity.start_frame; !backgrounds.empty() && frame <= activity.end_frame && frame < frames;
+           ++frame) {
         const bool near = std::any_of(backgrounds.begin(), backgrounds.end(), [&](const std::string& background) {
           return near_background(activity.object, background, frame);
         });
@@ -54,9 +59,14 @@ std::vector<InteractionClass> frame_classes(const Segmentation& segmentation, st
     }
     for (const auto& unit : activity.units) {
       switch (unit.kind) {
-        case UnitKind::kIdle: break;
-        case UnitKind::kHO: raise(classes, unit.start_frame, unit.end_frame, InteractionClass::kHO); break;
-        case UnitKind::kHOO: raise(classes, unit.start_frame, unit.end_frame, InteractionClass::kHOO); break;
+        case UnitKind::kIdle:
+          break;
+        case UnitKind::kHO:
+          raise(classes, unit.start_frame, unit.end_frame, InteractionClass::kHO);
+          break;
+        case UnitKind::kHOO:
+          raise(classes, unit.start_frame, unit.end_frame, InteractionClass::kHOO);
+          break;
       }
     }
   }

@@ -41,8 +41,8 @@ PoseStream perceive_rendered_demonstration(const dataset::Demonstration& demonst
   video_synthesis::RenderOptions options;
   options.effects.seed = demonstration.spec.seed;
   video_synthesis::frame_camera_over(demonstration.poses, demonstration.scene, options);
-  const auto written = video_synthesis::render_video(demonstration.poses, demonstration.scene, options,
-                                                     scratch.path() / "video.mp4");
+  const auto written =
+      video_synthesis::render_video(demonstration.poses, demonstration.scene, options, scratch.path() / "video.mp4");
 
   perception::PerceptionOptions perception_options;
   perception_options.demonstration = demonstration.id;
@@ -53,7 +53,8 @@ PoseStream perceive_rendered_demonstration(const dataset::Demonstration& demonst
   while (auto frame = source.next()) {
     const FramePoses poses = pipeline.perceive(*frame);
     for (const auto& element : poses.elements) {
-      perceived.samples.push_back({static_cast<std::int64_t>(poses.frame), poses.time_s, element.name, element.pose, 0});
+      perceived.samples.push_back(
+          {static_cast<std::int64_t>(poses.frame), poses.time_s, element.name, element.pose, 0});
     }
   }
   if (perceived.samples.empty()) {

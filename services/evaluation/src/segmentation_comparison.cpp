@@ -39,8 +39,8 @@ std::string activity_difference(std::size_t index, const Activity& expected, con
   const auto count = std::min(expected.primitives.size(), got.primitives.size());
   for (std::size_t i = 0; i < count; ++i) {
     if (!same_action(expected.primitives[i], got.primitives[i])) {
-      return fmt::format("{}, primitive {}: expected {}, got {}", label, i + 1, describe_primitive(expected.primitives[i]),
-                         describe_primitive(got.primitives[i]));
+      return fmt::format("{}, primitive {}: expected {}, got {}", label, i + 1,
+                         describe_primitive(expected.primitives[i]), describe_primitive(got.primitives[i]));
     }
   }
   if (got.primitives.size() > count) {

@@ -74,7 +74,8 @@ bool contains(const std::vector<std::size_t>& values, std::size_t value) {
 
 class VelocityGraphBuilder {
  public:
-  VelocityGraphBuilder(const Kinematics& hand, const std::vector<Kinematics>& objects, const VelocityParameters& parameters)
+  VelocityGraphBuilder(const Kinematics& hand, const std::vector<Kinematics>& objects,
+                       const VelocityParameters& parameters)
       : hand_(hand), objects_(objects), parameters_(parameters) {}
 
   std::optional<SceneGraph> build(std::size_t frame) {
@@ -119,7 +120,8 @@ class VelocityGraphBuilder {
       std::optional<HoType> type;
       if (moving_together(hand_, object, frame)) {
         type = HoType::kManipulation;
-      } else if (held_before && hand_.speed(frame) < parameters_.still_speed && object.speed(frame) < parameters_.still_speed) {
+      } else if (held_before && hand_.speed(frame) < parameters_.still_speed &&
+                 object.speed(frame) < parameters_.still_speed) {
         type = HoType::kContactOnly;
       }
       if (!type) continue;
@@ -148,7 +150,8 @@ class VelocityGraphBuilder {
     std::sort(next.unity.begin() + 1, next.unity.end());
   }
 
-  [[nodiscard]] std::optional<double> distance_to_unity(const HandState& next, std::size_t object, std::size_t frame) const {
+  [[nodiscard]] std::optional<double> distance_to_unity(const HandState& next, std::size_t object,
+                                                        std::size_t frame) const {
     if (!objects_[object].known(frame)) return std::nullopt;
     std::optional<double> best;
     for (const auto member : next.unity) {
@@ -233,7 +236,8 @@ void VelocityParameters::validate() const {
     }
   };
   if (smoothing_half_window < 1) {
-    throw InvalidInputError(fmt::format("velocity parameter smoothing_half_window = {} must be >= 1", smoothing_half_window));
+    throw InvalidInputError(
+        fmt::format("velocity parameter smoothing_half_window = {} must be >= 1", smoothing_half_window));
   }
   positive("moving_speed", moving_speed);
   positive("still_speed", still_speed);
@@ -241,9 +245,11 @@ void VelocityParameters::validate() const {
   positive("hand_object_distance", hand_object_distance);
   positive("object_object_distance", object_object_distance);
   positive("frame_rate_hz", frame_rate_hz);
-  if (trend_length < 2) throw InvalidInputError(fmt::format("velocity parameter trend_length = {} must be >= 2", trend_length));
+  if (trend_length < 2)
+    throw InvalidInputError(fmt::format("velocity parameter trend_length = {} must be >= 2", trend_length));
   if (!std::isfinite(complexity_tolerance) || complexity_tolerance < 0.0) {
-    throw InvalidInputError(fmt::format("velocity parameter complexity_tolerance = {} must be >= 0", complexity_tolerance));
+    throw InvalidInputError(
+        fmt::format("velocity parameter complexity_tolerance = {} must be >= 0", complexity_tolerance));
   }
   if (max_gap < 0) throw InvalidInputError(fmt::format("velocity parameter max_gap = {} must be >= 0", max_gap));
 }
@@ -260,7 +266,8 @@ VelocityAnalysis analyze_by_velocity(const PoseStream& poses, const SceneDescrip
     if (track != detections.end()) track->second[static_cast<std::size_t>(sample.frame)] = sample.pose;
   }
   std::vector<Kinematics> objects;
-  for (const auto& object : scene.objects) objects.push_back(kinematics_of(object.name, detections.at(object.name), parameters));
+  for (const auto& object : scene.objects)
+    objects.push_back(kinematics_of(object.name, detections.at(object.name), parameters));
   std::vector<Kinematics> hands;
   for (const auto& hand : scene.hands) hands.push_back(kinematics_of(hand, detections.at(hand), parameters));
 

@@ -16,7 +16,8 @@ using Json = nlohmann::ordered_json;
 constexpr int kFormatVersion = 1;
 
 std::string text(const Json& json, const char* key) {
-  if (!json.contains(key) || !json.at(key).is_string()) throw InvalidInputError(fmt::format("'{}' must be a string", key));
+  if (!json.contains(key) || !json.at(key).is_string())
+    throw InvalidInputError(fmt::format("'{}' must be a string", key));
   return json.at(key).get<std::string>();
 }
 
@@ -87,7 +88,8 @@ void write_execution_progress(const std::filesystem::path& path, const Execution
   json["plan_digest"] = progress.plan_digest;
   json["done"] = progress.done;
   json["fingers_done"] = progress.fingers_done ? Json(*progress.fingers_done) : Json(nullptr);
-  json["held"] = progress.held ? Json{{"name", *progress.held}, {"in_tip", pose_json(progress.held_in_tip)}} : Json(nullptr);
+  json["held"] =
+      progress.held ? Json{{"name", *progress.held}, {"in_tip", pose_json(progress.held_in_tip)}} : Json(nullptr);
   json["initial_object_poses"] = Json::array();
   for (const ElementPose& element : progress.initial_object_poses) {
     Json entry{{"name", element.name}};

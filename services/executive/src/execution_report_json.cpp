@@ -42,16 +42,26 @@ nlohmann::ordered_json shape_json(const SceneObject& object) {
   auto json = pose_json(object.pose);
   const auto& d = object.dimensions;
   switch (object.shape) {
-    case ShapeType::kBox: json["shape"] = "box"; json["dimensions"] = {d[0], d[1], d[2]}; break;
-    case ShapeType::kCylinder: json["shape"] = "cylinder"; json["dimensions"] = {d[0], d[1]}; break;
-    case ShapeType::kSphere: json["shape"] = "sphere"; json["dimensions"] = {d[0]}; break;
+    case ShapeType::kBox:
+      json["shape"] = "box";
+      json["dimensions"] = {d[0], d[1], d[2]};
+      break;
+    case ShapeType::kCylinder:
+      json["shape"] = "cylinder";
+      json["dimensions"] = {d[0], d[1]};
+      break;
+    case ShapeType::kSphere:
+      json["shape"] = "sphere";
+      json["dimensions"] = {d[0]};
+      break;
   }
   return json;
 }
 
 }  // namespace
 
-nlohmann::ordered_json to_json(const TaskPlan& plan, const ExecutionReport& report, const std::vector<PlacementError>& placements) {
+nlohmann::ordered_json to_json(const TaskPlan& plan, const ExecutionReport& report,
+                               const std::vector<PlacementError>& placements) {
   nlohmann::ordered_json json;
   json["demonstration"] = plan.demonstration;
   json["succeeded"] = report.succeeded;
@@ -70,13 +80,14 @@ nlohmann::ordered_json to_json(const TaskPlan& plan, const ExecutionReport& repo
   json["final_object_poses"] = element_poses_json(report.final_object_poses);
   json["placements"] = nlohmann::ordered_json::array();
   for (const PlacementError& placement : placements) {
-    json["placements"].push_back({{"object", placement.object},
-                                  {"target", placement.target},
-                                  {"position_error_m", finite_or_null(placement.position_error_m)},
-                                  {"yaw_error_deg", finite_or_null(placement.yaw_error_rad / kDegree)},
-                                  {"angle_error_deg", finite_or_null(placement.angle_error_rad / kDegree)},
-                                  {"demonstrated", pose_json(placement.demonstrated)},
-                                  {"achieved", placement.achieved ? pose_json(*placement.achieved) : nlohmann::ordered_json(nullptr)}});
+    json["placements"].push_back(
+        {{"object", placement.object},
+         {"target", placement.target},
+         {"position_error_m", finite_or_null(placement.position_error_m)},
+         {"yaw_error_deg", finite_or_null(placement.yaw_error_rad / kDegree)},
+         {"angle_error_deg", finite_or_null(placement.angle_error_rad / kDegree)},
+         {"demonstrated", pose_json(placement.demonstrated)},
+         {"achieved", placement.achieved ? pose_json(*placement.achieved) : nlohmann::ordered_json(nullptr)}});
   }
   return json;
 }

@@ -47,7 +47,8 @@ std::vector<PlacementError> check_placements(const TaskPlan& plan, const std::ve
     errors[i].achieved = achieved;
     errors[i].position_error_m = (achieved.position - demonstrated.position).norm();
     errors[i].angle_error_rad = achieved.orientation.angularDistance(demonstrated.orientation);
-    const double yaw = std::remainder(yaw_of(achieved.orientation) - yaw_of(demonstrated.orientation), 2.0 * std::numbers::pi);
+    const double yaw =
+        std::remainder(yaw_of(achieved.orientation) - yaw_of(demonstrated.orientation), 2.0 * std::numbers::pi);
     errors[i].yaw_error_rad = std::abs(yaw);
   }
   return errors;

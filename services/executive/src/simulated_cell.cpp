@@ -2,9 +2,9 @@
 
 #include <fmt/format.h>
 
+#include "showme/controller/workcell_simulation.hpp"
 #include "showme/core/error.hpp"
 #include "showme/planner/planning_context.hpp"
-#include "showme/controller/workcell_simulation.hpp"
 
 namespace showme::executive {
 namespace {
@@ -35,7 +35,9 @@ void SimulatedCell::record_paths() {
   }
 }
 
-std::optional<JointState> SimulatedCell::joint_state(std::chrono::milliseconds /*timeout*/) { return robot_.joint_state(); }
+std::optional<JointState> SimulatedCell::joint_state(std::chrono::milliseconds /*timeout*/) {
+  return robot_.joint_state();
+}
 
 bool SimulatedCell::step_until_idle(std::chrono::milliseconds deadline) {
   const std::uint64_t last = robot_.ticks() + static_cast<std::uint64_t>(deadline.count());
@@ -47,7 +49,8 @@ bool SimulatedCell::step_until_idle(std::chrono::milliseconds deadline) {
 }
 
 template <class TakeResults>
-CommandOutcome SimulatedCell::run_to_end(TakeResults take_results, std::chrono::milliseconds deadline, const char* what) {
+CommandOutcome SimulatedCell::run_to_end(TakeResults take_results, std::chrono::milliseconds deadline,
+                                         const char* what) {
   if (!step_until_idle(deadline)) {
     robot_.stop("no result within the deadline");
     (void)take_results();
@@ -66,7 +69,8 @@ CommandOutcome SimulatedCell::execute(const JointTrajectory& trajectory, std::ch
 
 CommandOutcome SimulatedCell::move_gripper(GripperAction action, double width, double speed, double force,
                                            std::chrono::milliseconds deadline) {
-  const controller::GripperResult accepted = robot_.move_gripper({robot_.joint_state().robot, next_id_++, action, width, speed, force});
+  const controller::GripperResult accepted =
+      robot_.move_gripper({robot_.joint_state().robot, next_id_++, action, width, speed, force});
   if (accepted.outcome != TrajectoryOutcome::kAccepted) return {accepted.outcome, accepted.message};
   return run_to_end([this] { return robot_.take_gripper_results(); }, deadline, "gripper command");
 }

@@ -72,8 +72,8 @@ class PeerUnavailable : public Error {
 };
 
 struct ActionOutcome {
-  std::string failure;                // empty on success
-  std::optional<Peer> unavailable;    // the failure is that this peer did not answer
+  std::string failure;              // empty on success
+  std::optional<Peer> unavailable;  // the failure is that this peer did not answer
 };
 
 // Runs the action nodes against the clients; keeps what is held between them.
@@ -106,7 +106,9 @@ class ActionRunner {
     fingers_done_ = progress.fingers_done;
     if (progress.held) {
       const SceneObject* geometry = cell_.find_object(*progress.held);
-      if (geometry == nullptr) throw InvalidInputError(fmt::format("the saved progress holds '{}', which the workcell does not describe", *progress.held));
+      if (geometry == nullptr)
+        throw InvalidInputError(
+            fmt::format("the saved progress holds '{}', which the workcell does not describe", *progress.held));
       SceneObject held = *geometry;
       held.pose = progress.held_in_tip;
       held_ = std::move(held);
@@ -161,7 +163,8 @@ class ActionRunner {
     for (const ElementPose& element : poses) {
       const SceneObject* geometry = cell_.find_object(element.name);
       if (geometry == nullptr || (held_ && held_->name == element.name)) continue;
-      if (!element.pose.is_finite()) throw InvalidInputError(fmt::format("the observed pose of '{}' is not finite", element.name));
+      if (!element.pose.is_finite())
+        throw InvalidInputError(fmt::format("the observed pose of '{}' is not finite", element.name));
       SceneObject object = *geometry;
       object.pose = base_from_table * element.pose;
       for (SceneObject& shape : cell_.collision_shapes(object)) request.scene.push_back(std::move(shape));
@@ -198,11 +201,11 @@ class ActionRunner {
     const bool fingers_done = fingers_done_ == node_id;
     if (!fingers_done && (grasp || std::abs(reply.gripper_width - state.gripper_width) > kWidthTolerance)) {
       const double travel_s = std::abs(reply.gripper_width - state.gripper_width) / options_.gripper_speed;
-      const CommandOutcome fingers =
-          call_robot([&] {
-            return robot_.move_gripper(grasp ? GripperAction::kGrasp : GripperAction::kMove, reply.gripper_width,
-                                       options_.gripper_speed, options_.grasp_force, seconds(travel_s) + options_.robot_margin);
-          });
+      const CommandOutcome fingers = call_robot([&] {
+        return robot_.move_gripper(grasp ? GripperAction::kGrasp : GripperAction::kMove, reply.gripper_width,
+                                   options_.gripper_speed, options_.grasp_force,
+                                   seconds(travel_s) + options_.robot_margin);
+      });
       if (fingers.outcome != TrajectoryOutcome::kSucceeded) {
         return fmt::format("gripper {}: {}", fingers.outcome == TrajectoryOutcome::kRejected ? "refused" : "failed",
                            fingers.message);
@@ -216,7 +219,8 @@ class ActionRunner {
     const double duration_s = reply.trajectory.points.empty() ? 0.0 : reply.trajectory.points.back().time_from_start;
     const CommandOutcome motion =
         call_robot([&] { return robot_.execute(reply.trajectory, seconds(duration_s) + options_.robot_margin); });
-    if (motion.outcome == TrajectoryOutcome::kRejected) return fmt::format("controller refused the trajectory: {}", motion.message);
+    if (motion.outcome == TrajectoryOutcome::kRejected)
+      return fmt::format("controller refused the trajectory: {}", motion.message);
     if (motion.outcome != TrajectoryOutcome::kSucceeded) return fmt::format("trajectory aborted: {}", motion.message);
     fingers_done_.reset();
     return "";
@@ -245,15 +249,15 @@ class ActionRunner {
                                                              options_.observation_timeout.count()));
       }
       if (state->positions.size() != model_.dof()) {
-        throw InvalidInputError(fmt::format("the joint state of '{}' has {} positions, the arm {} joints", options_.robot,
-                                            state->positions.size(), model_.dof()));
+        throw InvalidInputError(fmt::format("the joint state of '{}' has {} positions, the arm {} joints",
+                                            options_.robot, state->positions.size(), model_.dof()));
       }
       const bool at_rest = std::all_of(state->velocities.begin(), state->velocities.end(),
                                        [&](double velocity) { return std::abs(velocity) < options_.rest_velocity; });
       if (at_rest) return *state;
       if (Clock::now() >= deadline) {
-        throw Error(fmt::format("the arm of '{}' is still moving after {} ms: an action starts from rest", options_.robot,
-                                options_.rest_timeout.count()));
+        throw Error(fmt::format("the arm of '{}' is still moving after {} ms: an action starts from rest",
+                                options_.robot, options_.rest_timeout.count()));
       }
     }
   }
@@ -272,9 +276,11 @@ class ActionRunner {
     const JointState state = current_state();
     for (const ElementPose& element : observed_poses()) {
       if (element.name != name) continue;
-      const Eigen::VectorXd q = Eigen::Map<const Eigen::VectorXd>(state.positions.data(), static_cast<Eigen::Index>(state.positions.size()));
+      const Eigen::VectorXd q =
+          Eigen::Map<const Eigen::VectorXd>(state.positions.data(), static_cast<Eigen::Index>(state.positions.size()));
       SceneObject held = *geometry;
-      held.pose = Pose::from_isometry(model_.tip_pose(q).inverse() * (cell_.robot_base.inverse() * element.pose).to_isometry());
+      held.pose =
+          Pose::from_isometry(model_.tip_pose(q).inverse() * (cell_.robot_base.inverse() * element.pose).to_isometry());
       held_ = std::move(held);
       return;
     }
@@ -288,7 +294,7 @@ class ActionRunner {
   WorldObserver& world_;
   const ExecutiveOptions& options_;
   std::optional<std::vector<ElementPose>> first_observation_;
-  std::optional<SceneObject> held_;  // in the tip frame
+  std::optional<SceneObject> held_;            // in the tip frame
   std::optional<std::uint32_t> fingers_done_;  // the action whose finger motion ended
   std::function<void()> on_change_;
 };
@@ -297,27 +303,38 @@ class ActionRunner {
 
 std::string_view to_string(NodeState state) {
   switch (state) {
-    case NodeState::kIdle: return "idle";
-    case NodeState::kRunning: return "running";
-    case NodeState::kSuccess: return "success";
-    case NodeState::kFailure: return "failure";
+    case NodeState::kIdle:
+      return "idle";
+    case NodeState::kRunning:
+      return "running";
+    case NodeState::kSuccess:
+      return "success";
+    case NodeState::kFailure:
+      return "failure";
   }
   return "unknown";
 }
 
 TaskExecutor::TaskExecutor(planner::RobotModel model, Workcell cell, PlannerClient& planner, RobotClient& robot,
                            WorldObserver& world, ExecutiveOptions options)
-    : model_(std::move(model)), cell_(std::move(cell)), planner_(planner), robot_(robot), world_(world), options_(std::move(options)) {}
+    : model_(std::move(model)),
+      cell_(std::move(cell)),
+      planner_(planner),
+      robot_(robot),
+      world_(world),
+      options_(std::move(options)) {}
 
 ExecutionReport TaskExecutor::run(const TaskPlan& plan, const StatusCallback& on_status) {
-  const bt::BehaviorTree tree = bt::load_behavior_tree(plan.behavior_tree_xml, fmt::format("task plan '{}'", plan.demonstration));
+  const bt::BehaviorTree tree =
+      bt::load_behavior_tree(plan.behavior_tree_xml, fmt::format("task plan '{}'", plan.demonstration));
   std::vector<FlatNode> nodes;
   flatten(tree.root, nodes);
   for (const FlatNode& flat : nodes) {
     if (!flat.primitive) continue;
     for (const std::string* name : {&flat.primitive->object, &flat.primitive->target}) {
       if (!name->empty() && cell_.find_object(*name) == nullptr) {
-        throw InvalidInputError(fmt::format("node '{}': the workcell does not describe object '{}'", display_name(*flat.node), *name));
+        throw InvalidInputError(
+            fmt::format("node '{}': the workcell does not describe object '{}'", display_name(*flat.node), *name));
       }
     }
   }
@@ -325,7 +342,8 @@ ExecutionReport TaskExecutor::run(const TaskPlan& plan, const StatusCallback& on
   const auto start = Clock::now();
   ExecutionReport report;
   for (std::uint32_t id = 0; id < nodes.size(); ++id) {
-    report.nodes.push_back({plan.demonstration, id, display_name(*nodes[id].node), nodes[id].node->kind, NodeState::kIdle, "", 0.0});
+    report.nodes.push_back(
+        {plan.demonstration, id, display_name(*nodes[id].node), nodes[id].node->kind, NodeState::kIdle, "", 0.0});
   }
   const auto set_state = [&](std::uint32_t id, NodeState state, std::string reason) {
     NodeStatus& status = report.nodes[id];
@@ -346,7 +364,8 @@ ExecutionReport TaskExecutor::run(const TaskPlan& plan, const StatusCallback& on
         progress = std::move(*saved);
         actions.restore(progress);
       } else {
-        spdlog::warn("{}: the progress of another plan ('{}'), not carried on", options_.progress_file.string(), saved->demonstration);
+        spdlog::warn("{}: the progress of another plan ('{}'), not carried on", options_.progress_file.string(),
+                     saved->demonstration);
       }
     }
   }
@@ -365,13 +384,15 @@ ExecutionReport TaskExecutor::run(const TaskPlan& plan, const StatusCallback& on
   const auto run_action = [&](std::uint32_t id, const Primitive& primitive) -> std::string {
     for (int recoveries = 0;; ++recoveries) {
       const ActionOutcome outcome = actions.run(primitive, id);
-      if (outcome.failure.empty() || !outcome.unavailable || recoveries >= options_.max_recoveries) return outcome.failure;
+      if (outcome.failure.empty() || !outcome.unavailable || recoveries >= options_.max_recoveries)
+        return outcome.failure;
       const auto peer = peer_name(*outcome.unavailable);
       set_state(id, NodeState::kRunning,
                 fmt::format("{} lost: {}; waiting up to {} s for it to come back", peer, outcome.failure,
                             std::chrono::duration<double>(options_.recovery_timeout).count()));
       if (!actions.wait_for(*outcome.unavailable, options_.recovery_timeout)) {
-        return fmt::format("{} (not back within {} s)", outcome.failure, std::chrono::duration<double>(options_.recovery_timeout).count());
+        return fmt::format("{} (not back within {} s)", outcome.failure,
+                           std::chrono::duration<double>(options_.recovery_timeout).count());
       }
       set_state(id, NodeState::kRunning, fmt::format("the {} is back: running the action again", peer));
     }

@@ -19,8 +19,8 @@ constexpr std::size_t kMaxVariables = 20;  // 2^20 joint entropies is already fa
 double co_information_bits(std::span<const std::span<const Bin>> variables) {
   const std::size_t n = variables.size();
   if (n < 2 || n > kMaxVariables) {
-    throw InvalidInputError("co-information: needs 2 ... " + std::to_string(kMaxVariables) +
-                            " variables, got " + std::to_string(n));
+    throw InvalidInputError("co-information: needs 2 ... " + std::to_string(kMaxVariables) + " variables, got " +
+                            std::to_string(n));
   }
   double sum = 0.0;
   std::vector<std::span<const Bin>> subset;

@@ -9,18 +9,16 @@ namespace showme::infotheory {
 
 namespace {
 
-void require_same_length(std::span<const Eigen::Vector3d> a, std::span<const Eigen::Vector3d> b,
-                         const char* measure) {
+void require_same_length(std::span<const Eigen::Vector3d> a, std::span<const Eigen::Vector3d> b, const char* measure) {
   if (a.size() != b.size()) {
-    throw InvalidInputError(std::string(measure) + ": windows of " + std::to_string(a.size()) +
-                            " and " + std::to_string(b.size()) + " frames");
+    throw InvalidInputError(std::string(measure) + ": windows of " + std::to_string(a.size()) + " and " +
+                            std::to_string(b.size()) + " frames");
   }
 }
 
 }  // namespace
 
-std::vector<Bin> axis_bins(std::span<const Eigen::Vector3d> positions, Axis axis,
-                           double quantum) {
+std::vector<Bin> axis_bins(std::span<const Eigen::Vector3d> positions, Axis axis, double quantum) {
   std::vector<Bin> bins;
   bins.reserve(positions.size());
   const auto index = static_cast<Eigen::Index>(axis);
@@ -30,8 +28,7 @@ std::vector<Bin> axis_bins(std::span<const Eigen::Vector3d> positions, Axis axis
   return bins;
 }
 
-double axis_distance(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
-                     std::span<const Axis> axes) {
+double axis_distance(const Eigen::Vector3d& a, const Eigen::Vector3d& b, std::span<const Axis> axes) {
   double squared = 0.0;
   for (const Axis axis : axes) {
     const auto index = static_cast<Eigen::Index>(axis);

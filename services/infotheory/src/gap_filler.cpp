@@ -16,12 +16,10 @@ void require_finite(const Pose& pose, Frame frame) {
 
 }  // namespace
 
-Pose interpolate_pose(const Pose& first, Frame first_frame, const Pose& second,
-                      Frame second_frame, Frame frame) {
+Pose interpolate_pose(const Pose& first, Frame first_frame, const Pose& second, Frame second_frame, Frame frame) {
   // The fraction first (docs/algorithm.md, "Pose tracks and gaps"): p1 + (p2 - p1) * t differs in the last bit from
   // p1 * (1 - t) + p2 * t, and floor(v / q) can turn that bit into a different bin.
-  const double fraction = static_cast<double>(frame - first_frame) /
-                          static_cast<double>(second_frame - first_frame);
+  const double fraction = static_cast<double>(frame - first_frame) / static_cast<double>(second_frame - first_frame);
   Pose pose;
   for (Eigen::Index axis = 0; axis < 3; ++axis) {
     const double p1 = first.position[axis];
@@ -34,8 +32,7 @@ Pose interpolate_pose(const Pose& first, Frame first_frame, const Pose& second,
 
 GapFiller::GapFiller(int max_gap) : max_gap_(max_gap) {
   if (max_gap < 0) {
-    throw InvalidInputError("gap filling: max_gap must not be negative, got " +
-                            std::to_string(max_gap));
+    throw InvalidInputError("gap filling: max_gap must not be negative, got " + std::to_string(max_gap));
   }
 }
 
@@ -63,9 +60,8 @@ std::vector<TrackSample> GapFiller::push(const std::optional<Pose>& detection) {
   if (last_detection_ && pending_missing_ > 0 && pending_missing_ <= max_gap_) {
     const Frame first_frame = last_detection_->frame;
     for (Frame missing = first_frame + 1; missing < frame; ++missing) {
-      decided.push_back(TrackSample{
-          missing, interpolate_pose(*last_detection_->pose, first_frame, *detection, frame,
-                                    missing)});
+      decided.push_back(
+          TrackSample{missing, interpolate_pose(*last_detection_->pose, first_frame, *detection, frame, missing)});
     }
   }
   decided.push_back(TrackSample{frame, detection});

@@ -10,9 +10,7 @@ namespace showme::infotheory {
 
 namespace {
 
-[[noreturn]] void reject(const std::string& problem) {
-  throw InvalidInputError("information parameters: " + problem);
-}
+[[noreturn]] void reject(const std::string& problem) { throw InvalidInputError("information parameters: " + problem); }
 
 }  // namespace
 

@@ -22,7 +22,8 @@ void JointWindow::push(const ElementSample& a, const ElementSample& b) {
   Slot& place = slots_[static_cast<std::size_t>(frames_pushed_ % size)];
   if (frames_pushed_ >= size) {
     if (place.present) {
-      for (std::size_t i = 0; i < axis_entropies_.size(); ++i) axis_entropies_[i].remove(place.a_bins[i], place.b_bins[i]);
+      for (std::size_t i = 0; i < axis_entropies_.size(); ++i)
+        axis_entropies_[i].remove(place.a_bins[i], place.b_bins[i]);
     } else {
       --missing_in_window_;
     }

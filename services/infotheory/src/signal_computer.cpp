@@ -48,8 +48,7 @@ const NamedTrack& first_of(const ElementPair& pair, std::span<const NamedTrack> 
 
 }  // namespace
 
-std::vector<ElementPair> signal_pairs(std::span<const std::string> hands,
-                                      std::span<const std::string> objects) {
+std::vector<ElementPair> signal_pairs(std::span<const std::string> hands, std::span<const std::string> objects) {
   std::vector<ElementPair> pairs;
   for (std::size_t h = 0; h < hands.size(); ++h) {
     for (std::size_t o = 0; o < objects.size(); ++o) {
@@ -68,9 +67,7 @@ std::vector<ElementPair> signal_pairs(std::span<const std::string> hands,
 
 SignalComputer::SignalComputer(std::vector<std::string> hands, std::vector<std::string> objects,
                                const InformationParameters& parameters)
-    : pairs_(signal_pairs(hands, objects)),
-      hand_count_(hands.size()),
-      object_count_(objects.size()) {
+    : pairs_(signal_pairs(hands, objects)), hand_count_(hands.size()), object_count_(objects.size()) {
   parameters.validate();
   std::set<std::string> seen;
   for (const auto* names : {&hands, &objects}) {
@@ -92,8 +89,7 @@ void SignalComputer::push(std::span<const std::optional<Eigen::Vector3d>> hand_p
     throw InvalidInputError("signals: frame " + std::to_string(next_frame_) + " has " +
                             std::to_string(hand_positions.size()) + " hands and " +
                             std::to_string(object_positions.size()) + " objects, expected " +
-                            std::to_string(hand_count_) + " and " +
-                            std::to_string(object_count_));
+                            std::to_string(hand_count_) + " and " + std::to_string(object_count_));
   }
   for (std::size_t h = 0; h < hand_count_; ++h) hand_windows_[h].push(hand_positions[h]);
   for (std::size_t o = 0; o < object_count_; ++o) object_windows_[o].push(object_positions[o]);
@@ -143,8 +139,7 @@ std::optional<Frame> SignalComputer::latest_window_frame() const {
   return streams_.empty() ? std::nullopt : streams_.front().latest_window_frame();
 }
 
-std::vector<SignalRow> compute_signals(std::span<const NamedTrack> hands,
-                                       std::span<const NamedTrack> objects,
+std::vector<SignalRow> compute_signals(std::span<const NamedTrack> hands, std::span<const NamedTrack> objects,
                                        const InformationParameters& parameters) {
   SignalComputer computer(names_of(hands), names_of(objects), parameters);
   const std::size_t frames = frame_count(hands, objects);
@@ -167,8 +162,7 @@ std::vector<SignalRow> compute_signals(std::span<const NamedTrack> hands,
   return rows;
 }
 
-std::vector<SignalRow> compute_signals_direct(std::span<const NamedTrack> hands,
-                                              std::span<const NamedTrack> objects,
+std::vector<SignalRow> compute_signals_direct(std::span<const NamedTrack> hands, std::span<const NamedTrack> objects,
                                               const InformationParameters& parameters) {
   parameters.validate();
   if (parameters.estimator != EntropyEstimator::kPlugIn) {
@@ -200,9 +194,8 @@ std::vector<SignalRow> compute_signals_direct(std::span<const NamedTrack> hands,
       if (a_window.size() != static_cast<std::size_t>(parameters.window_size)) {
         continue;
       }
-      measures[p][static_cast<std::size_t>(k)] =
-          WindowMeasures{average_distance(a_window, b_window, parameters),
-                         mutual_information_bits(a_window, b_window, parameters)};
+      measures[p][static_cast<std::size_t>(k)] = WindowMeasures{
+          average_distance(a_window, b_window, parameters), mutual_information_bits(a_window, b_window, parameters)};
     }
   }
 
@@ -219,8 +212,8 @@ std::vector<SignalRow> compute_signals_direct(std::span<const NamedTrack> hands,
           distance_bins.push_back(quantize(other->average_distance, parameters.quantum));
         }
       }
-      rows.push_back(SignalRow{k, pairs[p].a, pairs[p].b, own->average_distance,
-                               own->mutual_information_bits, entropy_bits(distance_bins)});
+      rows.push_back(SignalRow{k, pairs[p].a, pairs[p].b, own->average_distance, own->mutual_information_bits,
+                               entropy_bits(distance_bins)});
     }
   }
   return rows;

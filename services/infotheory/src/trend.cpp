@@ -14,8 +14,7 @@ namespace {
 
 void require_length(int length) {
   if (length < 2) {
-    throw InvalidInputError("trend: needs at least 2 values, length is " +
-                            std::to_string(length));
+    throw InvalidInputError("trend: needs at least 2 values, length is " + std::to_string(length));
   }
 }
 
@@ -53,14 +52,11 @@ Trend trend_of_last(const Range& history, int length) {
 
 }  // namespace
 
-Trend trend_of(std::span<const std::optional<double>> history, int length) {
-  return trend_of_last(history, length);
-}
+Trend trend_of(std::span<const std::optional<double>> history, int length) { return trend_of_last(history, length); }
 
 Trend trend_of(std::span<const double> history, int length) {
   const std::size_t used = std::min(history.size(), static_cast<std::size_t>(std::max(length, 0)));
-  std::vector<std::optional<double>> values(history.end() - static_cast<std::ptrdiff_t>(used),
-                                            history.end());
+  std::vector<std::optional<double>> values(history.end() - static_cast<std::ptrdiff_t>(used), history.end());
   return trend_of_last(values, length);
 }
 

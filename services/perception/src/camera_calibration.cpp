@@ -2,8 +2,8 @@
 
 #include <fmt/format.h>
 
-#include <opencv2/core/persistence.hpp>
 #include <yaml-cpp/yaml.h>
+#include <opencv2/core/persistence.hpp>
 
 #include <cmath>
 #include <string>
@@ -55,7 +55,8 @@ CameraCalibration parse_camera_calibration(const std::string& text, const std::s
     return InvalidInputError(fmt::format("{}: {}", source_name, problem));
   };
   if (text.empty()) throw fail("the camera calibration is empty");
-  if (const auto nul = text.find('\0'); nul != std::string::npos) throw fail(fmt::format("byte {} is NUL: not a text file", nul));
+  if (const auto nul = text.find('\0'); nul != std::string::npos)
+    throw fail(fmt::format("byte {} is NUL: not a text file", nul));
   // Read with yaml-cpp, not cv::FileStorage: fuzzing found OpenCV 4.6's parsers dereferencing
   // null pointers, allocating what a header claims and looping forever on a few bytes, while
   // yaml-cpp is the parser every other file of showme goes through. The file is what
@@ -75,12 +76,14 @@ CameraCalibration parse_camera_calibration(const std::string& text, const std::s
     const auto matrix = [&](const char* key) {
       const YAML::Node node = top[key];
       if (!node) throw fail(fmt::format("missing '{}'", key));
-      if (!node.IsMap() || !node["rows"] || !node["cols"] || !node["data"]) throw fail(fmt::format("'{}' is not an !!opencv-matrix", key));
+      if (!node.IsMap() || !node["rows"] || !node["cols"] || !node["data"])
+        throw fail(fmt::format("'{}' is not an !!opencv-matrix", key));
       int sides[2] = {0, 0};
       for (int i = 0; i < 2; ++i) {
         const char* side = i == 0 ? "rows" : "cols";
         int count = 0;
-        if (!node[side].IsScalar() || !YAML::convert<int>::decode(node[side], count) || count < 1 || count > kMaxMatrixSide) {
+        if (!node[side].IsScalar() || !YAML::convert<int>::decode(node[side], count) || count < 1 ||
+            count > kMaxMatrixSide) {
           throw fail(fmt::format("'{}' must have 1 to {} {}", key, kMaxMatrixSide, side));
         }
         sides[i] = count;
@@ -111,7 +114,8 @@ CameraCalibration parse_camera_calibration(const std::string& text, const std::s
       const YAML::Node node = top[key];
       if (!node) throw fail(fmt::format("missing '{}'", key));
       int value = 0;
-      if (!node.IsScalar() || !YAML::convert<int>::decode(node, value)) throw fail(fmt::format("'{}' must be an integer", key));
+      if (!node.IsScalar() || !YAML::convert<int>::decode(node, value))
+        throw fail(fmt::format("'{}' must be an integer", key));
       return value;
     };
 
@@ -132,7 +136,8 @@ CameraCalibration parse_camera_calibration(const std::string& text, const std::s
     calibration.distortion.assign(d.begin<double>(), d.end<double>());
 
     calibration.image_size = cv::Size(integer("image_width"), integer("image_height"));
-    if (calibration.image_size.width <= 0 || calibration.image_size.height <= 0) throw fail("the image size must be positive");
+    if (calibration.image_size.width <= 0 || calibration.image_size.height <= 0)
+      throw fail("the image size must be positive");
 
     if (top["camera_in_table"]) {
       const cv::Mat t = matrix("camera_in_table");
@@ -142,7 +147,8 @@ CameraCalibration parse_camera_calibration(const std::string& text, const std::s
         for (int c = 0; c < 4; ++c) transform(r, c) = t.at<double>(r, c);
       }
       const Eigen::Matrix3d rotation = transform.block<3, 3>(0, 0);
-      if ((rotation * rotation.transpose() - Eigen::Matrix3d::Identity()).norm() > 1e-4 || rotation.determinant() < 0.0) {
+      if ((rotation * rotation.transpose() - Eigen::Matrix3d::Identity()).norm() > 1e-4 ||
+          rotation.determinant() < 0.0) {
         throw fail("'camera_in_table' must be a rigid transform");
       }
       Eigen::Isometry3d isometry = Eigen::Isometry3d::Identity();
@@ -153,8 +159,10 @@ CameraCalibration parse_camera_calibration(const std::string& text, const std::s
     }
     if (const YAML::Node node = top["reprojection_error"]) {
       double error = 0.0;
-      if (!node.IsScalar() || !YAML::convert<double>::decode(node, error)) throw fail("'reprojection_error' must be a number");
-      if (!std::isfinite(error) || error < 0.0) throw fail("'reprojection_error' must be a finite number of pixels, not negative");
+      if (!node.IsScalar() || !YAML::convert<double>::decode(node, error))
+        throw fail("'reprojection_error' must be a number");
+      if (!std::isfinite(error) || error < 0.0)
+        throw fail("'reprojection_error' must be a finite number of pixels, not negative");
       calibration.reprojection_error_px = error;
     }
     return calibration;

@@ -19,14 +19,16 @@ constexpr double kMinSquarePixels = 8.0;
 
 void CharucoBoardDescription::validate() const {
   if (squares_x < 2 || squares_y < 2) {
-    throw InvalidInputError(fmt::format("a ChArUco board needs at least 2x2 squares (got {}x{})", squares_x, squares_y));
+    throw InvalidInputError(
+        fmt::format("a ChArUco board needs at least 2x2 squares (got {}x{})", squares_x, squares_y));
   }
   if (!std::isfinite(square_length) || square_length <= 0.0) {
     throw InvalidInputError("the ChArUco square length must be a positive length");
   }
   if (!std::isfinite(marker_length) || marker_length <= 0.0 || marker_length >= square_length) {
-    throw InvalidInputError(fmt::format("the ChArUco marker length ({} m) must be positive and less than the square length ({} m)",
-                                        marker_length, square_length));
+    throw InvalidInputError(
+        fmt::format("the ChArUco marker length ({} m) must be positive and less than the square length ({} m)",
+                    marker_length, square_length));
   }
   const int available = aruco_dictionary_size(dictionary);
   if (marker_count() > available) {

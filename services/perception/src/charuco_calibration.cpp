@@ -43,7 +43,8 @@ Solution solve(const std::vector<cv::Mat>& corners, const std::vector<cv::Mat>& 
   solution.camera_matrix.convertTo(solution.camera_matrix, CV_64F);
   solution.distortion.convertTo(solution.distortion, CV_64F);
   solution.std_dev_intrinsics.convertTo(solution.std_dev_intrinsics, CV_64F);
-  if (!std::isfinite(solution.rms_px) || !cv::checkRange(solution.camera_matrix) || !cv::checkRange(solution.distortion)) {
+  if (!std::isfinite(solution.rms_px) || !cv::checkRange(solution.camera_matrix) ||
+      !cv::checkRange(solution.distortion)) {
     throw Error("the ChArUco calibration did not converge (a value is not finite)");
   }
   return solution;
@@ -54,7 +55,8 @@ Solution solve(const std::vector<cv::Mat>& corners, const std::vector<cv::Mat>& 
 // refines them with cornerSubPix in a frame shifted by half a pixel. Measured here on the board
 // drawn exactly, rather than assumed, so that refine_corners starts from the right place whatever
 // the version of OpenCV does.
-cv::Point2f interpolation_offset(const cv::Ptr<cv::aruco::CharucoBoard>& board, const cv::Ptr<cv::aruco::DetectorParameters>& detector) {
+cv::Point2f interpolation_offset(const cv::Ptr<cv::aruco::CharucoBoard>& board,
+                                 const cv::Ptr<cv::aruco::DetectorParameters>& detector) {
   constexpr int kSquarePixels = 40;
   constexpr int kPad = 20;
   const cv::Size size = board->getChessboardSize();
@@ -69,7 +71,8 @@ cv::Point2f interpolation_offset(const cv::Ptr<cv::aruco::CharucoBoard>& board, 
   cv::aruco::detectMarkers(image, board->dictionary, marker_corners, marker_ids, detector);
   cv::Mat corners;
   cv::Mat ids;
-  if (marker_ids.empty() || cv::aruco::interpolateCornersCharuco(marker_corners, marker_ids, image, board, corners, ids) == 0) {
+  if (marker_ids.empty() ||
+      cv::aruco::interpolateCornersCharuco(marker_corners, marker_ids, image, board, corners, ids) == 0) {
     throw Error("the ChArUco detector does not find the board's own drawing; cannot calibrate with it");
   }
   cv::Point2d sum(0.0, 0.0);
@@ -88,8 +91,8 @@ cv::Point2f interpolation_offset(const cv::Ptr<cv::aruco::CharucoBoard>& board, 
 // the markers' edges where squares are small or foreshortened, and pulls corners by up to 2 px
 // there (measured on rendered views of known pose: RMS 0.13 px to 0.05 px, worst 1.9 px to 0.23 px).
 // A corner that moves further than its window has locked onto something else and is dropped.
-void refine_corners(const cv::Mat& grey, const std::vector<std::vector<cv::Point2f>>& marker_corners, cv::Point2f offset,
-                    cv::Mat& corners, cv::Mat& ids) {
+void refine_corners(const cv::Mat& grey, const std::vector<std::vector<cv::Point2f>>& marker_corners,
+                    cv::Point2f offset, cv::Mat& corners, cv::Mat& ids) {
   constexpr int kMinHalfWindow = 2;
   constexpr int kMaxHalfWindow = 8;
   const cv::TermCriteria criteria(cv::TermCriteria::COUNT + cv::TermCriteria::EPS, 50, 0.001);
@@ -115,8 +118,8 @@ void refine_corners(const cv::Mat& grey, const std::vector<std::vector<cv::Point
 // Whether the detected markers lie where the board puts them: one homography from the board
 // plane must carry most of them to where they were seen, within half a marker (lens distortion
 // bends a board by far less; a marker placed by the wrong layout is off by a square or more).
-bool markers_fit_the_board(const cv::Ptr<cv::aruco::CharucoBoard>& board, const std::vector<std::vector<cv::Point2f>>& corners,
-                           const std::vector<int>& ids) {
+bool markers_fit_the_board(const cv::Ptr<cv::aruco::CharucoBoard>& board,
+                           const std::vector<std::vector<cv::Point2f>>& corners, const std::vector<int>& ids) {
   constexpr double kFittingShare = 0.8;
   constexpr std::size_t kMinMarkers = 4;
   std::vector<cv::Point2f> on_board;
@@ -161,12 +164,18 @@ double median(std::vector<double> values) {
 
 const char* to_string(ViewStatus status) noexcept {
   switch (status) {
-    case ViewStatus::used: return "used";
-    case ViewStatus::too_few_corners: return "too few corners";
-    case ViewStatus::collinear: return "corners on one line";
-    case ViewStatus::not_the_board: return "not the board";
-    case ViewStatus::outlier: return "outlier";
-    case ViewStatus::thinned: return "thinned";
+    case ViewStatus::used:
+      return "used";
+    case ViewStatus::too_few_corners:
+      return "too few corners";
+    case ViewStatus::collinear:
+      return "corners on one line";
+    case ViewStatus::not_the_board:
+      return "not the board";
+    case ViewStatus::outlier:
+      return "outlier";
+    case ViewStatus::thinned:
+      return "thinned";
   }
   return "unknown";
 }
@@ -177,18 +186,21 @@ int CharucoCalibrationResult::views_used() const {
 }
 
 CharucoCalibrator::CharucoCalibrator(const CharucoBoardDescription& board, CharucoCalibrationOptions options)
-    : options_(options), board_(board.make_board()),
-      detector_(cv::aruco::DetectorParameters::create()), corner_offset_(interpolation_offset(board_, detector_)) {
+    : options_(options),
+      board_(board.make_board()),
+      detector_(cv::aruco::DetectorParameters::create()),
+      corner_offset_(interpolation_offset(board_, detector_)) {
   // Four corners determine a view's pose and nothing more; fewer cannot be solved at all.
   if (options_.min_corners_per_view < 6) throw InvalidInputError("a calibration view needs at least 6 corners");
   if (options_.min_corners_per_view > board.corner_count()) {
-    throw InvalidInputError(fmt::format("a view cannot show {} corners: the {}x{} board has {}", options_.min_corners_per_view,
-                                        board.squares_x, board.squares_y, board.corner_count()));
+    throw InvalidInputError(fmt::format("a view cannot show {} corners: the {}x{} board has {}",
+                                        options_.min_corners_per_view, board.squares_x, board.squares_y,
+                                        board.corner_count()));
   }
   if (options_.min_views < 3) throw InvalidInputError("a calibration needs at least 3 views");
   if (options_.max_views != 0 && options_.max_views < options_.min_views) {
-    throw InvalidInputError(fmt::format("the maximum number of views ({}) is below the minimum ({})", options_.max_views,
-                                        options_.min_views));
+    throw InvalidInputError(fmt::format("the maximum number of views ({}) is below the minimum ({})",
+                                        options_.max_views, options_.min_views));
   }
   if (!(options_.outlier_factor > 1.0) || !(options_.outlier_floor_px >= 0.0)) {
     throw InvalidInputError("the outlier factor must exceed 1 and the outlier floor must not be negative");
@@ -201,9 +213,10 @@ const CalibrationView& CharucoCalibrator::add_view(const cv::Mat& image, const s
   if (views_.empty()) {
     image_size_ = image.size();
   } else if (image.size() != image_size_) {
-    throw InvalidInputError(fmt::format("{}: the image is {}x{} but the views before it are {}x{}; calibrate one camera "
-                                        "at one resolution",
-                                        source, image.cols, image.rows, image_size_.width, image_size_.height));
+    throw InvalidInputError(
+        fmt::format("{}: the image is {}x{} but the views before it are {}x{}; calibrate one camera "
+                    "at one resolution",
+                    source, image.cols, image.rows, image_size_.width, image_size_.height));
   }
   cv::Mat grey;
   if (image.channels() == 3) {
@@ -268,17 +281,20 @@ CharucoCalibrationResult CharucoCalibrator::calibrate() const {
   }
   const auto needed = static_cast<std::size_t>(options_.min_views);
   if (selected.size() < needed) {
-    const auto not_the_board = std::count_if(views_.begin(), views_.end(),
-                                             [](const CalibrationView& view) { return view.status == ViewStatus::not_the_board; });
+    const auto not_the_board = std::count_if(views_.begin(), views_.end(), [](const CalibrationView& view) {
+      return view.status == ViewStatus::not_the_board;
+    });
     const std::string hint =
         not_the_board > 0
-            ? fmt::format("; in {} views the markers are not where this board description puts them: do its squares, "
-                          "lengths and dictionary match the print?",
-                          not_the_board)
+            ? fmt::format(
+                  "; in {} views the markers are not where this board description puts them: do its squares, "
+                  "lengths and dictionary match the print?",
+                  not_the_board)
             : " (show the whole board, nearer, tilted, in every part of the image)";
-    throw InvalidInputError(fmt::format("only {} of the {} views show the ChArUco board with at least {} corners; the "
-                                        "calibration needs {}{}",
-                                        selected.size(), views_.size(), options_.min_corners_per_view, needed, hint));
+    throw InvalidInputError(
+        fmt::format("only {} of the {} views show the ChArUco board with at least {} corners; the "
+                    "calibration needs {}{}",
+                    selected.size(), views_.size(), options_.min_corners_per_view, needed, hint));
   }
   if (options_.max_views != 0 && selected.size() > static_cast<std::size_t>(options_.max_views)) {
     const std::size_t keep = static_cast<std::size_t>(options_.max_views);
@@ -301,7 +317,8 @@ CharucoCalibrationResult CharucoCalibrator::calibrate() const {
   };
   Solution solution = gather(selected);
 
-  const double threshold = std::max(options_.outlier_floor_px, options_.outlier_factor * median(solution.per_view_rms_px));
+  const double threshold =
+      std::max(options_.outlier_floor_px, options_.outlier_factor * median(solution.per_view_rms_px));
   std::vector<std::size_t> kept;
   for (std::size_t k = 0; k < selected.size(); ++k) {
     if (solution.per_view_rms_px[k] > threshold) {

@@ -12,18 +12,18 @@ namespace showme::perception::detail {
 namespace {
 
 constexpr int kMaxPasses = 3;
-constexpr float kConverged = 0.02F;       // pixels: a pass that moves no corner more is the last
-constexpr float kSampleStep = 0.5F;       // pixels between samples across an edge
-constexpr float kProfileSpacing = 1.0F;   // pixels between profiles along an edge
-constexpr float kWindowPerCell = 0.6F;    // half-window across the edge, in cells: inside the border cell
+constexpr float kConverged = 0.02F;      // pixels: a pass that moves no corner more is the last
+constexpr float kSampleStep = 0.5F;      // pixels between samples across an edge
+constexpr float kProfileSpacing = 1.0F;  // pixels between profiles along an edge
+constexpr float kWindowPerCell = 0.6F;   // half-window across the edge, in cells: inside the border cell
 constexpr float kMinWindow = 1.5F;
 constexpr float kMaxWindow = 4.0F;
-constexpr float kMinSide = 8.0F;          // pixels; smaller squares keep cv::aruco's corners
-constexpr float kMinContrast = 10.0F;     // grey levels between ink and paper
-constexpr float kMaxCornerShift = 3.0F;   // pixels from the corners given
-constexpr int kLevelSamples = 2;          // samples at each end of a profile that give the levels
-constexpr float kOutlierPx = 0.5F;        // edge points farther than this from the first fit are left out of the second
-constexpr int kLensNodes = 5;             // points per side taken through the lens
+constexpr float kMinSide = 8.0F;         // pixels; smaller squares keep cv::aruco's corners
+constexpr float kMinContrast = 10.0F;    // grey levels between ink and paper
+constexpr float kMaxCornerShift = 3.0F;  // pixels from the corners given
+constexpr int kLevelSamples = 2;         // samples at each end of a profile that give the levels
+constexpr float kOutlierPx = 0.5F;       // edge points farther than this from the first fit are left out of the second
+constexpr int kLensNodes = 5;            // points per side taken through the lens
 // A profile whose own ink or paper level is this fraction of the contrast away from the side's
 // crossed something else (a finger over the marker or its quiet zone, a shadow's edge).
 constexpr float kLevelTolerance = 0.15F;
@@ -64,8 +64,8 @@ float sample(const cv::Mat& grey, float x, float y) {
 }
 
 // Where one side's edge crosses each of its profiles, or nullopt.
-std::optional<std::vector<cv::Point2f>> edge_points(const cv::Mat& grey, cv::Point2f p0, cv::Point2f p1, float orientation,
-                                                    int cells_across) {
+std::optional<std::vector<cv::Point2f>> edge_points(const cv::Mat& grey, cv::Point2f p0, cv::Point2f p1,
+                                                    float orientation, int cells_across) {
   const cv::Point2f along = p1 - p0;
   const auto length = static_cast<float>(cv::norm(along));
   if (length < kMinSide) return std::nullopt;
@@ -79,7 +79,8 @@ std::optional<std::vector<cv::Point2f>> edge_points(const cv::Mat& grey, cv::Poi
   if (profiles < 3) return std::nullopt;
   const float max_x = static_cast<float>(grey.cols - 1);
   const float max_y = static_cast<float>(grey.rows - 1);
-  for (const cv::Point2f end : {p0 + d * margin, p0 + d * (margin + static_cast<float>(profiles - 1) * kProfileSpacing)}) {
+  for (const cv::Point2f end :
+       {p0 + d * margin, p0 + d * (margin + static_cast<float>(profiles - 1) * kProfileSpacing)}) {
     for (const float s : {-window - kSampleStep, window + kSampleStep}) {
       const cv::Point2f at = end + n * s;
       if (at.x < 0.0F || at.y < 0.0F || at.x > max_x || at.y > max_y) return std::nullopt;  // off the image
@@ -155,7 +156,8 @@ std::optional<Line> fit(const std::vector<cv::Point2f>& points) {
   for (const auto& p : points) {
     if (std::abs((p - origin).cross(direction)) <= kOutlierPx) inliers.push_back(p);
   }
-  if (inliers.size() < 3 || static_cast<float>(inliers.size()) < kMinInlierFraction * static_cast<float>(points.size())) {
+  if (inliers.size() < 3 ||
+      static_cast<float>(inliers.size()) < kMinInlierFraction * static_cast<float>(points.size())) {
     return std::nullopt;
   }
   if (inliers.size() == points.size()) return Line{origin, direction};
@@ -185,8 +187,9 @@ std::vector<cv::Point2f> distorted(const std::vector<cv::Point2f>& ideal, const 
 
 }  // namespace
 
-std::optional<std::array<cv::Point2f, 4>> refine_corners_on_edges(const cv::Mat& grey, const std::array<cv::Point2f, 4>& corners,
-                                                                int cells_across, const EdgeLens* lens) {
+std::optional<std::array<cv::Point2f, 4>> refine_corners_on_edges(const cv::Mat& grey,
+                                                                  const std::array<cv::Point2f, 4>& corners,
+                                                                  int cells_across, const EdgeLens* lens) {
   CV_Assert(grey.type() == CV_8UC1 && cells_across > 0);
   // The square's area in image coordinates (y down) is positive for cv::aruco's clockwise order.
   float area = 0.0F;
@@ -194,7 +197,8 @@ std::optional<std::array<cv::Point2f, 4>> refine_corners_on_edges(const cv::Mat&
   const float orientation = area > 0.0F ? 1.0F : -1.0F;
 
   // Corners from four fitted lines (through the lens when given), or nullopt.
-  const auto corners_of = [&](std::array<std::vector<cv::Point2f>, 4> sides, const EdgeLens* through) -> std::optional<std::vector<cv::Point2f>> {
+  const auto corners_of = [&](std::array<std::vector<cv::Point2f>, 4> sides,
+                              const EdgeLens* through) -> std::optional<std::vector<cv::Point2f>> {
     if (through != nullptr) {
       // The lens's displacement is smooth: taken at kLensNodes points along each side (one call
       // for all four) and interpolated between them, it is exact to far below a hundredth of a
@@ -209,8 +213,10 @@ std::optional<std::array<cv::Point2f, 4>> refine_corners_on_edges(const cv::Mat&
         for (int k = 0; k + 1 < kLensNodes; ++k) {
           const std::size_t from = node_index(side.size(), k);
           const std::size_t to = node_index(side.size(), k + 1);
-          const cv::Point2f shift_from = moved[i * kLensNodes + static_cast<std::size_t>(k)] - nodes[i * kLensNodes + static_cast<std::size_t>(k)];
-          const cv::Point2f shift_to = moved[i * kLensNodes + static_cast<std::size_t>(k) + 1] - nodes[i * kLensNodes + static_cast<std::size_t>(k) + 1];
+          const cv::Point2f shift_from =
+              moved[i * kLensNodes + static_cast<std::size_t>(k)] - nodes[i * kLensNodes + static_cast<std::size_t>(k)];
+          const cv::Point2f shift_to = moved[i * kLensNodes + static_cast<std::size_t>(k) + 1] -
+                                       nodes[i * kLensNodes + static_cast<std::size_t>(k) + 1];
           const std::size_t last = k + 2 == kLensNodes ? to : to - 1;
           for (std::size_t j = from; j <= last; ++j) {
             const float t = to > from ? static_cast<float>(j - from) / static_cast<float>(to - from) : 0.0F;

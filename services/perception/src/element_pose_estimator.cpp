@@ -21,7 +21,7 @@ constexpr double kAmbiguityMarginPx = 0.5;
 // perfectly does not take all the weight.
 constexpr double kErrorFloorPx = 0.05;
 // Inliers of the reference sightings: within 3x the median deviation, but never closer than this.
-constexpr double kMinInlierDistance = 0.001;           // metres
+constexpr double kMinInlierDistance = 0.001;                        // metres
 constexpr double kMinInlierAngle = 0.5 * std::numbers::pi / 180.0;  // radians
 
 struct MarkerSolution {
@@ -45,7 +45,8 @@ double median_of(std::vector<double> values) {
 
 // Sign-aligned, normalized weighted sum: the mean of rotations a few degrees apart (exact to
 // second order in their spread, far below any measurement here).
-Eigen::Quaterniond mean_orientation(const std::vector<Eigen::Quaterniond>& orientations, const std::vector<double>& weights) {
+Eigen::Quaterniond mean_orientation(const std::vector<Eigen::Quaterniond>& orientations,
+                                    const std::vector<double>& weights) {
   Eigen::Vector4d sum = Eigen::Vector4d::Zero();
   const Eigen::Vector4d first = orientations.front().coeffs();
   for (std::size_t i = 0; i < orientations.size(); ++i) {
@@ -108,8 +109,9 @@ struct ElementPoseEstimator::Impl {
     cv::Mat errors;
     int solutions = 0;
     try {
-      solutions = cv::solvePnPGeneric(std::vector<cv::Point3d>(object.begin(), object.end()), image, camera_matrix, distortion,
-                                      rvecs, tvecs, false, cv::SOLVEPNP_IPPE_SQUARE, cv::noArray(), cv::noArray(), errors);
+      solutions =
+          cv::solvePnPGeneric(std::vector<cv::Point3d>(object.begin(), object.end()), image, camera_matrix, distortion,
+                              rvecs, tvecs, false, cv::SOLVEPNP_IPPE_SQUARE, cv::noArray(), cv::noArray(), errors);
     } catch (const cv::Exception&) {
       return std::nullopt;  // a degenerate quadrilateral: no pose, not a crash
     }
@@ -121,14 +123,18 @@ struct ElementPoseEstimator::Impl {
       candidates.push_back({pose, errors.at<double>(i)});
     }
     if (candidates.empty()) return std::nullopt;
-    std::sort(candidates.begin(), candidates.end(), [](const auto& a, const auto& b) { return a.error_px < b.error_px; });
+    std::sort(candidates.begin(), candidates.end(),
+              [](const auto& a, const auto& b) { return a.error_px < b.error_px; });
     if (candidates.size() == 1) return candidates.front();
-    const auto facing = [&up](const MarkerSolution& s) { return (s.camera_from_marker.orientation * Eigen::Vector3d::UnitZ()).dot(up); };
+    const auto facing = [&up](const MarkerSolution& s) {
+      return (s.camera_from_marker.orientation * Eigen::Vector3d::UnitZ()).dot(up);
+    };
     const MarkerSolution& best = candidates[0];
     const MarkerSolution& other = candidates[1];
     if (facing(best) >= facing(other)) return best;
     // The other faces up better: it wins unless it is clearly the worse fit.
-    const bool clearly_worse = other.error_px > options.ambiguity_ratio * best.error_px && other.error_px > best.error_px + kAmbiguityMarginPx;
+    const bool clearly_worse =
+        other.error_px > options.ambiguity_ratio * best.error_px && other.error_px > best.error_px + kAmbiguityMarginPx;
     return clearly_worse ? best : other;
   }
 
@@ -153,7 +159,8 @@ struct ElementPoseEstimator::Impl {
     distances.reserve(sightings.size());
     for (const Pose& s : sightings) distances.push_back((s.position - median).norm());
     const double distance_limit = std::max(3.0 * median_of(distances), kMinInlierDistance);
-    const auto central = static_cast<std::size_t>(std::min_element(distances.begin(), distances.end()) - distances.begin());
+    const auto central =
+        static_cast<std::size_t>(std::min_element(distances.begin(), distances.end()) - distances.begin());
     const Eigen::Quaterniond centre = sightings[central].orientation;
     std::vector<double> angles;
     angles.reserve(sightings.size());
@@ -178,9 +185,9 @@ struct ElementPoseEstimator::Impl {
   }
 
   // The element's markers seen here -> its pose in the camera frame.
-  [[nodiscard]] std::optional<ElementObservation> observe(const std::string& element,
-                                                          const std::vector<std::pair<const MarkerDetection*, const MarkerPlacement*>>& seen,
-                                                          const Eigen::Vector3d& up) const {
+  [[nodiscard]] std::optional<ElementObservation> observe(
+      const std::string& element, const std::vector<std::pair<const MarkerDetection*, const MarkerPlacement*>>& seen,
+      const Eigen::Vector3d& up) const {
     std::vector<MarkerSolution> solutions;
     std::vector<std::size_t> solved;
     for (std::size_t i = 0; i < seen.size(); ++i) {
@@ -265,14 +272,17 @@ ElementPoseEstimator::ElementPoseEstimator(CameraCalibration calibration, Marker
     throw InvalidInputError(fmt::format("pose estimator: table window of {} sightings", options.table_window));
   }
   if (!(options.ambiguity_ratio >= 1.0) || !(options.max_reprojection_error_px > 0.0)) {
-    throw InvalidInputError(fmt::format("pose estimator: ambiguity ratio {} (at least 1) or reprojection limit {} px (positive)",
-                                        options.ambiguity_ratio, options.max_reprojection_error_px));
+    throw InvalidInputError(
+        fmt::format("pose estimator: ambiguity ratio {} (at least 1) or reprojection limit {} px (positive)",
+                    options.ambiguity_ratio, options.max_reprojection_error_px));
   }
   if (options.table_frame == TableFrameSource::calibration && !calibration.camera_in_table) {
-    throw InvalidInputError("pose estimator: the table frame is to come from the calibration, which has no camera_in_table");
+    throw InvalidInputError(
+        "pose estimator: the table frame is to come from the calibration, which has no camera_in_table");
   }
   if (options.table_frame == TableFrameSource::reference_marker && !map.table_reference) {
-    throw InvalidInputError("pose estimator: the table frame is to come from the reference marker, which the marker map has none of");
+    throw InvalidInputError(
+        "pose estimator: the table frame is to come from the reference marker, which the marker map has none of");
   }
   Impl& impl = *impl_;
   impl.camera_matrix = cv::Mat(calibration.camera_matrix, true);
@@ -302,7 +312,8 @@ EstimatorResult ElementPoseEstimator::estimate(std::span<const MarkerDetection> 
   EstimatorResult result;
   std::unordered_map<int, int> count_of_id;
   for (const MarkerDetection& detection : detections) ++count_of_id[detection.id];
-  const std::optional<int> reference_id = impl.map.table_reference ? std::optional<int>(impl.map.table_reference->id) : std::nullopt;
+  const std::optional<int> reference_id =
+      impl.map.table_reference ? std::optional<int>(impl.map.table_reference->id) : std::nullopt;
 
   // Detections by element, each id at most once (a second copy of a marker in view makes both
   // untrustworthy); unknown ids collected.
@@ -311,7 +322,8 @@ EstimatorResult ElementPoseEstimator::estimate(std::span<const MarkerDetection> 
   for (const MarkerDetection& detection : detections) {
     const int count = count_of_id[detection.id];
     if (count > 1) {
-      if (std::find(result.duplicate_ids.begin(), result.duplicate_ids.end(), detection.id) == result.duplicate_ids.end()) {
+      if (std::find(result.duplicate_ids.begin(), result.duplicate_ids.end(), detection.id) ==
+          result.duplicate_ids.end()) {
         result.duplicate_ids.push_back(detection.id);
       }
       continue;
@@ -326,7 +338,8 @@ EstimatorResult ElementPoseEstimator::estimate(std::span<const MarkerDetection> 
       continue;
     }
     const MarkerPlacement& marker = impl.map.markers[placement->second];
-    const auto element = static_cast<std::size_t>(std::find(impl.elements.begin(), impl.elements.end(), marker.element) - impl.elements.begin());
+    const auto element = static_cast<std::size_t>(
+        std::find(impl.elements.begin(), impl.elements.end(), marker.element) - impl.elements.begin());
     seen[element].emplace_back(&detection, &marker);
   }
 
@@ -350,7 +363,8 @@ EstimatorResult ElementPoseEstimator::estimate(std::span<const MarkerDetection> 
       ++result.rejected;
       continue;
     }
-    if (table_from_camera) result.elements.push_back({observation->element, *table_from_camera * observation->camera_from_element});
+    if (table_from_camera)
+      result.elements.push_back({observation->element, *table_from_camera * observation->camera_from_element});
     result.observations.push_back(std::move(*observation));
   }
   return result;

@@ -14,17 +14,19 @@ namespace {
 
 void validate(const MarkerDetectorOptions& options) {
   const auto fail = [](const std::string& what) { throw InvalidInputError(fmt::format("marker detector: {}", what)); };
-  if (options.corner_refinement < cv::aruco::CORNER_REFINE_NONE || options.corner_refinement > cv::aruco::CORNER_REFINE_APRILTAG) {
+  if (options.corner_refinement < cv::aruco::CORNER_REFINE_NONE ||
+      options.corner_refinement > cv::aruco::CORNER_REFINE_APRILTAG) {
     fail(fmt::format("corner refinement {} is not a cv::aruco::CornerRefineMethod", options.corner_refinement));
   }
-  if (!(options.min_marker_perimeter_rate > 0.0) || !(options.max_marker_perimeter_rate > options.min_marker_perimeter_rate)) {
-    fail(fmt::format("marker perimeter rates {}..{} are not an increasing positive range", options.min_marker_perimeter_rate,
-                     options.max_marker_perimeter_rate));
+  if (!(options.min_marker_perimeter_rate > 0.0) ||
+      !(options.max_marker_perimeter_rate > options.min_marker_perimeter_rate)) {
+    fail(fmt::format("marker perimeter rates {}..{} are not an increasing positive range",
+                     options.min_marker_perimeter_rate, options.max_marker_perimeter_rate));
   }
   if (options.threshold_window_min < 3 || options.threshold_window_max < options.threshold_window_min ||
       options.threshold_window_step < 1) {
-    fail(fmt::format("threshold windows {}..{} step {} are not a range of windows of 3 px or more", options.threshold_window_min,
-                     options.threshold_window_max, options.threshold_window_step));
+    fail(fmt::format("threshold windows {}..{} step {} are not a range of windows of 3 px or more",
+                     options.threshold_window_min, options.threshold_window_max, options.threshold_window_step));
   }
 }
 
@@ -42,26 +44,28 @@ cv::Ptr<cv::aruco::DetectorParameters> detector_parameters(const MarkerDetectorO
 }
 
 MarkerDetector::MarkerDetector(const std::string& dictionary, MarkerDetectorOptions options)
-    : options_(options),
-      dictionary_(cv::aruco::getPredefinedDictionary(aruco_dictionary_id(dictionary))) {
+    : options_(options), dictionary_(cv::aruco::getPredefinedDictionary(aruco_dictionary_id(dictionary))) {
   validate(options_);
   parameters_ = detector_parameters(options_);
 }
 
-MarkerDetector::MarkerDetector(const std::string& dictionary, MarkerDetectorOptions options, const CameraCalibration& camera)
+MarkerDetector::MarkerDetector(const std::string& dictionary, MarkerDetectorOptions options,
+                               const CameraCalibration& camera)
     : MarkerDetector(dictionary, options) {
   lens_ = detail::EdgeLens{camera.camera_matrix, cv::Mat(camera.distortion, true)};
 }
 
-std::vector<MarkerDetection> MarkerDetector::detect(const cv::Mat& image, std::vector<MarkerDetection>* unfitted) const {
+std::vector<MarkerDetection> MarkerDetector::detect(const cv::Mat& image,
+                                                    std::vector<MarkerDetection>* unfitted) const {
   cv::Mat grey;
   if (image.channels() == 3 && image.depth() == CV_8U) {
     cv::cvtColor(image, grey, cv::COLOR_BGR2GRAY);
   } else if (image.channels() == 1 && image.depth() == CV_8U) {
     grey = image;
   } else {
-    throw InvalidInputError(fmt::format("marker detector: an image of {} channels of depth {} is neither 8-bit BGR nor grey",
-                                        image.channels(), image.depth()));
+    throw InvalidInputError(
+        fmt::format("marker detector: an image of {} channels of depth {} is neither 8-bit BGR nor grey",
+                    image.channels(), image.depth()));
   }
   std::vector<std::vector<cv::Point2f>> corners;
   std::vector<int> ids;
@@ -75,7 +79,8 @@ std::vector<MarkerDetection> MarkerDetector::detect(const cv::Mat& image, std::v
       detections.push_back(detection);
       continue;
     }
-    if (const auto refined = detail::refine_corners_on_edges(grey, detection.corners, cells_across, lens_ ? &*lens_ : nullptr)) {
+    if (const auto refined =
+            detail::refine_corners_on_edges(grey, detection.corners, cells_across, lens_ ? &*lens_ : nullptr)) {
       detection.corners = *refined;
       detections.push_back(detection);
       continue;
@@ -84,9 +89,10 @@ std::vector<MarkerDetection> MarkerDetector::detect(const cv::Mat& image, std::v
       // What CORNER_REFINE_SUBPIX would have done for this marker, with its parameters.
       std::vector<cv::Point2f> points(detection.corners.begin(), detection.corners.end());
       const cv::Size window(parameters_->cornerRefinementWinSize, parameters_->cornerRefinementWinSize);
-      cv::cornerSubPix(grey, points, window, cv::Size(-1, -1),
-                       cv::TermCriteria(cv::TermCriteria::MAX_ITER | cv::TermCriteria::EPS, parameters_->cornerRefinementMaxIterations,
-                                        parameters_->cornerRefinementMinAccuracy));
+      cv::cornerSubPix(
+          grey, points, window, cv::Size(-1, -1),
+          cv::TermCriteria(cv::TermCriteria::MAX_ITER | cv::TermCriteria::EPS,
+                           parameters_->cornerRefinementMaxIterations, parameters_->cornerRefinementMinAccuracy));
       std::copy(points.begin(), points.end(), detection.corners.begin());
     }
     if (options_.keep_unfitted) {

@@ -24,14 +24,22 @@ struct DictionaryName {
 };
 
 constexpr DictionaryName kDictionaries[] = {
-    {"DICT_4X4_50", cv::aruco::DICT_4X4_50, 50},       {"DICT_4X4_100", cv::aruco::DICT_4X4_100, 100},
-    {"DICT_4X4_250", cv::aruco::DICT_4X4_250, 250},    {"DICT_4X4_1000", cv::aruco::DICT_4X4_1000, 1000},
-    {"DICT_5X5_50", cv::aruco::DICT_5X5_50, 50},       {"DICT_5X5_100", cv::aruco::DICT_5X5_100, 100},
-    {"DICT_5X5_250", cv::aruco::DICT_5X5_250, 250},    {"DICT_5X5_1000", cv::aruco::DICT_5X5_1000, 1000},
-    {"DICT_6X6_50", cv::aruco::DICT_6X6_50, 50},       {"DICT_6X6_100", cv::aruco::DICT_6X6_100, 100},
-    {"DICT_6X6_250", cv::aruco::DICT_6X6_250, 250},    {"DICT_6X6_1000", cv::aruco::DICT_6X6_1000, 1000},
-    {"DICT_7X7_50", cv::aruco::DICT_7X7_50, 50},       {"DICT_7X7_100", cv::aruco::DICT_7X7_100, 100},
-    {"DICT_7X7_250", cv::aruco::DICT_7X7_250, 250},    {"DICT_7X7_1000", cv::aruco::DICT_7X7_1000, 1000},
+    {"DICT_4X4_50", cv::aruco::DICT_4X4_50, 50},
+    {"DICT_4X4_100", cv::aruco::DICT_4X4_100, 100},
+    {"DICT_4X4_250", cv::aruco::DICT_4X4_250, 250},
+    {"DICT_4X4_1000", cv::aruco::DICT_4X4_1000, 1000},
+    {"DICT_5X5_50", cv::aruco::DICT_5X5_50, 50},
+    {"DICT_5X5_100", cv::aruco::DICT_5X5_100, 100},
+    {"DICT_5X5_250", cv::aruco::DICT_5X5_250, 250},
+    {"DICT_5X5_1000", cv::aruco::DICT_5X5_1000, 1000},
+    {"DICT_6X6_50", cv::aruco::DICT_6X6_50, 50},
+    {"DICT_6X6_100", cv::aruco::DICT_6X6_100, 100},
+    {"DICT_6X6_250", cv::aruco::DICT_6X6_250, 250},
+    {"DICT_6X6_1000", cv::aruco::DICT_6X6_1000, 1000},
+    {"DICT_7X7_50", cv::aruco::DICT_7X7_50, 50},
+    {"DICT_7X7_100", cv::aruco::DICT_7X7_100, 100},
+    {"DICT_7X7_250", cv::aruco::DICT_7X7_250, 250},
+    {"DICT_7X7_1000", cv::aruco::DICT_7X7_1000, 1000},
     {"DICT_ARUCO_ORIGINAL", cv::aruco::DICT_ARUCO_ORIGINAL, 1024},
 };
 
@@ -118,7 +126,8 @@ class MapParser {
   }
 
   std::vector<double> numbers(const YAML::Node& node, std::size_t count, const char* what) const {
-    if (!node.IsSequence() || node.size() != count) fail(node, fmt::format("'{}' must be a list of {} numbers", what, count));
+    if (!node.IsSequence() || node.size() != count)
+      fail(node, fmt::format("'{}' must be a list of {} numbers", what, count));
     std::vector<double> values;
     for (std::size_t i = 0; i < count; ++i) values.push_back(number(node[i], what));
     return values;
@@ -126,14 +135,16 @@ class MapParser {
 
   Pose pose(const YAML::Node& parent, const char* key) const {
     const YAML::Node node = require(parent, parent[key], key);
-    if (!node.IsMap()) fail(node, fmt::format("'{}' must be {{position: [x, y, z], orientation: [qx, qy, qz, qw]}}", key));
+    if (!node.IsMap())
+      fail(node, fmt::format("'{}' must be {{position: [x, y, z], orientation: [qx, qy, qz, qw]}}", key));
     const auto p = numbers(require(node, node["position"], "position"), 3, "position");
     const YAML::Node orientation = require(node, node["orientation"], "orientation");
     const auto q = numbers(orientation, 4, "orientation");
     Pose pose;
     pose.position = Eigen::Vector3d(p[0], p[1], p[2]);
     pose.orientation = Eigen::Quaterniond(q[3], q[0], q[1], q[2]);
-    if (std::abs(pose.orientation.norm() - 1.0) > 1e-3) fail(orientation, "the orientation must be a unit quaternion [qx, qy, qz, qw]");
+    if (std::abs(pose.orientation.norm() - 1.0) > 1e-3)
+      fail(orientation, "the orientation must be a unit quaternion [qx, qy, qz, qw]");
     pose.orientation.normalize();
     return pose;
   }
@@ -158,18 +169,22 @@ void MarkerMap::validate() const {
   const int size = aruco_dictionary_size(dictionary);
   std::set<int> ids;
   const auto check = [&](int id, double side, const std::string& what) {
-    if (id < 0 || id >= size) throw InvalidInputError(fmt::format("{}: id {} is outside {} (0..{})", what, id, dictionary, size - 1));
+    if (id < 0 || id >= size)
+      throw InvalidInputError(fmt::format("{}: id {} is outside {} (0..{})", what, id, dictionary, size - 1));
     if (!ids.insert(id).second) throw InvalidInputError(fmt::format("{}: marker id {} is used twice", what, id));
-    if (!std::isfinite(side) || side <= 0.0) throw InvalidInputError(fmt::format("{}: the side must be a positive length", what));
+    if (!std::isfinite(side) || side <= 0.0)
+      throw InvalidInputError(fmt::format("{}: the side must be a positive length", what));
   };
   for (const auto& marker : markers) {
     if (marker.element.empty()) throw InvalidInputError(fmt::format("marker {}: the element name is empty", marker.id));
     check(marker.id, marker.side, fmt::format("marker {} on '{}'", marker.id, marker.element));
-    if (!marker.element_from_marker.is_finite()) throw InvalidInputError(fmt::format("marker {}: its pose is not finite", marker.id));
+    if (!marker.element_from_marker.is_finite())
+      throw InvalidInputError(fmt::format("marker {}: its pose is not finite", marker.id));
   }
   if (table_reference) {
     check(table_reference->id, table_reference->side, "table reference");
-    if (!table_reference->table_from_marker.is_finite()) throw InvalidInputError("table reference: its pose is not finite");
+    if (!table_reference->table_from_marker.is_finite())
+      throw InvalidInputError("table reference: its pose is not finite");
   }
 }
 
@@ -183,7 +198,8 @@ MarkerMap default_marker_map(const SceneDescription& scene) {
   int next_id = 0;
   const auto take_id = [&](const std::string& element) {
     if (next_id >= available) {
-      throw InvalidInputError(fmt::format("the scene needs more than {} markers of {} (at '{}')", available, map.dictionary, element));
+      throw InvalidInputError(
+          fmt::format("the scene needs more than {} markers of {} (at '{}')", available, map.dictionary, element));
     }
     return next_id++;
   };
@@ -235,7 +251,9 @@ MarkerMap parse_marker_map(const std::string& yaml_text, const std::string& sour
     throw InvalidInputError(fmt::format("{}:{}: {}", source_name, error.mark.line + 1, error.msg));
   }
   const MapParser parser(source_name);
-  if (!root.IsMap()) throw InvalidInputError(fmt::format("{}:1: the marker map must be a mapping with 'dictionary' and 'markers'", source_name));
+  if (!root.IsMap())
+    throw InvalidInputError(
+        fmt::format("{}:1: the marker map must be a mapping with 'dictionary' and 'markers'", source_name));
   MarkerMap map;
   map.markers.clear();
   const YAML::Node dictionary = parser.require(root, root["dictionary"], "dictionary");

@@ -63,7 +63,8 @@ void set_unhinted_fonts(cairo_t* context) {
 }
 
 void select_font(cairo_t* context, double size, bool bold) {
-  cairo_select_font_face(context, "sans-serif", CAIRO_FONT_SLANT_NORMAL, bold ? CAIRO_FONT_WEIGHT_BOLD : CAIRO_FONT_WEIGHT_NORMAL);
+  cairo_select_font_face(context, "sans-serif", CAIRO_FONT_SLANT_NORMAL,
+                         bold ? CAIRO_FONT_WEIGHT_BOLD : CAIRO_FONT_WEIGHT_NORMAL);
   cairo_set_font_size(context, size);
 }
 
@@ -221,11 +222,13 @@ class SheetWriter {
       : options_(options), directory_(directory), stem_(std::move(stem)), numbered_(numbered) {
     if (options_.format == SheetFormat::png &&
         (!std::isfinite(options_.dpi) || options_.dpi < kMinSheetDpi || options_.dpi > kMaxSheetDpi)) {
-      throw InvalidInputError(fmt::format("a sheet's resolution must be {} to {} dpi (got {})", kMinSheetDpi, kMaxSheetDpi, options_.dpi));
+      throw InvalidInputError(
+          fmt::format("a sheet's resolution must be {} to {} dpi (got {})", kMinSheetDpi, kMaxSheetDpi, options_.dpi));
     }
     std::error_code error;
     std::filesystem::create_directories(directory_, error);
-    if (error) throw OutputError(fmt::format("{}: cannot create the directory ({})", directory_.string(), error.message()));
+    if (error)
+      throw OutputError(fmt::format("{}: cannot create the directory ({})", directory_.string(), error.message()));
   }
   SheetWriter(const SheetWriter&) = delete;
   SheetWriter& operator=(const SheetWriter&) = delete;
@@ -280,8 +283,9 @@ class SheetWriter {
     }
     context_.reset();
     cairo_surface_flush(page_surface_.get());
-    const cv::Mat bgra(cairo_image_surface_get_height(page_surface_.get()), cairo_image_surface_get_width(page_surface_.get()),
-                       CV_8UC4, cairo_image_surface_get_data(page_surface_.get()),
+    const cv::Mat bgra(cairo_image_surface_get_height(page_surface_.get()),
+                       cairo_image_surface_get_width(page_surface_.get()), CV_8UC4,
+                       cairo_image_surface_get_data(page_surface_.get()),
                        static_cast<std::size_t>(cairo_image_surface_get_stride(page_surface_.get())));
     cv::Mat grey;
     cv::cvtColor(bgra, grey, cv::COLOR_BGRA2GRAY);
@@ -299,14 +303,16 @@ class SheetWriter {
       pdf_.reset();
       std::error_code error;
       std::filesystem::rename(pdf_partial(), pdf_path(), error);
-      if (error) throw OutputError(fmt::format("{}: cannot write the sheet ({})", pdf_path().string(), error.message()));
+      if (error)
+        throw OutputError(fmt::format("{}: cannot write the sheet ({})", pdf_path().string(), error.message()));
       written_.push_back(pdf_path());
     } else if (numbered_) {
       // Pages left from an earlier run with more markers would be printed with the new ones.
       std::error_code error;
       for (int stale = page_ + 1; std::filesystem::exists(png_path(stale)); ++stale) {
         if (!std::filesystem::remove(png_path(stale), error)) {
-          throw OutputError(fmt::format("{}: cannot remove this page of an earlier run ({})", png_path(stale).string(), error.message()));
+          throw OutputError(fmt::format("{}: cannot remove this page of an earlier run ({})", png_path(stale).string(),
+                                        error.message()));
         }
       }
     }
@@ -413,13 +419,14 @@ Tile make_tile(int id, double side, std::vector<std::string> lines, int marker_b
 std::string placement_line(const MarkerPlacement& marker) {
   const Eigen::Vector3d p = marker.element_from_marker.position * 1000.0;
   std::string line;
-  if (p.norm() > 0.05) line = fmt::format("centre at ({:g}, {:g}, {:g}) mm", std::round(p.x()), std::round(p.y()), std::round(p.z()));
+  if (p.norm() > 0.05)
+    line = fmt::format("centre at ({:g}, {:g}, {:g}) mm", std::round(p.x()), std::round(p.y()), std::round(p.z()));
   const Eigen::Quaterniond& q = marker.element_from_marker.orientation;
   if (q.angularDistance(Eigen::Quaterniond::Identity()) > 1e-6) {
     const Eigen::Vector3d axis_x = q * Eigen::Vector3d::UnitX();
     const Eigen::Vector3d axis_y = q * Eigen::Vector3d::UnitY();
-    line += fmt::format("{}x->({:.2f}, {:.2f}, {:.2f}) y->({:.2f}, {:.2f}, {:.2f})", line.empty() ? "" : ", ", axis_x.x(),
-                        axis_x.y(), axis_x.z(), axis_y.x(), axis_y.y(), axis_y.z());
+    line += fmt::format("{}x->({:.2f}, {:.2f}, {:.2f}) y->({:.2f}, {:.2f}, {:.2f})", line.empty() ? "" : ", ",
+                        axis_x.x(), axis_x.y(), axis_x.z(), axis_y.x(), axis_y.y(), axis_y.z());
   }
   return line.empty() ? "" : line + fmt::format(" in {}'s frame", marker.element);
 }
@@ -447,7 +454,8 @@ void draw_tile(const Painter& painter, const Tile& tile, double x, double y,
 }  // namespace
 
 std::vector<std::filesystem::path> write_marker_sheets(const MarkerMap& map, const SheetOptions& options,
-                                                       const std::filesystem::path& directory, const std::string& stem) {
+                                                       const std::filesystem::path& directory,
+                                                       const std::string& stem) {
   map.validate();
   const auto dictionary = cv::aruco::getPredefinedDictionary(aruco_dictionary_id(map.dictionary));
   const TextMeasure measure;
@@ -484,7 +492,8 @@ std::vector<std::filesystem::path> write_marker_sheets(const MarkerMap& map, con
   for (std::size_t i = 0; i < tiles.size(); ++i) {
     const Tile& tile = tiles[i];
     if (tile.width > right - kMarginMm || tile.height > bottom - top) {
-      throw InvalidInputError(fmt::format("marker {} ({} mm) does not fit on an A4 page", tile.id, millimetres(tile.side_mm / 1000.0)));
+      throw InvalidInputError(
+          fmt::format("marker {} ({} mm) does not fit on an A4 page", tile.id, millimetres(tile.side_mm / 1000.0)));
     }
     if (x + tile.width > right) {
       x = kMarginMm;
@@ -506,8 +515,8 @@ std::vector<std::filesystem::path> write_marker_sheets(const MarkerMap& map, con
   SheetWriter writer(options, directory, stem, true);
   for (int p = 0; p < pages; ++p) {
     const Painter painter = writer.begin_page(kA4WidthMm, kA4HeightMm);
-    draw_header(painter, fmt::format("showme markers{}{}  ·  page {} of {}", options.title.empty() ? "" : "  ·  ", options.title,
-                            p + 1, pages));
+    draw_header(painter, fmt::format("showme markers{}{}  ·  page {} of {}", options.title.empty() ? "" : "  ·  ",
+                                     options.title, p + 1, pages));
     for (const auto& item : placed) {
       if (item.page == p) draw_tile(painter, tiles[item.tile], item.x, item.y, dictionary);
     }
@@ -532,14 +541,15 @@ std::filesystem::path write_board_sheet(const CharucoBoardDescription& board, co
   if (!fits(page_width, page_height)) {
     std::swap(page_width, page_height);
     if (!fits(page_width, page_height)) {
-      throw InvalidInputError(fmt::format("the {}x{} ChArUco board ({} x {} mm) does not fit on an A4 page", board.squares_x,
-                                          board.squares_y, board_width, board_height));
+      throw InvalidInputError(fmt::format("the {}x{} ChArUco board ({} x {} mm) does not fit on an A4 page",
+                                          board.squares_x, board.squares_y, board_width, board_height));
     }
   }
 
   SheetWriter writer(options, directory, stem, false);
   const Painter painter = writer.begin_page(page_width, page_height);
-  draw_header(painter, fmt::format("showme ChArUco calibration board{}{}", options.title.empty() ? "" : "  ·  ", options.title));
+  draw_header(painter,
+              fmt::format("showme ChArUco calibration board{}{}", options.title.empty() ? "" : "  ·  ", options.title));
   const double x0 = (page_width - board_width) / 2.0;
   const double y0 = kMarginMm + kHeaderMm;
 
@@ -573,7 +583,8 @@ std::filesystem::path write_board_sheet(const CharucoBoardDescription& board, co
                            millimetres(board.square_length), millimetres(board.marker_length), board.dictionary),
                kLabelSize, true);
   baseline += kLineGap + kTextSize;
-  painter.text(x0, baseline, "Keep it flat: glue it on a rigid board. showme calibrate --board board.yaml reads this layout.",
+  painter.text(x0, baseline,
+               "Keep it flat: glue it on a rigid board. showme calibrate --board board.yaml reads this layout.",
                kTextSize, false);
   draw_ruler(painter, page_height);
   writer.end_page();

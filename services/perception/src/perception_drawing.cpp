@@ -36,12 +36,13 @@ void draw_perception(cv::Mat& image, const FramePoses& poses, const PerceptionPi
 
 std::optional<cv::Point2d> project_to_image(const Eigen::Vector3d& point_in_table, const Pose& table_from_camera,
                                             const CameraCalibration& calibration) {
-  const Eigen::Vector3d in_camera = (table_from_camera.inverse() * Pose{point_in_table, Eigen::Quaterniond::Identity()}).position;
+  const Eigen::Vector3d in_camera =
+      (table_from_camera.inverse() * Pose{point_in_table, Eigen::Quaterniond::Identity()}).position;
   if (!(in_camera.z() > 1e-6)) return std::nullopt;
   const std::vector<cv::Point3d> points{{in_camera.x(), in_camera.y(), in_camera.z()}};
   std::vector<cv::Point2d> pixels;
-  cv::projectPoints(points, cv::Vec3d::zeros(), cv::Vec3d::zeros(), calibration.camera_matrix, cv::Mat(calibration.distortion, true),
-                    pixels);
+  cv::projectPoints(points, cv::Vec3d::zeros(), cv::Vec3d::zeros(), calibration.camera_matrix,
+                    cv::Mat(calibration.distortion, true), pixels);
   return pixels.front();
 }
 

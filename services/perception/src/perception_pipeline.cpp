@@ -15,10 +15,11 @@ namespace {
 void validate(const TemporalFilterOptions& filter) {
   if (!(filter.min_cutoff_hz > 0.0) || !(filter.position_beta >= 0.0) || !(filter.orientation_beta >= 0.0) ||
       !(filter.derivative_cutoff_hz > 0.0) || filter.max_gap_frames < 0) {
-    throw InvalidInputError(fmt::format("temporal filter: min cut-off {} Hz and derivative cut-off {} Hz must be positive, betas {} "
-                                        "and {} and max gap {} frames not negative",
-                                        filter.min_cutoff_hz, filter.derivative_cutoff_hz, filter.position_beta,
-                                        filter.orientation_beta, filter.max_gap_frames));
+    throw InvalidInputError(
+        fmt::format("temporal filter: min cut-off {} Hz and derivative cut-off {} Hz must be positive, betas {} "
+                    "and {} and max gap {} frames not negative",
+                    filter.min_cutoff_hz, filter.derivative_cutoff_hz, filter.position_beta, filter.orientation_beta,
+                    filter.max_gap_frames));
   }
 }
 

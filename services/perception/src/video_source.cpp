@@ -1,8 +1,8 @@
 #include "showme/perception/video_source.hpp"
 
 #include <fmt/format.h>
-#include <opencv2/videoio.hpp>
 #include <spdlog/spdlog.h>
+#include <opencv2/videoio.hpp>
 
 #include <chrono>
 #include <cmath>
@@ -99,9 +99,10 @@ VideoSource VideoSource::open_file(const std::filesystem::path& path) {
     // Reported below as a file that cannot be opened.
   }
   if (!impl->capture.isOpened()) {
-    throw InvalidInputError(fmt::format("{}: not a video OpenCV's FFmpeg backend can open (damaged, truncated before its index, "
-                                        "or not a video)",
-                                        impl->name));
+    throw InvalidInputError(
+        fmt::format("{}: not a video OpenCV's FFmpeg backend can open (damaged, truncated before its index, "
+                    "or not a video)",
+                    impl->name));
   }
   const double fps = impl->capture.get(cv::CAP_PROP_FPS);
   if (std::isfinite(fps) && fps > 0.0 && fps <= kMaxFps) {
@@ -112,7 +113,8 @@ VideoSource VideoSource::open_file(const std::filesystem::path& path) {
   const double count = impl->capture.get(cv::CAP_PROP_FRAME_COUNT);
   if (std::isfinite(count) && count >= 1.0) impl->announced = static_cast<std::int64_t>(std::llround(count));
   impl->pending = impl->read();
-  if (!impl->pending) throw InvalidInputError(fmt::format("{}: the video has no frame that can be decoded", impl->name));
+  if (!impl->pending)
+    throw InvalidInputError(fmt::format("{}: the video has no frame that can be decoded", impl->name));
   impl->frame_size = impl->pending->image.size();
   return VideoSource(std::move(impl));
 }
@@ -151,7 +153,9 @@ std::optional<VideoFrame> VideoSource::next() {
   auto frame = impl.read();
   // A frame the decoder cannot read is not yet the end when the container announces more: the
   // next ones may decode (their time stamps then leave the gap).
-  for (int retry = 0; !frame && !impl.live && retry < kReadRetries && impl.announced && impl.last_index + 1 < *impl.announced; ++retry) {
+  for (int retry = 0;
+       !frame && !impl.live && retry < kReadRetries && impl.announced && impl.last_index + 1 < *impl.announced;
+       ++retry) {
     frame = impl.read();
   }
   if (frame) {
@@ -169,9 +173,10 @@ std::optional<VideoFrame> VideoSource::next() {
   // two short is the end, not damage.
   if (impl.announced && impl.last_index + 1 < *impl.announced - 1) {
     impl.truncated = true;
-    spdlog::warn("{}: the video ends after frame {} of the {} its container announces (truncated or damaged); the frames "
-                 "read so far are kept",
-                 impl.name, impl.last_index, *impl.announced);
+    spdlog::warn(
+        "{}: the video ends after frame {} of the {} its container announces (truncated or damaged); the frames "
+        "read so far are kept",
+        impl.name, impl.last_index, *impl.announced);
   }
   return std::nullopt;
 }

@@ -48,7 +48,8 @@ class SignalIndex {
   explicit SignalIndex(const std::vector<infotheory::SignalRow>& rows) {
     for (const auto& row : rows) rows_[{row.a, row.b}][row.frame] = &row;
   }
-  [[nodiscard]] const std::map<infotheory::Frame, const infotheory::SignalRow*>* find(const std::string& a, const std::string& b) const {
+  [[nodiscard]] const std::map<infotheory::Frame, const infotheory::SignalRow*>* find(const std::string& a,
+                                                                                      const std::string& b) const {
     if (auto found = rows_.find({a, b}); found != rows_.end()) return &found->second;
     if (auto found = rows_.find({b, a}); found != rows_.end()) return &found->second;
     return nullptr;
@@ -58,14 +59,16 @@ class SignalIndex {
   std::map<PairKey, std::map<infotheory::Frame, const infotheory::SignalRow*>> rows_;
 };
 
-ChartSeries series_of(const SignalIndex& signals, const std::string& a, const std::string& b, std::uint64_t from, std::uint64_t to,
-                      double infotheory::SignalRow::*member, std::string label, const char* colour, bool right_axis) {
+ChartSeries series_of(const SignalIndex& signals, const std::string& a, const std::string& b, std::uint64_t from,
+                      std::uint64_t to, double infotheory::SignalRow::*member, std::string label, const char* colour,
+                      bool right_axis) {
   ChartSeries series{std::move(label), colour, {}, right_axis};
   const auto* rows = signals.find(a, b);
   for (std::uint64_t frame = from; frame <= to; ++frame) {
     double value = std::numeric_limits<double>::quiet_NaN();
     if (rows != nullptr) {
-      if (const auto row = rows->find(static_cast<infotheory::Frame>(frame)); row != rows->end()) value = row->second->*member;
+      if (const auto row = rows->find(static_cast<infotheory::Frame>(frame)); row != rows->end())
+        value = row->second->*member;
     }
     series.points.push_back({static_cast<double>(frame), value});
   }
@@ -100,14 +103,16 @@ std::string gaps_note(const ChartSeries& series, const std::string& a, const std
     }
     std::size_t end = i;
     while (end + 1 < series.points.size() && !std::isfinite(series.points[end + 1].y)) ++end;
-    runs.push_back(end == i ? fmt::format("{:.0f}", series.points[i].x) : fmt::format("{:.0f}–{:.0f}", series.points[i].x, series.points[end].x));
+    runs.push_back(end == i ? fmt::format("{:.0f}", series.points[i].x)
+                            : fmt::format("{:.0f}–{:.0f}", series.points[i].x, series.points[end].x));
     i = end + 1;
   }
   if (runs.empty()) return "";
   std::string joined;
   for (const auto& run : runs) joined += (joined.empty() ? "" : ", ") + run;
-  return fmt::format(R"svg(<p class="note gaps">No measurement of {} with {} in frames {} (one of them not seen).</p>)svg",
-                     escape_markup(a), escape_markup(b), joined);
+  return fmt::format(
+      R"svg(<p class="note gaps">No measurement of {} with {} in frames {} (one of them not seen).</p>)svg",
+      escape_markup(a), escape_markup(b), joined);
 }
 
 std::string activity_section(const analysis::AnalysisResult& result, const SignalIndex& signals, std::size_t number,
@@ -121,36 +126,36 @@ std::string activity_section(const analysis::AnalysisResult& result, const Signa
     if (graph.hand == activity.hand && graph.frame >= from && graph.frame <= to) graphs[graph.frame] = &graph;
   }
 
-  std::string html = fmt::format(R"svg(<div class="activity" id="activity-{}"><h3>Activity {}: {} with {} (frames {}–{})</h3>)svg", number,
-                                 number, escape_markup(activity.hand), escape_markup(activity.object), activity.start_frame,
-                                 activity.end_frame);
+  std::string html = fmt::format(
+      R"svg(<div class="activity" id="activity-{}"><h3>Activity {}: {} with {} (frames {}–{})</h3>)svg", number, number,
+      escape_markup(activity.hand), escape_markup(activity.object), activity.start_frame, activity.end_frame);
   Chart ho;
   ho.title = fmt::format("HO: {} – {}", activity.hand, activity.object);
   ho.x_label = "frame";
   ho.left_label = "average distance (m)";
   ho.right_label = "MI (bit)";
-  ho.series.push_back(series_of(signals, activity.hand, activity.object, from, to, &infotheory::SignalRow::average_distance,
-                                "d_avg", kDistanceColour, false));
-  ho.series.push_back(series_of(signals, activity.hand, activity.object, from, to, &infotheory::SignalRow::mutual_information_bits,
-                                "MI", kInformationColour, true));
+  ho.series.push_back(series_of(signals, activity.hand, activity.object, from, to,
+                                &infotheory::SignalRow::average_distance, "d_avg", kDistanceColour, false));
+  ho.series.push_back(series_of(signals, activity.hand, activity.object, from, to,
+                                &infotheory::SignalRow::mutual_information_bits, "MI", kInformationColour, true));
   ho.thresholds.push_back({fmt::format("d_ho = {} m", parameters.scene_graph.hand_object_distance),
                            parameters.scene_graph.hand_object_distance, kThresholdColour, false});
-  ho.thresholds.push_back({fmt::format("ε = {} bit", parameters.scene_graph.epsilon_mi_bits), parameters.scene_graph.epsilon_mi_bits,
-                           kInformationColour, true});
-  ho.spans = spans_of(
-      from, to,
-      [&](std::uint64_t frame) -> std::string {
-        const auto graph = graphs.find(frame);
-        if (graph == graphs.end()) return "";
-        return graph->second->ho.type == HoType::kManipulation ? "manipulation" : "contact only";
-      },
-      {{"manipulation", "#2ca02c"}, {"contact only", "#ff7f0e"}});
+  ho.thresholds.push_back({fmt::format("ε = {} bit", parameters.scene_graph.epsilon_mi_bits),
+                           parameters.scene_graph.epsilon_mi_bits, kInformationColour, true});
+  ho.spans = spans_of(from, to,
+                      [&](std::uint64_t frame) -> std::string {
+                        const auto graph = graphs.find(frame);
+                        if (graph == graphs.end()) return "";
+                        return graph->second->ho.type == HoType::kManipulation ? "manipulation" : "contact only";
+                      },
+                      {{"manipulation", "#2ca02c"}, {"contact only", "#ff7f0e"}});
   html += to_svg(ho) + gaps_note(ho.series.front(), activity.hand, activity.object);
   for (const auto& bridge : result.occlusion_bridges) {
     if (bridge.object != activity.object || bridge.last_frame < from || bridge.first_frame > to) continue;
-    html += fmt::format(R"svg(<p class="note bridge">{} was hidden in frames {}–{}{}: the analysis bridged the gap (robust mode); signals.csv, drawn here, keeps what was measured.</p>)svg",
-                        escape_markup(bridge.object), bridge.first_frame, bridge.last_frame,
-                        bridge.hand.empty() ? std::string(" and stayed put") : " and carried by " + escape_markup(bridge.hand));
+    html += fmt::format(
+        R"svg(<p class="note bridge">{} was hidden in frames {}–{}{}: the analysis bridged the gap (robust mode); signals.csv, drawn here, keeps what was measured.</p>)svg",
+        escape_markup(bridge.object), bridge.first_frame, bridge.last_frame,
+        bridge.hand.empty() ? std::string(" and stayed put") : " and carried by " + escape_markup(bridge.hand));
   }
 
   std::set<std::string> backgrounds;
@@ -163,20 +168,20 @@ std::string activity_section(const analysis::AnalysisResult& result, const Signa
     oo.x_label = "frame";
     oo.left_label = "average distance (m)";
     oo.right_label = "entropy of d (bit)";
-    oo.series.push_back(series_of(signals, activity.object, background, from, to, &infotheory::SignalRow::average_distance, "d_avg",
-                                  kDistanceColour, false));
-    oo.series.push_back(series_of(signals, activity.object, background, from, to, &infotheory::SignalRow::distance_entropy_bits,
-                                  "h_d", kInformationColour, true));
+    oo.series.push_back(series_of(signals, activity.object, background, from, to,
+                                  &infotheory::SignalRow::average_distance, "d_avg", kDistanceColour, false));
+    oo.series.push_back(series_of(signals, activity.object, background, from, to,
+                                  &infotheory::SignalRow::distance_entropy_bits, "h_d", kInformationColour, true));
     oo.thresholds.push_back({fmt::format("d_oo = {} m", parameters.scene_graph.object_object_distance),
                              parameters.scene_graph.object_object_distance, kThresholdColour, false});
-    oo.spans = spans_of(
-        from, to,
-        [&](std::uint64_t frame) -> std::string {
-          const auto graph = graphs.find(frame);
-          if (graph == graphs.end() || !graph->second->oo || graph->second->oo->target != background) return "";
-          return graph->second->oo->type == OoType::kSignificant ? "significant OO" : "temporary OO";
-        },
-        {{"significant OO", "#9467bd"}, {"temporary OO", "#7f7f7f"}});
+    oo.spans = spans_of(from, to,
+                        [&](std::uint64_t frame) -> std::string {
+                          const auto graph = graphs.find(frame);
+                          if (graph == graphs.end() || !graph->second->oo || graph->second->oo->target != background)
+                            return "";
+                          return graph->second->oo->type == OoType::kSignificant ? "significant OO" : "temporary OO";
+                        },
+                        {{"significant OO", "#9467bd"}, {"temporary OO", "#7f7f7f"}});
     html += to_svg(oo) + gaps_note(oo.series.front(), activity.object, background);
   }
   html += "<p>Primitives: ";
@@ -192,32 +197,42 @@ std::string timeline_svg(const Segmentation& segmentation) {
   const double frames = std::max<double>(1.0, static_cast<double>(segmentation.frames));
   const auto px = [&](double frame) { return kLeft + frame / frames * (kWidth - kLeft - 10.0); };
   const double height = kRowHeight * 2 + 40.0;
-  std::string svg = fmt::format(R"svg(<svg xmlns="http://www.w3.org/2000/svg" class="timeline" width="{:.0f}" height="{:.0f}">)svg", kWidth, height);
-  svg += fmt::format(R"svg(<text x="4" y="{:.0f}" font-size="11">activities</text><text x="4" y="{:.0f}" font-size="11">units</text>)svg",
-                     kRowHeight * 0.7, kRowHeight * 1.7 + 4);
-  const std::map<UnitKind, const char*> colours{{UnitKind::kIdle, "#dddddd"}, {UnitKind::kHO, "#98df8a"}, {UnitKind::kHOO, "#c5b0d5"}};
+  std::string svg =
+      fmt::format(R"svg(<svg xmlns="http://www.w3.org/2000/svg" class="timeline" width="{:.0f}" height="{:.0f}">)svg",
+                  kWidth, height);
+  svg += fmt::format(
+      R"svg(<text x="4" y="{:.0f}" font-size="11">activities</text><text x="4" y="{:.0f}" font-size="11">units</text>)svg",
+      kRowHeight * 0.7, kRowHeight * 1.7 + 4);
+  const std::map<UnitKind, const char*> colours{
+      {UnitKind::kIdle, "#dddddd"}, {UnitKind::kHO, "#98df8a"}, {UnitKind::kHOO, "#c5b0d5"}};
   for (std::size_t a = 0; a < segmentation.activities.size(); ++a) {
     const auto& activity = segmentation.activities[a];
-    svg += fmt::format(R"svg(<rect x="{:.1f}" y="2" width="{:.1f}" height="{:.0f}" fill="#aec7e8" stroke="#446"><title>activity {}: {} with {}</title></rect>)svg",
-                       px(static_cast<double>(activity.start_frame)),
-                       std::max(1.0, px(static_cast<double>(activity.end_frame + 1)) - px(static_cast<double>(activity.start_frame))),
-                       kRowHeight - 6, a + 1, escape_markup(activity.hand), escape_markup(activity.object));
-    svg += fmt::format(R"svg(<text x="{:.1f}" y="{:.0f}" font-size="10">{}</text>)svg", px(static_cast<double>(activity.start_frame)) + 3,
-                       kRowHeight * 0.6, escape_markup(activity.object));
+    svg += fmt::format(
+        R"svg(<rect x="{:.1f}" y="2" width="{:.1f}" height="{:.0f}" fill="#aec7e8" stroke="#446"><title>activity {}: {} with {}</title></rect>)svg",
+        px(static_cast<double>(activity.start_frame)),
+        std::max(1.0, px(static_cast<double>(activity.end_frame + 1)) - px(static_cast<double>(activity.start_frame))),
+        kRowHeight - 6, a + 1, escape_markup(activity.hand), escape_markup(activity.object));
+    svg += fmt::format(R"svg(<text x="{:.1f}" y="{:.0f}" font-size="10">{}</text>)svg",
+                       px(static_cast<double>(activity.start_frame)) + 3, kRowHeight * 0.6,
+                       escape_markup(activity.object));
     for (const auto& unit : activity.units) {
-      const std::string what = unit.kind == UnitKind::kHOO ? fmt::format("HOO {} on {}", unit.object, unit.background.value_or(""))
-                                                           : fmt::format("HO {}", unit.object);
-      svg += fmt::format(R"svg(<rect class="unit" x="{:.1f}" y="{:.0f}" width="{:.1f}" height="{:.0f}" fill="{}" stroke="#444"><title>{} (frames {}–{})</title></rect>)svg",
-                         px(static_cast<double>(unit.start_frame)), kRowHeight + 2,
-                         std::max(1.0, px(static_cast<double>(unit.end_frame + 1)) - px(static_cast<double>(unit.start_frame))),
-                         kRowHeight - 6, colours.at(unit.kind), escape_markup(what), unit.start_frame, unit.end_frame);
+      const std::string what = unit.kind == UnitKind::kHOO
+                                   ? fmt::format("HOO {} on {}", unit.object, unit.background.value_or(""))
+                                   : fmt::format("HO {}", unit.object);
+      svg += fmt::format(
+          R"svg(<rect class="unit" x="{:.1f}" y="{:.0f}" width="{:.1f}" height="{:.0f}" fill="{}" stroke="#444"><title>{} (frames {}–{})</title></rect>)svg",
+          px(static_cast<double>(unit.start_frame)), kRowHeight + 2,
+          std::max(1.0, px(static_cast<double>(unit.end_frame + 1)) - px(static_cast<double>(unit.start_frame))),
+          kRowHeight - 6, colours.at(unit.kind), escape_markup(what), unit.start_frame, unit.end_frame);
     }
   }
   for (int tick = 0; tick <= 5; ++tick) {
     const double frame = frames * tick / 5.0;
-    svg += fmt::format(R"svg(<text x="{:.1f}" y="{:.0f}" font-size="10" text-anchor="middle">{:.0f}</text>)svg", px(frame), kRowHeight * 2 + 16, frame);
+    svg += fmt::format(R"svg(<text x="{:.1f}" y="{:.0f}" font-size="10" text-anchor="middle">{:.0f}</text>)svg",
+                       px(frame), kRowHeight * 2 + 16, frame);
   }
-  svg += fmt::format(R"svg(<text x="{:.0f}" y="{:.0f}" font-size="11" text-anchor="middle">frame</text>)svg", kWidth / 2, kRowHeight * 2 + 32);
+  svg += fmt::format(R"svg(<text x="{:.0f}" y="{:.0f}" font-size="11" text-anchor="middle">frame</text>)svg",
+                     kWidth / 2, kRowHeight * 2 + 32);
   return svg + "</svg>";
 }
 
@@ -228,7 +243,8 @@ std::string base64(const std::string& bytes) {
   for (std::size_t i = 0; i < bytes.size(); i += 3) {
     const std::size_t left = std::min<std::size_t>(3, bytes.size() - i);
     std::uint32_t group = 0;
-    for (std::size_t j = 0; j < 3; ++j) group = (group << 8) | (j < left ? static_cast<unsigned char>(bytes[i + j]) : 0U);
+    for (std::size_t j = 0; j < 3; ++j)
+      group = (group << 8) | (j < left ? static_cast<unsigned char>(bytes[i + j]) : 0U);
     for (std::size_t j = 0; j < 4; ++j) text += j <= left ? kAlphabet[(group >> (18 - 6 * j)) & 0x3F] : '=';
   }
   return text;
@@ -237,15 +253,20 @@ std::string base64(const std::string& bytes) {
 std::string keyframes_section(const ReportInputs& inputs) {
   std::string html = R"svg(<section id="keyframes"><h2>Keyframes</h2>)svg";
   if (inputs.keyframes.empty()) {
-    return html + fmt::format(R"svg(<p class="note">No keyframes: {}.</p></section>)svg",
-                              escape_markup(inputs.keyframes_note.empty() ? "none were rendered" : inputs.keyframes_note));
+    return html +
+           fmt::format(R"svg(<p class="note">No keyframes: {}.</p></section>)svg",
+                       escape_markup(inputs.keyframes_note.empty() ? "none were rendered" : inputs.keyframes_note));
   }
-  html += "<p>Each interaction unit's first and middle frame and each activity's last, with the detected markers, each element's "
-          "axes, and the frame's scene graphs: the HO edge green for manipulation and orange for contact only, the OO edge purple "
-          "when significant and grey when temporary.</p><div class=\"keyframes\">";
+  html +=
+      "<p>Each interaction unit's first and middle frame and each activity's last, with the detected markers, each "
+      "element's "
+      "axes, and the frame's scene graphs: the HO edge green for manipulation and orange for contact only, the OO edge "
+      "purple "
+      "when significant and grey when temporary.</p><div class=\"keyframes\">";
   for (const Keyframe& keyframe : inputs.keyframes) {
-    html += fmt::format(R"svg(<figure class="keyframe" data-frame="{}"><img alt="frame {}" src="data:image/jpeg;base64,{}"><figcaption>{}</figcaption></figure>)svg",
-                        keyframe.frame, keyframe.frame, base64(keyframe.jpeg), escape_markup(keyframe.caption));
+    html += fmt::format(
+        R"svg(<figure class="keyframe" data-frame="{}"><img alt="frame {}" src="data:image/jpeg;base64,{}"><figcaption>{}</figcaption></figure>)svg",
+        keyframe.frame, keyframe.frame, base64(keyframe.jpeg), escape_markup(keyframe.caption));
   }
   return html + "</div></section>";
 }
@@ -264,8 +285,9 @@ std::string replica_section(const ReportInputs& inputs) {
 std::string analysis_report_html(const analysis::AnalysisResult& result, const ReportInputs& inputs) {
   const std::string& source_name = inputs.source_name;
   const SignalIndex signals(result.signals);
-  std::string html = fmt::format(R"svg(<!DOCTYPE html><html lang="en"><head><meta charset="utf-8"><title>showme report: {}</title><style>{}</style></head><body>)svg",
-                                 escape_markup(source_name), kStyle);
+  std::string html = fmt::format(
+      R"svg(<!DOCTYPE html><html lang="en"><head><meta charset="utf-8"><title>showme report: {}</title><style>{}</style></head><body>)svg",
+      escape_markup(source_name), kStyle);
   html += fmt::format("<h1>showme report: {}</h1><p>{} frames at {} frames/s, {} activities, {} scene graphs.</p>",
                       escape_markup(source_name), result.segmentation.frames, result.segmentation.fps,
                       result.segmentation.activities.size(), result.scene_graphs.size());
@@ -274,23 +296,27 @@ std::string analysis_report_html(const analysis::AnalysisResult& result, const R
     html += activity_section(result, signals, a + 1, result.segmentation.activities[a]);
   }
   html += "</section>";
-  html += R"svg(<section id="timeline"><h2>Interaction units and activities</h2>)svg" + timeline_svg(result.segmentation) + "</section>";
+  html += R"svg(<section id="timeline"><h2>Interaction units and activities</h2>)svg" +
+          timeline_svg(result.segmentation) + "</section>";
   html += keyframes_section(inputs);
   html += R"svg(<section id="behavior-tree"><h2>Behavior Tree</h2>)svg";
   if (result.task_plan.behavior_tree_xml.empty()) {
     html += R"svg(<p class="note">No Behavior Tree: nothing was manipulated.</p>)svg";
   } else {
-    const bt::BehaviorTree tree = bt::load_behavior_tree(result.task_plan.behavior_tree_xml, source_name + " (task plan)");
+    const bt::BehaviorTree tree =
+        bt::load_behavior_tree(result.task_plan.behavior_tree_xml, source_name + " (task plan)");
     html += R"svg(<div class="scroll">)svg" + behavior_tree_svg(tree) + "</div>";
   }
   html += "</section>";
   html += replica_section(inputs);
-  html += fmt::format(R"svg(<section id="parameters"><h2>Parameters and version</h2><p>showme {}</p><pre>{}</pre></section>)svg",
-                      escape_markup(std::string(version())), escape_markup(analysis::to_json(result.parameters).dump(2)));
+  html += fmt::format(
+      R"svg(<section id="parameters"><h2>Parameters and version</h2><p>showme {}</p><pre>{}</pre></section>)svg",
+      escape_markup(std::string(version())), escape_markup(analysis::to_json(result.parameters).dump(2)));
   return html + "</body></html>\n";
 }
 
-void write_analysis_report(const analysis::AnalysisResult& result, const ReportInputs& inputs, const std::filesystem::path& path) {
+void write_analysis_report(const analysis::AnalysisResult& result, const ReportInputs& inputs,
+                           const std::filesystem::path& path) {
   write_text_file(path, analysis_report_html(result, inputs), "report");
 }
 

@@ -56,9 +56,7 @@ struct PlacedNode {
   double height{0.0};
 };
 
-[[nodiscard]] bool starts_character(char byte) {
-  return (static_cast<unsigned char>(byte) & 0xC0U) != 0x80U;
-}
+[[nodiscard]] bool starts_character(char byte) { return (static_cast<unsigned char>(byte) & 0xC0U) != 0x80U; }
 
 // XML allows no control characters but tab, line feed and carriage return, and a box has one line.
 [[nodiscard]] std::string printable(std::string_view text) {
@@ -99,7 +97,8 @@ struct PlacedNode {
   if (!node.name.empty()) placed.tooltip += " \"" + printable(node.name) + "\"";
   if (placed.control) {
     const std::string_view symbol = control_symbol(node.kind);
-    placed.heading = shortened(symbol.empty() ? node.kind : std::string(symbol) + " " + node.kind, kMaxHeadingCharacters);
+    placed.heading =
+        shortened(symbol.empty() ? node.kind : std::string(symbol) + " " + node.kind, kMaxHeadingCharacters);
     if (!node.name.empty()) placed.details.push_back(shortened(node.name, kMaxLineCharacters));
     placed.tooltip += fmt::format(", {} {}", node.children.size(), node.children.size() == 1 ? "child" : "children");
   } else {
@@ -134,7 +133,8 @@ class TreeLayout {
       top += row_height + kVerticalGap;
     }
     for (auto& node : nodes_) node.top = row_tops[node.depth];
-    width_ = 2.0 * kMargin + static_cast<double>(leaves_) * kNodeWidth + static_cast<double>(leaves_ - 1) * kHorizontalGap;
+    width_ =
+        2.0 * kMargin + static_cast<double>(leaves_) * kNodeWidth + static_cast<double>(leaves_ - 1) * kHorizontalGap;
     height_ = top - kVerticalGap + kMargin;
   }
 
@@ -148,7 +148,8 @@ class TreeLayout {
     const std::size_t index = nodes_.size();
     nodes_.push_back(describe(node, depth, parent));
     if (node.children.empty()) {
-      nodes_[index].centre_x = kMargin + static_cast<double>(leaves_) * (kNodeWidth + kHorizontalGap) + kNodeWidth / 2.0;
+      nodes_[index].centre_x =
+          kMargin + static_cast<double>(leaves_) * (kNodeWidth + kHorizontalGap) + kNodeWidth / 2.0;
       ++leaves_;
       return index;
     }
@@ -174,10 +175,11 @@ void append_edge(std::string& svg, std::size_t child_index, const PlacedNode& pa
   const double to_x = child.centre_x;
   const double to_y = child.top;
   const double middle_y = (from_y + to_y) / 2.0;
-  fmt::format_to(std::back_inserter(svg),
-                 R"svg(<path class="bt-edge" data-parent="{}" data-child="{}" d="M {:.1f} {:.1f} C {:.1f} {:.1f} {:.1f} {:.1f} {:.1f} {:.1f}" )svg"
-                 R"svg(fill="none" stroke="{}" stroke-width="1.2"/>)svg",
-                 child.parent, child_index, from_x, from_y, from_x, middle_y, to_x, middle_y, to_x, to_y, kEdgeStroke);
+  fmt::format_to(
+      std::back_inserter(svg),
+      R"svg(<path class="bt-edge" data-parent="{}" data-child="{}" d="M {:.1f} {:.1f} C {:.1f} {:.1f} {:.1f} {:.1f} {:.1f} {:.1f}" )svg"
+      R"svg(fill="none" stroke="{}" stroke-width="1.2"/>)svg",
+      child.parent, child_index, from_x, from_y, from_x, middle_y, to_x, middle_y, to_x, to_y, kEdgeStroke);
 }
 
 void append_node(std::string& svg, std::size_t index, const PlacedNode& placed) {
@@ -185,19 +187,26 @@ void append_node(std::string& svg, std::size_t index, const PlacedNode& placed) 
   fmt::format_to(std::back_inserter(svg),
                  R"svg(<g class="bt-node" data-kind="{}" data-depth="{}" data-index="{}" data-role="{}" )svg"
                  R"svg(data-x="{:.1f}" data-y="{:.1f}" data-width="{:.1f}" data-height="{:.1f}"><title>{}</title>)svg",
-                 escape_markup(printable(placed.node->kind)), placed.depth, index, placed.control ? "control" : "action", left, placed.top,
-                 kNodeWidth, placed.height, escape_markup(placed.tooltip));
-  fmt::format_to(std::back_inserter(svg), R"svg(<rect x="{:.1f}" y="{:.1f}" width="{:.1f}" height="{:.1f}" rx="{}" fill="{}" stroke="{}"/>)svg",
-                 left, placed.top, kNodeWidth, placed.height, placed.control ? kControlCornerRadius : kActionCornerRadius,
-                 placed.control ? kControlFill : kActionFill, placed.control ? kControlStroke : kActionStroke);
+                 escape_markup(printable(placed.node->kind)), placed.depth, index,
+                 placed.control ? "control" : "action", left, placed.top, kNodeWidth, placed.height,
+                 escape_markup(placed.tooltip));
   fmt::format_to(std::back_inserter(svg),
-                 R"svg(<text x="{:.1f}" y="{:.1f}" font-family="sans-serif" font-size="{}" font-weight="bold" text-anchor="middle">{}</text>)svg",
-                 placed.centre_x, placed.top + kPadding + kHeadingLineHeight - 3.5, kHeadingFontSize, escape_markup(placed.heading));
+                 R"svg(<rect x="{:.1f}" y="{:.1f}" width="{:.1f}" height="{:.1f}" rx="{}" fill="{}" stroke="{}"/>)svg",
+                 left, placed.top, kNodeWidth, placed.height,
+                 placed.control ? kControlCornerRadius : kActionCornerRadius,
+                 placed.control ? kControlFill : kActionFill, placed.control ? kControlStroke : kActionStroke);
+  fmt::format_to(
+      std::back_inserter(svg),
+      R"svg(<text x="{:.1f}" y="{:.1f}" font-family="sans-serif" font-size="{}" font-weight="bold" text-anchor="middle">{}</text>)svg",
+      placed.centre_x, placed.top + kPadding + kHeadingLineHeight - 3.5, kHeadingFontSize,
+      escape_markup(placed.heading));
   for (std::size_t line = 0; line < placed.details.size(); ++line) {
-    const double baseline = placed.top + kPadding + kHeadingLineHeight + static_cast<double>(line + 1) * kDetailLineHeight - 2.5;
-    fmt::format_to(std::back_inserter(svg),
-                   R"svg(<text x="{:.1f}" y="{:.1f}" font-family="monospace" font-size="{}" text-anchor="middle">{}</text>)svg",
-                   placed.centre_x, baseline, kDetailFontSize, escape_markup(placed.details[line]));
+    const double baseline =
+        placed.top + kPadding + kHeadingLineHeight + static_cast<double>(line + 1) * kDetailLineHeight - 2.5;
+    fmt::format_to(
+        std::back_inserter(svg),
+        R"svg(<text x="{:.1f}" y="{:.1f}" font-family="monospace" font-size="{}" text-anchor="middle">{}</text>)svg",
+        placed.centre_x, baseline, kDetailFontSize, escape_markup(placed.details[line]));
   }
   svg += "</g>";
 }
@@ -213,7 +222,8 @@ std::string behavior_tree_svg(const bt::BehaviorTree& tree) {
       std::ceil(layout.width()), std::ceil(layout.height()), std::ceil(layout.width()), std::ceil(layout.height()),
       escape_markup(printable(tree.id)), nodes.size(), layout.leaves(), escape_markup(printable(tree.id)));
   // Edges first, so the boxes are drawn over their ends.
-  for (std::size_t index = 1; index < nodes.size(); ++index) append_edge(svg, index, nodes[nodes[index].parent], nodes[index]);
+  for (std::size_t index = 1; index < nodes.size(); ++index)
+    append_edge(svg, index, nodes[nodes[index].parent], nodes[index]);
   for (std::size_t index = 0; index < nodes.size(); ++index) append_node(svg, index, nodes[index]);
   return svg + "</svg>";
 }

@@ -45,8 +45,8 @@ class LabelPlacer {
     }
     used_.push_back(plate);
     cv::rectangle(image_, plate, cv::Scalar(30, 30, 30), cv::FILLED);
-    cv::putText(image_, text, {plate.x + kTextPadding, plate.y + kTextPadding + size.height}, cv::FONT_HERSHEY_SIMPLEX, kTextScale, colour, 1,
-                cv::LINE_AA);
+    cv::putText(image_, text, {plate.x + kTextPadding, plate.y + kTextPadding + size.height}, cv::FONT_HERSHEY_SIMPLEX,
+                kTextScale, colour, 1, cv::LINE_AA);
   }
 
  private:
@@ -71,7 +71,9 @@ void draw_scene_graph(cv::Mat& image, LabelPlacer& labels, const SceneGraph& gra
   };
   const cv::Scalar ho_colour = graph.ho.type == HoType::kManipulation ? kManipulationColour : kContactColour;
   edge(graph.ho.hand, graph.ho.target, ho_colour);
-  if (graph.oo) edge(graph.oo->source, graph.oo->target, graph.oo->type == OoType::kSignificant ? kSignificantColour : kTemporaryColour);
+  if (graph.oo)
+    edge(graph.oo->source, graph.oo->target,
+         graph.oo->type == OoType::kSignificant ? kSignificantColour : kTemporaryColour);
   for (const auto& [name, pixel] : pixels) {
     cv::circle(image, pixel, 6, kLabelColour, 2, cv::LINE_AA);
     labels.draw(name, pixel + cv::Point(8, 4), kLabelColour);
@@ -113,7 +115,8 @@ std::vector<std::uint64_t> keyframe_frames(const Segmentation& segmentation, std
   }
   std::sort(frames.begin(), frames.end());
   frames.erase(std::unique(frames.begin(), frames.end()), frames.end());
-  if (frames.size() <= max_keyframes || max_keyframes == 0) return max_keyframes == 0 ? std::vector<std::uint64_t>{} : frames;
+  if (frames.size() <= max_keyframes || max_keyframes == 0)
+    return max_keyframes == 0 ? std::vector<std::uint64_t>{} : frames;
   std::vector<std::uint64_t> thinned;
   for (std::size_t i = 0; i < max_keyframes; ++i) {
     const std::size_t at = max_keyframes == 1 ? 0 : i * (frames.size() - 1) / (max_keyframes - 1);
@@ -122,7 +125,8 @@ std::vector<std::uint64_t> keyframe_frames(const Segmentation& segmentation, std
   return thinned;
 }
 
-std::vector<Keyframe> render_keyframes(const KeyframeVideo& source, const analysis::AnalysisResult& result, std::size_t max_keyframes) {
+std::vector<Keyframe> render_keyframes(const KeyframeVideo& source, const analysis::AnalysisResult& result,
+                                       std::size_t max_keyframes) {
   const std::vector<std::uint64_t> wanted = keyframe_frames(result.segmentation, max_keyframes);
   std::vector<Keyframe> keyframes;
   if (wanted.empty()) return keyframes;
@@ -150,11 +154,13 @@ std::vector<Keyframe> render_keyframes(const KeyframeVideo& source, const analys
       cv::resize(image, image, cv::Size(kKeyframeWidth, static_cast<int>(image.rows * scale)), 0, 0, cv::INTER_AREA);
     }
     const auto at_frame = graphs.find(index);
-    const std::vector<const SceneGraph*> shown = at_frame == graphs.end() ? std::vector<const SceneGraph*>{} : at_frame->second;
+    const std::vector<const SceneGraph*> shown =
+        at_frame == graphs.end() ? std::vector<const SceneGraph*>{} : at_frame->second;
     LabelPlacer labels(image);
     draw_graph_legend(labels, shown);
     if (const auto table_from_camera = pipeline.table_from_camera()) {
-      for (const SceneGraph* graph : shown) draw_scene_graph(image, labels, *graph, *table_from_camera, source.calibration, scale);
+      for (const SceneGraph* graph : shown)
+        draw_scene_graph(image, labels, *graph, *table_from_camera, source.calibration, scale);
     }
     std::vector<unsigned char> jpeg;
     if (!cv::imencode(".jpg", image, jpeg, {cv::IMWRITE_JPEG_QUALITY, kJpegQuality})) {

@@ -50,14 +50,18 @@ double number(const Json& json, const std::string& where) {
 }
 
 Eigen::Vector3d point(const Json& json, const std::string& where) {
-  if (!json.is_array() || json.size() != 3) throw InvalidInputError(fmt::format("replica record: {} is not [x, y, z]", where));
+  if (!json.is_array() || json.size() != 3)
+    throw InvalidInputError(fmt::format("replica record: {} is not [x, y, z]", where));
   return {number(json[0], where + "[0]"), number(json[1], where + "[1]"), number(json[2], where + "[2]")};
 }
 
-double yaw_deg(const Json& pose, const std::string& where) { return number(field(pose, "yaw_deg", where), where + ".yaw_deg"); }
+double yaw_deg(const Json& pose, const std::string& where) {
+  return number(field(pose, "yaw_deg", where), where + ".yaw_deg");
+}
 
 // Element poses have no shape; their shape is the cell's object of that name, if any.
-std::vector<Footprint> footprints(const Json& poses, const std::map<std::string, Footprint>& shapes, const std::string& where) {
+std::vector<Footprint> footprints(const Json& poses, const std::map<std::string, Footprint>& shapes,
+                                  const std::string& where) {
   std::vector<Footprint> result;
   if (!poses.is_array()) throw InvalidInputError(fmt::format("replica record: {} is not a list", where));
   for (std::size_t i = 0; i < poses.size(); ++i) {
@@ -79,10 +83,12 @@ Footprint footprint_of_shape(const Json& object, const std::string& name, const 
   footprint.centre = point(field(object, "position", where), where + ".position").head<2>();
   footprint.yaw = yaw_deg(object, where) * std::numbers::pi / 180.0;
   footprint.shape = field(object, "shape", where).get<std::string>();
-  for (const auto& value : field(object, "dimensions", where)) footprint.dimensions.push_back(number(value, where + ".dimensions"));
+  for (const auto& value : field(object, "dimensions", where))
+    footprint.dimensions.push_back(number(value, where + ".dimensions"));
   const std::size_t needed = footprint.shape == "box" ? 3 : footprint.shape == "cylinder" ? 2 : 1;
   if (footprint.dimensions.size() != needed) {
-    throw InvalidInputError(fmt::format("replica record: {}.dimensions has {} values for a {}", where, footprint.dimensions.size(), footprint.shape));
+    throw InvalidInputError(fmt::format("replica record: {}.dimensions has {} values for a {}", where,
+                                        footprint.dimensions.size(), footprint.shape));
   }
   return footprint;
 }
@@ -93,7 +99,8 @@ std::vector<Eigen::Vector2d> outline(const Footprint& footprint) {
   const Eigen::Rotation2Dd rotation(footprint.yaw);
   if (footprint.shape == "box") {
     const double hx = 0.5 * footprint.dimensions[0], hy = 0.5 * footprint.dimensions[1];
-    for (const auto& corner : {Eigen::Vector2d(hx, hy), Eigen::Vector2d(-hx, hy), Eigen::Vector2d(-hx, -hy), Eigen::Vector2d(hx, -hy)}) {
+    for (const auto& corner :
+         {Eigen::Vector2d(hx, hy), Eigen::Vector2d(-hx, hy), Eigen::Vector2d(-hx, -hy), Eigen::Vector2d(hx, -hy)}) {
       corners.push_back(footprint.centre + rotation * corner);
     }
   } else {
@@ -137,7 +144,8 @@ struct TopDownView {
   }
 };
 
-std::string polygon(const TopDownView& view, const std::vector<Eigen::Vector2d>& corners, const std::string& attributes) {
+std::string polygon(const TopDownView& view, const std::vector<Eigen::Vector2d>& corners,
+                    const std::string& attributes) {
   std::string points;
   for (const auto& corner : corners) points += view.pixel(corner) + " ";
   return fmt::format(R"svg(<polygon points="{}" {}/>)svg", points, attributes);
@@ -146,8 +154,10 @@ std::string polygon(const TopDownView& view, const std::vector<Eigen::Vector2d>&
 std::vector<Eigen::Vector2d> path_of(const Json& json, const std::string& where) {
   std::vector<Eigen::Vector2d> path;
   if (!json.is_array()) throw InvalidInputError(fmt::format("replica record: {} is not a list of points", where));
-  const std::size_t stride = std::max<std::size_t>(1, (json.size() + kMaxPathPoints - 1) / kMaxPathPoints);  // display only
-  for (std::size_t i = 0; i < json.size(); i += stride) path.push_back(point(json[i], fmt::format("{}[{}]", where, i)).head<2>());
+  const std::size_t stride =
+      std::max<std::size_t>(1, (json.size() + kMaxPathPoints - 1) / kMaxPathPoints);  // display only
+  for (std::size_t i = 0; i < json.size(); i += stride)
+    path.push_back(point(json[i], fmt::format("{}[{}]", where, i)).head<2>());
   if (!json.empty() && (json.size() - 1) % stride != 0) path.push_back(point(json.back(), where).head<2>());
   return path;
 }
@@ -159,7 +169,8 @@ std::string pose_cell(const Json& pose, const std::string& where) {
 }
 
 std::string error_cell(const Json& value, double factor, const char* unit) {
-  return value.is_number() ? fmt::format("<td>{:.2f} {}</td>", value.get<double>() * factor, unit) : std::string("<td>—</td>");
+  return value.is_number() ? fmt::format("<td>{:.2f} {}</td>", value.get<double>() * factor, unit)
+                           : std::string("<td>—</td>");
 }
 
 std::string top_down_svg(const Json& record) {
@@ -171,17 +182,22 @@ std::string top_down_svg(const Json& record) {
     const std::string name = field(object, "name", where).get<std::string>();
     shapes[name] = footprint_of_shape(object, name, where);
   }
-  const std::vector<Footprint> initial = footprints(field(record, "initial_object_poses", "the record"), shapes, "initial_object_poses");
-  const std::vector<Footprint> final = footprints(field(record, "final_object_poses", "the record"), shapes, "final_object_poses");
+  const std::vector<Footprint> initial =
+      footprints(field(record, "initial_object_poses", "the record"), shapes, "initial_object_poses");
+  const std::vector<Footprint> final =
+      footprints(field(record, "final_object_poses", "the record"), shapes, "final_object_poses");
   // Only a watcher of the motion (the simulated cell) records paths; the executive service does not.
   std::vector<Eigen::Vector2d> tip;
   std::map<std::string, std::vector<Eigen::Vector2d>> object_paths;
   if (record.contains("paths")) {
     const Json& paths = record["paths"];
     tip = path_of(field(paths, "tip", "paths"), "paths.tip");
-    for (const auto& [name, path] : field(paths, "objects", "paths").items()) object_paths[name] = path_of(path, "paths.objects." + name);
+    for (const auto& [name, path] : field(paths, "objects", "paths").items())
+      object_paths[name] = path_of(path, "paths.objects." + name);
   }
-  const Eigen::Vector2d base = point(field(field(cell, "robot_base", "cell"), "position", "cell.robot_base"), "cell.robot_base.position").head<2>();
+  const Eigen::Vector2d base =
+      point(field(field(cell, "robot_base", "cell"), "position", "cell.robot_base"), "cell.robot_base.position")
+          .head<2>();
   std::optional<Footprint> table;
   if (!cell.at("table").is_null()) table = footprint_of_shape(cell["table"], "table", "cell.table");
 
@@ -207,27 +223,33 @@ std::string top_down_svg(const Json& record) {
   std::string svg = fmt::format(
       R"svg(<svg xmlns="http://www.w3.org/2000/svg" class="top-down" width="{:.0f}" height="{:.2f}" data-x-min="{:.6f}" data-x-max="{:.6f}" data-y-min="{:.6f}" data-y-max="{:.6f}" data-margin="{:.1f}">)svg",
       kViewWidth, view.height, view.bounds.x_min, view.bounds.x_max, view.bounds.y_min, view.bounds.y_max, kMargin);
-  svg += fmt::format(R"svg(<defs><clipPath id="top-down-area"><rect x="0" y="0" width="{:.0f}" height="{:.2f}"/></clipPath></defs>)svg",
-                     kViewWidth, view.height);
+  svg += fmt::format(
+      R"svg(<defs><clipPath id="top-down-area"><rect x="0" y="0" width="{:.0f}" height="{:.2f}"/></clipPath></defs>)svg",
+      kViewWidth, view.height);
   if (table) {
     svg += R"svg(<g clip-path="url(#top-down-area)">)svg" +
            polygon(view, outline(*table), R"svg(class="table" fill="#f3efe6" stroke="#b9a98a")svg") + "</g>";
   }
   for (const auto& footprint : initial) {
-    svg += polygon(view, outline(footprint),
-                   fmt::format(R"svg(class="initial" data-object="{}" fill="none" stroke="{}" stroke-dasharray="5,3" stroke-width="1.5")svg",
-                               escape_markup(footprint.name), colours[footprint.name]));
+    svg += polygon(
+        view, outline(footprint),
+        fmt::format(
+            R"svg(class="initial" data-object="{}" fill="none" stroke="{}" stroke-dasharray="5,3" stroke-width="1.5")svg",
+            escape_markup(footprint.name), colours[footprint.name]));
   }
   for (const auto& footprint : final) {
-    svg += polygon(view, outline(footprint),
-                   fmt::format(R"svg(class="final" data-object="{}" fill="{}" fill-opacity="0.25" stroke="{}" stroke-width="2")svg",
-                               escape_markup(footprint.name), colours[footprint.name], colours[footprint.name]));
+    svg += polygon(
+        view, outline(footprint),
+        fmt::format(
+            R"svg(class="final" data-object="{}" fill="{}" fill-opacity="0.25" stroke="{}" stroke-width="2")svg",
+            escape_markup(footprint.name), colours[footprint.name], colours[footprint.name]));
   }
-  const auto polyline = [&](const std::vector<Eigen::Vector2d>& path, const std::string& name, const std::string& colour, double width) {
+  const auto polyline = [&](const std::vector<Eigen::Vector2d>& path, const std::string& name,
+                            const std::string& colour, double width) {
     std::string points;
     for (const auto& p : path) points += view.pixel(p) + " ";
-    return fmt::format(R"svg(<polyline data-path="{}" points="{}" fill="none" stroke="{}" stroke-width="{}"/>)svg", escape_markup(name),
-                       points, colour, width);
+    return fmt::format(R"svg(<polyline data-path="{}" points="{}" fill="none" stroke="{}" stroke-width="{}"/>)svg",
+                       escape_markup(name), points, colour, width);
   };
   for (const auto& [name, path] : object_paths) {
     if (path.size() > 1) svg += polyline(path, name, colours.count(name) != 0 ? colours[name] : "#888", 2.5);
@@ -235,11 +257,13 @@ std::string top_down_svg(const Json& record) {
   if (tip.size() > 1) svg += polyline(tip, "tip", kTipColour, 1.2);
   const auto label = [&](const Eigen::Vector2d& at, const std::string& text) {
     const Eigen::Vector2d xy = view.to_pixels(at);
-    return fmt::format(R"svg(<text x="{:.2f}" y="{:.2f}" font-size="11" text-anchor="middle">{}</text>)svg", xy.x(), xy.y(), escape_markup(text));
+    return fmt::format(R"svg(<text x="{:.2f}" y="{:.2f}" font-size="11" text-anchor="middle">{}</text>)svg", xy.x(),
+                       xy.y(), escape_markup(text));
   };
   for (const auto& footprint : final) svg += label(footprint.centre, footprint.name);
   const Eigen::Vector2d base_xy = view.to_pixels(base);
-  svg += fmt::format(R"svg(<circle class="robot-base" cx="{:.2f}" cy="{:.2f}" r="7" fill="#555"/>)svg", base_xy.x(), base_xy.y());
+  svg += fmt::format(R"svg(<circle class="robot-base" cx="{:.2f}" cy="{:.2f}" r="7" fill="#555"/>)svg", base_xy.x(),
+                     base_xy.y());
   svg += label(base + Eigen::Vector2d(0.0, 14.0 / view.scale), "Panda base");
   return svg + "</svg>";
 }
@@ -250,20 +274,30 @@ std::string replica_section_html(const Json& record) {
   std::string html;
   const bool succeeded = field(record, "succeeded", "the record").get<bool>();
   const Json* failure = record.contains("failure") ? &record["failure"] : nullptr;
-  const std::string why = failure != nullptr && failure->is_string() ? failure->get<std::string>() : "no reason recorded";
-  html += fmt::format("<p>{}{}{}</p>", succeeded ? "The replica succeeded" : "The replica failed: ", succeeded ? "" : escape_markup(why),
-                      record.contains("workcell") ? " (workcell " + escape_markup(record["workcell"].get<std::string>()) + ")" : std::string{});
-  html += R"svg(<div class="figure">)svg" + top_down_svg(record) +
-          R"svg(<p class="legend">From above, in the table frame: dashed, where the objects stood at the start; filled, where they ended; thick lines, the objects' paths; the thin dark line, the gripper's tip.)svg" +
-          (record.contains("paths") ? std::string() : std::string(" This record has no paths (only the simulated cell of showme run records them).")) +
-          "</p></div>";
-  html += "<table class=\"placements\"><tr><th>object</th><th>on</th><th>demonstrated (in the target's frame)</th><th>achieved</th>"
-          "<th>position error</th><th>yaw error</th></tr>";
+  const std::string why =
+      failure != nullptr && failure->is_string() ? failure->get<std::string>() : "no reason recorded";
+  html += fmt::format("<p>{}{}{}</p>",
+                      succeeded ? "The replica succeeded" : "The replica failed: ", succeeded ? "" : escape_markup(why),
+                      record.contains("workcell")
+                          ? " (workcell " + escape_markup(record["workcell"].get<std::string>()) + ")"
+                          : std::string{});
+  html +=
+      R"svg(<div class="figure">)svg" + top_down_svg(record) +
+      R"svg(<p class="legend">From above, in the table frame: dashed, where the objects stood at the start; filled, where they ended; thick lines, the objects' paths; the thin dark line, the gripper's tip.)svg" +
+      (record.contains("paths")
+           ? std::string()
+           : std::string(" This record has no paths (only the simulated cell of showme run records them).")) +
+      "</p></div>";
+  html +=
+      "<table class=\"placements\"><tr><th>object</th><th>on</th><th>demonstrated (in the target's "
+      "frame)</th><th>achieved</th>"
+      "<th>position error</th><th>yaw error</th></tr>";
   const Json& placements = field(record, "placements", "the record");
   for (std::size_t i = 0; i < placements.size(); ++i) {
     const Json& placement = placements[i];
     const std::string where = fmt::format("placements[{}]", i);
-    html += fmt::format("<tr><td>{}</td><td>{}</td>{}{}{}{}</tr>", escape_markup(field(placement, "object", where).get<std::string>()),
+    html += fmt::format("<tr><td>{}</td><td>{}</td>{}{}{}{}</tr>",
+                        escape_markup(field(placement, "object", where).get<std::string>()),
                         escape_markup(field(placement, "target", where).get<std::string>()),
                         pose_cell(field(placement, "demonstrated", where), where + ".demonstrated"),
                         pose_cell(field(placement, "achieved", where), where + ".achieved"),

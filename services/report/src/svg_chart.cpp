@@ -39,12 +39,23 @@ std::string escape_markup(const std::string& text) {
   std::string escaped;
   for (const char c : text) {
     switch (c) {
-      case '&': escaped += "&amp;"; break;
-      case '<': escaped += "&lt;"; break;
-      case '>': escaped += "&gt;"; break;
-      case '"': escaped += "&quot;"; break;
-      case '\'': escaped += "&#39;"; break;
-      default: escaped += c;
+      case '&':
+        escaped += "&amp;";
+        break;
+      case '<':
+        escaped += "&lt;";
+        break;
+      case '>':
+        escaped += "&gt;";
+        break;
+      case '"':
+        escaped += "&quot;";
+        break;
+      case '\'':
+        escaped += "&#39;";
+        break;
+      default:
+        escaped += c;
     }
   }
   return escaped;
@@ -57,11 +68,12 @@ std::vector<ChartPoint> decimate_for_display(const std::vector<ChartPoint>& poin
   const double per_bucket = static_cast<double>(points.size() - 2) / static_cast<double>(buckets);
   for (std::size_t b = 0; b < buckets; ++b) {
     const auto first = 1 + static_cast<std::size_t>(std::floor(static_cast<double>(b) * per_bucket));
-    const auto last = std::min(points.size() - 1, 1 + static_cast<std::size_t>(std::floor(static_cast<double>(b + 1) * per_bucket)));
+    const auto last =
+        std::min(points.size() - 1, 1 + static_cast<std::size_t>(std::floor(static_cast<double>(b + 1) * per_bucket)));
     if (first >= last) continue;
-    const auto [low, high] = std::minmax_element(points.begin() + static_cast<std::ptrdiff_t>(first),
-                                                 points.begin() + static_cast<std::ptrdiff_t>(last),
-                                                 [](const ChartPoint& left, const ChartPoint& right) { return left.y < right.y; });
+    const auto [low, high] = std::minmax_element(
+        points.begin() + static_cast<std::ptrdiff_t>(first), points.begin() + static_cast<std::ptrdiff_t>(last),
+        [](const ChartPoint& left, const ChartPoint& right) { return left.y < right.y; });
     // In the order they come, so the curve still runs forward.
     if (low < high) {
       kept.push_back(*low);
@@ -106,42 +118,47 @@ std::string to_svg(const Chart& chart) {
       R"svg(<svg xmlns="http://www.w3.org/2000/svg" class="chart" width="{:.0f}" height="{:.0f}" viewBox="0 0 {:.0f} {:.0f}" )svg"
       R"svg(data-x-min="{}" data-x-max="{}" data-left-min="{}" data-left-max="{}" data-right-min="{}" data-right-max="{}" )svg"
       R"svg(data-plot="{} {} {} {}">)svg",
-      chart.width, chart.height, chart.width, chart.height, x.low, x.high, left.low, left.high, right.low, right.high, kLeftMargin,
-      kTopMargin, plot_width, plot_height);
-  svg += fmt::format(R"svg(<text x="{}" y="18" font-size="14" font-weight="bold">{}</text>)svg", kLeftMargin, escape_markup(chart.title));
+      chart.width, chart.height, chart.width, chart.height, x.low, x.high, left.low, left.high, right.low, right.high,
+      kLeftMargin, kTopMargin, plot_width, plot_height);
+  svg += fmt::format(R"svg(<text x="{}" y="18" font-size="14" font-weight="bold">{}</text>)svg", kLeftMargin,
+                     escape_markup(chart.title));
   for (const auto& span : chart.spans) {
-    svg += fmt::format(R"svg(<rect x="{:.2f}" y="{}" width="{:.2f}" height="{}" fill="{}" fill-opacity="0.25"><title>{}</title></rect>)svg",
-                       px(span.from), kTopMargin, std::max(0.5, px(span.to) - px(span.from)), plot_height, escape_markup(span.colour),
-                       escape_markup(span.label));
+    svg += fmt::format(
+        R"svg(<rect x="{:.2f}" y="{}" width="{:.2f}" height="{}" fill="{}" fill-opacity="0.25"><title>{}</title></rect>)svg",
+        px(span.from), kTopMargin, std::max(0.5, px(span.to) - px(span.from)), plot_height, escape_markup(span.colour),
+        escape_markup(span.label));
   }
-  svg += fmt::format(R"svg(<rect x="{}" y="{}" width="{}" height="{}" fill="none" stroke="#888"/>)svg", kLeftMargin, kTopMargin, plot_width,
-                     plot_height);
+  svg += fmt::format(R"svg(<rect x="{}" y="{}" width="{}" height="{}" fill="none" stroke="#888"/>)svg", kLeftMargin,
+                     kTopMargin, plot_width, plot_height);
   for (int tick = 0; tick <= 4; ++tick) {
     const double fraction = tick / 4.0;
     const double y = kTopMargin + plot_height * (1.0 - fraction);
-    svg += fmt::format(R"svg(<text x="{}" y="{:.1f}" font-size="10" text-anchor="end">{:.3g}</text>)svg", kLeftMargin - 4, y + 3,
-                       left.low + fraction * (left.high - left.low));
+    svg += fmt::format(R"svg(<text x="{}" y="{:.1f}" font-size="10" text-anchor="end">{:.3g}</text>)svg",
+                       kLeftMargin - 4, y + 3, left.low + fraction * (left.high - left.low));
     if (has_right) {
-      svg += fmt::format(R"svg(<text x="{}" y="{:.1f}" font-size="10">{:.3g}</text>)svg", kLeftMargin + plot_width + 4, y + 3,
-                         right.low + fraction * (right.high - right.low));
+      svg += fmt::format(R"svg(<text x="{}" y="{:.1f}" font-size="10">{:.3g}</text>)svg", kLeftMargin + plot_width + 4,
+                         y + 3, right.low + fraction * (right.high - right.low));
     }
     const double xv = x.low + fraction * (x.high - x.low);
     svg += fmt::format(R"svg(<text x="{:.1f}" y="{}" font-size="10" text-anchor="middle">{:.0f}</text>)svg", px(xv),
                        kTopMargin + plot_height + 14, xv);
   }
-  svg += fmt::format(R"svg(<text x="{:.1f}" y="{}" font-size="11" text-anchor="middle">{}</text>)svg", kLeftMargin + plot_width / 2,
-                     chart.height - 6, escape_markup(chart.x_label));
-  svg += fmt::format(R"svg(<text x="12" y="{:.1f}" font-size="11" transform="rotate(-90 12 {:.1f})" text-anchor="middle">{}</text>)svg",
-                     kTopMargin + plot_height / 2, kTopMargin + plot_height / 2, escape_markup(chart.left_label));
+  svg += fmt::format(R"svg(<text x="{:.1f}" y="{}" font-size="11" text-anchor="middle">{}</text>)svg",
+                     kLeftMargin + plot_width / 2, chart.height - 6, escape_markup(chart.x_label));
+  svg += fmt::format(
+      R"svg(<text x="12" y="{:.1f}" font-size="11" transform="rotate(-90 12 {:.1f})" text-anchor="middle">{}</text>)svg",
+      kTopMargin + plot_height / 2, kTopMargin + plot_height / 2, escape_markup(chart.left_label));
   if (!chart.right_label.empty()) {
     const double rx = chart.width - 10;
-    svg += fmt::format(R"svg(<text x="{:.1f}" y="{:.1f}" font-size="11" transform="rotate(90 {:.1f} {:.1f})" text-anchor="middle">{}</text>)svg",
-                       rx, kTopMargin + plot_height / 2, rx, kTopMargin + plot_height / 2, escape_markup(chart.right_label));
+    svg += fmt::format(
+        R"svg(<text x="{:.1f}" y="{:.1f}" font-size="11" transform="rotate(90 {:.1f} {:.1f})" text-anchor="middle">{}</text>)svg",
+        rx, kTopMargin + plot_height / 2, rx, kTopMargin + plot_height / 2, escape_markup(chart.right_label));
   }
   for (const auto& threshold : chart.thresholds) {
     const double y = py(threshold.value, threshold.right_axis);
-    svg += fmt::format(R"svg(<line x1="{}" x2="{}" y1="{:.2f}" y2="{:.2f}" stroke="{}" stroke-dasharray="5 4"><title>{}</title></line>)svg",
-                       kLeftMargin, kLeftMargin + plot_width, y, y, escape_markup(threshold.colour), escape_markup(threshold.label));
+    svg += fmt::format(
+        R"svg(<line x1="{}" x2="{}" y1="{:.2f}" y2="{:.2f}" stroke="{}" stroke-dasharray="5 4"><title>{}</title></line>)svg",
+        kLeftMargin, kLeftMargin + plot_width, y, y, escape_markup(threshold.colour), escape_markup(threshold.label));
   }
   double legend_x = kLeftMargin + 220;
   for (const auto& series : chart.series) {
@@ -159,8 +176,9 @@ std::string to_svg(const Chart& chart) {
       svg += fmt::format(R"svg(<polyline data-series="{}" fill="none" stroke="{}" stroke-width="1.5" points="{}"/>)svg",
                          escape_markup(series.label), escape_markup(series.colour), run);
     }
-    svg += fmt::format(R"svg(<line x1="{:.0f}" x2="{:.0f}" y1="14" y2="14" stroke="{}" stroke-width="3"/><text x="{:.0f}" y="18" font-size="11">{}</text>)svg",
-                       legend_x, legend_x + 16, escape_markup(series.colour), legend_x + 20, escape_markup(series.label));
+    svg += fmt::format(
+        R"svg(<line x1="{:.0f}" x2="{:.0f}" y1="14" y2="14" stroke="{}" stroke-width="3"/><text x="{:.0f}" y="18" font-size="11">{}</text>)svg",
+        legend_x, legend_x + 16, escape_markup(series.colour), legend_x + 20, escape_markup(series.label));
     legend_x += 30 + 7.0 * static_cast<double>(series.label.size());
   }
   return svg + "</svg>";

@@ -11,7 +11,8 @@
 namespace showme::scene {
 namespace {
 
-Frame longest_track(const std::vector<infotheory::NamedTrack>& hands, const std::vector<infotheory::NamedTrack>& objects) {
+Frame longest_track(const std::vector<infotheory::NamedTrack>& hands,
+                    const std::vector<infotheory::NamedTrack>& objects) {
   std::size_t length = 0;
   for (const auto& track : hands) length = std::max(length, track.track.size());
   for (const auto& track : objects) length = std::max(length, track.track.size());
@@ -56,7 +57,8 @@ std::size_t InteractionSignals::object_pair_index(std::size_t a, std::size_t b) 
   return std::min(a, b) * objects_.size() + std::max(a, b);
 }
 
-const std::optional<PairMeasures>& InteractionSignals::hand_object(std::size_t hand, std::size_t object, Frame frame) const {
+const std::optional<PairMeasures>& InteractionSignals::hand_object(std::size_t hand, std::size_t object,
+                                                                   Frame frame) const {
   static const std::optional<PairMeasures> kNone;
   if (frame < 0 || frame >= frame_count_) return kNone;
   return hand_object_[hand * objects_.size() + object][static_cast<std::size_t>(frame)];

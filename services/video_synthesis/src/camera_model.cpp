@@ -48,7 +48,8 @@ CameraModel read_calibration(const std::filesystem::path& path) {
   CameraModel camera;
   camera.camera_matrix = calibration.camera_matrix;
   camera.distortion = cv::Vec<double, 5>::all(0.0);
-  for (std::size_t i = 0; i < calibration.distortion.size(); ++i) camera.distortion[static_cast<int>(i)] = calibration.distortion[i];
+  for (std::size_t i = 0; i < calibration.distortion.size(); ++i)
+    camera.distortion[static_cast<int>(i)] = calibration.distortion[i];
   camera.image_size = calibration.image_size;
   camera.camera_in_table = calibration.camera_in_table.value_or(Pose{});
   return camera;

@@ -53,7 +53,8 @@ bool faces_camera(const Eigen::Vector3d& normal, const Eigen::Vector3d& centre, 
 
 std::string lower_extension(const std::filesystem::path& path) {
   std::string extension = path.extension().string();
-  std::transform(extension.begin(), extension.end(), extension.begin(), [](unsigned char c) { return std::tolower(c); });
+  std::transform(extension.begin(), extension.end(), extension.begin(),
+                 [](unsigned char c) { return std::tolower(c); });
   return extension;
 }
 
@@ -105,7 +106,8 @@ struct DemonstrationRenderer::Impl {
     }
     background = detail::make_table_texture(options.camera.image_size, options.table_seed);
     if (map.table_reference) {
-      const auto quad = marker_quad(map.table_reference->id, map.table_reference->side, map.table_reference->table_from_marker);
+      const auto quad =
+          marker_quad(map.table_reference->id, map.table_reference->side, map.table_reference->table_from_marker);
       if (quad) {
         Sprite sprite(detail::bounds_of({}, {*quad}), kEdgeMarginPx, options.camera.image_size);
         sprite.warp_marker(*quad, textures);
@@ -124,13 +126,15 @@ struct DemonstrationRenderer::Impl {
     const Eigen::Vector3d normal = transform.linear().col(2);
     if (!faces_camera(normal, transform.translation(), projector.camera_position())) return std::nullopt;
     const double h = half_printed(side);
-    const auto corners = projector.project({transform * Eigen::Vector3d(-h, h, 0.0), transform * Eigen::Vector3d(h, h, 0.0),
-                                            transform * Eigen::Vector3d(h, -h, 0.0), transform * Eigen::Vector3d(-h, -h, 0.0)});
+    const auto corners =
+        projector.project({transform * Eigen::Vector3d(-h, h, 0.0), transform * Eigen::Vector3d(h, h, 0.0),
+                           transform * Eigen::Vector3d(h, -h, 0.0), transform * Eigen::Vector3d(-h, -h, 0.0)});
     if (!corners) return std::nullopt;
     MarkerQuad quad{id, *corners, {}, nullptr};
     if (cv::norm(options.camera.distortion) > 0.0) {
-      quad.undistorted_corners = *projector.project_undistorted({transform * Eigen::Vector3d(-h, h, 0.0), transform * Eigen::Vector3d(h, h, 0.0),
-                                                                transform * Eigen::Vector3d(h, -h, 0.0), transform * Eigen::Vector3d(-h, -h, 0.0)});
+      quad.undistorted_corners = *projector.project_undistorted(
+          {transform * Eigen::Vector3d(-h, h, 0.0), transform * Eigen::Vector3d(h, h, 0.0),
+           transform * Eigen::Vector3d(h, -h, 0.0), transform * Eigen::Vector3d(-h, -h, 0.0)});
       quad.camera = &projector.camera();
     }
     return quad;
@@ -180,7 +184,8 @@ struct DemonstrationRenderer::Impl {
     }
     std::vector<MarkerQuad> quads;
     for (const auto& marker : element.markers) {
-      if (auto quad = marker_quad(marker.id, marker.side, pose * marker.element_from_marker)) quads.push_back(std::move(*quad));
+      if (auto quad = marker_quad(marker.id, marker.side, pose * marker.element_from_marker))
+        quads.push_back(std::move(*quad));
     }
     if (polygons.empty() && quads.empty()) return;
     const cv::Point2f exposure = smear(frame, element.name);
@@ -241,7 +246,8 @@ struct DemonstrationRenderer::Impl {
   }
 };
 
-DemonstrationRenderer::DemonstrationRenderer(const PoseStream& poses, const SceneDescription& scene, RenderOptions options)
+DemonstrationRenderer::DemonstrationRenderer(const PoseStream& poses, const SceneDescription& scene,
+                                             RenderOptions options)
     : impl_(std::make_unique<Impl>(poses, scene, std::move(options))) {}
 DemonstrationRenderer::~DemonstrationRenderer() = default;
 DemonstrationRenderer::DemonstrationRenderer(DemonstrationRenderer&&) noexcept = default;
@@ -252,7 +258,8 @@ cv::Mat DemonstrationRenderer::render(std::int64_t frame) { return impl_->render
 const RenderOptions& DemonstrationRenderer::options() const { return impl_->options; }
 const perception::MarkerMap& DemonstrationRenderer::marker_map() const { return impl_->map; }
 
-cv::Mat render_frame(const PoseStream& poses, const SceneDescription& scene, const RenderOptions& options, std::int64_t frame) {
+cv::Mat render_frame(const PoseStream& poses, const SceneDescription& scene, const RenderOptions& options,
+                     std::int64_t frame) {
   DemonstrationRenderer renderer(poses, scene, options);
   return renderer.render(frame);
 }
@@ -274,7 +281,8 @@ RenderedVideo render_video(const PoseStream& poses, const SceneDescription& scen
   } else if (extension == ".avi") {
     fourcc = cv::VideoWriter::fourcc('M', 'J', 'P', 'G');
   } else {
-    throw VideoWriteError(fmt::format("{}: cannot write a video of type '{}' (use .mp4 or .avi)", video_path.string(), extension));
+    throw VideoWriteError(
+        fmt::format("{}: cannot write a video of type '{}' (use .mp4 or .avi)", video_path.string(), extension));
   }
   if (poses.samples.empty()) throw InvalidInputError("the pose stream has no rows: there is no frame to render");
   DemonstrationRenderer renderer(poses, scene, options);
@@ -301,8 +309,9 @@ RenderedVideo render_video(const PoseStream& poses, const SceneDescription& scen
       writer.open(video_partial.string(), cv::CAP_ANY, fourcc, renderer.options().fps, size);
     }
     if (!writer.isOpened()) {
-      throw VideoWriteError(fmt::format("{}: the video backend cannot write this file (does its directory exist and is it writable?)",
-                                        video_final.string()));
+      throw VideoWriteError(
+          fmt::format("{}: the video backend cannot write this file (does its directory exist and is it writable?)",
+                      video_final.string()));
     }
     const auto start = std::chrono::steady_clock::now();
     for (std::int64_t frame = 0; frame < renderer.frame_count(); ++frame) writer.write(renderer.render(frame));
@@ -316,7 +325,9 @@ RenderedVideo render_video(const PoseStream& poses, const SceneDescription& scen
     perception::write_marker_map(renderer.marker_map(), outputs[2].first);
     for (const auto& [partial, final_path] : outputs) {
       std::filesystem::rename(partial, final_path, error);
-      if (error) throw VideoWriteError(fmt::format("{}: cannot move the finished file into place ({})", final_path.string(), error.message()));
+      if (error)
+        throw VideoWriteError(
+            fmt::format("{}: cannot move the finished file into place ({})", final_path.string(), error.message()));
     }
     result.frames = renderer.frame_count();
     result.seconds_per_frame = elapsed.count() / static_cast<double>(std::max<std::int64_t>(result.frames, 1));

@@ -87,20 +87,23 @@ std::vector<Face> hand_parts(bool with_forearm) {
     double length;
     double radius;
   };
-  constexpr Finger kFingers[] = {{0.030, 0.074, 0.0105}, {0.0100, 0.082, 0.0108}, {-0.0100, 0.077, 0.0103}, {-0.030, 0.061, 0.0095}};
+  constexpr Finger kFingers[] = {
+      {0.030, 0.074, 0.0105}, {0.0100, 0.082, 0.0108}, {-0.0100, 0.077, 0.0103}, {-0.030, 0.061, 0.0095}};
   int index = 0;
   for (const auto& finger : kFingers) {
     const double spread = finger.y * 1.2;  // radians per metre off the middle
     const Eigen::Vector2d base(0.038, finger.y);
     const Eigen::Vector2d tip = base + finger.length * Eigen::Vector2d(std::cos(spread), std::sin(spread));
-    parts.push_back({capsule(base, tip, finger.radius, -0.012), both_sides, shaded(kSkinColour, index % 2 == 0 ? 0.93 : 0.89)});
+    parts.push_back(
+        {capsule(base, tip, finger.radius, -0.012), both_sides, shaded(kSkinColour, index % 2 == 0 ? 0.93 : 0.89)});
     ++index;
   }
   const double thumb_heading = 0.75;
   const Eigen::Vector2d thumb_base(-0.008, 0.034);
-  parts.push_back({capsule(thumb_base, thumb_base + 0.065 * Eigen::Vector2d(std::cos(thumb_heading), std::sin(thumb_heading)),
-                           0.0115, -0.015),
-                   both_sides, shaded(kSkinColour, 0.88)});
+  parts.push_back(
+      {capsule(thumb_base, thumb_base + 0.065 * Eigen::Vector2d(std::cos(thumb_heading), std::sin(thumb_heading)),
+               0.0115, -0.015),
+       both_sides, shaded(kSkinColour, 0.88)});
   parts.push_back({rounded_rectangle(0.055, 0.046, 0.022, -0.004), both_sides, kSkinColour});
   return parts;
 }

@@ -12,9 +12,11 @@ void lighting_gain(const LightingEffect& lighting, std::uint64_t seed, double t_
   constexpr int kCoarse = 8;  // light changes over hundreds of pixels
   // Phases from the seed alone: the light must drift smoothly from frame to frame.
   cv::RNG rng(seed ^ 0x5D1F7E3A9C4B2E61ULL);
-  const double phase[4] = {rng.uniform(0.0, kTau), rng.uniform(0.0, kTau), rng.uniform(0.0, kTau), rng.uniform(0.0, kTau)};
-  const double global = 1.0 + lighting.gain_amplitude * (0.7 * std::sin(kTau * t_s / lighting.gain_period_s + phase[0]) +
-                                                       0.3 * std::sin(kTau * t_s / (0.37 * lighting.gain_period_s) + phase[1]));
+  const double phase[4] = {rng.uniform(0.0, kTau), rng.uniform(0.0, kTau), rng.uniform(0.0, kTau),
+                           rng.uniform(0.0, kTau)};
+  const double global =
+      1.0 + lighting.gain_amplitude * (0.7 * std::sin(kTau * t_s / lighting.gain_period_s + phase[0]) +
+                                       0.3 * std::sin(kTau * t_s / (0.37 * lighting.gain_period_s) + phase[1]));
   const double cx = size.width * (0.5 + 0.42 * std::sin(kTau * t_s / lighting.shadow_period_s + phase[2]));
   const double cy = size.height * (0.5 + 0.38 * std::sin(kTau * t_s / (1.37 * lighting.shadow_period_s) + phase[3]));
   const double sx = 1.4 * lighting.shadow_radius_px;

@@ -7,7 +7,7 @@
 namespace showme::video_synthesis::detail {
 namespace {
 
-constexpr double kMaxRadius = 3.0;       // normalized; ~72° off axis, wider than any webcam
+constexpr double kMaxRadius = 3.0;  // normalized; ~72° off axis, wider than any webcam
 constexpr double kRadiusSafety = 0.9;
 
 double usable_radius_of(const cv::Vec<double, 5>& d) {
@@ -34,7 +34,8 @@ Projector::Projector(const CameraModel& camera) : camera_(camera), usable_radius
     for (int c = 0; c < 3; ++c) rotation(r, c) = camera_from_table_rotation_(r, c);
   }
   cv::Rodrigues(rotation, rvec_);
-  tvec_ = cv::Vec3d(camera_from_table_translation_.x(), camera_from_table_translation_.y(), camera_from_table_translation_.z());
+  tvec_ = cv::Vec3d(camera_from_table_translation_.x(), camera_from_table_translation_.y(),
+                    camera_from_table_translation_.z());
 }
 
 std::optional<std::vector<cv::Point2f>> Projector::project(const std::vector<Eigen::Vector3d>& table_points) const {
@@ -57,7 +58,8 @@ std::optional<std::vector<cv::Point2f>> Projector::project(const std::vector<Eig
   return result;
 }
 
-std::optional<std::vector<cv::Point2f>> Projector::project_undistorted(const std::vector<Eigen::Vector3d>& table_points) const {
+std::optional<std::vector<cv::Point2f>> Projector::project_undistorted(
+    const std::vector<Eigen::Vector3d>& table_points) const {
   if (!project(table_points)) return std::nullopt;  // the same points are refused
   const cv::Matx33d& k = camera_.camera_matrix;
   std::vector<cv::Point2f> result;

@@ -91,12 +91,13 @@ void frame_camera_over(const PoseStream& poses, const SceneDescription& scene, R
   // tops of tall objects (the top face carries the marker) reach farther out than their feet.
   std::map<std::string, double> top_above_pose;
   for (const auto& object : scene.objects) top_above_pose[object.name] = perception::box_size(object)[2];
-  double height = std::max({kDefaultCameraHeight, 0.5 * (high.x() - low.x()) / half_width,
-                            0.5 * (high.y() - low.y()) / half_height});
+  double height = std::max(
+      {kDefaultCameraHeight, 0.5 * (high.x() - low.x()) / half_width, 0.5 * (high.y() - low.y()) / half_height});
   for (const auto& sample : poses.samples) {
     const auto top = top_above_pose.find(sample.element);
     const double z = sample.pose.position.z() + (top == top_above_pose.end() ? 0.0 : top->second);
-    const Eigen::Vector2d offset = (sample.pose.position.head<2>() - centre).cwiseAbs() + Eigen::Vector2d(kMargin, kMargin) * 0.5;
+    const Eigen::Vector2d offset =
+        (sample.pose.position.head<2>() - centre).cwiseAbs() + Eigen::Vector2d(kMargin, kMargin) * 0.5;
     height = std::max({height, z + offset.x() / half_width, z + offset.y() / half_height});
   }
   camera.camera_in_table.position = Eigen::Vector3d(centre.x(), centre.y(), height);

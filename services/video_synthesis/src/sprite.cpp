@@ -84,8 +84,10 @@ void Sprite::warp_marker(const MarkerQuad& quad, MarkerTextures& textures) {
   if (empty()) return;
   ensure_float();
   float edge = 0.0F;
-  for (std::size_t i = 0; i < 4; ++i) edge = std::max(edge, static_cast<float>(cv::norm(quad.corners[i] - quad.corners[(i + 1) % 4])));
-  const int cell_px = std::clamp(static_cast<int>(std::ceil(edge / static_cast<float>(textures.cells_across()))), 1, kMaxCellPx);
+  for (std::size_t i = 0; i < 4; ++i)
+    edge = std::max(edge, static_cast<float>(cv::norm(quad.corners[i] - quad.corners[(i + 1) % 4])));
+  const int cell_px =
+      std::clamp(static_cast<int>(std::ceil(edge / static_cast<float>(textures.cells_across()))), 1, kMaxCellPx);
   const cv::Mat& texture = textures.texture(quad.id, cell_px);
   const auto n = static_cast<float>(texture.cols);
   // Pixel centres sit at integer coordinates, so the texture's outer edge is at -0.5 and n - 0.5.
@@ -112,20 +114,23 @@ void Sprite::warp_marker(const MarkerQuad& quad, MarkerTextures& textures) {
     }
     std::vector<cv::Point2f> pinhole;
     cv::undistortPoints(pixels, pinhole, quad.camera->camera_matrix, quad.camera->distortion, cv::noArray(),
-                        quad.camera->camera_matrix, cv::TermCriteria(cv::TermCriteria::COUNT | cv::TermCriteria::EPS, 20, 1e-6));
+                        quad.camera->camera_matrix,
+                        cv::TermCriteria(cv::TermCriteria::COUNT | cv::TermCriteria::EPS, 20, 1e-6));
     std::vector<cv::Point2f> texels;
     cv::perspectiveTransform(pinhole, texels, to_texture);
     cv::Mat map(region.size(), CV_32FC2, texels.data());
     cv::remap(texture, warped, map, cv::noArray(), cv::INTER_LINEAR, cv::BORDER_CONSTANT, cv::Scalar::all(0));
-    cv::remap(cv::Mat::ones(texture.size(), CV_32F), coverage, map, cv::noArray(), cv::INTER_LINEAR, cv::BORDER_CONSTANT,
-              cv::Scalar(0));
+    cv::remap(cv::Mat::ones(texture.size(), CV_32F), coverage, map, cv::noArray(), cv::INTER_LINEAR,
+              cv::BORDER_CONSTANT, cv::Scalar(0));
   } else {
     std::vector<cv::Point2f> target;
     for (const auto& corner : quad.corners) {
-      target.emplace_back(corner.x - static_cast<float>(roi_.x + region.x), corner.y - static_cast<float>(roi_.y + region.y));
+      target.emplace_back(corner.x - static_cast<float>(roi_.x + region.x),
+                          corner.y - static_cast<float>(roi_.y + region.y));
     }
     const cv::Mat homography = cv::getPerspectiveTransform(source, target);
-    cv::warpPerspective(texture, warped, homography, region.size(), cv::INTER_LINEAR, cv::BORDER_CONSTANT, cv::Scalar::all(0));
+    cv::warpPerspective(texture, warped, homography, region.size(), cv::INTER_LINEAR, cv::BORDER_CONSTANT,
+                        cv::Scalar::all(0));
     cv::warpPerspective(cv::Mat::ones(texture.size(), CV_32F), coverage, homography, region.size(), cv::INTER_LINEAR,
                         cv::BORDER_CONSTANT, cv::Scalar(0));
   }

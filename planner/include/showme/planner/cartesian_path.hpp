@@ -15,7 +15,7 @@
 namespace showme::planner {
 
 struct CartesianPathOptions {
-  double max_position_step_m{0.005};  // between consecutive interpolated poses
+  double max_position_step_m{0.005};                   // between consecutive interpolated poses
   double max_rotation_step_rad{0.034906585039886591};  // 2 degrees
   // A step that moves any joint more than this (rad) is a branch flip, not a small move (near a
   // wrist singularity a continuous motion moves a joint up to about 0.1 rad per 5 mm step).
@@ -33,9 +33,9 @@ enum class CartesianPathStatus { kSuccess, kUnreachable, kCollision, kJointJump 
 
 struct CartesianPath {
   CartesianPathStatus status{CartesianPathStatus::kUnreachable};
-  std::string message;                   // for anything but kSuccess: what, and where along the path
+  std::string message;                     // for anything but kSuccess: what, and where along the path
   std::vector<Eigen::VectorXd> waypoints;  // the start state first, then one per step (all on success)
-  double fraction{0.0};                  // of the line covered by the valid waypoints, 0 ... 1
+  double fraction{0.0};                    // of the line covered by the valid waypoints, 0 ... 1
 };
 
 // Why a state is invalid, for the message (e.g. the colliding pair); may be empty.

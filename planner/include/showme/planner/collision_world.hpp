@@ -93,7 +93,8 @@ class CollisionWorld {
   [[nodiscard]] std::optional<CollidingPair> first_collision(const Eigen::VectorXd& q,
                                                              std::optional<double> gripper_width = std::nullopt) const;
   // Every colliding pair of bodies once (slower: narrow phase on every candidate).
-  [[nodiscard]] std::vector<CollidingPair> all_collisions(const Eigen::VectorXd& q, std::optional<double> gripper_width = std::nullopt) const;
+  [[nodiscard]] std::vector<CollidingPair> all_collisions(const Eigen::VectorXd& q,
+                                                          std::optional<double> gripper_width = std::nullopt) const;
   // The smallest distance (m) over every pair in_collision checks, by fcl::distance; 0 or negative
   // (minus a penetration depth) when some pair touches; +infinity when nothing is checked.
   [[nodiscard]] double clearance(const Eigen::VectorXd& q, std::optional<double> gripper_width = std::nullopt) const;
@@ -102,7 +103,8 @@ class CollisionWorld {
   // before a checked pair touches: the smallest distance of the checked pairs, at most `cap`
   // (pairs farther apart are not measured), less 0.1 mm for FCL's distance tolerance. 0 or less
   // when some pair touches or comes that close.
-  [[nodiscard]] double clearance_within(const Eigen::VectorXd& q, double cap, std::optional<double> gripper_width = std::nullopt) const;
+  [[nodiscard]] double clearance_within(const Eigen::VectorXd& q, double cap,
+                                        std::optional<double> gripper_width = std::nullopt) const;
   // An upper bound (m) of how far any point of the arm or the attached object moves, relative to
   // the base and to every link, between the configurations a and b: the sum over the joints of
   // |b_j - a_j| times a bound of the distance from joint j's axis of every body it moves. So any
@@ -113,10 +115,12 @@ class CollisionWorld {
   // and collision-free: proven by covering the segment with such balls around checked states
   // (bisecting where two neighbours' balls do not meet), not by sampling, so no contact hides
   // between checked states. A contact within 0.1 mm (the distance tolerance) is refused.
-  [[nodiscard]] bool motion_free(const Eigen::VectorXd& a, const Eigen::VectorXd& b, std::optional<double> gripper_width = std::nullopt) const;
+  [[nodiscard]] bool motion_free(const Eigen::VectorXd& a, const Eigen::VectorXd& b,
+                                 std::optional<double> gripper_width = std::nullopt) const;
   // motion_free for every segment of a waypoint path (a single state: that it is free; none: true).
   // A densely sampled path (a trajectory's 1 ms samples) costs a check every few samples only.
-  [[nodiscard]] bool path_free(const std::vector<Eigen::VectorXd>& path, std::optional<double> gripper_width = std::nullopt) const;
+  [[nodiscard]] bool path_free(const std::vector<Eigen::VectorXd>& path,
+                               std::optional<double> gripper_width = std::nullopt) const;
   // path_free as a function, for plan_joint_motion and time_path; it refers to this world, which
   // must outlive it.
   [[nodiscard]] std::function<bool(const std::vector<Eigen::VectorXd>&)> path_validity_function(
@@ -124,7 +128,8 @@ class CollisionWorld {
 
   // within_limits(q) && !in_collision(q, gripper_width), for an OMPL StateValidityChecker. The
   // function refers to this world, which must outlive it; a q of the wrong size is invalid.
-  [[nodiscard]] std::function<bool(const Eigen::VectorXd&)> validity_function(std::optional<double> gripper_width = std::nullopt) const;
+  [[nodiscard]] std::function<bool(const Eigen::VectorXd&)> validity_function(
+      std::optional<double> gripper_width = std::nullopt) const;
 
  private:
   struct Impl;

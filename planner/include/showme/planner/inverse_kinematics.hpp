@@ -16,13 +16,13 @@
 namespace showme::planner {
 
 struct IkOptions {
-  double position_tolerance{1e-6};     // m, |p_target - p|
-  double orientation_tolerance{1e-6};  // rad, angle of R_target R^T
-  std::size_t max_attempts{200};       // descents: the first from the seed, the others from random starts
-  std::size_t max_iterations{50};      // per descent
-  double timeout_seconds{0.0};         // wall-clock budget per call; 0: attempts only (deterministic)
+  double position_tolerance{1e-6};      // m, |p_target - p|
+  double orientation_tolerance{1e-6};   // rad, angle of R_target R^T
+  std::size_t max_attempts{200};        // descents: the first from the seed, the others from random starts
+  std::size_t max_iterations{50};       // per descent
+  double timeout_seconds{0.0};          // wall-clock budget per call; 0: attempts only (deterministic)
   std::uint64_t random_seed{20240611};  // the random starts, the same for every call
-  double distinct_distance{0.1};       // rad: solutions nearer than this (Euclidean) count as one
+  double distinct_distance{0.1};        // rad: solutions nearer than this (Euclidean) count as one
 };
 
 struct IkSolution {

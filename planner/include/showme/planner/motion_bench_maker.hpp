@@ -49,8 +49,8 @@ struct BenchmarkProblem {
 // than a box or cylinder, a matrix that is not square or not symmetric, a request without exactly
 // one joint goal over the arm's joints or a start state missing one of them.
 [[nodiscard]] BenchmarkScene read_benchmark_scene(const std::filesystem::path& path);
-[[nodiscard]] BenchmarkRequest read_benchmark_request(const std::filesystem::path& path,
-                                                      const std::vector<std::string>& arm_joints = panda_arm_joint_names());
+[[nodiscard]] BenchmarkRequest read_benchmark_request(
+    const std::filesystem::path& path, const std::vector<std::string>& arm_joints = panda_arm_joint_names());
 // Every sceneNNNN.yaml of the directory with its requestNNNN.yaml, by index. A scene without its
 // request (or the reverse) is an InvalidInputError.
 [[nodiscard]] std::vector<BenchmarkProblem> read_benchmark_scenario(

@@ -52,8 +52,8 @@ enum class MotionPlanStatus { kSolved, kStartInvalid, kGoalInvalid, kTimeout, kU
 
 struct MotionPlan {
   MotionPlanStatus status{MotionPlanStatus::kTimeout};
-  std::string message;                 // why, for anything but kSolved
-  std::vector<Eigen::VectorXd> path;   // waypoints from start to goal, start and goal included
+  std::string message;                // why, for anything but kSolved
+  std::vector<Eigen::VectorXd> path;  // waypoints from start to goal, start and goal included
   double planning_time_s{0.0};
   double simplification_time_s{0.0};
 };

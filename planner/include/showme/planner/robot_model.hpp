@@ -15,7 +15,7 @@
 namespace showme::planner {
 
 struct JointLimits {
-  double lower{0.0};         // rad (or m for a prismatic joint)
+  double lower{0.0};  // rad (or m for a prismatic joint)
   double upper{0.0};
   double velocity{0.0};      // rad/s, from the URDF <limit velocity=...>
   double acceleration{0.0};  // rad/s^2, from the limits file (URDF has none)

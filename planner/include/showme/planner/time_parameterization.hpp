@@ -46,9 +46,10 @@ class TimeOptimalTrajectory {
 // Throws showme::InvalidInputError for no waypoints, a waypoint or limit vector of another size
 // than the first waypoint, a non-finite value, a non-positive limit, a scaling outside (0, 1] or a
 // negative or non-finite max_deviation. One waypoint, or all equal, gives a zero-duration trajectory.
-[[nodiscard]] TimeOptimalTrajectory parameterize_time_optimal(
-    const std::vector<Eigen::VectorXd>& waypoints, const Eigen::VectorXd& max_velocity,
-    const Eigen::VectorXd& max_acceleration, const TimeParameterizationOptions& options = {});
+[[nodiscard]] TimeOptimalTrajectory parameterize_time_optimal(const std::vector<Eigen::VectorXd>& waypoints,
+                                                              const Eigen::VectorXd& max_velocity,
+                                                              const Eigen::VectorXd& max_acceleration,
+                                                              const TimeParameterizationOptions& options = {});
 
 // Samples at 0, period, 2 period, ... and at duration() (so the last point is the last waypoint,
 // at rest). Throws showme::InvalidInputError when joint_names does not match dof() or period <= 0.

@@ -15,8 +15,8 @@ namespace showme::planner {
 struct TimedPath {
   JointTrajectory trajectory;  // sampled every 1 ms, the last sample at the end, at rest
   double duration_s{0.0};
-  bool blended{true};          // false: the blends collided, the path is followed exactly
-  bool collision_free{true};   // false: even followed exactly, a 1 kHz sample collides
+  bool blended{true};         // false: the blends collided, the path is followed exactly
+  bool collision_free{true};  // false: even followed exactly, a 1 kHz sample collides
 };
 
 // Time-optimal (parameterize_time_optimal) with the model's velocity and acceleration limits,

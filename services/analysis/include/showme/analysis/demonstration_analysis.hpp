@@ -23,11 +23,11 @@ namespace showme::analysis {
 struct AnalysisResult {
   SceneDescription scene;
   AnalysisParameters parameters;
-  std::vector<std::string> ignored_elements;          // in the pose stream, not in the scene
-  std::vector<infotheory::SignalRow> signals;         // signals.csv: the paper's measures, whatever the mode
-  std::optional<NoiseAdaptation> noise_adaptation;    // robust mode: what it estimated and chose
-  std::vector<OcclusionBridge> occlusion_bridges;     // robust mode: held objects hidden by the hand
-  std::vector<SceneGraph> scene_graphs;               // frames with a graph, by frame then hand
+  std::vector<std::string> ignored_elements;        // in the pose stream, not in the scene
+  std::vector<infotheory::SignalRow> signals;       // signals.csv: the paper's measures, whatever the mode
+  std::optional<NoiseAdaptation> noise_adaptation;  // robust mode: what it estimated and chose
+  std::vector<OcclusionBridge> occlusion_bridges;   // robust mode: held objects hidden by the hand
+  std::vector<SceneGraph> scene_graphs;             // frames with a graph, by frame then hand
   Segmentation segmentation;
   TaskPlan task_plan;
 };

@@ -28,7 +28,7 @@ std::size_t drop_suspect_gap_edges(infotheory::Track& track, double jitter_m);
 
 struct OcclusionBridge {
   std::string object;
-  std::string hand;  // the hand that carried it; empty when it stayed put
+  std::string hand;              // the hand that carried it; empty when it stayed put
   std::uint64_t first_frame{0};  // the first and last frames filled in
   std::uint64_t last_frame{0};
   friend bool operator==(const OcclusionBridge&, const OcclusionBridge&) = default;
@@ -59,7 +59,7 @@ struct OcclusionBridge {
 //   nearest approach to its first put-down after), else it stays where it lay (covered for good).
 [[nodiscard]] std::vector<OcclusionBridge> bridge_hand_occlusions(std::vector<infotheory::NamedTrack>& objects,
                                                                   const std::vector<infotheory::NamedTrack>& hands,
-                                                                  double reach_m, double still_m, int minimum_gap_frames,
-                                                                  double frame_rate_hz);
+                                                                  double reach_m, double still_m,
+                                                                  int minimum_gap_frames, double frame_rate_hz);
 
 }  // namespace showme::analysis

@@ -56,7 +56,7 @@ class StreamingAnalysis {
   SceneDescription scene_;
   AnalysisParameters parameters_;
   std::string demonstration_;
-  PoseStream poses_;                       // every sample of a scene element, in frame order
+  PoseStream poses_;  // every sample of a scene element, in frame order
   std::set<std::string> ignored_elements_;
   std::optional<std::uint64_t> last_frame_;  // the last frame accepted
   bool ended_{false};

@@ -23,13 +23,13 @@ inline constexpr std::string_view kDefaultTreeId = "showme_task";
 // Throws showme::InvalidInputError for no activities or an activity without primitives (BT.CPP
 // rejects a control node without children), a hand or object name that is empty or contains one
 // of "(),", control characters, or a primitive its node cannot carry (NodeModel::build).
-[[nodiscard]] BehaviorTree build_behavior_tree(
-    const std::vector<ActivityPlan>& activities, std::string tree_id = std::string(kDefaultTreeId),
-    const NodeRegistry& registry = default_node_registry());
+[[nodiscard]] BehaviorTree build_behavior_tree(const std::vector<ActivityPlan>& activities,
+                                               std::string tree_id = std::string(kDefaultTreeId),
+                                               const NodeRegistry& registry = default_node_registry());
 
 // The inverse: hand and object from each activity Sequence's name, primitives from its actions.
 // Throws showme::InvalidInputError, naming the node, for a tree not of that shape.
-[[nodiscard]] std::vector<ActivityPlan> activities_of(
-    const BehaviorTree& tree, const NodeRegistry& registry = default_node_registry());
+[[nodiscard]] std::vector<ActivityPlan> activities_of(const BehaviorTree& tree,
+                                                      const NodeRegistry& registry = default_node_registry());
 
 }  // namespace showme::bt

@@ -35,8 +35,8 @@ struct GripperResult {
   std::uint64_t id{0};
   TrajectoryOutcome outcome{TrajectoryOutcome::kAccepted};
   std::string message;
-  double width{0.0};                 // m, where the fingers are when the result is made
-  std::optional<std::string> held;   // the object between the fingers then, if any
+  double width{0.0};                // m, where the fingers are when the result is made
+  std::optional<std::string> held;  // the object between the fingers then, if any
 };
 
 struct SimulationOptions {

@@ -21,7 +21,7 @@ struct SimulationState {
   std::string robot;
   std::vector<double> positions;
   double gripper_width{kHandFullOpening};  // m
-  std::vector<ElementPose> objects;  // base frame, the held one included
+  std::vector<ElementPose> objects;        // base frame, the held one included
   std::optional<std::string> held;
   Pose held_in_tip;
   // The next frame number of the world's pose stream, which a restart carries on (its readers
@@ -34,8 +34,8 @@ struct SimulationState {
 // `world` (the workcell's, as simulated_world_of() makes it) with every object where `state` has it
 // and the held one in the hand, and the arm and fingers where `state` has them. Throws
 // InvalidInputError when the state's objects are not the world's, or what SimulatedPanda throws.
-[[nodiscard]] SimulatedPanda restore_simulation(planner::RobotModel model, SimulatedWorld world, const SimulationState& state,
-                                                SimulationOptions options);
+[[nodiscard]] SimulatedPanda restore_simulation(planner::RobotModel model, SimulatedWorld world,
+                                                const SimulationState& state, SimulationOptions options);
 
 // Nothing when the file does not exist; InvalidInputError "<path>: ..." for one that does not parse.
 [[nodiscard]] std::optional<SimulationState> read_simulation_state(const std::filesystem::path& path);

@@ -16,21 +16,21 @@ namespace showme::controller {
 // What is wrong with a refused trajectory; kNone for an accepted one.
 enum class TrajectoryFault {
   kNone,
-  kEmpty,                  // no points
-  kJointNames,             // names missing, extra or out of the model's order
-  kSizes,                  // a point without one position, velocity and acceleration per joint
-  kNonFinite,              // a NaN or infinity anywhere
-  kTime,                   // time_from_start negative or not strictly increasing
-  kArmMoving,              // the arm itself is not at rest
-  kStartAway,              // the first point is not at the current positions
-  kStartMoving,            // the first point has a velocity
-  kPositionLimit,          // a sample outside a joint's range
-  kVelocityLimit,          // a declared velocity over its limit
-  kAccelerationLimit,      // a declared acceleration over its limit
-  kStepTooFast,            // positions of consecutive samples further apart than the velocity limit allows
-  kStepAcceleration,       // positions of three consecutive samples bending faster than the acceleration limit allows
-  kVelocityMismatch,       // declared velocities that do not agree with the positions' motion
-  kEndMoving,              // the last point has a velocity
+  kEmpty,              // no points
+  kJointNames,         // names missing, extra or out of the model's order
+  kSizes,              // a point without one position, velocity and acceleration per joint
+  kNonFinite,          // a NaN or infinity anywhere
+  kTime,               // time_from_start negative or not strictly increasing
+  kArmMoving,          // the arm itself is not at rest
+  kStartAway,          // the first point is not at the current positions
+  kStartMoving,        // the first point has a velocity
+  kPositionLimit,      // a sample outside a joint's range
+  kVelocityLimit,      // a declared velocity over its limit
+  kAccelerationLimit,  // a declared acceleration over its limit
+  kStepTooFast,        // positions of consecutive samples further apart than the velocity limit allows
+  kStepAcceleration,   // positions of three consecutive samples bending faster than the acceleration limit allows
+  kVelocityMismatch,   // declared velocities that do not agree with the positions' motion
+  kEndMoving,          // the last point has a velocity
 };
 
 [[nodiscard]] const char* fault_name(TrajectoryFault fault);

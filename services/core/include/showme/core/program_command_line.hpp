@@ -3,8 +3,8 @@
 // the programs link CLI11 (the libraries do not).
 #pragma once
 
-#include <CLI/CLI.hpp>
 #include <fmt/format.h>
+#include <CLI/CLI.hpp>
 
 #include <string>
 
@@ -17,7 +17,8 @@ namespace showme {
 inline void add_program_options(CLI::App& app, const std::string& program, bool& verbose) {
   app.set_version_flag("--version", fmt::format("{} {}", program, version()));
   app.add_flag("-v,--verbose", verbose, "Log debug messages");
-  app.failure_message([program](const CLI::App*, const CLI::Error& error) { return fmt::format("{}: {}\n", program, error.what()); });
+  app.failure_message(
+      [program](const CLI::App*, const CLI::Error& error) { return fmt::format("{}: {}\n", program, error.what()); });
 }
 
 }  // namespace showme

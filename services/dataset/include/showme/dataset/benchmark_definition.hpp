@@ -20,6 +20,7 @@ struct BenchmarkDefinition {
 // InvalidInputError "<path>:<line>: <problem>" for a bad entry or two entries alike (same
 // id, noise and dropout).
 [[nodiscard]] BenchmarkDefinition read_benchmark_definition(const std::filesystem::path& path);
-[[nodiscard]] BenchmarkDefinition parse_benchmark_definition(const std::string& yaml_text, const std::string& source_name);
+[[nodiscard]] BenchmarkDefinition parse_benchmark_definition(const std::string& yaml_text,
+                                                             const std::string& source_name);
 
 }  // namespace showme::dataset

@@ -27,9 +27,9 @@ struct DemonstrationSpec {
 struct PassBy {
   std::string carried;
   std::string passed;
-  std::uint64_t frame{0};         // the frame of closest approach
-  double closest_distance_m{0};   // in the table plane, object centre to object centre
-  double speed_mps{0};            // of the carried object at that frame
+  std::uint64_t frame{0};        // the frame of closest approach
+  double closest_distance_m{0};  // in the table plane, object centre to object centre
+  double speed_mps{0};           // of the carried object at that frame
 };
 
 struct Demonstration {
@@ -37,7 +37,7 @@ struct Demonstration {
   std::string id;  // e.g. "kitchen_toast_s03_r2"; the same for every noise level
   PoseStream poses;
   SceneDescription scene;
-  Segmentation ground_truth;  // activities with their primitives; units are left empty
+  Segmentation ground_truth;             // activities with their primitives; units are left empty
   std::vector<std::string> distractors;  // objects never touched (some of them passed by)
   std::vector<PassBy> pass_bys;          // from the noise-free trajectories
 };

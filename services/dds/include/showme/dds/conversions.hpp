@@ -24,8 +24,8 @@
 
 namespace showme::dds {
 
-#define SHOWME_DDS_CONVERSION(Domain, CType)       \
-  void to_c(const Domain& value, CType& out);      \
+#define SHOWME_DDS_CONVERSION(Domain, CType)  \
+  void to_c(const Domain& value, CType& out); \
   void from_c(const CType& value, Domain& out)
 
 SHOWME_DDS_CONVERSION(Pose, showme_v2_Pose);

@@ -91,7 +91,8 @@ class Reader {
     check(dds_get_liveliness_changed_status(reader_.handle(), &status), "liveliness of the writers of " + topic_name_);
     LivelinessChange change;
     change.alive_writers = status.alive_count;
-    if (status.not_alive_count_change > 0 || status.alive_count_change < 0) change.lost.push_back(status.last_publication_handle);
+    if (status.not_alive_count_change > 0 || status.alive_count_change < 0)
+      change.lost.push_back(status.last_publication_handle);
     return change;
   }
 

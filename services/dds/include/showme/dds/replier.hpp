@@ -51,9 +51,9 @@ class Replier {
                                           Qos(topics_.request().profile).get(), nullptr),
                         "create request reader of " + options_.service_name),
         reply_topic_(detail::create_topic(participant, Service::reply_descriptor(), topics_.reply().name)),
-        reply_writer_(dds_create_writer(participant.handle(), reply_topic_.handle(),
-                                        Qos(topics_.reply().profile).get(), nullptr),
-                      "create reply writer of " + options_.service_name),
+        reply_writer_(
+            dds_create_writer(participant.handle(), reply_topic_.handle(), Qos(topics_.reply().profile).get(), nullptr),
+            "create reply writer of " + options_.service_name),
         read_condition_(dds_create_readcondition(request_reader_.handle(), DDS_ANY_STATE), "create read condition"),
         waitset_(participant) {
     waitset_.attach(read_condition_.handle());
@@ -148,8 +148,8 @@ class Replier {
     auto remote_ex = showme_v2_REMOTE_EX_OK;
     if (!job.request) {
       remote_ex = showme_v2_REMOTE_EX_INVALID_ARGUMENT;
-      spdlog::warn("replier of '{}': invalid request from {}: {}", options_.service_name,
-                   detail::to_string(job.client), job.problem);
+      spdlog::warn("replier of '{}': invalid request from {}: {}", options_.service_name, detail::to_string(job.client),
+                   job.problem);
     } else {
       try {
         reply = handler_(*job.request);
@@ -162,12 +162,13 @@ class Replier {
       }
     }
     if (!detail::wait_for_client_reader(reply_writer_.handle(), job.client, options_.reply_match_timeout)) {
-      spdlog::warn("replier of '{}': client {} has no reply reader; reply to request {} dropped",
-                   options_.service_name, detail::to_string(job.client), job.sequence);
+      spdlog::warn("replier of '{}': client {} has no reply reader; reply to request {} dropped", options_.service_name,
+                   detail::to_string(job.client), job.sequence);
       return;
     }
     detail::OwnedSample<typename Service::ReplyMessage> message(Service::reply_descriptor());
-    std::copy(job.client.begin(), job.client.end(), std::begin(message.get().header.related_request_id.writer_guid.value));
+    std::copy(job.client.begin(), job.client.end(),
+              std::begin(message.get().header.related_request_id.writer_guid.value));
     message.get().header.related_request_id.sequence_number = job.sequence;
     message.get().header.remote_ex = remote_ex;
     to_c(reply, message.get().body);

@@ -5,8 +5,8 @@
 
 #include <chrono>
 #include <cstring>
-#include <future>
 #include <exception>
+#include <future>
 #include <mutex>
 #include <stop_token>
 #include <string>
@@ -44,9 +44,9 @@ class Requester {
         guid_(detail::entity_guid(request_writer_.handle())),
         reply_topic_(detail::create_reply_topic(participant, Service::reply_descriptor(),
                                                 std::string(topics_.reply().name), &guid_)),
-        reply_reader_(dds_create_reader(participant.handle(), reply_topic_.handle(),
-                                        Qos(topics_.reply().profile).get(), nullptr),
-                      "create reply reader of " + service_name_),
+        reply_reader_(
+            dds_create_reader(participant.handle(), reply_topic_.handle(), Qos(topics_.reply().profile).get(), nullptr),
+            "create reply reader of " + service_name_),
         read_condition_(dds_create_readcondition(reply_reader_.handle(), DDS_ANY_STATE), "create read condition"),
         waitset_(participant) {
     waitset_.attach(read_condition_.handle());

@@ -5,8 +5,8 @@
 
 #include <cstddef>
 #include <filesystem>
-#include <optional>
 #include <functional>
+#include <optional>
 #include <vector>
 
 #include "showme/dataset/benchmark_definition.hpp"
@@ -39,7 +39,8 @@ using BenchmarkProgress = std::function<void(std::size_t level, std::size_t fini
                                                     const std::filesystem::path& work_directory);
 
 [[nodiscard]] EvaluationReport evaluate_benchmark(const dataset::BenchmarkDefinition& definition,
-                                                  const BenchmarkOptions& options, const BenchmarkProgress& progress = {});
+                                                  const BenchmarkOptions& options,
+                                                  const BenchmarkProgress& progress = {});
 
 // The grid the baseline was tuned over; every combination is tried (still_speed = moving_speed).
 struct VelocityTuningGrid {
@@ -53,13 +54,14 @@ struct VelocityTuningPoint {
   VelocityParameters parameters;
   std::vector<double> success_rates;  // per noise level
   double mean_success_rate{0.0};
-  std::size_t successes{0};           // over all levels: what the points are ranked by
+  std::size_t successes{0};  // over all levels: what the points are ranked by
 };
 
 // Every grid point, best first (most successes over all levels; ties keep grid order). The inputs
 // are generated once and kept in memory.
 [[nodiscard]] std::vector<VelocityTuningPoint> tune_velocity_parameters(
     const dataset::BenchmarkDefinition& definition, const std::vector<double>& noise_levels_m, double dropout_rate,
-    const VelocityTuningGrid& grid, int threads, const std::function<void(std::size_t done, std::size_t total)>& progress = {});
+    const VelocityTuningGrid& grid, int threads,
+    const std::function<void(std::size_t done, std::size_t total)>& progress = {});
 
 }  // namespace showme::evaluation

@@ -25,10 +25,10 @@ enum class Method { kShowme, kVelocity };
 // What a demonstration is grouped by in the summaries.
 struct DemonstrationLabels {
   std::string id;
-  std::string task;       // e.g. "3 toast"
-  std::string context;    // e.g. "kitchen"
-  int task_order{0};      // rows of the task table come in this order
-  int task_number{0};     // the paper's task number, 1-5
+  std::string task;     // e.g. "3 toast"
+  std::string context;  // e.g. "kitchen"
+  int task_order{0};    // rows of the task table come in this order
+  int task_number{0};   // the paper's task number, 1-5
 };
 
 // A background object the carried object passed within d_oo of without interacting with it: the
@@ -60,7 +60,7 @@ struct EvaluationSettings {
 };
 
 struct MethodOutcome {
-  Comparison comparison;   // a method that throws fails with "analysis failed: <message>"
+  Comparison comparison;  // a method that throws fails with "analysis failed: <message>"
   ConfusionTable confusion;
   // One per DemonstrationOutcome::pass_bys, in that order: true when the passed object is named
   // by none of the method's primitives.
@@ -69,7 +69,7 @@ struct MethodOutcome {
 
 struct DemonstrationOutcome {
   DemonstrationLabels labels;
-  std::optional<MethodOutcome> showme;    // absent when the method was not run
+  std::optional<MethodOutcome> showme;  // absent when the method was not run
   std::optional<MethodOutcome> velocity;
   std::vector<PassByCase> pass_bys;
   [[nodiscard]] const std::optional<MethodOutcome>& of(Method method) const {
@@ -78,7 +78,8 @@ struct DemonstrationOutcome {
 };
 
 // Never throws for a demonstration the analysis rejects: that is a failure of the method.
-[[nodiscard]] DemonstrationOutcome evaluate_demonstration(const DemonstrationInput& input, const EvaluationSettings& settings);
+[[nodiscard]] DemonstrationOutcome evaluate_demonstration(const DemonstrationInput& input,
+                                                          const EvaluationSettings& settings);
 
 // Builds input i (called on a worker thread; it may throw, which fails both methods of i with
 // the message) and evaluates it, for i = 0 ... count-1, on `threads` threads. Results are in

@@ -12,8 +12,8 @@
 namespace showme::evaluation {
 
 struct EvaluationReport {
-  std::string benchmark;               // the definition's name
-  std::vector<Method> methods;         // the methods that were run, showme first
+  std::string benchmark;        // the definition's name
+  std::vector<Method> methods;  // the methods that were run, showme first
   std::vector<NoiseLevelSummary> levels;
 };
 

@@ -22,7 +22,7 @@ struct MethodSummary {
   ConfusionTable confusion;
 
   void add(const MethodOutcome& outcome);
-  [[nodiscard]] double success_rate() const;  // 0 ... 1; 0 without demonstrations
+  [[nodiscard]] double success_rate() const;                          // 0 ... 1; 0 without demonstrations
   [[nodiscard]] std::optional<double> boundary_error_median() const;  // frames
   [[nodiscard]] std::optional<double> boundary_error_p95() const;     // frames
 };
@@ -54,12 +54,12 @@ inline constexpr double kPassByBandWidthMps = 0.1;
 struct NoiseLevelSummary {
   double noise_sigma_m{0.0};
   double dropout_rate{0.0};
-  bool through_video{false};  // poses perceived from rendered videos, not generated with noise
+  bool through_video{false};           // poses perceived from rendered videos, not generated with noise
   std::vector<GroupSummary> tasks;     // in task order
   std::vector<GroupSummary> contexts;  // in order of first appearance
   std::vector<GroupSummary> extra;     // named subsets, e.g. the paper's tasks 3-5
   GroupSummary overall;
-  std::vector<PassByBand> pass_by_bands;  // bands kPassByBandWidthMps wide, only those with pass-bys
+  std::vector<PassByBand> pass_by_bands;             // bands kPassByBandWidthMps wide, only those with pass-bys
   std::vector<DemonstrationOutcome> demonstrations;  // in benchmark order
 };
 

@@ -31,7 +31,8 @@ inline constexpr std::size_t kInteractionClassCount = 3;
 [[nodiscard]] std::string_view to_string(InteractionClass interaction);
 
 // One class per frame, for `frames` frames (frames past the segmentation's end are idle).
-using NearBackground = std::function<bool(const std::string& object, const std::string& background, std::uint64_t frame)>;
+using NearBackground =
+    std::function<bool(const std::string& object, const std::string& background, std::uint64_t frame)>;
 [[nodiscard]] std::vector<InteractionClass> frame_classes(const Segmentation& segmentation, std::uint64_t frames,
                                                           const NearBackground& near_background = {});
 

@@ -25,9 +25,9 @@ struct VelocityParameters {
   // difference of the averages at k+n and k-n over 2n frames: the noise of a raw difference over
   // a few frames would swamp a hand's speed at a few centimetres of detector noise.
   int smoothing_half_window{12};
-  double moving_speed{0.18};    // v_move, m/s: an element faster than this moves
-  double still_speed{0.18};     // an element slower than this is nearly still (contact-only)
-  double relative_speed{0.15};  // v_rel, m/s: two elements slower than this w.r.t. each other move together
+  double moving_speed{0.18};            // v_move, m/s: an element faster than this moves
+  double still_speed{0.18};             // an element slower than this is nearly still (contact-only)
+  double relative_speed{0.15};          // v_rel, m/s: two elements slower than this w.r.t. each other move together
   double hand_object_distance{0.15};    // d_ho, m, between the averaged positions
   double object_object_distance{0.20};  // d_oo, m
   // The held object slows near the background object: its speed decreasing over the last

@@ -38,7 +38,8 @@ class RobotClient {
   [[nodiscard]] virtual std::optional<JointState> joint_state(std::chrono::milliseconds timeout) = 0;
   // Runs the trajectory to its end. Throws TimeoutError when the robot does not answer within
   // `deadline` (its acceptance, then its result), or is lost before it answers.
-  [[nodiscard]] virtual CommandOutcome execute(const JointTrajectory& trajectory, std::chrono::milliseconds deadline) = 0;
+  [[nodiscard]] virtual CommandOutcome execute(const JointTrajectory& trajectory,
+                                               std::chrono::milliseconds deadline) = 0;
   // Moves (kMove) or closes (kGrasp) the fingers to `width` and waits for the result, as execute().
   [[nodiscard]] virtual CommandOutcome move_gripper(GripperAction action, double width, double speed, double force,
                                                     std::chrono::milliseconds deadline) = 0;
@@ -49,7 +50,8 @@ class WorldObserver {
   virtual ~WorldObserver() = default;
   // The objects' poses (table frame, as perception reports them) observed after this call began;
   // nullopt when none arrived within `timeout`.
-  [[nodiscard]] virtual std::optional<std::vector<ElementPose>> fresh_object_poses(std::chrono::milliseconds timeout) = 0;
+  [[nodiscard]] virtual std::optional<std::vector<ElementPose>> fresh_object_poses(
+      std::chrono::milliseconds timeout) = 0;
 };
 
 }  // namespace showme::executive

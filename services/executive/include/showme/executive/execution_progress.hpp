@@ -17,10 +17,10 @@ namespace showme::executive {
 
 struct ExecutionProgress {
   std::string demonstration;
-  std::string plan_digest;              // of the plan's Behavior Tree: another plan starts afresh
-  std::vector<std::uint32_t> done;      // action nodes (node ids) that succeeded
+  std::string plan_digest;                    // of the plan's Behavior Tree: another plan starts afresh
+  std::vector<std::uint32_t> done;            // action nodes (node ids) that succeeded
   std::optional<std::uint32_t> fingers_done;  // the running action whose finger motion ended
-  std::optional<std::string> held;      // the object in the hand, and its pose in the tip frame
+  std::optional<std::string> held;            // the object in the hand, and its pose in the tip frame
   Pose held_in_tip;
   std::vector<ElementPose> initial_object_poses;  // the first observation, before anything moved
 };
@@ -34,6 +34,7 @@ struct ExecutionProgress {
 void write_execution_progress(const std::filesystem::path& path, const ExecutionProgress& progress);
 
 // The progress file of `demonstration`'s plan in a state directory, which it creates if missing.
-[[nodiscard]] std::filesystem::path progress_file_in(const std::filesystem::path& state_dir, const std::string& demonstration);
+[[nodiscard]] std::filesystem::path progress_file_in(const std::filesystem::path& state_dir,
+                                                     const std::string& demonstration);
 
 }  // namespace showme::executive

@@ -11,8 +11,8 @@
 #include <vector>
 
 #include "showme/core/workcell.hpp"
-#include "showme/executive/placement_check.hpp"
 #include "showme/executive/motion_paths.hpp"
+#include "showme/executive/placement_check.hpp"
 #include "showme/executive/task_executor.hpp"
 
 namespace showme::executive {

@@ -17,8 +17,8 @@ struct PlacementError {
   double position_error_m{0.0};  // |achieved − demonstrated| of the object's position in the target's frame
   double yaw_error_rad{0.0};     // about the target's z axis, in [0, π]
   double angle_error_rad{0.0};   // the whole rotation between the two
-  Pose demonstrated;              // the object in the target's frame, as the plan has it
-  std::optional<Pose> achieved;   // ... and as it ended; absent when either was not seen
+  Pose demonstrated;             // the object in the target's frame, as the plan has it
+  std::optional<Pose> achieved;  // ... and as it ended; absent when either was not seen
 };
 
 // One entry per object, for its last placement in the plan (move_to(o, bg) with a relative pose),
@@ -27,6 +27,7 @@ struct PlacementError {
 // The rotation's twist about z: the angle of its rotated x axis in the xy plane (rad).
 [[nodiscard]] double yaw_of(const Eigen::Quaterniond& rotation);
 
-[[nodiscard]] std::vector<PlacementError> check_placements(const TaskPlan& plan, const std::vector<ElementPose>& final_poses);
+[[nodiscard]] std::vector<PlacementError> check_placements(const TaskPlan& plan,
+                                                           const std::vector<ElementPose>& final_poses);
 
 }  // namespace showme::executive

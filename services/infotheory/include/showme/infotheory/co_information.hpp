@@ -19,8 +19,7 @@ namespace showme::infotheory {
 
 // Co-information of the positions of n elements over one window, per axis of
 // parameters.axes and summed over them; each span holds one element's positions of the window.
-[[nodiscard]] double co_information_bits(
-    std::span<const std::span<const Eigen::Vector3d>> element_windows,
-    const InformationParameters& parameters);
+[[nodiscard]] double co_information_bits(std::span<const std::span<const Eigen::Vector3d>> element_windows,
+                                         const InformationParameters& parameters);
 
 }  // namespace showme::infotheory

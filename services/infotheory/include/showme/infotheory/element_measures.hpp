@@ -14,17 +14,14 @@
 namespace showme::infotheory {
 
 // Bins of one coordinate of a window of positions.
-[[nodiscard]] std::vector<Bin> axis_bins(std::span<const Eigen::Vector3d> positions, Axis axis,
-                                         double quantum);
+[[nodiscard]] std::vector<Bin> axis_bins(std::span<const Eigen::Vector3d> positions, Axis axis, double quantum);
 
 // Euclidean distance over the given axes only (the table plane by default).
-[[nodiscard]] double axis_distance(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
-                                   std::span<const Axis> axes);
+[[nodiscard]] double axis_distance(const Eigen::Vector3d& a, const Eigen::Vector3d& b, std::span<const Axis> axes);
 
 // Mean of axis_distance over the window, summed oldest frame first (the order PairWindow uses,
 // so both give the same bits and hence the same h_d bins).
-[[nodiscard]] double average_distance(std::span<const Eigen::Vector3d> a,
-                                      std::span<const Eigen::Vector3d> b,
+[[nodiscard]] double average_distance(std::span<const Eigen::Vector3d> a, std::span<const Eigen::Vector3d> b,
                                       const InformationParameters& parameters);
 
 }  // namespace showme::infotheory

@@ -14,8 +14,8 @@ namespace showme::infotheory {
 // Missing frame j between detections f1 < j < f2 (at most max_gap missing frames, i.e.
 // f2 - f1 - 1 <= max_gap) gets, per coordinate, exactly p1 + (p2 - p1) * ((j - f1) / (f2 - f1))
 // in double, and the slerp of the two orientations at the same fraction.
-[[nodiscard]] Pose interpolate_pose(const Pose& first, Frame first_frame, const Pose& second,
-                                    Frame second_frame, Frame frame);
+[[nodiscard]] Pose interpolate_pose(const Pose& first, Frame first_frame, const Pose& second, Frame second_frame,
+                                    Frame frame);
 
 // Streaming form: frames are pushed in order, one per frame starting at frame 0, and come out
 // final, in order, as soon as they are decided — a missing frame after a detection waits until

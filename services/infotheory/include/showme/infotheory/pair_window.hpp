@@ -19,8 +19,8 @@
 namespace showme::infotheory {
 
 struct WindowMeasures {
-  double average_distance = 0.0;          // d_avg_ab
-  double mutual_information_bits = 0.0;   // MI_ab, summed over the axes
+  double average_distance = 0.0;         // d_avg_ab
+  double mutual_information_bits = 0.0;  // MI_ab, summed over the axes
 };
 
 // What a pair keeps of its own: the joint histograms and the distances of its window.
@@ -48,7 +48,7 @@ class JointWindow {
   };
 
   InformationParameters parameters_;
-  std::vector<Slot> slots_;  // ring buffer indexed by frame modulo window_size
+  std::vector<Slot> slots_;                          // ring buffer indexed by frame modulo window_size
   std::vector<SlidingJointEntropy> axis_entropies_;  // one per parameters_.axes entry
   std::int64_t frames_pushed_ = 0;
   std::int64_t missing_in_window_ = 0;

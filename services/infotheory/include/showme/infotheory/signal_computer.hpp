@@ -93,8 +93,8 @@ class SignalComputer {
                                                      const InformationParameters& parameters);
 
 // The same rows computed from scratch for every frame (no sliding state): the reference.
-[[nodiscard]] std::vector<SignalRow> compute_signals_direct(
-    std::span<const NamedTrack> hands, std::span<const NamedTrack> objects,
-    const InformationParameters& parameters);
+[[nodiscard]] std::vector<SignalRow> compute_signals_direct(std::span<const NamedTrack> hands,
+                                                            std::span<const NamedTrack> objects,
+                                                            const InformationParameters& parameters);
 
 }  // namespace showme::infotheory

@@ -23,7 +23,8 @@ class SlidingEntropy {
 
   [[nodiscard]] double entropy_bits() const { return histogram_.entropy_bits(); }
   [[nodiscard]] double entropy_bits(EntropyEstimator estimator) const {
-    return estimator == EntropyEstimator::kMillerMadow ? histogram_.miller_madow_entropy_bits() : histogram_.entropy_bits();
+    return estimator == EntropyEstimator::kMillerMadow ? histogram_.miller_madow_entropy_bits()
+                                                       : histogram_.entropy_bits();
   }
   [[nodiscard]] std::int64_t size() const { return histogram_.total(); }
   [[nodiscard]] std::int64_t count(Bin bin) const { return histogram_.count(bin); }
@@ -54,7 +55,8 @@ class SlidingJointEntropy {
  public:
   void add(Bin first, Bin second) { histogram_.add(BinPair{first, second}); }
   [[nodiscard]] double entropy_bits(EntropyEstimator estimator) const {
-    return estimator == EntropyEstimator::kMillerMadow ? histogram_.miller_madow_entropy_bits() : histogram_.entropy_bits();
+    return estimator == EntropyEstimator::kMillerMadow ? histogram_.miller_madow_entropy_bits()
+                                                       : histogram_.entropy_bits();
   }
   // Throws showme::InvalidInputError when that pair has no sample in the window.
   void remove(Bin first, Bin second);

@@ -20,8 +20,7 @@ enum class Trend : std::uint8_t { kDecreasing, kIncreasing, kNeither };
 // Decreasing if more than half of the counted differences are negative, increasing if more
 // than half are positive, else neither (also when no difference can be formed).
 // Throws showme::InvalidInputError for a NaN value or a length below 2.
-[[nodiscard]] Trend trend_of(std::span<const std::optional<double>> history,
-                             int length = kDefaultTrendLength);
+[[nodiscard]] Trend trend_of(std::span<const std::optional<double>> history, int length = kDefaultTrendLength);
 [[nodiscard]] Trend trend_of(std::span<const double> history, int length = kDefaultTrendLength);
 
 // Streaming form: push one value (or nullopt) per frame; trend() is trend_of the last values.

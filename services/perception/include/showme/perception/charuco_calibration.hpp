@@ -51,9 +51,9 @@ struct CalibrationView {
 };
 
 struct CharucoCalibrationResult {
-  CameraCalibration calibration;  // reprojection_error_px set to rms_px
-  double rms_px{0.0};             // over every corner of every used view
-  cv::Vec4d intrinsics_std_dev;   // estimated standard deviations of fx, fy, cx, cy, pixels
+  CameraCalibration calibration;       // reprojection_error_px set to rms_px
+  double rms_px{0.0};                  // over every corner of every used view
+  cv::Vec4d intrinsics_std_dev;        // estimated standard deviations of fx, fy, cx, cy, pixels
   std::vector<CalibrationView> views;  // every view added, in order
 
   [[nodiscard]] int views_used() const;

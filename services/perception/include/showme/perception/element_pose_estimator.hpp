@@ -59,13 +59,13 @@ struct ElementObservation {
 };
 
 struct EstimatorResult {
-  std::vector<ElementPose> elements;          // in the table frame; absent when not seen
+  std::vector<ElementPose> elements;  // in the table frame; absent when not seen
   std::vector<ElementObservation> observations;
-  std::vector<int> unknown_ids;               // detected ids the map does not list, this image
-  std::vector<int> duplicate_ids;             // ids detected more than once in this image (dropped)
-  bool reference_seen{false};                 // the table reference marker was measured here
-  bool table_frame_known{false};              // false: no poses could be given this frame
-  int rejected{0};                            // element poses dropped for their reprojection error
+  std::vector<int> unknown_ids;    // detected ids the map does not list, this image
+  std::vector<int> duplicate_ids;  // ids detected more than once in this image (dropped)
+  bool reference_seen{false};      // the table reference marker was measured here
+  bool table_frame_known{false};   // false: no poses could be given this frame
+  int rejected{0};                 // element poses dropped for their reprojection error
 };
 
 class ElementPoseEstimator {

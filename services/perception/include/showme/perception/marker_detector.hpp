@@ -69,7 +69,8 @@ class MarkerDetector {
   // Every marker of the dictionary found in a BGR or grey image, in cv::aruco's order. An id seen
   // twice in one image is reported twice; the caller decides what that means. Markers dropped for
   // edges that do not fit go to `unfitted` when given.
-  [[nodiscard]] std::vector<MarkerDetection> detect(const cv::Mat& image, std::vector<MarkerDetection>* unfitted = nullptr) const;
+  [[nodiscard]] std::vector<MarkerDetection> detect(const cv::Mat& image,
+                                                    std::vector<MarkerDetection>* unfitted = nullptr) const;
 
   [[nodiscard]] const MarkerDetectorOptions& options() const { return options_; }
   [[nodiscard]] const cv::Ptr<cv::aruco::Dictionary>& dictionary() const { return dictionary_; }

@@ -22,8 +22,8 @@ namespace showme::perception {
 struct MarkerPlacement {
   int id{0};
   std::string element;
-  double side{0.05};          // metres
-  Pose element_from_marker;   // T_element_marker
+  double side{0.05};         // metres
+  Pose element_from_marker;  // T_element_marker
   friend bool operator==(const MarkerPlacement&, const MarkerPlacement&) = default;
 };
 

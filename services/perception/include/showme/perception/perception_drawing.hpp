@@ -16,7 +16,8 @@ void draw_perception(cv::Mat& image, const FramePoses& poses, const PerceptionPi
 
 // Where a point of the table frame appears in the (distorted) image, when the camera's pose in
 // the table is known and the point is in front of it.
-[[nodiscard]] std::optional<cv::Point2d> project_to_image(const Eigen::Vector3d& point_in_table, const Pose& table_from_camera,
+[[nodiscard]] std::optional<cv::Point2d> project_to_image(const Eigen::Vector3d& point_in_table,
+                                                          const Pose& table_from_camera,
                                                           const CameraCalibration& calibration);
 
 }  // namespace showme::perception

@@ -45,15 +45,15 @@ struct PerceptionOptions {
 
 struct PerceptionReport {
   std::int64_t frames{0};
-  std::map<int, std::int64_t> detections_per_id;        // frames in which each known id was detected
+  std::map<int, std::int64_t> detections_per_id;           // frames in which each known id was detected
   std::map<std::string, std::int64_t> frames_per_element;  // frames in which each element got a pose
-  std::map<int, std::int64_t> unknown_ids;              // id not in the map -> frames it was seen in
-  std::int64_t frames_without_table_reference{0};       // the map has a reference, not seen this frame
-  std::int64_t frames_without_table_frame{0};           // frames that got no poses at all for it
-  std::int64_t duplicate_detections{0};                 // an id seen twice in one frame (dropped)
-  std::int64_t unfitted_detections{0};                  // edges did not fit (partly covered; dropped)
-  std::int64_t rejected_poses{0};                       // dropped for their reprojection error
-  std::string table_frame;                              // where the poses are: "reference marker", ...
+  std::map<int, std::int64_t> unknown_ids;                 // id not in the map -> frames it was seen in
+  std::int64_t frames_without_table_reference{0};          // the map has a reference, not seen this frame
+  std::int64_t frames_without_table_frame{0};              // frames that got no poses at all for it
+  std::int64_t duplicate_detections{0};                    // an id seen twice in one frame (dropped)
+  std::int64_t unfitted_detections{0};                     // edges did not fit (partly covered; dropped)
+  std::int64_t rejected_poses{0};                          // dropped for their reprojection error
+  std::string table_frame;                                 // where the poses are: "reference marker", ...
 };
 
 class PerceptionPipeline {

@@ -49,7 +49,7 @@ class VideoSource {
   [[nodiscard]] cv::Size frame_size() const;
   // Frames the container announces; nullopt for a live camera or when the container does not say.
   [[nodiscard]] std::optional<std::int64_t> announced_frames() const;
-  [[nodiscard]] bool truncated() const;      // the stream ended before announced_frames()
+  [[nodiscard]] bool truncated() const;           // the stream ended before announced_frames()
   [[nodiscard]] const std::string& name() const;  // the file or device, for messages
 
  private:

@@ -20,9 +20,9 @@ namespace showme::report {
 struct ReportInputs {
   std::string source_name;  // the video or pose stream, for the title
   std::vector<Keyframe> keyframes;
-  std::string keyframes_note;             // why there are none, e.g. "no video given"
+  std::string keyframes_note;                     // why there are none, e.g. "no video given"
   std::optional<nlohmann::ordered_json> replica;  // a replica record (replica.json, docs/formats.md)
-  std::string replica_note;               // why there is none
+  std::string replica_note;                       // why there is none
 };
 
 // Throws InvalidInputError when the task plan does not load as a Behavior Tree, or for a replica
@@ -30,6 +30,7 @@ struct ReportInputs {
 [[nodiscard]] std::string analysis_report_html(const analysis::AnalysisResult& result, const ReportInputs& inputs);
 
 // Written beside `path` and renamed into place; throws OutputError when it cannot be.
-void write_analysis_report(const analysis::AnalysisResult& result, const ReportInputs& inputs, const std::filesystem::path& path);
+void write_analysis_report(const analysis::AnalysisResult& result, const ReportInputs& inputs,
+                           const std::filesystem::path& path);
 
 }  // namespace showme::report

@@ -36,12 +36,14 @@ inline constexpr int kKeyframeWidth = 480;  // pixels; the video's own width whe
 
 // The frames worth showing, in order: each unit's first and middle frame and each activity's
 // last, thinned evenly to at most `max_keyframes`.
-[[nodiscard]] std::vector<std::uint64_t> keyframe_frames(const Segmentation& segmentation, std::size_t max_keyframes = kMaxKeyframes);
+[[nodiscard]] std::vector<std::uint64_t> keyframe_frames(const Segmentation& segmentation,
+                                                         std::size_t max_keyframes = kMaxKeyframes);
 
 // Decodes the video once up to the last keyframe and perceives each keyframe afresh. A keyframe
 // beyond the video's end is left out. Throws InvalidInputError for a video that does not open or
 // a calibration of another image size.
-[[nodiscard]] std::vector<Keyframe> render_keyframes(const KeyframeVideo& source, const analysis::AnalysisResult& result,
+[[nodiscard]] std::vector<Keyframe> render_keyframes(const KeyframeVideo& source,
+                                                     const analysis::AnalysisResult& result,
                                                      std::size_t max_keyframes = kMaxKeyframes);
 
 }  // namespace showme::report

@@ -5,12 +5,12 @@
 namespace showme::scene {
 
 struct SceneGraphParameters {
-  double epsilon_mi_bits{0.05};           // MI above this: the two elements share information
-  double hand_object_distance{0.15};      // d_ho, metres
-  double object_object_distance{0.20};    // d_oo, metres
-  double same_direction_degrees{30.0};    // dynamic OO: displacements within this angle
-  double minimum_displacement{0.01};      // "moving": displacement longer than this (= q)
-  double frame_rate_hz{30.0};             // sample rate of the pose stream
+  double epsilon_mi_bits{0.05};         // MI above this: the two elements share information
+  double hand_object_distance{0.15};    // d_ho, metres
+  double object_object_distance{0.20};  // d_oo, metres
+  double same_direction_degrees{30.0};  // dynamic OO: displacements within this angle
+  double minimum_displacement{0.01};    // "moving": displacement longer than this (= q)
+  double frame_rate_hz{30.0};           // sample rate of the pose stream
   // Robust mode: of the objects the hand manipulates and is over (box footprint grown by
   // footprint_margin), the largest is the one it holds — a tray rather than the cup on it that
   // happens to be nearer. Needs object sizes; off in the paper's mode.

@@ -65,7 +65,7 @@ struct RenderedVideo {
   std::filesystem::path calibration;  // <stem>_calibration.yaml, see write_calibration
   std::filesystem::path marker_map;   // <stem>_markers.yaml, see perception::write_marker_map
   std::int64_t frames{0};
-  double seconds_per_frame{0.0};      // wall time spent per frame, rendering and encoding
+  double seconds_per_frame{0.0};  // wall time spent per frame, rendering and encoding
 };
 
 [[nodiscard]] std::filesystem::path calibration_path_for(const std::filesystem::path& video_path);

@@ -6,8 +6,8 @@
 #include <cstdint>
 #include <optional>
 
-#include "showme/video_synthesis/camera_model.hpp"
 #include "showme/perception/marker_map.hpp"
+#include "showme/video_synthesis/camera_model.hpp"
 
 namespace showme::video_synthesis {
 
@@ -15,10 +15,10 @@ namespace showme::video_synthesis {
 // the table) that wanders across the image on a Lissajous path.
 struct LightingEffect {
   bool enabled{true};
-  double gain_amplitude{0.10};    // fraction of the mean brightness
+  double gain_amplitude{0.10};  // fraction of the mean brightness
   double gain_period_s{7.0};
-  double shadow_strength{0.30};   // fraction of light removed at the shadow's centre
-  double shadow_radius_px{240.0}; // standard deviation of its Gaussian fall-off
+  double shadow_strength{0.30};    // fraction of light removed at the shadow's centre
+  double shadow_radius_px{240.0};  // standard deviation of its Gaussian fall-off
   double shadow_period_s{11.0};
 };
 
@@ -27,7 +27,7 @@ struct LightingEffect {
 // blurred.
 struct MotionBlurEffect {
   bool enabled{true};
-  double shutter_fraction{0.5};   // exposure time as a fraction of the frame interval
+  double shutter_fraction{0.5};  // exposure time as a fraction of the frame interval
   double max_length_px{60.0};
 };
 
@@ -53,10 +53,10 @@ struct RenderOptions {
   CameraModel camera{default_camera_model()};
   std::optional<perception::MarkerMap> marker_map;  // empty: perception::default_marker_map(scene)
   RenderEffects effects;
-  double fps{30.0};                     // frame k is at time k / fps
-  std::uint64_t table_seed{7};          // wood texture
-  bool draw_forearm{true};              // an arm leaves the wrist along the hand's -x, rising
-  int quiet_zone_cells{1};              // white margin around each marker, in marker cells
+  double fps{30.0};             // frame k is at time k / fps
+  std::uint64_t table_seed{7};  // wood texture
+  bool draw_forearm{true};      // an arm leaves the wrist along the hand's -x, rising
+  int quiet_zone_cells{1};      // white margin around each marker, in marker cells
 
   // Throws InvalidInputError naming the first unusable option.
   void validate() const;

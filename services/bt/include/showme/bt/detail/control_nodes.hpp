@@ -7,8 +7,8 @@
 
 namespace showme::bt::detail {
 
-inline constexpr std::array<std::string_view, 5> kControlNodes = {
-    "Sequence", "SequenceWithMemory", "ReactiveSequence", "Fallback", "ReactiveFallback"};
+inline constexpr std::array<std::string_view, 5> kControlNodes = {"Sequence", "SequenceWithMemory", "ReactiveSequence",
+                                                                  "Fallback", "ReactiveFallback"};
 
 [[nodiscard]] inline bool is_control_node(std::string_view kind) {
   for (const auto control : kControlNodes) {

@@ -14,7 +14,9 @@
 namespace showme::dds::detail {
 
 [[nodiscard]] inline char* copy_string(const std::string& value) { return dds_string_dup(value.c_str()); }
-[[nodiscard]] inline std::string read_string(const char* value) { return value != nullptr ? std::string(value) : std::string(); }
+[[nodiscard]] inline std::string read_string(const char* value) {
+  return value != nullptr ? std::string(value) : std::string();
+}
 
 template <class Sequence, class Element, class Convert>
 void fill_sequence(Sequence& sequence, const std::vector<Element>& values, Convert convert) {

@@ -3,10 +3,10 @@
 #pragma once
 
 #include <array>
+#include <bit>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
-#include <bit>
 #include <functional>
 #include <vector>
 
@@ -129,9 +129,7 @@ class SlidingHistogram {
 
   [[nodiscard]] std::int64_t total() const { return total_; }
   [[nodiscard]] std::size_t distinct() const { return distinct_; }
-  [[nodiscard]] std::int64_t count(const Key& key) const {
-    return slots_.empty() ? 0 : slots_[find(key)].count;
-  }
+  [[nodiscard]] std::int64_t count(const Key& key) const { return slots_.empty() ? 0 : slots_[find(key)].count; }
 
  private:
   // Open addressing with linear probing: a window holds a few dozen bins, and a flat table of

@@ -26,9 +26,7 @@ struct EdgeLens {
 // again without the points more than 0.5 px off it) and adjacent lines intersect in the corners.
 // Up to three passes, until no corner moves 0.02 px; the lens is applied to the last. nullopt
 // when a side lacks contrast or leaves the image, or a corner would move more than 3 px.
-[[nodiscard]] std::optional<std::array<cv::Point2f, 4>> refine_corners_on_edges(const cv::Mat& grey,
-                                                                               const std::array<cv::Point2f, 4>& corners,
-                                                                               int cells_across,
-                                                                               const EdgeLens* lens = nullptr);
+[[nodiscard]] std::optional<std::array<cv::Point2f, 4>> refine_corners_on_edges(
+    const cv::Mat& grey, const std::array<cv::Point2f, 4>& corners, int cells_across, const EdgeLens* lens = nullptr);
 
 }  // namespace showme::perception::detail

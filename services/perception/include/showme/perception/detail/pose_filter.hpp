@@ -30,8 +30,8 @@ class PoseFilter {
   int max_gap_frames_;
   std::optional<std::int64_t> last_frame_;
   double last_time_s_{0.0};
-  Pose pose_;                                              // filtered
-  Eigen::Vector3d velocity_{Eigen::Vector3d::Zero()};      // filtered, m/s
+  Pose pose_;                                                  // filtered
+  Eigen::Vector3d velocity_{Eigen::Vector3d::Zero()};          // filtered, m/s
   Eigen::Vector3d angular_velocity_{Eigen::Vector3d::Zero()};  // filtered, rad/s
 };
 

@@ -21,7 +21,8 @@ class Projector {
   // beyond the usable radius.
   [[nodiscard]] std::optional<std::vector<cv::Point2f>> project(const std::vector<Eigen::Vector3d>& table_points) const;
   // The same points through the pinhole alone (camera matrix, no distortion), on the same terms.
-  [[nodiscard]] std::optional<std::vector<cv::Point2f>> project_undistorted(const std::vector<Eigen::Vector3d>& table_points) const;
+  [[nodiscard]] std::optional<std::vector<cv::Point2f>> project_undistorted(
+      const std::vector<Eigen::Vector3d>& table_points) const;
   [[nodiscard]] Eigen::Vector3d camera_position() const { return camera_position_; }
   [[nodiscard]] const CameraModel& camera() const { return camera_; }
 
