@@ -14,6 +14,7 @@
 
 #include "commands.hpp"
 #include "dds_round_trip.hpp"
+#include "showme/bench/process_usage.hpp"
 #include "showme/bench/service_process.hpp"
 #include "showme/core/error.hpp"
 #include "showme/core/text_file.hpp"
@@ -54,6 +55,8 @@ std::string_view profile_description(dds::QosProfile profile) {
       return "reliable, keep last 1, transient local";
     case dds::QosProfile::kCommand:
       return "reliable, keep all, volatile, liveliness leased";
+    case dds::QosProfile::kRequestReply:
+      return "reliable, keep all, volatile";
   }
   return "";
 }

@@ -71,8 +71,8 @@ std::vector<RoundTripWindow> typed_layer_round_trips(const std::string& showme_b
                                                      const RoundTripSettings& settings) {
   const auto domain = static_cast<dds_domainid_t>(settings.domain_id);
   dds::Participant participant(domain);
-  dds::Writer<dds::Ping> pings(participant, kPingTopic, settings.profile);
-  dds::Reader<dds::Ping> pongs(participant, kPongTopic, settings.profile);
+  dds::Writer<dds::Ping> pings(participant, dds::Topic<dds::Ping>{kPingTopic, settings.profile});
+  dds::Reader<dds::Ping> pongs(participant, dds::Topic<dds::Ping>{kPongTopic, settings.profile});
 
   bench::ServiceProcess pong(showme_binary, {"bench", "dds", "--pong", "--domain", std::to_string(settings.domain_id),
                                              "--profile", std::string(dds::to_string(settings.profile))});
@@ -121,8 +121,8 @@ std::vector<RoundTripWindow> typed_layer_round_trips(const std::string& showme_b
 int serve_typed_layer_pongs(int domain_id, dds::QosProfile profile) {
   const ShutdownSignal shutdown;
   dds::Participant participant(static_cast<dds_domainid_t>(domain_id));
-  dds::Reader<dds::Ping> pings(participant, kPingTopic, profile);
-  dds::Writer<dds::Ping> pongs(participant, kPongTopic, profile);
+  dds::Reader<dds::Ping> pings(participant, dds::Topic<dds::Ping>{kPingTopic, profile});
+  dds::Writer<dds::Ping> pongs(participant, dds::Topic<dds::Ping>{kPongTopic, profile});
   fmt::print("pong: ready on domain {}\n", domain_id);
   std::fflush(stdout);
   while (!shutdown.requested()) {
