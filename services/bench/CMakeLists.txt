@@ -11,4 +11,5 @@ showme_add_library(showme_bench
     src/soak_tally.cpp
     src/synthetic_demonstration.cpp
   # fmt and threads are public: the load sender is a template in its header.
-  PUBLIC_DEPENDS showme::showme_core showme::showme_infotheory Eigen3::Eigen fmt::fmt Threads::Threads)
+  PUBLIC_DEPENDS showme::showme_core showme::showme_infotheory Eigen3::Eigen fmt::fmt Threads::Threads
+  PRIVATE_DEPENDS showme::showme_dataset)

@@ -1,42 +1,59 @@
-// Demonstrations scripted move by move for the analysis tests: elements placed on the table, then
-// groups of them moved together with a minimum-jerk profile, waved back and forth, or left still,
-// frame by frame at 30 Hz — the pose stream a camera would give of such a scene, without noise.
+// Demonstrations scripted move by move for the analysis tests, on the dataset's motion script:
+// one hand and objects placed on the table, then the hand moving, alone or with the objects it
+// carries, with a minimum-jerk profile, waving back and forth or keeping still, frame by frame at
+// 30 Hz. The pose stream a camera would give of such a scene, without noise, tremor or lean.
 #pragma once
 
 #include <Eigen/Core>
 
-#include <cmath>
-#include <map>
+#include <algorithm>
+#include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "showme/core/pose_stream.hpp"
 #include "showme/core/scene_description.hpp"
+#include "showme/dataset/motion_script.hpp"
 
 namespace showme::testing {
 
 class ScriptedDemonstration {
  public:
+  static constexpr double kFps = 30.0;
+
+  // The first element placed is the hand; the others are objects, placed before anything moves.
   ScriptedDemonstration& place(const std::string& element, double x, double y, double z = 0.0) {
-    paths_[element] = std::vector<Eigen::Vector3d>(static_cast<std::size_t>(frames_) + 1, Eigen::Vector3d(x, y, z));
+    if (!script_) {
+      script_.emplace(kFps, dataset::ScriptedHand{element, Eigen::Vector3d(x, y, z), 0.0, {}, 0.0});
+      return *this;
+    }
+    Pose pose;
+    pose.position = Eigen::Vector3d(x, y, z);
+    script_->add_object(element, pose);
     return *this;
   }
 
   // Everyone keeps still.
   ScriptedDemonstration& wait(int frames) {
-    for (int i = 0; i < frames; ++i) step({}, Eigen::Vector3d::Zero());
+    script().hold(frames / kFps);
     return *this;
   }
 
-  // The group moves by (dx, dy) over `frames`, starting and ending at rest (minimum jerk).
+  // The hand, with the objects of the group it carries, moves by (dx, dy) over `frames`,
+  // starting and ending at rest (minimum jerk).
   ScriptedDemonstration& move(const std::vector<std::string>& group, double dx, double dy, int frames) {
-    const Eigen::Vector3d delta(dx, dy, 0.0);
-    double done = 0.0;
-    for (int i = 1; i <= frames; ++i) {
-      const double t = static_cast<double>(i) / frames;
-      const double s = t * t * t * (10.0 - 15.0 * t + 6.0 * t * t);
-      step(group, delta * (s - done));
-      done = s;
+    dataset::MotionScript& motion = script();
+    if (std::find(group.begin(), group.end(), motion.hand()) == group.end()) {
+      throw std::logic_error("a scripted group moves only with the hand '" + motion.hand() + "'");
+    }
+    for (const auto& member : group) {
+      if (member != motion.hand()) motion.grip(member);
+    }
+    const Eigen::Vector3d from = motion.hand_position();
+    motion.travel_timed(dataset::HandPath{from, from + Eigen::Vector3d(dx, dy, 0.0)}, frames / kFps);
+    for (const auto& member : group) {
+      if (member != motion.hand()) motion.let_go(member);
     }
     return *this;
   }
@@ -44,7 +61,7 @@ class ScriptedDemonstration {
   // The group moves so that `element` ends at (x, y).
   ScriptedDemonstration& move_to(const std::vector<std::string>& group, const std::string& element, double x, double y,
                                  int frames) {
-    const Eigen::Vector3d& at = paths_.at(element).back();
+    const Eigen::Vector3d at = script().pose_of(element).position;
     return move(group, x - at.x(), y - at.y(), frames);
   }
 
@@ -58,37 +75,17 @@ class ScriptedDemonstration {
     return *this;
   }
 
-  [[nodiscard]] int frames() const { return frames_ + 1; }
+  [[nodiscard]] int frames() const { return static_cast<int>(script_ ? script_->frame() + 1 : 0); }
 
-  [[nodiscard]] PoseStream pose_stream() const {
-    PoseStream stream;
-    for (int frame = 0; frame <= frames_; ++frame) {
-      for (const auto& [name, path] : paths_) {
-        PoseSample sample;
-        sample.frame = frame;
-        sample.time_s = frame / 30.0;
-        sample.element = name;
-        sample.pose.position = path[static_cast<std::size_t>(frame)];
-        stream.samples.push_back(sample);
-      }
-    }
-    return stream;
-  }
+  [[nodiscard]] PoseStream pose_stream() const { return script_ ? script_->pose_stream() : PoseStream{}; }
 
  private:
-  void step(const std::vector<std::string>& group, const Eigen::Vector3d& delta) {
-    ++frames_;
-    for (auto& [name, path] : paths_) {
-      Eigen::Vector3d next = path.back();
-      for (const auto& member : group) {
-        if (member == name) next += delta;
-      }
-      path.push_back(next);
-    }
+  dataset::MotionScript& script() {
+    if (!script_) throw std::logic_error("place the hand before scripting its moves");
+    return *script_;
   }
 
-  int frames_{0};
-  std::map<std::string, std::vector<Eigen::Vector3d>> paths_;
+  std::optional<dataset::MotionScript> script_;
 };
 
 inline SceneDescription scene_of(const std::vector<std::string>& hands, const std::vector<std::string>& objects) {

@@ -4,8 +4,8 @@
 
 #include <cmath>
 
-#include "sensor_noise.hpp"
 #include "showme/core/error.hpp"
+#include "showme/dataset/sensor_noise.hpp"
 #include "task_scripts.hpp"
 
 namespace showme::dataset {

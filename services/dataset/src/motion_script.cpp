@@ -1,4 +1,4 @@
-#include "motion_script.hpp"
+#include "showme/dataset/motion_script.hpp"
 
 #include <fmt/format.h>
 
@@ -13,8 +13,6 @@ namespace showme::dataset {
 namespace {
 
 constexpr double kPi = std::numbers::pi;
-// The hand turns a little into a sideways motion: radians of yaw per m/s along the table's x.
-constexpr double kYawPerLateralSpeed = 0.3;
 constexpr double kMaximumYawLean = 0.25;
 
 Eigen::Vector3d sideways(const Eigen::Vector3d& start, const Eigen::Vector3d& end) {
@@ -40,6 +38,11 @@ struct Quintic {
 
 }  // namespace
 
+double minimum_jerk(double t) {
+  const double s = std::clamp(t, 0.0, 1.0);
+  return s * s * s * (10.0 - 15.0 * s + 6.0 * s * s);
+}
+
 Eigen::Vector3d HandPath::at(double u) const {
   const double bulge = std::sin(kPi * u);
   return start + (end - start) * u + sideways(start, end) * (bow_m * bulge) +
@@ -64,24 +67,54 @@ HandPath HandPath::shifted(const Eigen::Vector3d& offset) const {
   return {start + offset, end + offset, bow_m, lift_m};
 }
 
+MotionScript::MotionScript(double fps, ScriptedHand hand) : fps_(fps) { add_hand(std::move(hand)); }
+
 MotionScript::MotionScript(double fps, std::string hand, const Eigen::Vector3d& hand_start, double hand_yaw,
                            const Tremor& tremor)
-    : fps_(fps), hand_(std::move(hand)), hand_yaw_(hand_yaw), tremor_(tremor), nominal_hand_(hand_start) {
+    : MotionScript(fps, ScriptedHand{std::move(hand), hand_start, hand_yaw, tremor}) {}
+
+void MotionScript::add_hand(ScriptedHand hand) {
+  if (!hands_.empty() && hands_.front().track.size() != 1) {
+    throw Error(fmt::format("hand '{}' added after the script started", hand.name));
+  }
+  if (object_tracks_.contains(hand.name) ||
+      std::any_of(hands_.begin(), hands_.end(), [&](const Hand& other) { return other.spec.name == hand.name; })) {
+    throw Error(fmt::format("element '{}' added twice", hand.name));
+  }
   Pose pose;
-  pose.position = hand_start;
-  pose.orientation = Eigen::Quaterniond(Eigen::AngleAxisd(hand_yaw, Eigen::Vector3d::UnitZ()));
-  hand_track_.push_back(pose);
+  pose.position = hand.start;
+  pose.orientation = Eigen::Quaterniond(Eigen::AngleAxisd(hand.yaw, Eigen::Vector3d::UnitZ()));
+  const Eigen::Vector3d start = hand.start;
+  hands_.push_back({std::move(hand), start, {pose}});
 }
 
 void MotionScript::add_object(const std::string& name, const Pose& pose) {
-  if (hand_track_.size() != 1) throw Error(fmt::format("object '{}' added after the script started", name));
-  if (object_tracks_.contains(name) || name == hand_) throw Error(fmt::format("element '{}' added twice", name));
+  if (hands_.front().track.size() != 1) throw Error(fmt::format("object '{}' added after the script started", name));
+  if (object_tracks_.contains(name) ||
+      std::any_of(hands_.begin(), hands_.end(), [&](const Hand& hand) { return hand.spec.name == name; })) {
+    throw Error(fmt::format("element '{}' added twice", name));
+  }
   object_order_.push_back(name);
   object_tracks_[name].push_back(pose);
 }
 
+std::size_t MotionScript::hand_index(const std::string& hand) const {
+  for (std::size_t i = 0; i < hands_.size(); ++i) {
+    if (hands_[i].spec.name == hand) return i;
+  }
+  throw Error(fmt::format("no hand '{}' in the script", hand));
+}
+
+void MotionScript::act_with(const std::string& hand) { acting_ = hand_index(hand); }
+
+const Eigen::Vector3d& MotionScript::hand_position(const std::string& hand) const {
+  return hands_[hand_index(hand)].nominal;
+}
+
 const std::vector<Pose>& MotionScript::track(const std::string& element) const {
-  if (element == hand_) return hand_track_;
+  for (const auto& hand : hands_) {
+    if (hand.spec.name == element) return hand.track;
+  }
   const auto found = object_tracks_.find(element);
   if (found == object_tracks_.end()) throw Error(fmt::format("no element '{}' in the script", element));
   return found->second;
@@ -90,27 +123,47 @@ const std::vector<Pose>& MotionScript::track(const std::string& element) const {
 const Pose& MotionScript::pose_of(const std::string& element) const { return track(element).back(); }
 
 void MotionScript::step(const Eigen::Vector3d& nominal_hand) {
-  const Eigen::Vector3d velocity = (nominal_hand - nominal_hand_) * fps_;
-  nominal_hand_ = nominal_hand;
-  const double t = static_cast<double>(hand_track_.size()) / fps_;
-  const double w = 2.0 * kPi * tremor_.frequency_hz * t;
-  // Two incommensurate components per axis, so the tremor never repeats exactly.
-  const Eigen::Vector3d tremor =
-      tremor_.amplitude_m *
-      Eigen::Vector3d(0.7 * std::sin(w + tremor_.phases.x()) + 0.3 * std::sin(1.37 * w + tremor_.phases.y()),
-                      0.7 * std::sin(w + tremor_.phases.y()) + 0.3 * std::sin(1.61 * w + tremor_.phases.z()),
-                      0.4 * std::sin(w + tremor_.phases.z()));
-  const double lean = std::clamp(kYawPerLateralSpeed * velocity.x(), -kMaximumYawLean, kMaximumYawLean);
-  Pose hand;
-  hand.position = nominal_hand + tremor;
-  hand.orientation = Eigen::Quaterniond(Eigen::AngleAxisd(hand_yaw_ + lean, Eigen::Vector3d::UnitZ()));
-  hand_track_.push_back(hand);
+  std::vector<Eigen::Vector3d> nominal;
+  nominal.reserve(hands_.size());
+  for (const auto& hand : hands_) nominal.push_back(hand.nominal);
+  nominal[acting_] = nominal_hand;
+  step_all(nominal);
+}
+
+void MotionScript::step_hands(const std::map<std::string, Eigen::Vector3d>& nominal_hands) {
+  std::vector<Eigen::Vector3d> nominal;
+  nominal.reserve(hands_.size());
+  for (const auto& hand : hands_) nominal.push_back(hand.nominal);
+  for (const auto& [name, position] : nominal_hands) nominal[hand_index(name)] = position;
+  step_all(nominal);
+}
+
+void MotionScript::step_all(const std::vector<Eigen::Vector3d>& nominal) {
+  for (std::size_t i = 0; i < hands_.size(); ++i) {
+    Hand& hand = hands_[i];
+    const Tremor& tremor_of = hand.spec.tremor;
+    const Eigen::Vector3d velocity = (nominal[i] - hand.nominal) * fps_;
+    hand.nominal = nominal[i];
+    const double t = static_cast<double>(hand.track.size()) / fps_;
+    const double w = 2.0 * kPi * tremor_of.frequency_hz * t;
+    // Two incommensurate components per axis, so the tremor never repeats exactly.
+    const Eigen::Vector3d tremor =
+        tremor_of.amplitude_m *
+        Eigen::Vector3d(0.7 * std::sin(w + tremor_of.phases.x()) + 0.3 * std::sin(1.37 * w + tremor_of.phases.y()),
+                        0.7 * std::sin(w + tremor_of.phases.y()) + 0.3 * std::sin(1.61 * w + tremor_of.phases.z()),
+                        0.4 * std::sin(w + tremor_of.phases.z()));
+    const double lean = std::clamp(hand.spec.yaw_per_lateral_speed * velocity.x(), -kMaximumYawLean, kMaximumYawLean);
+    Pose pose;
+    pose.position = nominal[i] + tremor;
+    pose.orientation = Eigen::Quaterniond(Eigen::AngleAxisd(hand.spec.yaw + lean, Eigen::Vector3d::UnitZ()));
+    hand.track.push_back(pose);
+  }
   for (auto& [name, track] : object_tracks_) {
     const auto grip = grips_.find(name);
     if (grip == grips_.end()) {
       track.push_back(track.back());
     } else {
-      Pose pose = hand * grip->second;
+      Pose pose = hands_[grip->second.hand].track.back() * grip->second.in_hand;
       pose.orientation.normalize();
       track.push_back(pose);
     }
@@ -119,7 +172,7 @@ void MotionScript::step(const Eigen::Vector3d& nominal_hand) {
 
 void MotionScript::hold(double seconds) {
   const auto frames = static_cast<int>(std::lround(seconds * fps_));
-  for (int i = 0; i < frames; ++i) step(nominal_hand_);
+  for (int i = 0; i < frames; ++i) step(acting().nominal);
 }
 
 double MotionScript::leg_duration(const HandPath& path, double u0, double v0, double u1, double v1, double peak) const {
@@ -165,7 +218,7 @@ void MotionScript::run_leg(const HandPath& path, double u0, double v0, double u1
 
 void MotionScript::travel(const HandPath& requested, double peak_speed_mps, std::vector<ViaPoint> via) {
   HandPath path = requested;
-  path.start = nominal_hand_;
+  path.start = acting().nominal;
   std::sort(via.begin(), via.end(), [](const ViaPoint& a, const ViaPoint& b) { return a.u < b.u; });
   double u = 0.0;
   double speed = 0.0;
@@ -181,18 +234,21 @@ void MotionScript::travel(const HandPath& requested, double peak_speed_mps, std:
 
 void MotionScript::travel_timed(const HandPath& requested, double seconds) {
   HandPath path = requested;
-  path.start = nominal_hand_;
+  path.start = acting().nominal;
   run_leg(path, 0.0, 0.0, 1.0, 0.0, seconds);
 }
 
-void MotionScript::grip(const std::string& object) { grips_[object] = hand_track_.back().inverse() * pose_of(object); }
+void MotionScript::grip(const std::string& object) {
+  grips_[object] = Grip{acting_, acting().track.back().inverse() * pose_of(object)};
+}
 
 void MotionScript::let_go(const std::string& object) { grips_.erase(object); }
 
 PoseStream MotionScript::pose_stream() const {
   PoseStream stream;
-  stream.samples.reserve(hand_track_.size() * (1 + object_order_.size()));
-  for (std::size_t frame = 0; frame < hand_track_.size(); ++frame) {
+  const std::size_t frames = hands_.front().track.size();
+  stream.samples.reserve(frames * (hands_.size() + object_order_.size()));
+  for (std::size_t frame = 0; frame < frames; ++frame) {
     const auto add = [&](const std::string& name, const Pose& pose) {
       PoseSample sample;
       sample.frame = static_cast<std::int64_t>(frame);
@@ -201,7 +257,7 @@ PoseStream MotionScript::pose_stream() const {
       sample.pose = pose;
       stream.samples.push_back(std::move(sample));
     };
-    add(hand_, hand_track_[frame]);
+    for (const auto& hand : hands_) add(hand.spec.name, hand.track[frame]);
     for (const auto& name : object_order_) add(name, object_tracks_.at(name)[frame]);
   }
   return stream;

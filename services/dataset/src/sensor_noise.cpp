@@ -1,10 +1,13 @@
-#include "sensor_noise.hpp"
+#include "showme/dataset/sensor_noise.hpp"
+
+#include <fmt/format.h>
 
 #include <bit>
 #include <map>
 #include <string>
 
 #include "random_stream.hpp"
+#include "showme/core/error.hpp"
 
 namespace showme::dataset {
 namespace {
@@ -16,7 +19,14 @@ constexpr double kMeanLossLength = 0.5 * 1.0 + 0.5 * (2.0 + kLongestBurst) / 2.0
 }  // namespace
 
 PoseStream apply_sensor_noise(const PoseStream& stream, const SensorNoise& noise) {
-  if (noise.sigma_m == 0.0 && noise.dropout_rate == 0.0) return stream;
+  if (noise.sigma_m == 0.0 && noise.dropout_rate == 0.0 && noise.occlusion_rate == 0.0) return stream;
+  if (noise.occlusion_rate > 0.0 &&
+      (noise.occlusion_min_frames < 1 || noise.occlusion_max_frames < noise.occlusion_min_frames)) {
+    throw InvalidInputError(fmt::format("sensor noise: occlusions of {} to {} frames", noise.occlusion_min_frames,
+                                        noise.occlusion_max_frames));
+  }
+  RandomStream occlusions(mix_seed({noise.seed, std::bit_cast<std::uint64_t>(noise.occlusion_rate), 0x0CC1ULL}));
+  std::map<std::string, int> frames_left_occluded;
   RandomStream random(mix_seed({noise.seed, std::bit_cast<std::uint64_t>(noise.sigma_m),
                                 std::bit_cast<std::uint64_t>(noise.dropout_rate), 0x7015EULL}));
   // A loss starts in a detected frame with this probability, so that on average
@@ -38,6 +48,17 @@ PoseStream apply_sensor_noise(const PoseStream& stream, const SensorNoise& noise
     int& lost = frames_left_lost[sample.element];
     if (lost == 0 && loss < start_probability) {
       lost = burst < 0.5 ? 1 : 2 + static_cast<int>(length * (kLongestBurst - 1));
+    }
+    if (noise.occlusion_rate > 0.0) {
+      int& occluded = frames_left_occluded[sample.element];
+      const double start = occlusions.uniform();
+      const int frames = occlusions.integer(noise.occlusion_min_frames, noise.occlusion_max_frames);
+      if (occluded == 0 && start < noise.occlusion_rate) occluded = frames;
+      if (occluded > 0) {
+        --occluded;
+        if (lost > 0) --lost;
+        continue;
+      }
     }
     if (lost > 0) {
       --lost;

@@ -10,9 +10,9 @@
 #include <numbers>
 #include <optional>
 
-#include "motion_script.hpp"
 #include "random_stream.hpp"
 #include "showme/core/error.hpp"
+#include "showme/dataset/motion_script.hpp"
 #include "subject_habits.hpp"
 
 namespace showme::dataset {

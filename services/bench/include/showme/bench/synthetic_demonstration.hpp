@@ -1,6 +1,7 @@
-// A synthetic demonstration for the benches that time the signals: hands that reach for objects,
-// carry them across a 1 m x 1 m table and wander in between, at 30 Hz; detections carry noise and
-// drop out now and then, and the tracks come gap filled, as the analysis sees them. The same seed
+// A synthetic demonstration for the benches that time the signals, written on the dataset's motion
+// script and camera model: hands that reach for objects, carry them across a 1 m x 1 m table and
+// wander in between, at 30 Hz; detections carry noise, drop out now and then and are occluded for
+// longer now and again, and the tracks come gap filled, as the analysis sees them. The same seed
 // gives the same demonstration.
 #pragma once
 

@@ -1,5 +1,7 @@
-// The scene frame by frame as a script moves it: one hand that travels along bowed paths with
-// minimum-jerk timing, objects that follow the hand rigidly while gripped and rest otherwise.
+// The scene frame by frame as a script moves it: hands that travel along bowed paths with
+// minimum-jerk timing, objects that follow their hand rigidly while gripped and rest otherwise.
+// Every synthetic demonstration in the project is written on it: the dataset's task scripts, the
+// benches' load and the analysis tests' scripted scenes.
 #pragma once
 
 #include <Eigen/Core>
@@ -42,17 +44,39 @@ struct Tremor {
   Eigen::Vector3d phases{Eigen::Vector3d::Zero()};
 };
 
+// The fraction of a minimum-jerk move done at t in [0, 1] of its duration (clamped outside).
+[[nodiscard]] double minimum_jerk(double t);
+
+struct ScriptedHand {
+  std::string name;
+  Eigen::Vector3d start{Eigen::Vector3d::Zero()};
+  double yaw{0.0};  // about the table's normal, radians
+  Tremor tremor{};
+  // A hand turns a little into a sideways motion; zero keeps its yaw fixed, so that gripped objects
+  // are only translated.
+  double yaw_per_lateral_speed{kDefaultYawPerLateralSpeed};
+
+  static constexpr double kDefaultYawPerLateralSpeed = 0.3;  // radians per m/s along the table's x
+};
+
+// The moves (hold, travel, grip, let go) are made by the acting hand, the first one unless
+// act_with() names another, while the other hands keep still; step_hands() moves several hands in
+// the same frame, for scripts that run the hands side by side.
 class MotionScript {
  public:
+  MotionScript(double fps, ScriptedHand hand);
   MotionScript(double fps, std::string hand, const Eigen::Vector3d& hand_start, double hand_yaw, const Tremor& tremor);
 
-  // Objects join before the first frame is stepped.
+  // Hands and objects join before the first frame is stepped.
+  void add_hand(ScriptedHand hand);
   void add_object(const std::string& name, const Pose& pose);
+  void act_with(const std::string& hand);
 
-  [[nodiscard]] std::uint64_t frame() const { return static_cast<std::uint64_t>(hand_track_.size() - 1); }
+  [[nodiscard]] std::uint64_t frame() const { return static_cast<std::uint64_t>(hands_.front().track.size() - 1); }
   [[nodiscard]] double fps() const { return fps_; }
-  [[nodiscard]] const std::string& hand() const { return hand_; }
-  [[nodiscard]] const Eigen::Vector3d& hand_position() const { return nominal_hand_; }  // without tremor
+  [[nodiscard]] const std::string& hand() const { return acting().spec.name; }
+  [[nodiscard]] const Eigen::Vector3d& hand_position() const { return acting().nominal; }  // without tremor
+  [[nodiscard]] const Eigen::Vector3d& hand_position(const std::string& hand) const;
   [[nodiscard]] const Pose& pose_of(const std::string& element) const;
   [[nodiscard]] const std::vector<Pose>& track(const std::string& element) const;
   [[nodiscard]] bool is_gripped(const std::string& object) const { return grips_.contains(object); }
@@ -64,25 +88,38 @@ class MotionScript {
   void travel_timed(const HandPath& path, double seconds);
   void grip(const std::string& object);
   void let_go(const std::string& object);
+  // One frame in which each named hand goes to its nominal position (before tremor); hands not
+  // named keep still.
+  void step_hands(const std::map<std::string, Eigen::Vector3d>& nominal);
 
-  // Every element in every frame: the hand first, then the objects in the order they were added.
+  // Every element in every frame: the hands first, then the objects, each in the order they joined.
   [[nodiscard]] PoseStream pose_stream() const;
 
  private:
+  struct Hand {
+    ScriptedHand spec;
+    Eigen::Vector3d nominal;
+    std::vector<Pose> track;
+  };
+  struct Grip {
+    std::size_t hand;
+    Pose in_hand;  // the object's pose in the hand's frame
+  };
+
+  [[nodiscard]] const Hand& acting() const { return hands_[acting_]; }
+  [[nodiscard]] std::size_t hand_index(const std::string& hand) const;
   void step(const Eigen::Vector3d& nominal_hand);
+  void step_all(const std::vector<Eigen::Vector3d>& nominal);
   void run_leg(const HandPath& path, double u0, double v0, double u1, double v1, double seconds);
   [[nodiscard]] double leg_duration(const HandPath& path, double u0, double v0, double u1, double v1,
                                     double peak) const;
 
   double fps_;
-  std::string hand_;
-  double hand_yaw_;
-  Tremor tremor_;
-  Eigen::Vector3d nominal_hand_;
-  std::vector<Pose> hand_track_;
+  std::vector<Hand> hands_;
+  std::size_t acting_{0};
   std::vector<std::string> object_order_;
   std::map<std::string, std::vector<Pose>> object_tracks_;
-  std::map<std::string, Pose> grips_;  // object pose in the hand frame, while gripped
+  std::map<std::string, Grip> grips_;  // while gripped
 };
 
 }  // namespace showme::dataset
