@@ -39,6 +39,12 @@ showme_add_test(test_dds_loaned_samples
   DEPENDS showme::showme_dds
   LABELS dds)
 
+# The listener-driven subscription, in one process (domain 129).
+showme_add_test(test_dds_subscription
+  SOURCES test_subscription.cpp
+  DEPENDS showme::showme_dds
+  LABELS dds)
+
 # DDS timeouts as TimeoutError: dds::check, a write a stopped peer does not acknowledge (domain
 # 128), a reply that comes late (domain 126).
 showme_add_test(test_dds_timeouts

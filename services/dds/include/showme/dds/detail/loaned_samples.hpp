@@ -119,15 +119,14 @@ class LoanedSamples {
   std::array<dds_sample_info_t, N> infos_{};
 };
 
-// Takes up to N samples from `reader` and returns convert(data, info) of each sample that
-// carries data, oldest first. A sample whose conversion throws showme::Error is left out and
-// passed to dropped(error), which may rethrow it (`throw;`); the loan is returned in every case.
+// The convert(data, info) of each sample of `batch` that carries data, oldest first. A sample
+// whose conversion throws showme::Error is left out and passed to dropped(error), which may
+// rethrow it (`throw;`); the loan goes back when `batch` goes out of scope, in every case before
+// this returns.
 template <class CType, std::size_t N, class Convert, class Dropped>
-[[nodiscard]] auto take_converted(dds_entity_t reader, std::string_view operation, Convert&& convert,
-                                  Dropped&& dropped) {
+[[nodiscard]] auto convert_samples(LoanedSamples<CType, N> batch, Convert&& convert, Dropped&& dropped) {
   using Value = std::invoke_result_t<Convert&, const CType&, const dds_sample_info_t&>;
   std::vector<Value> values;
-  const auto batch = LoanedSamples<CType, N>::take(reader, operation);
   for (const auto sample : batch) {
     if (!sample.info.valid_data) continue;
     try {
@@ -137,6 +136,14 @@ template <class CType, std::size_t N, class Convert, class Dropped>
     }
   }
   return values;
+}
+
+// Takes up to N samples from `reader` and converts them as convert_samples does.
+template <class CType, std::size_t N, class Convert, class Dropped>
+[[nodiscard]] auto take_converted(dds_entity_t reader, std::string_view operation, Convert&& convert,
+                                  Dropped&& dropped) {
+  return convert_samples(LoanedSamples<CType, N>::take(reader, operation), std::forward<Convert>(convert),
+                         std::forward<Dropped>(dropped));
 }
 
 // As above, for a conversion that handles its own errors: whatever it throws leaves here.
