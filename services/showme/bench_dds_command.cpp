@@ -1,7 +1,8 @@
-// `showme bench dds`: the typed DDS layer's round trip (Writer<Ping> → Reader<Ping> in another
-// process → Writer<Ping> back → Reader<Ping>) beside Cyclone's own ddsperf ping/pong at the same
-// sample sizes, in the same run, on the same configuration and domain, as ratios. The measurement
-// is in dds_round_trip.cpp; this file holds the options and the printing.
+// `showme bench dds`: the typed DDS layer's round trip (Writer<Ping> → Subscription<Ping> or
+// Reader<Ping> in another process → Writer<Ping> back → the same again) beside Cyclone's own
+// ddsperf ping/pong at the same sample sizes, in the same run, on the same configuration and
+// domain, both sides woken the same way (listener, ddsperf's default, and waitset), as ratios. The
+// measurement is in dds_round_trip.cpp; this file holds the options and the printing.
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
@@ -34,12 +35,13 @@ struct BenchDdsOptions {
   std::string profile_name{"latched"};
   int domain_id{207};
   std::string ddsperf{"/usr/bin/ddsperf"};
-  std::string trigger{"waitset"};
+  std::vector<std::string> triggers{"listener", "waitset"};
   std::string json;
   bool pong{false};
 };
 
 struct SizeFigures {
+  Trigger trigger{Trigger::kListener};
   std::size_t size_bytes{0};
   RoundTripFigures showme;
   RoundTripFigures ddsperf;
@@ -93,44 +95,22 @@ std::string size_name(std::size_t bytes) {
   return bytes % 1024 == 0 ? fmt::format("{} KiB", bytes / 1024) : fmt::format("{} B", bytes);
 }
 
-int run_bench_dds(const BenchDdsOptions& options) {
-  const dds::QosProfile profile = profile_of(options.profile_name);
-  const std::string uri = bench::use_dds_configuration();
-  const std::string showme_binary = bench::sibling_executable("showme");
-  fmt::print(
-      "showme bench dds: round trips between two processes on domain {}, {} s x {} rounds per size and side, "
-      "alternating\n",
-      options.domain_id, options.seconds, options.rounds);
-  fmt::print("  CYCLONEDDS_URI={}; CPU: {} x{}\n", uri, bench::cpu_model_name(), std::thread::hardware_concurrency());
-  fmt::print("  showme: dds::Writer<Ping> -> dds::Reader<Ping> -> Writer back, QoS profile {} ({}), waitset\n",
-             dds::to_string(profile), profile_description(profile));
-  fmt::print("  ddsperf: {} -T KS ping / pong {} (reliable, keep last 1); it prints half round trips, doubled here\n",
-             options.ddsperf, options.trigger);
-  fmt::print("  statistics per one-second window, the median over windows; ddsperf prints no p95\n");
-  std::fflush(stdout);
+std::string_view trigger_description(Trigger trigger) {
+  return trigger == Trigger::kListener
+             ? "listener: each side takes and answers in the data-available listener (dds::Subscription<Ping>)"
+             : "waitset: a thread of each side waits, takes and answers (dds::Reader<Ping>)";
+}
 
-  std::vector<SizeFigures> results;
-  for (const std::size_t size : options.sizes) {
-    RoundTripSettings settings;
-    settings.domain_id = options.domain_id;
-    settings.size_bytes = size;
-    settings.duration = std::chrono::seconds(options.seconds);
-    settings.profile = profile;
-    std::vector<RoundTripWindow> showme_windows, ddsperf_windows;
-    for (int round = 0; round < options.rounds; ++round) {
-      for (auto& window : ddsperf_round_trips(options.ddsperf, settings, options.trigger))
-        ddsperf_windows.push_back(window);
-      for (auto& window : typed_layer_round_trips(showme_binary, settings)) showme_windows.push_back(window);
-    }
-    results.push_back({size, summarize(std::move(showme_windows)), summarize(std::move(ddsperf_windows))});
-  }
-
-  fmt::print("\n  {:>8} | {:^44} | {:^35} | {:^20}\n", "", "showme round trip, us", "ddsperf round trip, us",
+// The table of one trigger; true when the goal is met at kGoalLargestSize and below.
+bool print_table(Trigger trigger, const std::vector<SizeFigures>& results) {
+  fmt::print("\n  {}\n", trigger_description(trigger));
+  fmt::print("  {:>8} | {:^44} | {:^35} | {:^20}\n", "", "showme round trip, us", "ddsperf round trip, us",
              "showme / ddsperf");
   fmt::print("  {:>8} | {:>8} {:>8} {:>8} {:>8} {:>8} | {:>8} {:>8} {:>8} {:>8} | {:>6} {:>6} {:>6}\n", "size", "count",
              "median", "p90", "p95", "p99", "count", "median", "p90", "p99", "median", "p90", "p99");
   bool goal_met = true;
   for (const auto& result : results) {
+    if (result.trigger != trigger) continue;
     const auto& s = result.showme;
     const auto& d = result.ddsperf;
     fmt::print(
@@ -141,13 +121,62 @@ int run_bench_dds(const BenchDdsOptions& options) {
         ratio(s.p99_us, d.p99_us));
     if (result.size_bytes <= kGoalLargestSize && ratio(s.median_us, d.median_us) > kGoalRatio) goal_met = false;
   }
-  fmt::print("  goal: a median round trip at most {:.1f}x ddsperf's at {} and below: {}\n", kGoalRatio,
-             size_name(kGoalLargestSize), goal_met ? "met" : "NOT met");
+  fmt::print("  goal: a median round trip at most {:.1f}x ddsperf's at {} and below, {}: {}\n", kGoalRatio,
+             size_name(kGoalLargestSize), to_string(trigger), goal_met ? "met" : "NOT met");
+  return goal_met;
+}
+
+int run_bench_dds(const BenchDdsOptions& options) {
+  const dds::QosProfile profile = profile_of(options.profile_name);
+  std::vector<Trigger> triggers;
+  for (const auto& name : options.triggers) triggers.push_back(trigger_of(name));
+  const std::string uri = bench::use_dds_configuration();
+  const std::string showme_binary = bench::sibling_executable("showme");
+  fmt::print(
+      "showme bench dds: round trips between two processes on domain {}, {} s x {} rounds per size, trigger and "
+      "side, alternating\n",
+      options.domain_id, options.seconds, options.rounds);
+  fmt::print("  CYCLONEDDS_URI={}; CPU: {} x{}\n", uri, bench::cpu_model_name(), std::thread::hardware_concurrency());
+  fmt::print("  showme: dds::Writer<Ping> -> Subscription<Ping> or Reader<Ping> -> Writer back, QoS profile {} ({})\n",
+             dds::to_string(profile), profile_description(profile));
+  fmt::print(
+      "  ddsperf: {} -T KS ping / pong, same trigger (reliable, keep last 1); it prints half round trips, "
+      "doubled here\n",
+      options.ddsperf);
+  fmt::print("  statistics per one-second window, the median over windows; ddsperf prints no p95\n");
+  std::fflush(stdout);
+
+  std::vector<SizeFigures> results;
+  for (const Trigger trigger : triggers) {
+    for (const std::size_t size : options.sizes) {
+      RoundTripSettings settings;
+      settings.domain_id = options.domain_id;
+      settings.size_bytes = size;
+      settings.duration = std::chrono::seconds(options.seconds);
+      settings.profile = profile;
+      settings.trigger = trigger;
+      std::vector<RoundTripWindow> showme_windows, ddsperf_windows;
+      for (int round = 0; round < options.rounds; ++round) {
+        for (auto& window : ddsperf_round_trips(options.ddsperf, settings)) ddsperf_windows.push_back(window);
+        for (auto& window : typed_layer_round_trips(showme_binary, settings)) showme_windows.push_back(window);
+      }
+      results.push_back({trigger, size, summarize(std::move(showme_windows)), summarize(std::move(ddsperf_windows))});
+    }
+  }
+
+  nlohmann::json goals = nlohmann::json::object();
+  bool goal_met = true;
+  for (const Trigger trigger : triggers) {
+    const bool met = print_table(trigger, results);
+    goals[std::string(to_string(trigger))] = met;
+    goal_met = goal_met && met;
+  }
 
   if (!options.json.empty()) {
     nlohmann::json sizes = nlohmann::json::array();
     for (const auto& result : results) {
-      sizes.push_back({{"size_bytes", result.size_bytes},
+      sizes.push_back({{"trigger", to_string(result.trigger)},
+                       {"size_bytes", result.size_bytes},
                        {"showme", json_of(result.showme, true)},
                        {"ddsperf", json_of(result.ddsperf, false)},
                        {"ratio_median", ratio(result.showme.median_us, result.ddsperf.median_us)},
@@ -162,10 +191,11 @@ int run_bench_dds(const BenchDdsOptions& options) {
                                  {"seconds", options.seconds},
                                  {"rounds", options.rounds},
                                  {"ddsperf", options.ddsperf},
-                                 {"ddsperf_trigger", options.trigger},
+                                 {"triggers", options.triggers},
                                  {"profile", dds::to_string(profile)},
                                  {"sizes", sizes},
                                  {"goal_ratio", kGoalRatio},
+                                 {"goal_met_by_trigger", goals},
                                  {"goal_met", goal_met}};
     write_text_file(options.json, json.dump(2) + "\n", "bench dds figures");
   }
@@ -196,9 +226,11 @@ void add_bench_dds_command(CLI::App& bench, Action& action) {
       ->check(CLI::ExistingFile)
       ->capture_default_str();
   command
-      ->add_option("--ddsperf-trigger", options->trigger,
-                   "How ddsperf's ping and pong wake up: waitset, as the typed layer, or listener")
-      ->check(CLI::IsMember({"waitset", "listener"}))
+      ->add_option("--triggers", options->triggers,
+                   "How both sides wake up, each measured in turn: listener (ddsperf's default: the reply is taken "
+                   "and written in the data-available listener) and waitset (a thread waits, takes and writes)")
+      ->delimiter(',')
+      ->check(CLI::IsMember({"listener", "waitset"}))
       ->capture_default_str();
   command
       ->add_option(
@@ -211,7 +243,8 @@ void add_bench_dds_command(CLI::App& bench, Action& action) {
   command->add_flag("--pong", options->pong)->group("");
   command->callback([&action, options] {
     action = [options] {
-      return options->pong ? serve_typed_layer_pongs(options->domain_id, profile_of(options->profile_name))
+      return options->pong ? serve_typed_layer_pongs(options->domain_id, profile_of(options->profile_name),
+                                                     trigger_of(options->triggers.at(0)))
                            : run_bench_dds(*options);
     };
   });

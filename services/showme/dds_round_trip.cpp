@@ -3,7 +3,9 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <atomic>
 #include <charconv>
+#include <mutex>
 #include <regex>
 #include <thread>
 
@@ -15,6 +17,7 @@
 #include "showme/dds/participant.hpp"
 #include "showme/dds/ping.hpp"
 #include "showme/dds/reader.hpp"
+#include "showme/dds/subscription.hpp"
 #include "showme/dds/writer.hpp"
 
 namespace showme::cli {
@@ -46,6 +49,8 @@ RoundTripWindow window_of(std::vector<double> round_trips_us) {
   return window;
 }
 
+double microseconds(Clock::duration duration) { return std::chrono::duration<double, std::micro>(duration).count(); }
+
 double parse_double(const std::string& text) {
   double value = 0.0;
   const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
@@ -67,62 +72,189 @@ RoundTripFigures summarize(std::vector<RoundTripWindow> windows) {
   return figures;
 }
 
-std::vector<RoundTripWindow> typed_layer_round_trips(const std::string& showme_binary,
-                                                     const RoundTripSettings& settings) {
-  const auto domain = static_cast<dds_domainid_t>(settings.domain_id);
-  dds::Participant participant(domain);
-  dds::Writer<dds::Ping> pings(participant, dds::Topic<dds::Ping>{kPingTopic, settings.profile});
-  dds::Reader<dds::Ping> pongs(participant, dds::Topic<dds::Ping>{kPongTopic, settings.profile});
+std::string_view to_string(Trigger trigger) { return trigger == Trigger::kListener ? "listener" : "waitset"; }
 
-  bench::ServiceProcess pong(showme_binary, {"bench", "dds", "--pong", "--domain", std::to_string(settings.domain_id),
-                                             "--profile", std::string(dds::to_string(settings.profile))});
-  if (!pong.wait_for_line_starting("pong: ready", kStartTimeout)) {
-    throw Error(fmt::format("showme bench dds --pong did not start within {} s (exit status {}): {}",
-                            kStartTimeout.count(), pong.exit_status().value_or(-1), pong.last_lines()));
+Trigger trigger_of(std::string_view name) {
+  for (const auto trigger : {Trigger::kListener, Trigger::kWaitset}) {
+    if (to_string(trigger) == name) return trigger;
   }
-  if (!pings.wait_for_readers(1, kStartTimeout) || !pongs.wait_for_writers(1, kStartTimeout)) {
-    throw TimeoutError(
-        fmt::format("bench dds: the pong process's endpoints did not match within {} s", kStartTimeout.count()));
+  throw InvalidInputError(fmt::format("'{}' is no trigger: listener or waitset", name));
+}
+
+namespace {
+
+// The ping side of ddsperf's listener mode: the callback of the replies times each one and writes
+// the next ping at once, on the thread that received the reply. The bench's thread only sends the
+// first ping and collects the windows.
+class ListenerPinger {
+ public:
+  ListenerPinger(const dds::Participant& participant, const dds::Topic<dds::Ping>& ping_topic,
+                 const dds::Topic<dds::Ping>& pong_topic)
+      : pings_(participant, ping_topic),
+        pongs_(participant, pong_topic, [this](dds::Ping&& reply) { on_reply(std::move(reply)); }) {}
+
+  [[nodiscard]] bool wait_for_match(std::chrono::milliseconds timeout) const {
+    return pings_.wait_for_readers(1, timeout) && pongs_.wait_for_writers(1, timeout);
   }
 
-  dds::Ping ping;
-  ping.payload.assign(settings.size_bytes > kFixedBytes ? settings.size_bytes - kFixedBytes : 0, std::uint8_t{0xee});
-  const auto round_trip = [&] {
-    ++ping.counter;
+  void start(dds::Ping first) {
+    const std::scoped_lock lock(mutex_);
+    counter_ = first.counter;
+    sent_ = Clock::now();
+    pings_.write(first);
+  }
+
+  // The round trips timed since the last call, once `until` has passed. Throws TimeoutError when
+  // no reply came for 5 s, or what a callback threw.
+  [[nodiscard]] std::vector<double> take_window(Clock::time_point until) {
+    auto last_progress = Clock::now();
+    auto answered = answered_.load();
+    for (auto now = Clock::now(); now < until; now = Clock::now()) {
+      std::this_thread::sleep_for(std::min<Clock::duration>(until - now, std::chrono::milliseconds(100)));
+      pongs_.rethrow_callback_error();
+      if (answered_.load() != answered) {
+        answered = answered_.load();
+        last_progress = Clock::now();
+      } else if (Clock::now() - last_progress > kReplyTimeout) {
+        throw TimeoutError(
+            fmt::format("bench dds: no reply to ping {} within {} s", answered + 1, kReplyTimeout.count()));
+      }
+    }
+    const std::scoped_lock lock(mutex_);
+    return std::exchange(round_trips_us_, {});
+  }
+
+  // The callbacks write no more pings; the subscription, the last member, goes first.
+  void stop() {
+    const std::scoped_lock lock(mutex_);
+    stopped_ = true;
+  }
+
+ private:
+  void on_reply(dds::Ping&& reply) {
+    const auto received = Clock::now();
+    const std::scoped_lock lock(mutex_);
+    if (stopped_ || reply.counter != counter_) return;
+    round_trips_us_.push_back(microseconds(received - sent_));
+    ++answered_;
+    // As ddsperf, the reply itself is the next ping: same payload, the next counter.
+    reply.counter = ++counter_;
+    sent_ = Clock::now();
+    pings_.write(reply);
+  }
+
+  std::mutex mutex_;
+  std::uint32_t counter_{0};
+  Clock::time_point sent_;
+  std::vector<double> round_trips_us_;
+  bool stopped_{false};
+  std::atomic<std::uint64_t> answered_{0};
+  dds::Writer<dds::Ping> pings_;
+  dds::Subscription<dds::Ping> pongs_;  // last: its callback uses everything above
+};
+
+// The ping side of the waitset mode: write, wait on the reader's waitset, take.
+class WaitsetPinger {
+ public:
+  WaitsetPinger(const dds::Participant& participant, const dds::Topic<dds::Ping>& ping_topic,
+                const dds::Topic<dds::Ping>& pong_topic)
+      : pings_(participant, ping_topic), pongs_(participant, pong_topic) {}
+
+  [[nodiscard]] bool wait_for_match(std::chrono::milliseconds timeout) const {
+    return pings_.wait_for_readers(1, timeout) && pongs_.wait_for_writers(1, timeout);
+  }
+
+  void start(dds::Ping first) { ping_ = std::move(first); }
+
+  [[nodiscard]] std::vector<double> take_window(Clock::time_point until) {
+    std::vector<double> round_trips_us;
+    while (Clock::now() < until) round_trips_us.push_back(round_trip());
+    return round_trips_us;
+  }
+
+  void stop() {}
+
+ private:
+  double round_trip() {
+    ++ping_.counter;
     const auto start = Clock::now();
-    pings.write(ping);
+    pings_.write(ping_);
     const auto deadline = start + kReplyTimeout;
     // Wait, then take, as ddsperf's waitset mode does: no take is spent before the reply is there.
     for (;;) {
       const auto now = Clock::now();
-      if (now >= deadline || !pongs.wait_for_data(deadline - now)) {
+      if (now >= deadline || !pongs_.wait_for_data(deadline - now)) {
         throw TimeoutError(
-            fmt::format("bench dds: no reply to ping {} within {} s", ping.counter, kReplyTimeout.count()));
+            fmt::format("bench dds: no reply to ping {} within {} s", ping_.counter, kReplyTimeout.count()));
       }
       bool answered = false;
-      for (const auto& reply : pongs.take()) answered = answered || reply.counter == ping.counter;
-      if (answered) return std::chrono::duration<double, std::micro>(Clock::now() - start).count();
+      for (const auto& reply : pongs_.take()) answered = answered || reply.counter == ping_.counter;
+      if (answered) return microseconds(Clock::now() - start);
     }
-  };
+  }
 
-  const auto warmup_end = Clock::now() + kWarmup;
-  while (Clock::now() < warmup_end) (void)round_trip();
+  dds::Ping ping_;
+  dds::Writer<dds::Ping> pings_;
+  dds::Reader<dds::Ping> pongs_;
+};
+
+template <class Pinger>
+std::vector<RoundTripWindow> round_trips_with(const std::string& showme_binary, const RoundTripSettings& settings) {
+  const auto domain = static_cast<dds_domainid_t>(settings.domain_id);
+  dds::Participant participant(domain);
+  Pinger pinger(participant, dds::Topic<dds::Ping>{kPingTopic, settings.profile},
+                dds::Topic<dds::Ping>{kPongTopic, settings.profile});
+
+  bench::ServiceProcess pong(showme_binary, {"bench", "dds", "--pong", "--domain", std::to_string(settings.domain_id),
+                                             "--profile", std::string(dds::to_string(settings.profile)), "--triggers",
+                                             std::string(to_string(settings.trigger))});
+  if (!pong.wait_for_line_starting("pong: ready", kStartTimeout)) {
+    throw Error(fmt::format("showme bench dds --pong did not start within {} s (exit status {}): {}",
+                            kStartTimeout.count(), pong.exit_status().value_or(-1), pong.last_lines()));
+  }
+  if (!pinger.wait_for_match(kStartTimeout)) {
+    throw TimeoutError(
+        fmt::format("bench dds: the pong process's endpoints did not match within {} s", kStartTimeout.count()));
+  }
+
+  dds::Ping first;
+  first.counter = 1;
+  first.payload.assign(settings.size_bytes > kFixedBytes ? settings.size_bytes - kFixedBytes : 0, std::uint8_t{0xee});
+  pinger.start(std::move(first));
+  (void)pinger.take_window(Clock::now() + kWarmup);
   std::vector<RoundTripWindow> windows;
   const auto start = Clock::now();
-  for (std::int64_t second = 1; second <= settings.duration.count(); ++second) {
-    const auto window_end = start + std::chrono::seconds(second);
-    std::vector<double> round_trips_us;
-    while (Clock::now() < window_end) round_trips_us.push_back(round_trip());
-    windows.push_back(window_of(std::move(round_trips_us)));
-  }
+  for (std::int64_t second = 1; second <= settings.duration.count(); ++second)
+    windows.push_back(window_of(pinger.take_window(start + std::chrono::seconds(second))));
+  pinger.stop();
   return windows;
 }
 
-int serve_typed_layer_pongs(int domain_id, dds::QosProfile profile) {
+}  // namespace
+
+std::vector<RoundTripWindow> typed_layer_round_trips(const std::string& showme_binary,
+                                                     const RoundTripSettings& settings) {
+  return settings.trigger == Trigger::kListener ? round_trips_with<ListenerPinger>(showme_binary, settings)
+                                                : round_trips_with<WaitsetPinger>(showme_binary, settings);
+}
+
+int serve_typed_layer_pongs(int domain_id, dds::QosProfile profile, Trigger trigger) {
   const ShutdownSignal shutdown;
   dds::Participant participant(static_cast<dds_domainid_t>(domain_id));
-  dds::Reader<dds::Ping> pings(participant, dds::Topic<dds::Ping>{kPingTopic, profile});
+  const dds::Topic<dds::Ping> ping_topic{kPingTopic, profile};
   dds::Writer<dds::Ping> pongs(participant, dds::Topic<dds::Ping>{kPongTopic, profile});
+  if (trigger == Trigger::kListener) {
+    // Declared after the writer its callback uses.
+    dds::Subscription<dds::Ping> pings(participant, ping_topic, [&pongs](dds::Ping&& ping) { pongs.write(ping); });
+    fmt::print("pong: ready on domain {}\n", domain_id);
+    std::fflush(stdout);
+    while (!shutdown.requested()) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(100));
+      pings.rethrow_callback_error();
+    }
+    return EXIT_SUCCESS;
+  }
+  dds::Reader<dds::Ping> pings(participant, ping_topic);
   fmt::print("pong: ready on domain {}\n", domain_id);
   std::fflush(stdout);
   while (!shutdown.requested()) {
@@ -132,10 +264,9 @@ int serve_typed_layer_pongs(int domain_id, dds::QosProfile profile) {
   return EXIT_SUCCESS;
 }
 
-std::vector<RoundTripWindow> ddsperf_round_trips(const std::string& ddsperf, const RoundTripSettings& settings,
-                                                 std::string_view trigger) {
+std::vector<RoundTripWindow> ddsperf_round_trips(const std::string& ddsperf, const RoundTripSettings& settings) {
   const std::string domain = std::to_string(settings.domain_id);
-  const std::string mode(trigger);
+  const std::string mode(to_string(settings.trigger));
   bench::ServiceProcess pong(ddsperf, {"-i", domain, "-T", "KS", "pong", mode});
   if (!pong.wait_for_line_starting(fmt::format("[{}] participant", pong.pid()), kStartTimeout)) {
     throw Error(fmt::format("{} pong did not start within {} s (exit status {}): {}", ddsperf, kStartTimeout.count(),
