@@ -1,6 +1,6 @@
 // A listener-driven subscription to one topic: Cyclone calls it on the thread that delivers the
-// samples as soon as they arrive, and it hands each converted sample to the user's callback there, with no
-// wake-up of an application thread (rclcpp's subscription callback, cyclonedds-cxx's
+// samples as soon as they arrive, and it hands each converted sample to the user's callback there,
+// with no wake-up of an application thread (rclcpp's subscription callbacks, cyclonedds-cxx's
 // DataReaderListener). For a handler that answers at once (a reply, a relay); a handler that works
 // long or blocks holds up Cyclone's receive thread, and belongs behind a dds::Reader instead.
 #pragma once
@@ -77,6 +77,8 @@ class Subscription {
     if (error) std::rethrow_exception(error);
   }
 
+  // Samples the callback returned from, calls that threw (or takes that failed), samples that did
+  // not convert. Thread safe.
   [[nodiscard]] std::uint64_t delivered_samples() const noexcept { return delivered_.load(); }
   [[nodiscard]] std::uint64_t callback_errors() const noexcept { return callback_errors_.load(); }
   [[nodiscard]] std::uint64_t dropped_samples() const noexcept { return dropped_.load(); }
