@@ -6,6 +6,11 @@
 #include <cmath>
 #include <regex>
 #include <sstream>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <nlohmann/json.hpp>
 
 #include "bundled_analysis.hpp"
 #include "showme/report/analysis_report.hpp"
@@ -123,6 +128,57 @@ TEST(SvgChart, EscapesNamesAndBreaksCurvesAtMissingValues) {
   std::size_t polylines = 0;
   for (auto at = svg.find("<polyline"); at != std::string::npos; at = svg.find("<polyline", at + 1)) ++polylines;
   EXPECT_EQ(polylines, 2U) << "the curve breaks where the value is missing";
+}
+
+TEST(SvgChart, ItsLegendKeysTheShadingAsWellAsTheCurves) {
+  Chart chart;
+  chart.series.push_back({"d_avg", "#1f77b4", {{0, 1}, {10, 2}}, false});
+  chart.spans = {
+      {"manipulation", 1, 3, "#2ca02c"}, {"contact only", 3, 4, "#ff7f0e"}, {"manipulation", 6, 8, "#2ca02c"}};
+  const std::string svg = to_svg(chart);
+  const std::regex key(
+      R"re(<g class="span-legend" data-span="([^"]*)"><rect [^>]*fill="([^"]*)" fill-opacity="0.25")re");
+  std::vector<std::pair<std::string, std::string>> keys;
+  for (auto match = std::sregex_iterator(svg.begin(), svg.end(), key); match != std::sregex_iterator(); ++match)
+    keys.emplace_back((*match)[1], (*match)[2]);
+  const std::vector<std::pair<std::string, std::string>> expected{{"manipulation", "#2ca02c"},
+                                                                  {"contact only", "#ff7f0e"}};
+  EXPECT_EQ(keys, expected) << "one key per kind of span, in the order they first occur";
+  EXPECT_EQ(to_svg(Chart{}).find("span-legend"), std::string::npos) << "no shading, no key";
+  // The bundled report's charts key their phases.
+  const std::string html = analysis_report_html(bundled(), inputs_named("poses.csv"));
+  for (const char* phase : {"manipulation", "significant OO"})
+    EXPECT_NE(html.find(std::string("<g class=\"span-legend\" data-span=\"") + phase + "\""), std::string::npos)
+        << phase;
+}
+
+TEST(AnalysisReport, NamesAndMarksTheNodeWhereTheReplicaFailed) {
+  ReportInputs inputs = inputs_named("poses.csv");
+  nlohmann::ordered_json pose{{"position", {0.0, 0.0, 0.0}}, {"orientation", {0.0, 0.0, 0.0, 1.0}}, {"yaw_deg", 0.0}};
+  nlohmann::ordered_json record{
+      {"succeeded", false},
+      {"failure", "move_to(cup_1): planning failed"},
+      {"initial_object_poses", nlohmann::ordered_json::array()},
+      {"final_object_poses", nlohmann::ordered_json::array()},
+      {"placements", nlohmann::ordered_json::array()},
+      {"cell", {{"robot_base", pose}, {"table", nullptr}, {"objects", nlohmann::ordered_json::array()}}}};
+  // The root and the first activity fail with their child, the action node 2.
+  record["nodes"] = {{{"id", 0}, {"name", "showme_task"}, {"state", "failure"}},
+                     {{"id", 1}, {"name", "activity_1"}, {"state", "failure"}},
+                     {{"id", 2}, {"name", "move_to(cup_1)"}, {"state", "failure"}},
+                     {{"id", 3}, {"name", "grasp(cup_1)"}, {"state", "idle"}}};
+  inputs.replica = record;
+  const std::string html = analysis_report_html(bundled(), inputs);
+  EXPECT_NE(html.find(R"(data-index="2" data-role="action" data-state="failure")"), std::string::npos);
+  EXPECT_EQ(html.find("data-state=\"failure\""), html.rfind("data-state=\"failure\"")) << "one node marked";
+  EXPECT_NE(html.find("Outlined in red: move_to(cup_1) (node 2), the action where the replica failed."),
+            std::string::npos);
+  record["succeeded"] = true;
+  for (auto& node : record["nodes"]) node["state"] = "success";
+  inputs.replica = record;
+  const std::string succeeded = analysis_report_html(bundled(), inputs);
+  EXPECT_EQ(succeeded.find("data-state"), std::string::npos);
+  EXPECT_EQ(succeeded.find("Outlined in red"), std::string::npos);
 }
 
 }  // namespace

@@ -337,5 +337,24 @@ TEST(BehaviorTreeDiagram, ALoneRootIsOneBoxAndNothingRunsOrIsFetched) {
   }
 }
 
+TEST(BehaviorTreeDiagram, MarksTheFailedNodeAndOnlyIt) {
+  // Node 2 of the bundled plan (pre-order, as the executive numbers it): the first action.
+  const std::string svg = behavior_tree_svg(bundled_tree(), 2);
+  const Drawing drawing = read_drawing(svg);
+  expect_draws(bundled_tree(), drawing);
+  const std::regex failed(R"re(<g class="bt-node"[^>]* data-index="(\d+)" data-role="action" data-state="failure")re");
+  std::vector<std::string> marked;
+  for (auto match = std::sregex_iterator(svg.begin(), svg.end(), failed); match != std::sregex_iterator(); ++match)
+    marked.push_back((*match)[1]);
+  EXPECT_EQ(marked, std::vector<std::string>{"2"});
+  EXPECT_EQ(drawing.nodes[2].tooltip.rfind("failed in the replica: ", 0), 0U) << drawing.nodes[2].tooltip;
+  EXPECT_NE(svg.find(R"(stroke="#c0392b" stroke-width="3")"), std::string::npos);
+  // Without a failure, or past the tree's end, nothing is marked.
+  for (const auto& unmarked : {behavior_tree_svg(bundled_tree()), behavior_tree_svg(bundled_tree(), 10000)}) {
+    EXPECT_EQ(unmarked.find("data-state"), std::string::npos);
+    EXPECT_EQ(unmarked.find("#c0392b"), std::string::npos);
+  }
+}
+
 }  // namespace
 }  // namespace showme::report

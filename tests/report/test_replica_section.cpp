@@ -131,6 +131,18 @@ TEST(ReplicaSection, TabulatesDemonstratedAgainstAchievedPoses) {
   EXPECT_NE(failed_html.find("<td>not seen</td><td>—</td>"), std::string::npos);
 }
 
+TEST(ReplicaSection, SaysNotPlacedForAnObjectTheReplicaNeverMoved) {
+  Json failed = record();
+  failed["succeeded"] = false;
+  failed["failure"] = "move_to(cup): planning failed";
+  failed["final_object_poses"] = failed["initial_object_poses"];
+  failed["placements"][0]["position_error_m"] = 3.105;
+  failed["placements"][0]["placed"] = false;
+  const std::string html = detail::replica_section_html(failed);
+  EXPECT_NE(html.find(R"(<td class="not-placed" colspan="2">not placed</td></tr>)"), std::string::npos) << html;
+  EXPECT_EQ(html.find("3105"), std::string::npos) << "no error for a placement that never happened";
+}
+
 TEST(ReplicaSection, NamesWhatARecordLacks) {
   Json no_cell = record();
   no_cell.erase("cell");

@@ -5,9 +5,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <map>
+#include <optional>
 #include <set>
+#include <utility>
 
 #include "showme/bt/behavior_tree_xml.hpp"
 #include "showme/core/text_file.hpp"
@@ -271,6 +274,21 @@ std::string keyframes_section(const ReportInputs& inputs) {
   return html + "</div></section>";
 }
 
+// The replica's failed action: the failed node of the record with the highest id (its Sequences,
+// earlier in pre-order, fail with it), with its name; nothing for a replica that did not fail.
+std::optional<std::pair<std::size_t, std::string>> failed_node_of(const ReportInputs& inputs) {
+  if (!inputs.replica || !inputs.replica->contains("nodes") || !(*inputs.replica)["nodes"].is_array()) return {};
+  std::optional<std::pair<std::size_t, std::string>> failed;
+  for (const auto& node : (*inputs.replica)["nodes"]) {
+    if (!node.is_object() || node.value("state", "") != "failure" || !node.contains("id") ||
+        !node["id"].is_number_integer() || node["id"].get<std::int64_t>() < 0)
+      continue;
+    const auto id = node["id"].get<std::size_t>();
+    if (!failed || id > failed->first) failed.emplace(id, node.value("name", ""));
+  }
+  return failed;
+}
+
 std::string replica_section(const ReportInputs& inputs) {
   std::string html = R"svg(<section id="replica"><h2>Replica</h2>)svg";
   if (!inputs.replica) {
@@ -305,7 +323,14 @@ std::string analysis_report_html(const analysis::AnalysisResult& result, const R
   } else {
     const bt::BehaviorTree tree =
         bt::load_behavior_tree(result.task_plan.behavior_tree_xml, source_name + " (task plan)");
-    html += R"svg(<div class="scroll">)svg" + behavior_tree_svg(tree) + "</div>";
+    const auto failed = failed_node_of(inputs);
+    html += R"svg(<div class="scroll">)svg" +
+            behavior_tree_svg(tree, failed ? std::optional<std::size_t>(failed->first) : std::nullopt) + "</div>";
+    if (failed) {
+      html += fmt::format(
+          R"svg(<p class="legend bt-failed">Outlined in red: {} (node {}), the action where the replica failed.</p>)svg",
+          escape_markup(failed->second), failed->first);
+    }
   }
   html += "</section>";
   html += replica_section(inputs);

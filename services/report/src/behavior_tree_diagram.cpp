@@ -42,6 +42,8 @@ constexpr const char* kControlStroke = "#666";
 constexpr const char* kActionFill = "#eef5ff";
 constexpr const char* kActionStroke = "#9bc";
 constexpr const char* kEdgeStroke = "#999";
+constexpr const char* kFailedFill = "#fde8e6";
+constexpr const char* kFailedStroke = "#c0392b";
 
 struct PlacedNode {
   const bt::TreeNode* node{nullptr};
@@ -182,19 +184,22 @@ void append_edge(std::string& svg, std::size_t child_index, const PlacedNode& pa
       child.parent, child_index, from_x, from_y, from_x, middle_y, to_x, middle_y, to_x, to_y, kEdgeStroke);
 }
 
-void append_node(std::string& svg, std::size_t index, const PlacedNode& placed) {
+void append_node(std::string& svg, std::size_t index, const PlacedNode& placed, bool failed) {
   const double left = placed.centre_x - kNodeWidth / 2.0;
-  fmt::format_to(std::back_inserter(svg),
-                 R"svg(<g class="bt-node" data-kind="{}" data-depth="{}" data-index="{}" data-role="{}" )svg"
-                 R"svg(data-x="{:.1f}" data-y="{:.1f}" data-width="{:.1f}" data-height="{:.1f}"><title>{}</title>)svg",
-                 escape_markup(printable(placed.node->kind)), placed.depth, index,
-                 placed.control ? "control" : "action", left, placed.top, kNodeWidth, placed.height,
-                 escape_markup(placed.tooltip));
-  fmt::format_to(std::back_inserter(svg),
-                 R"svg(<rect x="{:.1f}" y="{:.1f}" width="{:.1f}" height="{:.1f}" rx="{}" fill="{}" stroke="{}"/>)svg",
-                 left, placed.top, kNodeWidth, placed.height,
-                 placed.control ? kControlCornerRadius : kActionCornerRadius,
-                 placed.control ? kControlFill : kActionFill, placed.control ? kControlStroke : kActionStroke);
+  fmt::format_to(
+      std::back_inserter(svg),
+      R"svg(<g class="bt-node" data-kind="{}" data-depth="{}" data-index="{}" data-role="{}"{} )svg"
+      R"svg(data-x="{:.1f}" data-y="{:.1f}" data-width="{:.1f}" data-height="{:.1f}"><title>{}{}</title>)svg",
+      escape_markup(printable(placed.node->kind)), placed.depth, index, placed.control ? "control" : "action",
+      failed ? R"svg( data-state="failure")svg" : "", left, placed.top, kNodeWidth, placed.height,
+      failed ? "failed in the replica: " : "", escape_markup(placed.tooltip));
+  const char* fill = failed ? kFailedFill : placed.control ? kControlFill : kActionFill;
+  const char* stroke = failed ? kFailedStroke : placed.control ? kControlStroke : kActionStroke;
+  fmt::format_to(
+      std::back_inserter(svg),
+      R"svg(<rect x="{:.1f}" y="{:.1f}" width="{:.1f}" height="{:.1f}" rx="{}" fill="{}" stroke="{}" stroke-width="{}"/>)svg",
+      left, placed.top, kNodeWidth, placed.height, placed.control ? kControlCornerRadius : kActionCornerRadius, fill,
+      stroke, failed ? 3 : 1);
   fmt::format_to(
       std::back_inserter(svg),
       R"svg(<text x="{:.1f}" y="{:.1f}" font-family="sans-serif" font-size="{}" font-weight="bold" text-anchor="middle">{}</text>)svg",
@@ -213,7 +218,7 @@ void append_node(std::string& svg, std::size_t index, const PlacedNode& placed) 
 
 }  // namespace
 
-std::string behavior_tree_svg(const bt::BehaviorTree& tree) {
+std::string behavior_tree_svg(const bt::BehaviorTree& tree, std::optional<std::size_t> failed_node) {
   const TreeLayout layout(tree.root);
   const auto& nodes = layout.nodes();
   std::string svg = fmt::format(
@@ -224,7 +229,8 @@ std::string behavior_tree_svg(const bt::BehaviorTree& tree) {
   // Edges first, so the boxes are drawn over their ends.
   for (std::size_t index = 1; index < nodes.size(); ++index)
     append_edge(svg, index, nodes[nodes[index].parent], nodes[index]);
-  for (std::size_t index = 0; index < nodes.size(); ++index) append_node(svg, index, nodes[index]);
+  for (std::size_t index = 0; index < nodes.size(); ++index)
+    append_node(svg, index, nodes[index], failed_node == index);
   return svg + "</svg>";
 }
 

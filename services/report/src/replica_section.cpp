@@ -296,13 +296,17 @@ std::string replica_section_html(const Json& record) {
   for (std::size_t i = 0; i < placements.size(); ++i) {
     const Json& placement = placements[i];
     const std::string where = fmt::format("placements[{}]", i);
+    // A record without "placed" predates it: its placements were all measured as placed.
+    const bool placed =
+        !placement.contains("placed") || !placement["placed"].is_boolean() || placement["placed"].get<bool>();
     html += fmt::format("<tr><td>{}</td><td>{}</td>{}{}{}{}</tr>",
                         escape_markup(field(placement, "object", where).get<std::string>()),
                         escape_markup(field(placement, "target", where).get<std::string>()),
                         pose_cell(field(placement, "demonstrated", where), where + ".demonstrated"),
                         pose_cell(field(placement, "achieved", where), where + ".achieved"),
-                        error_cell(field(placement, "position_error_m", where), 1000.0, "mm"),
-                        error_cell(field(placement, "yaw_error_deg", where), 1.0, "°"));
+                        placed ? error_cell(field(placement, "position_error_m", where), 1000.0, "mm")
+                               : std::string(R"svg(<td class="not-placed" colspan="2">not placed</td>)svg"),
+                        placed ? error_cell(field(placement, "yaw_error_deg", where), 1.0, "°") : std::string());
   }
   return html + "</table>";
 }

@@ -181,6 +181,21 @@ std::string to_svg(const Chart& chart) {
         legend_x, legend_x + 16, escape_markup(series.colour), legend_x + 20, escape_markup(series.label));
     legend_x += 30 + 7.0 * static_cast<double>(series.label.size());
   }
+  // The shading's key, a swatch per kind of span, as the curves' is a stroke per curve.
+  std::vector<const ChartSpan*> kinds;
+  for (const auto& span : chart.spans) {
+    const bool known = std::any_of(kinds.begin(), kinds.end(), [&](const ChartSpan* kind) {
+      return kind->label == span.label && kind->colour == span.colour;
+    });
+    if (!known) kinds.push_back(&span);
+  }
+  for (const ChartSpan* kind : kinds) {
+    svg += fmt::format(
+        R"svg(<g class="span-legend" data-span="{}"><rect x="{:.0f}" y="8" width="16" height="10" fill="{}" fill-opacity="0.25" stroke="{}" stroke-width="0.5"/><text x="{:.0f}" y="18" font-size="11">{}</text></g>)svg",
+        escape_markup(kind->label), legend_x, escape_markup(kind->colour), escape_markup(kind->colour), legend_x + 20,
+        escape_markup(kind->label));
+    legend_x += 30 + 7.0 * static_cast<double>(kind->label.size());
+  }
   return svg + "</svg>";
 }
 

@@ -3,6 +3,8 @@
 // like the report's charts (no script, nothing fetched).
 #pragma once
 
+#include <cstddef>
+#include <optional>
 #include <string>
 
 #include "showme/bt/behavior_tree.hpp"
@@ -20,6 +22,11 @@ namespace showme::report {
 // a <title> tooltip with the full name and port values (the box shortens a line to 40
 // characters). Each parent–child pair is a <path class="bt-edge" data-parent data-child> from the
 // bottom centre of the parent's box to the top centre of the child's.
-[[nodiscard]] std::string behavior_tree_svg(const bt::BehaviorTree& tree);
+//
+// `failed_node`, a pre-order index (a replica's node id: the executive numbers the tree the same
+// way), is drawn red with a thick outline and data-state="failure"; an index past the tree's end
+// marks nothing.
+[[nodiscard]] std::string behavior_tree_svg(const bt::BehaviorTree& tree,
+                                            std::optional<std::size_t> failed_node = std::nullopt);
 
 }  // namespace showme::report

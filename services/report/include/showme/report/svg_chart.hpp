@@ -58,7 +58,8 @@ inline constexpr std::size_t kMaxDisplayPoints = 1200;
 // The chart as one <svg> element. Its data ranges are in data-x-min, data-x-max, data-left-min,
 // data-left-max, data-right-min and data-right-max, and each curve is a <polyline> with
 // data-series="<label>", so a reader (or a test) can map pixels back to values. Points that are
-// not finite break the curve.
+// not finite break the curve. The legend above the plot has a stroke per curve, then a swatch
+// per kind of span (<g class="span-legend" data-span="<label>">), in the order they first occur.
 [[nodiscard]] std::string to_svg(const Chart& chart);
 
 // Text escaped for HTML and SVG content and attributes.
