@@ -4,6 +4,7 @@
 # provides the DDS clients.
 showme_add_library(showme_executive
   SOURCES
+    src/executed_trajectories.cpp
     src/execution_progress.cpp
     src/execution_report_json.cpp
     src/placement_check.cpp

@@ -81,19 +81,23 @@ int run_main_job(const RunOptions& options) {
     simulation.emplace(model, cell);
     executive::LocalPlanner planner(planning);
     executive::TaskExecutor executor(model, cell, planner, *simulation, *simulation);
-    report = executor.run(result.task_plan);
+    report = executor.run(result.task_plan, [&simulation](const NodeStatus& status) {
+      if (status.state == NodeState::kRunning) simulation->executed().begin_node(status.node_id, status.node_name);
+    });
   } catch (const Error& error) {
     // The analysis is done and worth seeing: its report first, then the one line of why.
     report_inputs.replica_note = fmt::format("it could not start: {}", error.what());
     report::write_analysis_report(result, report_inputs, report_path);
     throw;
   }
-  const auto placements = executive::check_placements(result.task_plan, report.final_object_poses);
+  const auto placements =
+      executive::check_placements(result.task_plan, report.final_object_poses, report.initial_object_poses);
   auto record = executive::to_json(result.task_plan, report, placements);
   record["workcell"] = options.workcell;
   record["simulated_time_s"] = simulation->robot().time_s();
   record["cell"] = executive::to_json(cell);
   record["paths"] = executive::to_json(simulation->paths());
+  record["executed_trajectories"] = executive::to_json(simulation->executed().trajectories());
   write_text_file(out / "replica.json", record.dump(2) + "\n", "replica record");
   report_inputs.replica = std::move(record);
   report::write_analysis_report(result, report_inputs, report_path);

@@ -16,7 +16,15 @@ showme_add_test(test_executive_recovery
 
 showme_add_test(test_executive_run_command
   SOURCES test_run_command.cpp
-  DEPENDS showme_test_support nlohmann_json::nlohmann_json
+  DEPENDS showme_test_support showme::showme_planner nlohmann_json::nlohmann_json
   RUNS showme
   DEFINITIONS ${_examples}
   LABELS process TIMEOUT 600)
+
+showme_add_test(test_executive_executed_trajectories
+  SOURCES test_executed_trajectories.cpp
+  DEPENDS showme::showme_executive)
+
+showme_add_test(test_executive_placement_check
+  SOURCES test_placement_check.cpp
+  DEPENDS showme::showme_executive)

@@ -5,13 +5,18 @@
 
 #include <nlohmann/json.hpp>
 
+#include <Eigen/Geometry>
+
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
 #include <iterator>
 #include <string>
 
 #include "command_runner.hpp"
+#include "showme/planner/robot_model.hpp"
 #include "temporary_directory.hpp"
 
 namespace showme {
@@ -115,11 +120,20 @@ TEST_F(RunCommand, ReplaysAPoseStreamAndReportsAFailedReplica) {
   EXPECT_FALSE(record["succeeded"].get<bool>());
   EXPECT_EQ(record["nodes"][2]["name"], "move_to(cup_1)");
   EXPECT_EQ(record["nodes"][2]["state"], "failure");
+  // Nothing moved: no placement to measure, and no motion to record.
+  for (const auto& placement : record["placements"]) EXPECT_FALSE(placement["placed"].get<bool>()) << placement.dump();
+  EXPECT_NE(result.standard_output.find("cup_1 on tray: not placed (it did not move)"), std::string::npos)
+      << result.standard_output;
+  EXPECT_TRUE(record["executed_trajectories"].empty());
   EXPECT_TRUE(fs::exists(out / "task.xml")) << "the analysis is kept";
   std::ifstream report_file(out / "report.html");
   const std::string report((std::istreambuf_iterator<char>(report_file)), std::istreambuf_iterator<char>());
   EXPECT_NE(report.find("The replica failed: move_to(cup_1): planning failed"), std::string::npos)
       << "the report has the failure";
+  EXPECT_NE(report.find("<td class=\"not-placed\" colspan=\"2\">not placed</td>"), std::string::npos);
+  EXPECT_NE(report.find("Outlined in red: move_to(cup_1) (node 2), the action where the replica failed."),
+            std::string::npos)
+      << "the diagram marks the failed node";
   EXPECT_NE(report.find("No keyframes: the demonstration was given as a pose stream, not a video."), std::string::npos);
 }
 
@@ -142,6 +156,83 @@ TEST_F(RunCommand, NamesWhatIsWrongWithItsInputs) {
   EXPECT_NE(no_calibration.exit_status, 0);
   EXPECT_NE(no_calibration.standard_error.find("--video needs --calib and --markers"), std::string::npos)
       << no_calibration.standard_error;
+}
+
+TEST_F(RunCommand, ItsExecutedTrajectoriesReplayToTheTipPathTheWorldSaw) {
+  // Two records of one replica: the joint positions the executive's robot executed, and the tool
+  // positions the simulated world saw. The first, through the planner's forward kinematics and
+  // the robot's base, must land on the second at the same instants.
+  const fs::path out = directory_ / "out";
+  const CommandResult result =
+      run({"--poses", (kDemonstration / "poses.csv").string(), "--scene", (kDemonstration / "scene.yaml").string(),
+           "--workcell", (kDemonstration / "workcells" / "tray_moved.yaml").string(), "--out", out.string()});
+  ASSERT_EQ(result.exit_status, 0) << result.standard_error;
+  const auto record = read_json(out / "replica.json");
+  const auto& trajectories = record["executed_trajectories"];
+  ASSERT_TRUE(trajectories.is_array());
+  const planner::RobotModel model = planner::RobotModel::panda();
+
+  // Every sample of every motion node, in time order, at 100 Hz or more within a node (the next
+  // node starts where the last one ended, at the same instant).
+  std::vector<std::pair<double, Eigen::VectorXd>> samples;
+  std::vector<std::string> moved;
+  for (const auto& node : trajectories) {
+    if (!samples.empty()) {
+      EXPECT_GE(node["time_s"][0].get<double>(), samples.back().first) << node["name"];
+    }
+    moved.push_back(node["name"].get<std::string>());
+    ASSERT_EQ(node["joint_names"].get<std::vector<std::string>>(), model.joint_names()) << node["name"];
+    const auto& times = node["time_s"];
+    ASSERT_EQ(node["positions"].size(), times.size());
+    ASSERT_EQ(node["gripper_width"].size(), times.size());
+    for (std::size_t i = 0; i < times.size(); ++i) {
+      const auto q = node["positions"][i].get<std::vector<double>>();
+      ASSERT_EQ(q.size(), model.dof());
+      const double width = node["gripper_width"][i].get<double>();
+      EXPECT_TRUE(width >= 0.0 && width <= model.hand().max_opening()) << width;
+      if (i > 0) {
+        const double step = times[i].get<double>() - times[i - 1].get<double>();
+        EXPECT_TRUE(step > 0.0 && step <= 0.01 + 1e-9) << node["name"] << " samples " << i << ": " << step << " s";
+      }
+      samples.emplace_back(times[i].get<double>(),
+                           Eigen::Map<const Eigen::VectorXd>(q.data(), static_cast<Eigen::Index>(q.size())));
+    }
+  }
+  // Every action of the plan moves the arm or the fingers; the Sequences move nothing themselves.
+  std::size_t actions = 0;
+  for (const auto& node : record["nodes"]) actions += node["type"] == "Sequence" ? 0 : 1;
+  EXPECT_EQ(moved.size(), actions) << record["nodes"].dump();
+  ASSERT_GT(samples.size(), 500U);
+  EXPECT_NEAR(samples.back().first, record["simulated_time_s"].get<double>(), 1e-9) << "the last state is kept";
+
+  const auto& base_json = record["cell"]["robot_base"];
+  const auto base_position = base_json["position"].get<std::vector<double>>();
+  const auto base_orientation = base_json["orientation"].get<std::vector<double>>();
+  Eigen::Isometry3d table_from_base = Eigen::Isometry3d::Identity();
+  table_from_base.translate(Eigen::Vector3d(base_position[0], base_position[1], base_position[2]));
+  table_from_base.rotate(
+      Eigen::Quaterniond(base_orientation[3], base_orientation[0], base_orientation[1], base_orientation[2]));
+
+  // The tip path's first point is the arm before any command; every later one was seen during a
+  // motion, at a tick the executed trajectories sampled too.
+  const auto& tip = record["paths"]["tip"];
+  const auto& tip_times = record["paths"]["tip_time_s"];
+  ASSERT_EQ(tip.size(), tip_times.size());
+  ASSERT_GT(tip.size(), 100U);
+  double worst = 0.0;
+  for (std::size_t i = 1; i < tip.size(); ++i) {
+    const double time = tip_times[i].get<double>();
+    const auto match = std::lower_bound(samples.begin(), samples.end(), time - 1e-6,
+                                        [](const auto& sample, double t) { return sample.first < t; });
+    ASSERT_TRUE(match != samples.end() && std::abs(match->first - time) < 1e-6)
+        << "no executed sample at " << time << " s, when the world saw the tip move";
+    const auto point = tip[i].get<std::vector<double>>();
+    const Eigen::Vector3d replayed = (table_from_base * model.tip_pose(match->second)).translation();
+    worst = std::max(worst, (replayed - Eigen::Vector3d(point[0], point[1], point[2])).norm());
+  }
+  EXPECT_LT(worst, 0.001);
+  std::cout << tip.size() - 1 << " tip points, " << samples.size() << " executed samples: within " << worst * 1000.0
+            << " mm\n";
 }
 
 }  // namespace

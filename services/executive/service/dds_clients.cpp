@@ -19,6 +19,14 @@ using Clock = std::chrono::steady_clock;
 constexpr std::chrono::milliseconds kMatchTimeout{5000};
 // How often a command's wait looks at the controller's liveliness (no sample wakes it for that).
 constexpr std::chrono::milliseconds kLossCheckPeriod{100};
+// How often the recording thread looks whether it is asked to stop.
+constexpr std::chrono::milliseconds kRecordingStopCheck{50};
+// How long the end of a motion waits for the controller's next state: a few periods at its
+// default 100 Hz.
+constexpr std::chrono::milliseconds kFinalStateWait{100};
+// The controller's --state-rate already decimates its 1 kHz states, and its stamps are not on an
+// exact grid: every state it publishes is kept (one per 1 ms tick at most).
+constexpr double kRecordingRate_hz = 1000.0;
 
 // Samples that arrived before now are of the past: the caller asks for what comes after.
 template <class T, class Keep>
@@ -62,7 +70,48 @@ DdsRobotClient::DdsRobotClient(const dds::Participant& participant, std::string 
       gripper_commands_(participant, dds::topics::kGripperCommands),
       results_(participant, dds::topics::kTrajectoryResults),
       joint_states_(participant, dds::topics::kJointStates),
-      next_id_(first_command_id()) {}
+      next_id_(first_command_id()),
+      recorded_states_(participant, dds::topics::kJointStates),
+      recorder_(kRecordingRate_hz),
+      recording_thread_([this](const std::stop_token& stop) { record_states(stop); }) {}
+
+void DdsRobotClient::record_states(const std::stop_token& stop) {
+  while (!stop.stop_requested()) {
+    if (!recorded_states_.wait_for_data(kRecordingStopCheck)) continue;
+    for (auto& state : recorded_states_.take()) {
+      if (state.robot != robot_) continue;
+      const std::lock_guard lock(recording_mutex_);
+      if (recording_) recorder_.sample(state);
+      latest_state_ = std::move(state);
+      ++states_seen_;
+      state_arrived_.notify_all();
+    }
+  }
+}
+
+void DdsRobotClient::begin_node(std::uint32_t node_id, const std::string& node_name) {
+  const std::lock_guard lock(recording_mutex_);
+  recorder_.begin_node(node_id, node_name);
+}
+
+std::vector<ExecutedTrajectory> DdsRobotClient::executed_trajectories() const {
+  const std::lock_guard lock(recording_mutex_);
+  return recorder_.trajectories();
+}
+
+void DdsRobotClient::begin_motion() {
+  const std::lock_guard lock(recording_mutex_);
+  if (latest_state_) recorder_.sample(*latest_state_);  // where the motion starts from
+  recording_ = true;
+}
+
+void DdsRobotClient::end_motion() {
+  std::unique_lock lock(recording_mutex_);
+  const std::uint64_t seen = states_seen_;
+  (void)state_arrived_.wait_for(lock, kFinalStateWait, [&] { return states_seen_ > seen; });
+  if (states_seen_ > seen && latest_state_) recorder_.end_motion(*latest_state_);
+  recording_ = false;
+}
 
 std::optional<JointState> DdsRobotClient::joint_state(std::chrono::milliseconds timeout) {
   return next_sample(
@@ -79,6 +128,12 @@ CommandOutcome DdsRobotClient::send(dds::Writer<Command>& writer, const Command&
   }
   (void)results_.take();                    // results of earlier commands
   (void)results_.take_liveliness_change();  // and losses before this command
+  begin_motion();
+  // However the command ends (a result, a timeout, a lost controller), its recording ends.
+  struct MotionEnd {
+    DdsRobotClient& client;
+    ~MotionEnd() { client.end_motion(); }
+  } motion_end{*this};
   writer.write(command);
   const auto end = Clock::now() + deadline;
   bool accepted = false;

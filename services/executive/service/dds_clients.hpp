@@ -3,8 +3,14 @@
 // the simulated world alike), and the task plan the analysis publishes.
 #pragma once
 
+#include <condition_variable>
 #include <cstdint>
+#include <mutex>
+#include <optional>
+#include <stop_token>
 #include <string>
+#include <thread>
+#include <vector>
 
 #include "showme/core/task_plan.hpp"
 #include "showme/dds/participant.hpp"
@@ -13,6 +19,7 @@
 #include "showme/dds/requester.hpp"
 #include "showme/dds/service_runtime.hpp"
 #include "showme/dds/writer.hpp"
+#include "showme/executive/executed_trajectories.hpp"
 #include "showme/executive/execution_clients.hpp"
 
 namespace showme::executive {
@@ -36,7 +43,20 @@ class DdsRobotClient final : public RobotClient {
   [[nodiscard]] CommandOutcome move_gripper(GripperAction action, double width, double speed, double force,
                                             std::chrono::milliseconds deadline) override;
 
+  // The joint states the controller published during each command, as they arrived (a best-effort
+  // topic at the controller's --state-rate: a lost sample is a gap, never filled in), per node of
+  // the tree: begin_node() names the node whose commands follow. Both are thread safe.
+  void begin_node(std::uint32_t node_id, const std::string& node_name);
+  [[nodiscard]] std::vector<ExecutedTrajectory> executed_trajectories() const;
+
  private:
+  // Takes every joint state of the robot into the recorder while a command runs.
+  void record_states(const std::stop_token& stop);
+  // From the command's write to its end: the states in between are the command's; the end is the
+  // first state that arrives after the result (or none within a few state periods).
+  void begin_motion();
+  void end_motion();
+
   // Writes the command once the controller reads the topic, then waits for its final result;
   // throws TimeoutError at the deadline, or as soon as the controller's results writer is lost.
   template <class Command>
@@ -51,6 +71,15 @@ class DdsRobotClient final : public RobotClient {
   // Commands are numbered from one counter (the controller answers both on one topic), started
   // from the clock so that a restarted executive does not reuse its predecessor's ids.
   std::uint64_t next_id_;
+  // A reader of its own for the recording thread; joint_state() keeps joint_states_.
+  dds::Reader<JointState> recorded_states_;
+  mutable std::mutex recording_mutex_;
+  std::condition_variable state_arrived_;
+  ExecutedTrajectoryRecorder recorder_;
+  bool recording_{false};
+  std::uint64_t states_seen_{0};
+  std::optional<JointState> latest_state_;
+  std::jthread recording_thread_;  // last: started once the rest exists, joined first
 };
 
 class DdsWorldObserver final : public WorldObserver {

@@ -87,7 +87,8 @@ nlohmann::ordered_json to_json(const TaskPlan& plan, const ExecutionReport& repo
          {"yaw_error_deg", finite_or_null(placement.yaw_error_rad / kDegree)},
          {"angle_error_deg", finite_or_null(placement.angle_error_rad / kDegree)},
          {"demonstrated", pose_json(placement.demonstrated)},
-         {"achieved", placement.achieved ? pose_json(*placement.achieved) : nlohmann::ordered_json(nullptr)}});
+         {"achieved", placement.achieved ? pose_json(*placement.achieved) : nlohmann::ordered_json(nullptr)},
+         {"placed", placement.placed}});
   }
   return json;
 }
@@ -108,10 +109,32 @@ nlohmann::ordered_json to_json(const MotionPaths& paths) {
   nlohmann::ordered_json json;
   json["tip"] = nlohmann::ordered_json::array();
   for (const auto& point : paths.tip) json["tip"].push_back(point_json(point));
+  json["tip_time_s"] = paths.tip_time_s;
   json["objects"] = nlohmann::ordered_json::object();
   for (const auto& [name, path] : paths.objects) {
     auto& points = json["objects"][name] = nlohmann::ordered_json::array();
     for (const auto& point : path) points.push_back(point_json(point));
+  }
+  return json;
+}
+
+nlohmann::ordered_json to_json(const std::vector<ExecutedTrajectory>& trajectories) {
+  auto json = nlohmann::ordered_json::array();
+  for (const ExecutedTrajectory& trajectory : trajectories) {
+    auto times = nlohmann::ordered_json::array();
+    auto positions = nlohmann::ordered_json::array();
+    auto widths = nlohmann::ordered_json::array();
+    for (const ExecutedSample& sample : trajectory.samples) {
+      times.push_back(sample.time_s);
+      positions.push_back(sample.positions);
+      widths.push_back(sample.gripper_width);
+    }
+    json.push_back({{"node_id", trajectory.node_id},
+                    {"name", trajectory.node_name},
+                    {"joint_names", trajectory.joint_names},
+                    {"time_s", std::move(times)},
+                    {"positions", std::move(positions)},
+                    {"gripper_width", std::move(widths)}});
   }
   return json;
 }
@@ -123,6 +146,10 @@ std::string placement_summary(const std::vector<PlacementError>& placements) {
       text += fmt::format("{} on {}: not seen at the end\n", placement.object, placement.target);
       continue;
     }
+    if (!placement.placed) {
+      text += fmt::format("{} on {}: not placed (it did not move)\n", placement.object, placement.target);
+      continue;
+    }
     text += fmt::format("{} on {}: {:.2f} mm and {:.2f} deg of yaw from the demonstrated pose\n", placement.object,
                         placement.target, placement.position_error_m * 1000.0, placement.yaw_error_rad / kDegree);
   }
@@ -131,10 +158,11 @@ std::string placement_summary(const std::vector<PlacementError>& placements) {
 
 void write_execution_report(const std::filesystem::path& path, const TaskPlan& plan, const ExecutionReport& report,
                             const std::vector<PlacementError>& placements, const std::string& workcell_file,
-                            const Workcell& cell) {
+                            const Workcell& cell, const std::vector<ExecutedTrajectory>& executed) {
   auto record = to_json(plan, report, placements);
   record["workcell"] = workcell_file;
   record["cell"] = to_json(cell);
+  record["executed_trajectories"] = to_json(executed);
   write_text_file(path, record.dump(2) + "\n", "execution report");
 }
 

@@ -22,7 +22,10 @@ double yaw_of(const Eigen::Quaterniond& rotation) {
   return std::atan2(x.y(), x.x());
 }
 
-std::vector<PlacementError> check_placements(const TaskPlan& plan, const std::vector<ElementPose>& final_poses) {
+std::vector<PlacementError> check_placements(const TaskPlan& plan, const std::vector<ElementPose>& final_poses,
+                                             const std::vector<ElementPose>& initial_poses) {
+  constexpr double kMoved_m = 0.001;
+  constexpr double kMoved_rad = std::numbers::pi / 180.0;
   std::map<std::string, std::size_t> index;  // object -> its entry
   std::vector<PlacementError> errors;
   for (const auto& activity : plan.activities) {
@@ -38,6 +41,10 @@ std::vector<PlacementError> check_placements(const TaskPlan& plan, const std::ve
   for (std::size_t i = 0; i < errors.size(); ++i) {
     const Pose* object = find_pose(final_poses, errors[i].object);
     const Pose* target = find_pose(final_poses, errors[i].target);
+    if (const Pose* start = find_pose(initial_poses, errors[i].object); start != nullptr && object != nullptr) {
+      errors[i].placed = (object->position - start->position).norm() >= kMoved_m ||
+                         object->orientation.angularDistance(start->orientation) >= kMoved_rad;
+    }
     if (object == nullptr || target == nullptr) {
       errors[i].position_error_m = errors[i].yaw_error_rad = errors[i].angle_error_rad = kAbsent;
       continue;

@@ -9,8 +9,10 @@
 namespace showme::executive {
 namespace {
 
-// Simulated ticks between two points of the recorded tip path: 100 Hz.
+// Simulated ticks between two points of the recorded tip path and of the executed trajectories:
+// 100 Hz.
 constexpr std::uint64_t kPathTicks = 10;
+constexpr double kPathRate_hz = 100.0;
 
 }  // namespace
 
@@ -20,18 +22,25 @@ PlanReply LocalPlanner::plan(const PlanRequest& request, std::chrono::millisecon
 }
 
 SimulatedCell::SimulatedCell(const planner::RobotModel& model, const Workcell& cell)
-    : cell_(cell), robot_(model, controller::initial_positions_of(cell), controller::simulated_world_of(cell)) {
+    : cell_(cell),
+      robot_(model, controller::initial_positions_of(cell), controller::simulated_world_of(cell)),
+      executed_(kPathRate_hz) {
   record_paths();
 }
 
 void SimulatedCell::record_paths() {
   constexpr double kPathStep = 0.001;  // m
   const auto append = [](std::vector<Eigen::Vector3d>& path, const Eigen::Vector3d& point) {
-    if (path.empty() || (path.back() - point).norm() >= kPathStep) path.push_back(point);
+    if (path.empty() || (path.back() - point).norm() >= kPathStep) {
+      path.push_back(point);
+      return true;
+    }
+    return false;
   };
-  append(paths_.tip, (cell_.robot_base * Pose::from_isometry(robot_.tip_pose())).position);
+  if (append(paths_.tip, (cell_.robot_base * Pose::from_isometry(robot_.tip_pose())).position))
+    paths_.tip_time_s.push_back(robot_.time_s());
   for (const ElementPose& element : controller::object_poses_in_table(robot_.world(), cell_)) {
-    append(paths_.objects[element.name], element.pose.position);
+    (void)append(paths_.objects[element.name], element.pose.position);
   }
 }
 
@@ -41,10 +50,15 @@ std::optional<JointState> SimulatedCell::joint_state(std::chrono::milliseconds /
 
 bool SimulatedCell::step_until_idle(std::chrono::milliseconds deadline) {
   const std::uint64_t last = robot_.ticks() + static_cast<std::uint64_t>(deadline.count());
+  executed_.sample(robot_.joint_state());
   while ((robot_.executing() || robot_.gripper_moving()) && robot_.ticks() < last) {
     robot_.step();
-    if (robot_.ticks() % kPathTicks == 0) record_paths();
+    if (robot_.ticks() % kPathTicks == 0) {
+      record_paths();
+      executed_.sample(robot_.joint_state());
+    }
   }
+  executed_.end_motion(robot_.joint_state());
   return !robot_.executing() && !robot_.gripper_moving();
 }
 

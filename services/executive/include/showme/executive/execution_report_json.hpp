@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "showme/core/workcell.hpp"
+#include "showme/executive/executed_trajectories.hpp"
 #include "showme/executive/motion_paths.hpp"
 #include "showme/executive/placement_check.hpp"
 #include "showme/executive/task_executor.hpp"
@@ -21,17 +22,22 @@ namespace showme::executive {
                                              const std::vector<PlacementError>& placements);
 
 // The executive service's report (its --report): to_json of the run, with the workcell file's
-// name and its geometry so that `showme report --replica` can draw it. Throws what
-// write_text_file throws.
+// name and its geometry so that `showme report --replica` can draw it, and the trajectories the
+// robot executed. Throws what write_text_file throws.
 void write_execution_report(const std::filesystem::path& path, const TaskPlan& plan, const ExecutionReport& report,
                             const std::vector<PlacementError>& placements, const std::string& workcell_file,
-                            const Workcell& cell);
+                            const Workcell& cell, const std::vector<ExecutedTrajectory>& executed);
 
 // "cell": the robot's base, the table and the objects' sizes (table frame).
 [[nodiscard]] nlohmann::ordered_json to_json(const Workcell& cell);
 
-// "paths": {"tip": [[x, y, z], ...], "objects": {"<name>": [[x, y, z], ...]}} (table frame).
+// "paths": {"tip": [[x, y, z], ...], "tip_time_s": [t, ...], "objects": {"<name>": [[x, y, z], ...]}}
+// (table frame).
 [[nodiscard]] nlohmann::ordered_json to_json(const MotionPaths& paths);
+
+// "executed_trajectories": [{"node_id", "name", "joint_names", "time_s": [t, ...],
+// "positions": [[q1, ..., q7], ...], "gripper_width": [w, ...]}, ...] (docs/formats.md).
+[[nodiscard]] nlohmann::ordered_json to_json(const std::vector<ExecutedTrajectory>& trajectories);
 
 // One line per placement, e.g. "cup_1 on tray: 0.4 mm and 0.1 deg of yaw from the demonstrated pose".
 [[nodiscard]] std::string placement_summary(const std::vector<PlacementError>& placements);

@@ -13,6 +13,7 @@ namespace showme::executive {
 // Positions in the table frame, a point whenever one moved a millimetre.
 struct MotionPaths {
   std::vector<Eigen::Vector3d> tip;
+  std::vector<double> tip_time_s;  // when the world saw each point of `tip` (the robot's clock)
   std::map<std::string, std::vector<Eigen::Vector3d>> objects;
 };
 

@@ -19,15 +19,20 @@ struct PlacementError {
   double angle_error_rad{0.0};   // the whole rotation between the two
   Pose demonstrated;             // the object in the target's frame, as the plan has it
   std::optional<Pose> achieved;  // ... and as it ended; absent when either was not seen
+  // False when the object ended where it started (the replica never moved it): its error then
+  // measures the arrangement, not a placement.
+  bool placed{true};
 };
 
 // One entry per object, for its last placement in the plan (move_to(o, bg) with a relative pose),
 // measured on `final_poses`; an object or target not among them is reported as absent (errors
-// infinite). The plan's move_away release poses are absolute and left out.
+// infinite). The plan's move_away release poses are absolute and left out. With `initial_poses`,
+// an object seen in both that moved less than a millimetre and a degree is not placed.
+[[nodiscard]] std::vector<PlacementError> check_placements(const TaskPlan& plan,
+                                                           const std::vector<ElementPose>& final_poses,
+                                                           const std::vector<ElementPose>& initial_poses = {});
+
 // The rotation's twist about z: the angle of its rotated x axis in the xy plane (rad).
 [[nodiscard]] double yaw_of(const Eigen::Quaterniond& rotation);
-
-[[nodiscard]] std::vector<PlacementError> check_placements(const TaskPlan& plan,
-                                                           const std::vector<ElementPose>& final_poses);
 
 }  // namespace showme::executive

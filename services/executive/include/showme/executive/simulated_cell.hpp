@@ -6,6 +6,7 @@
 
 #include "showme/controller/simulated_panda.hpp"
 #include "showme/core/workcell.hpp"
+#include "showme/executive/executed_trajectories.hpp"
 #include "showme/executive/execution_clients.hpp"
 #include "showme/executive/motion_paths.hpp"
 #include "showme/planner/planning_context.hpp"
@@ -39,6 +40,10 @@ class SimulatedCell final : public RobotClient, public WorldObserver {
   [[nodiscard]] const controller::SimulatedPanda& robot() const { return robot_; }
   // Sampled at 100 Hz of simulated time.
   [[nodiscard]] const MotionPaths& paths() const { return paths_; }
+  // The arm's and fingers' states during every command, at 100 Hz of simulated time on the same
+  // ticks as paths(); tell it which node runs (begin_node) before the node's commands.
+  [[nodiscard]] ExecutedTrajectoryRecorder& executed() { return executed_; }
+  [[nodiscard]] const ExecutedTrajectoryRecorder& executed() const { return executed_; }
 
  private:
   // Steps until the robot is idle or `deadline` of simulated time passed; false on the deadline.
@@ -53,6 +58,7 @@ class SimulatedCell final : public RobotClient, public WorldObserver {
   controller::SimulatedPanda robot_;
   std::uint64_t next_id_{1};
   MotionPaths paths_;
+  ExecutedTrajectoryRecorder executed_;
 };
 
 }  // namespace showme::executive
