@@ -72,6 +72,8 @@ mkdir -p "$out"
 out=$(cd "$out" && pwd)
 logs=$out/logs
 # A state directory left by an earlier run would hand the executive that run's plan at once.
+# Each service keeps its own state in it, as under /var/lib/showme: the analysis reads every
+# .json of its directory as a finished demonstration.
 rm -rf -- "$out/state"
 mkdir -p "$logs" "$out/state"
 
@@ -132,7 +134,7 @@ start() {
 echo "launch: domain $domain, CYCLONEDDS_URI=$CYCLONEDDS_URI, outputs in $out"
 start planner
 start controller --workcell "$workcell" --scene "$demo_dir/scene.yaml" --state-file "$out/state/controller.json"
-start analysis --scene-for "$demonstration=$demo_dir/scene.yaml" --state-dir "$out/state" --out-dir "$out/analysis"
+start analysis --scene-for "$demonstration=$demo_dir/scene.yaml" --state-dir "$out/state/analysis" --out-dir "$out/analysis"
 start executive --workcell "$workcell" --scene "$demo_dir/scene.yaml" --demonstration "$demonstration" \
   --report "$out/execution_report.json" --state-dir "$out/state/executive"
 executive_pid=${pids[-1]}

@@ -41,3 +41,9 @@ showme_add_test(test_pipeline_namespaces
   DEFINITIONS PIPELINE_CHECKER_BINARY="$<TARGET_FILE:pipeline_checker>"
   LABELS dds process netns TIMEOUT 900)
 add_dependencies(test_pipeline_namespaces pipeline_checker)
+
+# deploy/launch.sh end to end: a good run, and no error line in any of its logs.
+showme_add_test(test_launch_script
+  SOURCES test_launch_script.cpp
+  DEPENDS showme_pipeline_support
+  LABELS dds process TIMEOUT 600)
