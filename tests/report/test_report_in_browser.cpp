@@ -91,6 +91,8 @@ TEST_F(ReportInBrowser, RendersEverySectionWithoutConsoleErrors) {
         << "chart " << charts << " is empty";
   }
   EXPECT_EQ(charts, 4U) << "an HO and an OO chart for each of the two activities";
+  EXPECT_TRUE(std::regex_search(html, std::regex(R"(<g class="span-legend" data-span="manipulation"><rect )")))
+      << "the charts key their shading";
   EXPECT_NE(html.find("class=\"unit\""), std::string::npos) << "the units on the time axis";
   std::size_t keyframes = 0;
   const std::regex keyframe(
