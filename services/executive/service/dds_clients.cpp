@@ -193,6 +193,11 @@ DdsExecutionPorts::DdsExecutionPorts(const dds::Participant& participant, const 
       world(participant, world_name),
       statuses(participant, dds::topics::kNodeStatuses) {}
 
+void DdsExecutionPorts::publish_status(const NodeStatus& status) {
+  if (status.state == NodeState::kRunning) robot.begin_node(status.node_id, status.node_name);
+  statuses.write(status);
+}
+
 void DdsExecutionPorts::wait_for_status_acknowledgments() const {
   if (!statuses.wait_for_acknowledgments(std::chrono::seconds(2))) {
     spdlog::warn("not every reader acknowledged the node statuses (they stay latched while this service runs)");

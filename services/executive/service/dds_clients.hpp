@@ -98,6 +98,8 @@ class DdsWorldObserver final : public WorldObserver {
 struct DdsExecutionPorts {
   DdsExecutionPorts(const dds::Participant& participant, const std::string& planner_service, const std::string& robot,
                     const std::string& world);
+  // Publishes a node's status; a running node also names the commands the robot records next.
+  void publish_status(const NodeStatus& status);
   // Warns unless every reader acknowledged the node statuses within 2 s.
   void wait_for_status_acknowledgments() const;
 

@@ -64,10 +64,7 @@ int run(ServiceOptions options) {
     options.executive.progress_file = executive::progress_file_in(options.state_dir, plan.demonstration);
   executive::TaskExecutor executor(planner::RobotModel::panda(), cell, ports.planner, ports.robot, ports.world,
                                    options.executive);
-  const auto report = executor.run(plan, [&ports](const NodeStatus& status) {
-    if (status.state == NodeState::kRunning) ports.robot.begin_node(status.node_id, status.node_name);
-    ports.statuses.write(status);
-  });
+  const auto report = executor.run(plan, [&ports](const NodeStatus& status) { ports.publish_status(status); });
   const auto placements = executive::check_placements(plan, report.final_object_poses, report.initial_object_poses);
   if (!options.report.empty())
     executive::write_execution_report(options.report, plan, report, placements, options.workcell, cell,
