@@ -4,6 +4,7 @@ configure_file(src/version.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/version.cpp @ONLY)
 showme_add_library(showme_core
   SOURCES
     src/command_runner.cpp
+    src/message_json.cpp
     src/planning.cpp
     src/pose.cpp
     src/pose_json.cpp

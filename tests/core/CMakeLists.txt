@@ -1,5 +1,5 @@
 # The shared vocabulary: pose streams, scene descriptions and workcells.
-foreach(_unit pose_stream scene_description workcell)
+foreach(_unit pose_stream scene_description workcell message_json)
   showme_add_test(test_core_${_unit} SOURCES test_${_unit}.cpp DEPENDS showme::showme_core)
 endforeach()
 

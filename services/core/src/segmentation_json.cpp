@@ -142,6 +142,18 @@ class Reader {
 
 }  // namespace
 
+nlohmann::ordered_json primitive_json(const Primitive& primitive) {
+  Json json{{"type", name_of(primitive.type)}};
+  if (!primitive.object.empty()) json["object"] = primitive.object;
+  if (!primitive.target.empty()) json["target"] = primitive.target;
+  if (primitive.relative_pose) json["relative_pose"] = pose_json(*primitive.relative_pose);
+  if (!primitive.pattern.empty()) {
+    auto& pattern = json["pattern"] = Json::array();
+    for (const auto& pose : primitive.pattern) pattern.push_back(pose_json(pose));
+  }
+  return json;
+}
+
 nlohmann::ordered_json segmentation_json(const Segmentation& segmentation) {
   Json activities = Json::array();
   for (const auto& activity : segmentation.activities) {
@@ -157,17 +169,7 @@ nlohmann::ordered_json segmentation_json(const Segmentation& segmentation) {
                        {"complexity", unit.complexity}});
     }
     Json primitives = Json::array();
-    for (const auto& primitive : activity.primitives) {
-      Json json{{"type", name_of(primitive.type)}};
-      if (!primitive.object.empty()) json["object"] = primitive.object;
-      if (!primitive.target.empty()) json["target"] = primitive.target;
-      if (primitive.relative_pose) json["relative_pose"] = pose_json(*primitive.relative_pose);
-      if (!primitive.pattern.empty()) {
-        auto& pattern = json["pattern"] = Json::array();
-        for (const auto& pose : primitive.pattern) pattern.push_back(pose_json(pose));
-      }
-      primitives.push_back(std::move(json));
-    }
+    for (const auto& primitive : activity.primitives) primitives.push_back(primitive_json(primitive));
     activities.push_back({{"start_frame", activity.start_frame},
                           {"end_frame", activity.end_frame},
                           {"hand", activity.hand},

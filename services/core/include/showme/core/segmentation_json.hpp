@@ -14,6 +14,10 @@ namespace showme {
 
 // fps, frames, activities[start_frame, end_frame, hand, object, units, primitives], and
 // "demonstration" when the segmentation names one.
+// One primitive as segmentation.json writes it: type, and object, target, relative_pose, pattern
+// where it has them.
+[[nodiscard]] nlohmann::ordered_json primitive_json(const Primitive& primitive);
+
 [[nodiscard]] nlohmann::ordered_json segmentation_json(const Segmentation& segmentation);
 
 // Reads ground_truth.json or segmentation.json; unknown keys are ignored. Throws
