@@ -3,6 +3,7 @@
 showme_add_library(showme_dds
   SOURCES
     src/conversions.cpp
+    src/discovery.cpp
     src/entity.cpp
     src/error.cpp
     src/participant.cpp

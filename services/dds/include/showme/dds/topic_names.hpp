@@ -40,6 +40,22 @@ inline constexpr Topic<JointState> kJointStates{"showme/v2/joint_states", QosPro
 inline constexpr Topic<GripperCommand> kGripperCommands{"showme/v2/gripper_commands", QosProfile::kCommand};
 inline constexpr Topic<NodeStatus> kNodeStatuses{"showme/v2/node_statuses", QosProfile::kLatched};
 
+// Every topic above once, for a tool that picks one by name at run time (showme echo): calls
+// `visitor(topic)` with each descriptor, in docs/topics.md's order. Element poses come with kLive,
+// whose best-effort reader matches the stream's reliable writers as well as the live ones.
+template <class Visitor>
+void for_each_topic(Visitor&& visitor) {
+  visitor(kLiveElementPoses);
+  visitor(kSceneGraphs);
+  visitor(kSegmentations);
+  visitor(kTaskPlans);
+  visitor(kTrajectoryCommands);
+  visitor(kTrajectoryResults);
+  visitor(kJointStates);
+  visitor(kGripperCommands);
+  visitor(kNodeStatuses);
+}
+
 }  // namespace topics
 
 namespace detail {
