@@ -25,6 +25,8 @@ packages=(
   # tests/interop: another vendor (Fast DDS and its IDL compiler) reads showme's topics and calls
   # the planner, so the IDL and the QoS stay readable beyond Cyclone.
   libfastrtps-dev fastddsgen
+  # tests/planner: `showme export --mjcf`'s model is loaded by MuJoCo.
+  libmujoco-dev
 )
 
 sudo=()

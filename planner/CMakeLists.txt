@@ -23,6 +23,7 @@ showme_add_library(showme_planner
     src/self_collision_model.cpp
     src/time_parameterization.cpp
     src/trajectory_timing.cpp
+    src/workcell_export.cpp
   PUBLIC_DEPENDS
     showme::showme_core
     Eigen3::Eigen

@@ -8,6 +8,8 @@
 #include <console_bridge/console.h>
 #include <fmt/format.h>
 #include <urdf_parser/urdf_parser.h>
+
+#include "detail/urdf_file.hpp"
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
@@ -89,42 +91,6 @@ void apply_motion(Eigen::Isometry3d& frame, Motion motion, const Eigen::Vector3d
   }
 }
 
-// urdfdom reports why it fails through console_bridge; this collects those lines for the error.
-class CollectingOutputHandler : public console_bridge::OutputHandler {
- public:
-  void log(const std::string& text, console_bridge::LogLevel level, const char* /*filename*/, int /*line*/) override {
-    if (level >= console_bridge::CONSOLE_BRIDGE_LOG_ERROR) {
-      if (!messages_.empty()) messages_ += "; ";
-      messages_ += text;
-    }
-  }
-  [[nodiscard]] const std::string& messages() const { return messages_; }
-
- private:
-  std::string messages_;
-};
-
-urdf::ModelInterfaceSharedPtr parse_urdf(const std::filesystem::path& path) {
-  const std::string xml = read_text_file(path, "URDF file");
-  static std::mutex console_mutex;  // console_bridge's handler is process-wide
-  const std::lock_guard lock(console_mutex);
-  CollectingOutputHandler handler;
-  console_bridge::useOutputHandler(&handler);
-  urdf::ModelInterfaceSharedPtr model;
-  try {
-    model = urdf::parseURDF(xml);
-  } catch (const std::exception& e) {
-    console_bridge::restorePreviousOutputHandler();
-    throw InvalidInputError(fmt::format("{}: not a URDF urdfdom can read: {}", path.string(), e.what()));
-  }
-  console_bridge::restorePreviousOutputHandler();
-  if (!model) {
-    throw InvalidInputError(fmt::format("{}: not a URDF urdfdom can read{}{}", path.string(),
-                                        handler.messages().empty() ? "" : ": ", handler.messages()));
-  }
-  return model;
-}
-
 std::string_view type_name(int type) {
   switch (type) {
     case urdf::Joint::REVOLUTE:
@@ -187,6 +153,50 @@ Link read_link(const urdf::Link& link, const std::filesystem::path& path) {
 }
 
 }  // namespace
+
+namespace {
+
+// urdfdom reports why it fails through console_bridge; this collects those lines for the error.
+class CollectingOutputHandler : public console_bridge::OutputHandler {
+ public:
+  void log(const std::string& text, console_bridge::LogLevel level, const char* /*filename*/, int /*line*/) override {
+    if (level >= console_bridge::CONSOLE_BRIDGE_LOG_ERROR) {
+      if (!messages_.empty()) messages_ += "; ";
+      messages_ += text;
+    }
+  }
+  [[nodiscard]] const std::string& messages() const { return messages_; }
+
+ private:
+  std::string messages_;
+};
+
+}  // namespace
+
+namespace detail {
+
+urdf::ModelInterfaceSharedPtr parse_urdf(const std::filesystem::path& path) {
+  const std::string xml = read_text_file(path, "URDF file");
+  static std::mutex console_mutex;  // console_bridge's handler is process-wide
+  const std::lock_guard lock(console_mutex);
+  CollectingOutputHandler handler;
+  console_bridge::useOutputHandler(&handler);
+  urdf::ModelInterfaceSharedPtr model;
+  try {
+    model = urdf::parseURDF(xml);
+  } catch (const std::exception& e) {
+    console_bridge::restorePreviousOutputHandler();
+    throw InvalidInputError(fmt::format("{}: not a URDF urdfdom can read: {}", path.string(), e.what()));
+  }
+  console_bridge::restorePreviousOutputHandler();
+  if (!model) {
+    throw InvalidInputError(fmt::format("{}: not a URDF urdfdom can read{}{}", path.string(),
+                                        handler.messages().empty() ? "" : ": ", handler.messages()));
+  }
+  return model;
+}
+
+}  // namespace detail
 
 struct RobotModel::Impl {
   std::filesystem::path urdf_path;
@@ -264,7 +274,7 @@ RobotModel::RobotModel(const std::filesystem::path& urdf, const std::string& bas
   m.urdf_path = urdf;
   m.base_link = base_link;
   m.tip_link = tip_link;
-  const urdf::ModelInterfaceSharedPtr model = parse_urdf(urdf);
+  const urdf::ModelInterfaceSharedPtr model = detail::parse_urdf(urdf);
   const std::string file = urdf.string();
   if (!model->getLink(base_link)) {
     throw InvalidInputError(fmt::format("{}: no base link \"{}\"", file, base_link));

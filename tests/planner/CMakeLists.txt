@@ -27,3 +27,17 @@ showme_add_test(test_planner_service
   DEPENDS showme::showme_dds showme::showme_planner showme_test_support
   RUNS showme-planner
   LABELS dds process)
+
+# The robot and a workcell exported as URDF (read back with urdfdom) and MJCF (parsed as XML, and
+# loaded by MuJoCo where libmujoco-dev is installed: deploy/install-deps.sh installs it).
+find_package(urdfdom REQUIRED)
+find_package(tinyxml2 REQUIRED)
+find_package(mujoco QUIET)
+set(_export_depends showme::showme_planner urdfdom::urdfdom_model tinyxml2::tinyxml2)
+set(_export_definitions "")
+if(mujoco_FOUND)
+  list(APPEND _export_depends mujoco::mujoco)
+  set(_export_definitions SHOWME_HAVE_MUJOCO=1)
+endif()
+showme_add_test(test_planner_workcell_export
+  SOURCES test_workcell_export.cpp DEPENDS ${_export_depends} DEFINITIONS ${_export_definitions})

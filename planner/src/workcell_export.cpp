@@ -1,0 +1,314 @@
+#include "showme/planner/workcell_export.hpp"
+
+#include <fmt/format.h>
+#include <urdf_model/model.h>
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+#include <string_view>
+#include <vector>
+
+#include "detail/urdf_file.hpp"
+#include "showme/core/error.hpp"
+
+namespace showme::planner {
+namespace {
+
+constexpr std::string_view kWorld = "world";
+constexpr std::string_view kRobotColour = "0.85 0.85 0.88 1";
+constexpr std::string_view kTableColour = "0.55 0.4 0.25 1";
+constexpr std::string_view kObjectColour = "0.2 0.45 0.8 1";
+
+Pose pose_of(const urdf::Pose& pose) {
+  double x = 0.0;
+  double y = 0.0;
+  double z = 0.0;
+  double w = 1.0;
+  pose.rotation.getQuaternion(x, y, z, w);
+  return Pose{Eigen::Vector3d(pose.position.x, pose.position.y, pose.position.z),
+              Eigen::Quaterniond(w, x, y, z).normalized()};
+}
+
+// URDF's rpy: R = Rz(yaw) Ry(pitch) Rx(roll), pitch within +-pi/2; + 0.0 writes no "-0".
+std::string urdf_origin(const Pose& pose) {
+  const Eigen::Matrix3d r = pose.orientation.normalized().toRotationMatrix();
+  const double roll = std::atan2(r(2, 1), r(2, 2)) + 0.0;
+  const double pitch = std::asin(std::clamp(-r(2, 0), -1.0, 1.0)) + 0.0;
+  const double yaw = std::atan2(r(1, 0), r(0, 0)) + 0.0;
+  return fmt::format(R"(<origin xyz="{} {} {}" rpy="{} {} {}"/>)", pose.position.x() + 0.0, pose.position.y() + 0.0,
+                     pose.position.z() + 0.0, roll, pitch, yaw);
+}
+
+// MJCF's pos and quat (w first).
+std::string mjcf_placement(const Pose& pose) {
+  const auto& q = pose.orientation;
+  return fmt::format(R"(pos="{} {} {}" quat="{} {} {} {}")", pose.position.x(), pose.position.y(), pose.position.z(),
+                     q.w(), q.x(), q.y(), q.z());
+}
+
+// A shape of the robot: a URDF geometry, and whether its collision name makes it a capsule.
+struct RobotShape {
+  std::string name;
+  Pose origin;
+  const urdf::Geometry* geometry{nullptr};
+  bool capsule{false};
+};
+
+std::vector<RobotShape> shapes_of(const urdf::Link& link) {
+  std::vector<RobotShape> shapes;
+  for (const auto& collision : link.collision_array) {
+    if (!collision || !collision->geometry) continue;
+    if (collision->geometry->type == urdf::Geometry::MESH)
+      throw InvalidInputError(fmt::format("link '{}': a mesh cannot be exported (primitives only)", link.name));
+    shapes.push_back({collision->name, pose_of(collision->origin), collision->geometry.get(),
+                      collision->name.ends_with("_capsule")});
+  }
+  return shapes;
+}
+
+std::string urdf_geometry(const urdf::Geometry& geometry) {
+  switch (geometry.type) {
+    case urdf::Geometry::BOX: {
+      const auto& box = static_cast<const urdf::Box&>(geometry);
+      return fmt::format(R"(<box size="{} {} {}"/>)", box.dim.x, box.dim.y, box.dim.z);
+    }
+    case urdf::Geometry::CYLINDER: {
+      const auto& cylinder = static_cast<const urdf::Cylinder&>(geometry);
+      return fmt::format(R"(<cylinder radius="{}" length="{}"/>)", cylinder.radius, cylinder.length);
+    }
+    case urdf::Geometry::SPHERE:
+      return fmt::format(R"(<sphere radius="{}"/>)", static_cast<const urdf::Sphere&>(geometry).radius);
+    default:
+      return {};
+  }
+}
+
+std::string urdf_geometry(const SceneObject& shape) {
+  const auto& d = shape.dimensions;
+  switch (shape.shape) {
+    case ShapeType::kBox:
+      return fmt::format(R"(<box size="{} {} {}"/>)", d[0], d[1], d[2]);
+    case ShapeType::kCylinder:
+      return fmt::format(R"(<cylinder radius="{}" length="{}"/>)", d[0], d[1]);
+    case ShapeType::kSphere:
+      return fmt::format(R"(<sphere radius="{}"/>)", d[0]);
+  }
+  return {};
+}
+
+std::string mjcf_geometry(const RobotShape& shape) {
+  const auto& geometry = *shape.geometry;
+  switch (geometry.type) {
+    case urdf::Geometry::BOX: {
+      const auto& box = static_cast<const urdf::Box&>(geometry);
+      return fmt::format(R"(type="box" size="{} {} {}")", box.dim.x / 2, box.dim.y / 2, box.dim.z / 2);
+    }
+    case urdf::Geometry::CYLINDER: {
+      // A capsule's length joins its caps' centres, as MuJoCo's half-length does.
+      const auto& cylinder = static_cast<const urdf::Cylinder&>(geometry);
+      return fmt::format(R"(type="{}" size="{} {}")", shape.capsule ? "capsule" : "cylinder", cylinder.radius,
+                         cylinder.length / 2);
+    }
+    case urdf::Geometry::SPHERE:
+      return fmt::format(R"(type="sphere" size="{}")", static_cast<const urdf::Sphere&>(geometry).radius);
+    default:
+      return {};
+  }
+}
+
+std::string mjcf_geometry(const SceneObject& shape) {
+  const auto& d = shape.dimensions;
+  switch (shape.shape) {
+    case ShapeType::kBox:
+      return fmt::format(R"(type="box" size="{} {} {}")", d[0] / 2, d[1] / 2, d[2] / 2);
+    case ShapeType::kCylinder:
+      return fmt::format(R"(type="cylinder" size="{} {}")", d[0], d[1] / 2);
+    case ShapeType::kSphere:
+      return fmt::format(R"(type="sphere" size="{}")", d[0]);
+  }
+  return {};
+}
+
+// The table and the objects, each with the boxes it is made of relative to its own pose.
+struct FixedBody {
+  std::string name;
+  Pose pose;
+  std::vector<SceneObject> shapes;  // poses relative to the body
+  std::string_view colour;
+};
+
+std::vector<FixedBody> fixed_bodies(const Workcell& workcell) {
+  std::vector<FixedBody> bodies;
+  if (workcell.table) bodies.push_back({workcell.table->name, workcell.table->pose, {*workcell.table}, kTableColour});
+  for (const auto& object : workcell.objects)
+    bodies.push_back({object.name, object.pose, workcell.collision_shapes(object), kObjectColour});
+  for (auto& body : bodies) {
+    for (auto& shape : body.shapes) shape.pose = body.pose.inverse() * shape.pose;
+  }
+  return bodies;
+}
+
+urdf::ModelInterfaceSharedPtr robot_urdf(const RobotModel& robot) { return detail::parse_urdf(robot.urdf_path()); }
+
+std::string_view urdf_joint_type(int type) {
+  switch (type) {
+    case urdf::Joint::REVOLUTE:
+      return "revolute";
+    case urdf::Joint::CONTINUOUS:
+      return "continuous";
+    case urdf::Joint::PRISMATIC:
+      return "prismatic";
+    default:
+      return "fixed";
+  }
+}
+
+void append_urdf_link(std::string& xml, const std::string& name, const std::vector<RobotShape>& shapes) {
+  xml += fmt::format("  <link name=\"{}\">\n", name);
+  for (const auto& shape : shapes) {
+    const std::string origin = urdf_origin(shape.origin);
+    const std::string geometry = urdf_geometry(*shape.geometry);
+    xml += fmt::format("    <visual>{}<geometry>{}</geometry><material name=\"robot\"/></visual>\n", origin, geometry);
+    if (shape.capsule) {
+      // URDF has no capsule: its caps are drawn as spheres on the cylinder's ends.
+      const auto& cylinder = static_cast<const urdf::Cylinder&>(*shape.geometry);
+      for (const double end : {-0.5, 0.5}) {
+        Pose cap = shape.origin;
+        cap.position += shape.origin.orientation * Eigen::Vector3d(0.0, 0.0, end * cylinder.length);
+        xml += fmt::format(
+            "    <visual>{}<geometry><sphere radius=\"{}\"/></geometry><material name=\"robot\"/></visual>\n",
+            urdf_origin(cap), cylinder.radius);
+      }
+    }
+    xml +=
+        fmt::format("    <collision name=\"{}\">{}<geometry>{}</geometry></collision>\n", shape.name, origin, geometry);
+  }
+  xml += "  </link>\n";
+}
+
+}  // namespace
+
+std::string workcell_urdf(const RobotModel& robot, const Workcell& workcell) {
+  const auto model = robot_urdf(robot);
+  std::string xml = "<?xml version=\"1.0\"?>\n";
+  xml += fmt::format("<robot name=\"{}_workcell\">\n", model->getName());
+  xml += fmt::format("  <material name=\"robot\"><color rgba=\"{}\"/></material>\n", kRobotColour);
+  xml += fmt::format("  <material name=\"table\"><color rgba=\"{}\"/></material>\n", kTableColour);
+  xml += fmt::format("  <material name=\"object\"><color rgba=\"{}\"/></material>\n", kObjectColour);
+  xml += fmt::format("  <link name=\"{}\"/>\n", kWorld);
+  for (const auto& body : fixed_bodies(workcell)) {
+    const std::string_view material = body.colour == kTableColour ? "table" : "object";
+    xml += fmt::format("  <link name=\"{}\">\n", body.name);
+    for (const auto& shape : body.shapes) {
+      const std::string origin = urdf_origin(shape.pose);
+      const std::string geometry = urdf_geometry(shape);
+      xml += fmt::format("    <visual>{}<geometry>{}</geometry><material name=\"{}\"/></visual>\n", origin, geometry,
+                         material);
+      xml += fmt::format("    <collision name=\"{}\">{}<geometry>{}</geometry></collision>\n", shape.name, origin,
+                         geometry);
+    }
+    xml += "  </link>\n";
+    xml += fmt::format(
+        "  <joint name=\"{0}_to_{1}\" type=\"fixed\"><parent link=\"{0}\"/><child link=\"{1}\"/>{2}</joint>\n", kWorld,
+        body.name, urdf_origin(body.pose));
+  }
+  const auto root = model->getRoot();
+  xml += fmt::format(
+      "  <joint name=\"{0}_to_{1}\" type=\"fixed\"><parent link=\"{0}\"/><child link=\"{1}\"/>{2}</joint>\n", kWorld,
+      root->name, urdf_origin(workcell.robot_base));
+  // Links and joints in the robot's tree order, parents first.
+  std::vector<urdf::LinkConstSharedPtr> pending{root};
+  while (!pending.empty()) {
+    const auto link = pending.front();
+    pending.erase(pending.begin());
+    append_urdf_link(xml, link->name, shapes_of(*link));
+    for (const auto& joint : link->child_joints) {
+      xml += fmt::format("  <joint name=\"{}\" type=\"{}\">\n", joint->name, urdf_joint_type(joint->type));
+      xml += fmt::format("    <parent link=\"{}\"/><child link=\"{}\"/>\n", joint->parent_link_name,
+                         joint->child_link_name);
+      xml += fmt::format("    {}\n", urdf_origin(pose_of(joint->parent_to_joint_origin_transform)));
+      if (joint->type != urdf::Joint::FIXED) {
+        xml += fmt::format("    <axis xyz=\"{} {} {}\"/>\n", joint->axis.x, joint->axis.y, joint->axis.z);
+      }
+      if (joint->limits && (joint->type == urdf::Joint::REVOLUTE || joint->type == urdf::Joint::PRISMATIC)) {
+        xml += fmt::format("    <limit lower=\"{}\" upper=\"{}\" velocity=\"{}\" effort=\"{}\"/>\n",
+                           joint->limits->lower, joint->limits->upper, joint->limits->velocity, joint->limits->effort);
+      }
+      if (joint->mimic) {
+        xml += fmt::format("    <mimic joint=\"{}\" multiplier=\"{}\" offset=\"{}\"/>\n", joint->mimic->joint_name,
+                           joint->mimic->multiplier, joint->mimic->offset);
+      }
+      xml += "  </joint>\n";
+    }
+    for (const auto& child : link->child_links) pending.push_back(child);
+  }
+  xml += "</robot>\n";
+  return xml;
+}
+
+namespace {
+
+struct MjcfWriter {
+  std::string xml;
+  std::vector<std::string> equalities;
+
+  void body(const urdf::Link& link, const Pose& placement, const urdf::Joint* joint, int depth) {
+    const std::string indent(static_cast<std::size_t>(2 * depth), ' ');
+    xml += fmt::format("{}<body name=\"{}\" {}>\n", indent, link.name, mjcf_placement(placement));
+    if (joint != nullptr && joint->type != urdf::Joint::FIXED) {
+      const bool slide = joint->type == urdf::Joint::PRISMATIC;
+      std::string range;
+      if (joint->limits && joint->type != urdf::Joint::CONTINUOUS) {
+        range = fmt::format(R"( limited="true" range="{} {}")", joint->limits->lower, joint->limits->upper);
+      }
+      xml += fmt::format("{}  <joint name=\"{}\" type=\"{}\" axis=\"{} {} {}\"{}/>\n", indent, joint->name,
+                         slide ? "slide" : "hinge", joint->axis.x, joint->axis.y, joint->axis.z, range);
+      if (joint->mimic) {
+        equalities.push_back(fmt::format(R"(<joint joint1="{}" joint2="{}" polycoef="{} {} 0 0 0"/>)", joint->name,
+                                         joint->mimic->joint_name, joint->mimic->offset, joint->mimic->multiplier));
+      }
+    }
+    for (const auto& shape : shapes_of(link)) {
+      xml += fmt::format("{}  <geom name=\"{}\" {} {} rgba=\"{}\"/>\n", indent, shape.name, mjcf_geometry(shape),
+                         mjcf_placement(shape.origin), kRobotColour);
+    }
+    for (const auto& child : link.child_joints) {
+      const auto& child_link =
+          *std::find_if(link.child_links.begin(), link.child_links.end(),
+                        [&](const auto& candidate) { return candidate->name == child->child_link_name; });
+      body(*child_link, pose_of(child->parent_to_joint_origin_transform), child.get(), depth + 1);
+    }
+    xml += fmt::format("{}</body>\n", indent);
+  }
+};
+
+}  // namespace
+
+std::string workcell_mjcf(const RobotModel& robot, const Workcell& workcell) {
+  const auto model = robot_urdf(robot);
+  MjcfWriter writer;
+  writer.xml = fmt::format("<mujoco model=\"{}_workcell\">\n", model->getName());
+  writer.xml += "  <compiler angle=\"radian\" inertiafromgeom=\"true\"/>\n";
+  writer.xml += "  <worldbody>\n";
+  writer.xml += "    <light name=\"top\" pos=\"0 0 3\" dir=\"0 0 -1\"/>\n";
+  for (const auto& body : fixed_bodies(workcell)) {
+    writer.xml += fmt::format("    <body name=\"{}\" {}>\n", body.name, mjcf_placement(body.pose));
+    for (const auto& shape : body.shapes) {
+      writer.xml += fmt::format("      <geom name=\"{}\" {} {} rgba=\"{}\"/>\n", shape.name, mjcf_geometry(shape),
+                                mjcf_placement(shape.pose), body.colour);
+    }
+    writer.xml += "    </body>\n";
+  }
+  writer.body(*model->getRoot(), workcell.robot_base, nullptr, 2);
+  writer.xml += "  </worldbody>\n";
+  if (!writer.equalities.empty()) {
+    writer.xml += "  <equality>\n";
+    for (const auto& equality : writer.equalities) writer.xml += fmt::format("    {}\n", equality);
+    writer.xml += "  </equality>\n";
+  }
+  writer.xml += "</mujoco>\n";
+  return writer.xml;
+}
+
+}  // namespace showme::planner
