@@ -3,6 +3,7 @@
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs videoio aruco calib3d)
 showme_add_library(showme_video_synthesis
   SOURCES
+    src/board_views.cpp
     src/camera_model.cpp
     src/demonstration_renderer.cpp
     src/element_shapes.cpp

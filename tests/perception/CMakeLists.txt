@@ -1,7 +1,8 @@
 # The perception library: its calibration and marker map files, and the poses it recovers from
 # rendered frames whose ground truth is known.
 foreach(_unit marker_map camera_calibration charuco_calibration)
-  showme_add_test(test_perception_${_unit} SOURCES test_${_unit}.cpp DEPENDS showme::showme_perception)
+  showme_add_test(test_perception_${_unit} SOURCES test_${_unit}.cpp
+    DEPENDS showme::showme_perception showme::showme_video_synthesis)
 endforeach()
 
 # The set-up commands and `showme perceive`, run as the real binary.
