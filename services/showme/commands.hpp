@@ -42,5 +42,10 @@ void add_eval_command(CLI::App& app, Action& action);
 void add_perceive_command(CLI::App& app, Action& action);
 void add_calibrate_command(CLI::App& app, Action& action);
 void add_markers_command(CLI::App& app, Action& action);
+// `echo` and `topics` (echo_command.cpp, topics_command.cpp): look at the live topics.
+void add_echo_command(CLI::App& app, Action& action);
+void add_topics_command(CLI::App& app, Action& action);
+// `export` (export_command.cpp): the robot and a workcell as URDF or MJCF.
+void add_export_command(CLI::App& app, Action& action);
 
 }  // namespace showme::cli

@@ -13,6 +13,9 @@
 #include "showme/dataset/benchmark_definition.hpp"
 #include "showme/dataset/demonstration_generator.hpp"
 #include "showme/dataset/demonstration_writer.hpp"
+#include "showme/perception/charuco_board.hpp"
+#include "showme/video_synthesis/board_views.hpp"
+#include "showme/video_synthesis/camera_model.hpp"
 #include "showme/video_synthesis/demonstration_renderer.hpp"
 #include "showme/video_synthesis/scene_framing.hpp"
 
@@ -29,6 +32,8 @@ struct GenerateOptions {
   std::optional<double> dropout;
   std::string out;
   bool video{false};
+  std::string board_views;
+  int views{20};
 };
 
 // The camera films what the person did, not the tracker's noise: the video comes from the
@@ -50,7 +55,26 @@ void report(const dataset::Demonstration& demonstration, const std::filesystem::
              demonstration.ground_truth.activities.size(), demonstration.pass_bys.size(), directory.string());
 }
 
+// Views of the default board (`showme markers --board`) through the camera of the rendered
+// demonstrations, so that `showme calibrate` can be tried and checked against the truth.
+int run_board_views(const GenerateOptions& options) {
+  if (!options.task.empty() || options.subject != 0 || options.repetition != 0 || !options.benchmark.empty() ||
+      options.noise || options.dropout || options.video || !options.out.empty()) {
+    throw InvalidInputError("--board-views writes board views only: give it with --views and --seed alone");
+  }
+  const auto camera = video_synthesis::default_camera_model();
+  const auto views =
+      video_synthesis::write_board_views(perception::CharucoBoardDescription{}, camera, options.views,
+                                         static_cast<unsigned>(options.seed.value_or(1)), options.board_views);
+  fmt::print("{} board views ({}x{}, fx {} px) in {}; try: showme calibrate --images {} --board {} --out FILE\n",
+             views.images.size(), camera.image_size.width, camera.image_size.height, camera.camera_matrix(0, 0),
+             options.board_views, options.board_views, views.board.string());
+  fmt::print("the true intrinsics: {}\n", views.calibration.string());
+  return EXIT_SUCCESS;
+}
+
 int run_generate(const GenerateOptions& options) {
+  if (!options.board_views.empty()) return run_board_views(options);
   const std::filesystem::path out(options.out);
   if (!options.benchmark.empty()) {
     if (!options.task.empty() || options.subject != 0 || options.repetition != 0 || options.seed) {
@@ -107,9 +131,16 @@ void add_generate_command(CLI::App& app, Action& action) {
   command->add_option("--dropout", options->dropout, "Fraction of pose rows lost, singly and in bursts, in [0, 1)");
   command->add_flag("--video", options->video,
                     "Also render video.mp4 (1280x720, 30 fps, ArUco markers) with its calibration and marker map");
-  command->add_option("--out", options->out, "Output directory (one subdirectory per demonstration with --benchmark)")
-      ->required();
-  command->callback([&action, options] { action = [options] { return run_generate(*options); }; });
+  command->add_option("--out", options->out, "Output directory (one subdirectory per demonstration with --benchmark)");
+  command->add_option("--board-views", options->board_views,
+                      "Instead: render views of the ChArUco board into this directory, for `showme calibrate`");
+  command->add_option("--views", options->views, "With --board-views: how many views")
+      ->check(CLI::Range(1, 100))
+      ->capture_default_str();
+  command->callback([&action, options] {
+    if (options->out.empty() && options->board_views.empty()) throw CLI::RequiredError("--out");
+    action = [options] { return run_generate(*options); };
+  });
 }
 
 }  // namespace showme::cli

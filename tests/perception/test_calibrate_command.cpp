@@ -188,5 +188,31 @@ TEST_F(CalibrateCommand, ABoardDescribedWithOtherDimensionsIsNotCalibratedWith) 
   }
 }
 
+// `showme generate --board-views` then `showme calibrate` on what it wrote, as docs/perception.md
+// tells a user without a camera to try it: the calibration is the camera the views were rendered
+// with (the project's, whose true calibration is written beside the views).
+TEST_F(CalibrateCommand, GeneratedBoardViewsGiveTheirTrueCamera) {
+  const auto views = dir_ / "views";
+  const auto generated =
+      run_command(kShowme.string(), {"generate", "--board-views", views.string(), "--views", "14"}, kTimeout);
+  ASSERT_EQ(generated.exit_status, 0) << generated.standard_error;
+  ASSERT_TRUE(fs::exists(views / "view_13.png"));
+  ASSERT_FALSE(fs::exists(views / "view_14.png"));
+  const auto out = dir_ / "camera.yaml";
+  const auto result =
+      showme({"--images", views.string(), "--board", (views / "board.yaml").string(), "--out", out.string()});
+  ASSERT_EQ(result.exit_status, 0) << result.standard_error;
+  std::cout << result.standard_output;
+  const auto truth = read_camera_calibration(views / "true_calibration.yaml");
+  const auto calibration = read_camera_calibration(out);
+  for (const auto& [r, c, name] :
+       {std::tuple{0, 0, "fx"}, std::tuple{1, 1, "fy"}, std::tuple{0, 2, "cx"}, std::tuple{1, 2, "cy"}}) {
+    const double expected = truth.camera_matrix(r, c);
+    EXPECT_NEAR(calibration.camera_matrix(r, c), expected, 0.01 * expected) << name;
+    std::cout << fmt::format("{} {:.2f} (true {:.2f})\n", name, calibration.camera_matrix(r, c), expected);
+  }
+  EXPECT_EQ(calibration.image_size, truth.image_size);
+}
+
 }  // namespace
 }  // namespace showme::perception

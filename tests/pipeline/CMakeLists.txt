@@ -47,3 +47,10 @@ showme_add_test(test_launch_script
   SOURCES test_launch_script.cpp
   DEPENDS showme_pipeline_support
   LABELS dds process TIMEOUT 600)
+
+# `showme echo` and `showme topics` against the services deploy/launch.sh starts (domain 104).
+showme_add_test(test_pipeline_launch_tools
+  SOURCES test_launch_tools.cpp
+  DEPENDS showme_test_support nlohmann_json::nlohmann_json
+  RUNS showme ${_pipeline_services}
+  LABELS process)
