@@ -2,14 +2,13 @@
 // motions, the links hanging off it, and forward kinematics and the Jacobian over them.
 #include "showme/planner/robot_model.hpp"
 
+#include "detail/urdf_file.hpp"
 #include "showme/core/error.hpp"
 #include "showme/core/text_file.hpp"
 
 #include <console_bridge/console.h>
 #include <fmt/format.h>
 #include <urdf_parser/urdf_parser.h>
-
-#include "detail/urdf_file.hpp"
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>

@@ -32,12 +32,18 @@ showme_add_test(test_planner_service
 # loaded by MuJoCo where libmujoco-dev is installed: deploy/install-deps.sh installs it).
 find_package(urdfdom REQUIRED)
 find_package(tinyxml2 REQUIRED)
-find_package(mujoco QUIET)
+# Debian's mujocoConfig.cmake names /usr/include/libqhull_r, which nothing installs with it: the
+# header and the library are found directly.
+find_path(SHOWME_MUJOCO_INCLUDE_DIR mujoco/mujoco.h)
+find_library(SHOWME_MUJOCO_LIBRARY mujoco)
 set(_export_depends showme::showme_planner urdfdom::urdfdom_model tinyxml2::tinyxml2)
 set(_export_definitions "")
-if(mujoco_FOUND)
-  list(APPEND _export_depends mujoco::mujoco)
+if(SHOWME_MUJOCO_INCLUDE_DIR AND SHOWME_MUJOCO_LIBRARY)
+  list(APPEND _export_depends ${SHOWME_MUJOCO_LIBRARY})
   set(_export_definitions SHOWME_HAVE_MUJOCO=1)
 endif()
 showme_add_test(test_planner_workcell_export
   SOURCES test_workcell_export.cpp DEPENDS ${_export_depends} DEFINITIONS ${_export_definitions})
+if(SHOWME_MUJOCO_INCLUDE_DIR AND SHOWME_MUJOCO_LIBRARY)
+  target_include_directories(test_planner_workcell_export SYSTEM PRIVATE ${SHOWME_MUJOCO_INCLUDE_DIR})
+endif()
