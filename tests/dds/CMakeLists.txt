@@ -45,6 +45,12 @@ showme_add_test(test_dds_subscription
   DEPENDS showme::showme_dds
   LABELS dds)
 
+# Discovery's writer and reader counts, in one process (domain 107).
+showme_add_test(test_dds_discovery
+  SOURCES test_discovery.cpp
+  DEPENDS showme::showme_dds
+  LABELS dds)
+
 # DDS timeouts as TimeoutError: dds::check, a write a stopped peer does not acknowledge (domain
 # 128), a reply that comes late (domain 126).
 showme_add_test(test_dds_timeouts
