@@ -20,6 +20,7 @@ showme_add_library(showme_core
     src/subprocess.cpp
     src/text_file.cpp
     src/workcell.cpp
+    src/yaml_reader.cpp
     ${CMAKE_CURRENT_BINARY_DIR}/version.cpp
-  PUBLIC_DEPENDS Eigen3::Eigen nlohmann_json::nlohmann_json
-  PRIVATE_DEPENDS fmt::fmt spdlog::spdlog yaml-cpp)
+  PUBLIC_DEPENDS Eigen3::Eigen nlohmann_json::nlohmann_json yaml-cpp
+  PRIVATE_DEPENDS fmt::fmt spdlog::spdlog)

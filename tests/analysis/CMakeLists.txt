@@ -40,3 +40,7 @@ showme_add_test(test_analysis_service_logic
   SOURCES test_analysis_service_logic.cpp
   DEPENDS showme::showme_analysis fmt::fmt spdlog::spdlog
   LABELS unit)
+
+# The --config file, read by the one strict YAML reader.
+showme_add_test(test_analysis_parameters SOURCES test_analysis_parameters.cpp DEPENDS showme::showme_analysis
+                LABELS unit)

@@ -7,3 +7,5 @@ showme_add_test(test_core_pose_stream_frames SOURCES test_pose_stream_frames.cpp
 
 # Subprocess and run_command start /bin/sh: no DDS, but processes.
 showme_add_test(test_core_subprocess SOURCES test_subprocess.cpp DEPENDS showme::showme_core LABELS process)
+
+showme_add_test(test_core_yaml_reader SOURCES test_yaml_reader.cpp DEPENDS showme::showme_core LABELS unit)

@@ -42,9 +42,20 @@ TEST(SceneDescription, BadInputNamesFileLineAndProblem) {
 // YAML::InvalidNode instead of being refused.
 TEST(SceneDescription, ObjectWithoutNameIsRefused) {
   EXPECT_EQ(error_of("hands:\n  - hand\nobjects:\n  - na=me: \"a b\"\n    size: [1, 2, 3]\n"),
-            "scene.yaml:4: an object needs a 'name' ({name: ..., size: [dx, dy, dz]})");
+            "scene.yaml:4: unknown key 'na=me' (did you mean 'name'?)");
   EXPECT_EQ(error_of("hands: [h]\nobjects: [{size: [1, 2, 3]}]\n"),
-            "scene.yaml:2: an object needs a 'name' ({name: ..., size: [dx, dy, dz]})");
+            "scene.yaml:2: missing required key 'name' in an object entry");
+}
+
+// A typo must not pass for an absent optional key.
+TEST(SceneDescription, UnknownKeysAreRefusedWithTheNearestKnownOne) {
+  EXPECT_EQ(error_of("hands: [h]\nobjects:\n  - {name: cup, sise: [0.1, 0.1, 0.1]}\n"),
+            "scene.yaml:3: unknown key 'sise' (did you mean 'size'?)");
+  EXPECT_EQ(error_of("hands: [h]\nobject:\n  - {name: cup}\n"),
+            "scene.yaml:2: unknown key 'object' (did you mean 'objects'?)");
+  EXPECT_EQ(error_of("hands: [h]\ncolour: red\n"), "scene.yaml:2: unknown key 'colour' (known keys: hands, objects)");
+  EXPECT_EQ(error_of("hands: [h]\nobjects:\n  - {name: cup, size: [0.1, .nan, 0.1]}\n"),
+            "scene.yaml:3: object 'cup': size entry is not a finite number: '.nan'");
 }
 
 }  // namespace

@@ -77,7 +77,8 @@ TEST(Workcell, ModelsAnOpenBoxAsAFloorAndFourWalls) {
 
 TEST(Workcell, NamesWhatIsWrong) {
   const std::string base = "robot_base: {position: [0, 0, 0]}\n";
-  EXPECT_NE(error_of("objects: []\n").find("no robot_base"), std::string::npos);
+  EXPECT_EQ(error_of("objects: []\n"),
+            "cell.yaml:1: missing required key 'robot_base' in the workcell ({position: [x, y, z], yaw_deg: a})");
   EXPECT_NE(error_of(base + "objects:\n  - {name: cup, position: [0.3, 0.2]}\n").find("'cup' has no size"),
             std::string::npos);
   EXPECT_NE(error_of(base + "objects:\n  - {name: vase, position: [0.3, 0.2], size: [1, 1, 1]}\n")
@@ -99,6 +100,22 @@ TEST(Workcell, NamesWhatIsWrong) {
       std::string::npos);
   EXPECT_EQ(error_of(base + "objects:\n  - {name: tray, position: [0, 0]}\n"), "")
       << "a workcell may lack scene objects";
+}
+
+// A typo must not pass for an absent optional key: `yaw: 25` left the tray at 0 degrees.
+TEST(Workcell, UnknownKeysAreRefusedWithTheNearestKnownOne) {
+  const std::string base = "robot_base: {position: [0, 0, 0]}\n";
+  EXPECT_EQ(error_of(base + "objects:\n  - {name: tray, position: [0.3, 0.2], yaw: 25}\n"),
+            "cell.yaml:3: unknown key 'yaw' (did you mean 'yaw_deg'?)");
+  EXPECT_EQ(error_of(base + "objects:\n  - {name: tray, postion: [0.3, 0.2]}\n"),
+            "cell.yaml:3: unknown key 'postion' (did you mean 'position'?)");
+  EXPECT_EQ(error_of(base + "objects:\n  - {name: tray}\n"),
+            "cell.yaml:3: missing required key 'position' in object 'tray'");
+  EXPECT_EQ(error_of("robot_base: {position: [0, 0, 0], yaw_deg: 90}\ntable: {size: [1, 1], centre: [0, 0]}\n"
+                     "objects: []\n"),
+            "cell.yaml:2: unknown key 'centre' (known keys: position, size)");
+  EXPECT_EQ(error_of("robot_base: {position: [0, 0, 0]}\nrobot_base: {position: [1, 0, 0]}\nobjects: []\n"),
+            "cell.yaml:2: key 'robot_base' is given twice");
 }
 
 }  // namespace

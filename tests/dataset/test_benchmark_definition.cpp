@@ -78,9 +78,11 @@ TEST(BenchmarkDefinition, BadEntriesNameTheLine) {
   expect_error("name: b\ndemonstrations:\n  - {task: juggle, subject: 1, repetition: 1, seed: 1}\n",
                "b.yaml:3: unknown task 'juggle'");
   expect_error("name: b\ndemonstrations:\n  - {task: toast, subject: 1, seed: 1}\n",
-               "b.yaml:3: a demonstration needs 'repetition'");
+               "b.yaml:3: missing required key 'repetition' in a demonstration");
   expect_error("name: b\ndemonstrations:\n  - {task: toast, subject: x, repetition: 1, seed: 1}\n",
-               "'subject' must be a whole number");
+               "b.yaml:3: 'subject' is not a whole number: 'x'");
+  expect_error("name: b\ndemonstrations:\n  - {task: toast, subject: 1, repetition: 1, seed: 1, nosie: 0.01}\n",
+               "b.yaml:3: unknown key 'nosie' (did you mean 'noise'?)");
   expect_error("name: b\ndemonstrations:\n  - {task: toast, subject: 0, repetition: 1, seed: 1}\n",
                "subject must be 1 or more");
   expect_error(

@@ -89,9 +89,12 @@ TEST_F(CameraCalibrationFile, OpenCvSampleLayoutWithoutOptionalKeysReads) {
 
 TEST_F(CameraCalibrationFile, EachMissingKeyIsNamed) {
   const std::string header = "%YAML:1.0\n---\n";
-  EXPECT_NE(refusal(header + kImageSize + kDistortion5).find("missing 'camera_matrix'"), std::string::npos);
-  EXPECT_NE(refusal(header + kImageSize + kCameraMatrix).find("missing 'distortion_coefficients'"), std::string::npos);
-  EXPECT_NE(refusal(header + "image_width: 1280\n" + kCameraMatrix + kDistortion5).find("missing 'image_height'"),
+  EXPECT_NE(refusal(header + kImageSize + kDistortion5).find("missing required key 'camera_matrix'"),
+            std::string::npos);
+  EXPECT_NE(refusal(header + kImageSize + kCameraMatrix).find("missing required key 'distortion_coefficients'"),
+            std::string::npos);
+  EXPECT_NE(refusal(header + "image_width: 1280\n" + kCameraMatrix + kDistortion5)
+                .find("missing required key 'image_height'"),
             std::string::npos);
 }
 
@@ -189,7 +192,7 @@ TEST_F(CameraCalibrationFile, EmptyKeyIsRefused) {
   const std::string found =
       "%YAML:1.0\ncamera_matrix: !!opencv-matrix\n   rows: 3\n   :l3 sco\n   dt: d\n"
       "   data: [ 900., 0., 640., 0., 905., 360., 0ht: 720\nreprojection_error: 0.25\n";
-  EXPECT_NE(refusal(found).find("line 5: illegal map value"), std::string::npos) << refusal(found);
+  EXPECT_NE(refusal(found).find("camera.yaml:5: illegal map value"), std::string::npos) << refusal(found);
 }
 
 // Found by fuzz_camera_calibration: OpenCV 4.6's YAML parser never returned on these 21 bytes,
@@ -211,7 +214,9 @@ TEST_F(CameraCalibrationFile, TopLevelThatIsNotAMappingIsRefused) {
       "   data: [ 1., 5., 0., 5.8594819860e-01, 0., -1., 0.,\n"
       "       3.7284346985314315e-01, 0., 0., -1., 1.4174343043417121e+00, 0.,\n"
       "       0., 0., 1. ]\n";
-  EXPECT_NE(refusal(found).find("missing 'camera_matrix'"), std::string::npos) << refusal(found);
+  EXPECT_NE(refusal(found).find(":2: unknown key '--camera_in_ta)le' (did you mean 'camera_in_table'?)"),
+            std::string::npos)
+      << refusal(found);
   EXPECT_NE(refusal("%YAML:1.0\n---\n- 1\n- 2\n").find("must be a mapping of keys"), std::string::npos);
   EXPECT_NE(refusal("%YAML:1.0\n---\n" + std::string(kImageSize) + kCameraMatrix + kDistortion5 +
                     "reprojection_error: .nan\n")
@@ -231,7 +236,7 @@ TEST_F(CameraCalibrationFile, TextInMemoryParsesLikeTheFile) {
     (void)parse_camera_calibration(std::string("%YAML:1.0\n---\n") + kImageSize + kCameraMatrix, "inline");
     FAIL() << "no error";
   } catch (const InvalidInputError& error) {
-    EXPECT_STREQ(error.what(), "inline: missing 'distortion_coefficients'");
+    EXPECT_STREQ(error.what(), "inline:3: missing required key 'distortion_coefficients' in the camera calibration");
   }
 }
 

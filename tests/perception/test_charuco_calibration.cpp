@@ -245,13 +245,19 @@ TEST(CharucoBoard, FileReadsBackAndNamesTheMissingKey) {
   const std::string message = refusal_of([] {
     (void)parse_charuco_board("squares_x: 5\nsquares_y: 8\nsquare_length: 0.03\ndictionary: DICT_5X5_100\n", "b.yaml");
   });
-  EXPECT_NE(message.find("b.yaml:1: missing 'marker_length'"), std::string::npos) << message;
+  EXPECT_NE(message.find("b.yaml:1: missing required key 'marker_length' in the ChArUco board"), std::string::npos)
+      << message;
   const std::string bad_number = refusal_of([] {
     (void)parse_charuco_board(
         "squares_x: five\nsquares_y: 8\nsquare_length: 0.03\nmarker_length: 0.02\ndictionary: DICT_5X5_100\n",
         "b.yaml");
   });
-  EXPECT_NE(bad_number.find("b.yaml:1: 'squares_x' is not an integer"), std::string::npos) << bad_number;
+  EXPECT_NE(bad_number.find("b.yaml:1: 'squares_x' is not a whole number"), std::string::npos) << bad_number;
+  const std::string typo = refusal_of([] {
+    (void)parse_charuco_board(
+        "squares_x: 5\nsquares_y: 8\nsquare_length: 0.03\nmarker_lenght: 0.02\ndictionary: DICT_5X5_100\n", "b.yaml");
+  });
+  EXPECT_EQ(typo, "b.yaml:4: unknown key 'marker_lenght' (did you mean 'marker_length'?)");
   std::filesystem::remove_all(directory);
 }
 

@@ -106,7 +106,7 @@ TEST(MarkerMap, BadFilesNameTheLineAndProblem) {
   EXPECT_NE(refused("dictionary: DICT_9X9\nmarkers: []\n").find("m.yaml:1: unknown ArUco dictionary"),
             std::string::npos);
   EXPECT_NE(refused("dictionary: DICT_4X4_50\nmarkers:\n  - {id: 0, element: a, side: 0.05}\n")
-                .find("m.yaml:3: missing 'element_from_marker'"),
+                .find("m.yaml:3: missing required key 'element_from_marker' in marker 0"),
             std::string::npos);
   const std::string pose = "element_from_marker: {position: [0, 0, 0], orientation: [0, 0, 0, 1]}";
   EXPECT_NE(refused("dictionary: DICT_4X4_50\nmarkers:\n  - {id: 3, element: a, side: 0.05, " + pose +
@@ -121,6 +121,12 @@ TEST(MarkerMap, BadFilesNameTheLineAndProblem) {
                     "orientation: [0, 0, 0, 2]}}\n")
                 .find("unit quaternion"),
             std::string::npos);
+  EXPECT_EQ(refused("dictionary: DICT_4X4_50\nmarkers:\n  - {id: 1, element: a, sides: 0.05, " + pose + "}\n"),
+            "m.yaml:3: unknown key 'sides' (did you mean 'side'?)");
+  EXPECT_EQ(refused("dictionary: DICT_4X4_50\nmarker: []\n"),
+            "m.yaml:2: unknown key 'marker' (did you mean 'markers'?)");
+  EXPECT_EQ(refused("dictionary: DICT_4X4_50\nmarkers:\n  - {id: 1, element: a, side: .inf, " + pose + "}\n"),
+            "m.yaml:3: 'side' is not a finite number: '.inf'");
 }
 
 TEST(MarkerMap, TooManyElementsForTheDictionaryIsAClearError) {

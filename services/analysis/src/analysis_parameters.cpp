@@ -9,6 +9,7 @@
 
 #include "showme/core/error.hpp"
 #include "showme/core/text_file.hpp"
+#include "showme/core/yaml_reader.hpp"
 
 namespace showme::analysis {
 namespace {
@@ -95,29 +96,24 @@ void AnalysisParameters::validate() const {
 
 AnalysisParameters parse_analysis_parameters(const std::string& yaml_text, const std::string& source_name,
                                              AnalysisParameters defaults) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(yaml_text);
-  } catch (const YAML::ParserException& error) {
-    throw InvalidInputError(fmt::format("{}:{}: {}", source_name, error.mark.line + 1, error.msg));
-  }
+  const YamlReader reader(source_name);
+  const YAML::Node root = reader.load(yaml_text);
   if (root.IsNull()) return defaults;
-  if (!root.IsMap())
-    throw InvalidInputError(fmt::format("{}:1: parameters must be a mapping of name: value", source_name));
+  if (!root.IsMap()) reader.fail_at_line(1, "parameters must be a mapping of name: value");
+  std::vector<std::string> names;
+  for (const auto& [name, setter] : setters()) names.push_back(name);
+  reader.expect_keys(root, names);
   for (const auto& entry : root) {
     const auto name = entry.first.as<std::string>();
     const auto line = entry.first.Mark().line + 1;
-    const auto setter = setters().find(name);
-    if (setter == setters().end()) {
-      throw InvalidInputError(fmt::format("{}:{}: unknown parameter '{}'", source_name, line, name));
-    }
+    const auto& setter = setters().at(name);
     try {
-      setter->second(defaults, entry.second);
+      setter(defaults, entry.second);
       defaults.validate();
     } catch (const YAML::Exception&) {
-      throw InvalidInputError(fmt::format("{}:{}: parameter '{}' has an unusable value", source_name, line, name));
+      reader.fail_at_line(line, fmt::format("parameter '{}' has an unusable value", name));
     } catch (const InvalidInputError& error) {
-      throw InvalidInputError(fmt::format("{}:{}: {}", source_name, line, error.what()));
+      reader.fail_at_line(line, error.what());
     }
   }
   return defaults;

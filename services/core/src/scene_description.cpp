@@ -1,25 +1,21 @@
 #include "showme/core/scene_description.hpp"
 
 #include <fmt/format.h>
-#include <yaml-cpp/yaml.h>
-
 #include <algorithm>
-#include <cmath>
 #include <set>
 
 #include "showme/core/error.hpp"
 #include "showme/core/text_file.hpp"
+#include "showme/core/yaml_reader.hpp"
 
 namespace showme {
 namespace {
 
 class SceneParser {
  public:
-  explicit SceneParser(const std::string& source) : source_(source) {}
+  explicit SceneParser(const YamlReader& reader) : reader_(reader) {}
 
-  [[noreturn]] void fail(const YAML::Node& node, const std::string& problem) const {
-    throw InvalidInputError(fmt::format("{}:{}: {}", source_, node.Mark().line + 1, problem));
-  }
+  [[noreturn]] void fail(const YAML::Node& node, const std::string& problem) const { reader_.fail(node, problem); }
 
   std::string name(const YAML::Node& node, const char* what) {
     if (!node.IsScalar() || node.Scalar().empty()) fail(node, fmt::format("{} name must be a non-empty string", what));
@@ -33,20 +29,14 @@ class SceneParser {
       fail(node, fmt::format("object '{}': size must be [dx, dy, dz]", object));
     std::array<double, 3> size{};
     for (std::size_t i = 0; i < 3; ++i) {
-      try {
-        size[i] = node[i].as<double>();
-      } catch (const YAML::Exception&) {
-        fail(node[i], fmt::format("object '{}': size entry '{}' is not a number", object, node[i].Scalar()));
-      }
-      if (!std::isfinite(size[i]) || size[i] <= 0.0) {
-        fail(node[i], fmt::format("object '{}': size entries must be positive metres", object));
-      }
+      size[i] = reader_.number(node[i], fmt::format("object '{}': size entry", object));
+      if (size[i] <= 0.0) fail(node[i], fmt::format("object '{}': size entries must be positive metres", object));
     }
     return size;
   }
 
  private:
-  const std::string& source_;
+  const YamlReader& reader_;
   std::set<std::string> names_;
 };
 
@@ -66,24 +56,23 @@ bool SceneDescription::is_object(const std::string& name) const {
   return std::any_of(objects.begin(), objects.end(), [&](const auto& object) { return object.name == name; });
 }
 
-SceneDescription parse_scene_description(const std::string& yaml_text, const std::string& source_name) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(yaml_text);
-  } catch (const YAML::ParserException& error) {
-    throw InvalidInputError(fmt::format("{}:{}: {}", source_name, error.mark.line + 1, error.msg));
-  }
-  SceneParser parser(source_name);
-  if (!root.IsMap())
-    throw InvalidInputError(
-        fmt::format("{}:1: the scene file must be a mapping with 'hands' and 'objects'", source_name));
+SceneDescription parse_scene_description(const std::string& yaml_text, const std::string& source_name,
+                                         SourceLines* lines) {
+  const YamlReader reader(source_name);
+  const YAML::Node root = reader.load(yaml_text);
+  SceneParser parser(reader);
+  if (!root.IsMap()) reader.fail_at_line(1, "the scene file must be a mapping with 'hands' and 'objects'");
+  reader.expect_keys(root, {"hands", "objects"});
   SceneDescription scene;
   const YAML::Node hands = root["hands"];
   if (!hands || !hands.IsSequence() || hands.size() == 0) {
     throw InvalidInputError(fmt::format("{}:{}: the scene lists no hands ('hands: [name, ...]')", source_name,
                                         hands ? hands.Mark().line + 1 : 1));
   }
-  for (const auto& hand : hands) scene.hands.push_back(parser.name(hand, "hand"));
+  for (const auto& hand : hands) {
+    scene.hands.push_back(parser.name(hand, "hand"));
+    if (lines != nullptr) lines->note(scene.hands.back(), hand);
+  }
   const YAML::Node objects = root["objects"];
   if (objects && !objects.IsSequence()) parser.fail(objects, "'objects' must be a list");
   if (objects) {
@@ -92,22 +81,22 @@ SceneDescription parse_scene_description(const std::string& yaml_text, const std
       if (entry.IsScalar()) {
         object.name = parser.name(entry, "object");
       } else if (entry.IsMap()) {
-        // A missing key is an invalid node that throws YAML::InvalidNode on any question but
-        // "is it there", and has no line: report it at the entry.
-        if (!entry["name"]) parser.fail(entry, "an object needs a 'name' ({name: ..., size: [dx, dy, dz]})");
-        object.name = parser.name(entry["name"], "object");
+        reader.expect_keys(entry, {"name", "size"});
+        object.name = parser.name(reader.require(entry, "name", "an object entry"), "object");
         if (entry["size"]) object.size = parser.size(entry["size"], object.name);
       } else {
         parser.fail(entry, "an object must be a name or {name: ..., size: [dx, dy, dz]}");
       }
+      if (lines != nullptr) lines->note(object.name, entry);
       scene.objects.push_back(std::move(object));
     }
   }
   return scene;
 }
 
-SceneDescription read_scene_description(const std::filesystem::path& path) {
-  return parse_scene_description(read_text_file(path, "scene file"), path.string());
+SceneDescription read_scene_description(const std::filesystem::path& path, SourceLines* lines) {
+  if (lines != nullptr) lines->source = path.string();
+  return parse_scene_description(read_text_file(path, "scene file"), path.string(), lines);
 }
 
 }  // namespace showme

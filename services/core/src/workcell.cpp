@@ -1,8 +1,6 @@
 #include "showme/core/workcell.hpp"
 
 #include <fmt/format.h>
-#include <yaml-cpp/yaml.h>
-
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -10,6 +8,7 @@
 
 #include "showme/core/error.hpp"
 #include "showme/core/text_file.hpp"
+#include "showme/core/yaml_reader.hpp"
 
 namespace showme {
 namespace {
@@ -19,39 +18,20 @@ constexpr double kTableThickness = 0.04;
 
 class WorkcellParser {
  public:
-  explicit WorkcellParser(const std::string& source) : source_(source) {}
+  explicit WorkcellParser(const YamlReader& reader) : reader_(reader) {}
 
-  [[noreturn]] void fail(const YAML::Node& node, const std::string& problem) const {
-    throw InvalidInputError(fmt::format("{}:{}: {}", source_, node.Mark().line + 1, problem));
-  }
+  [[noreturn]] void fail(const YAML::Node& node, const std::string& problem) const { reader_.fail(node, problem); }
 
-  double number(const YAML::Node& node, const std::string& what) const {
-    double value = 0.0;
-    try {
-      value = node.as<double>();
-    } catch (const YAML::Exception&) {
-      fail(node, fmt::format("{}: '{}' is not a number", what, node.IsScalar() ? node.Scalar() : "(not a scalar)"));
-    }
-    if (!std::isfinite(value)) fail(node, fmt::format("{}: not a finite number", what));
-    return value;
-  }
+  double number(const YAML::Node& node, const std::string& what) const { return reader_.number(node, what); }
 
   std::vector<double> numbers(const YAML::Node& node, std::size_t min_count, std::size_t max_count,
                               const std::string& what) const {
-    if (!node.IsSequence() || node.size() < min_count || node.size() > max_count) {
-      fail(node, min_count == max_count
-                     ? fmt::format("{} must be a list of {} numbers", what, min_count)
-                     : fmt::format("{} must be a list of {} to {} numbers", what, min_count, max_count));
-    }
-    std::vector<double> values;
-    for (const auto& entry : node) values.push_back(number(entry, what));
-    return values;
+    return reader_.numbers(node, min_count, max_count, what);
   }
 
   // {position: [x, y(, z)], yaw_deg: a | orientation: [qx, qy, qz, qw]}; z defaults to `default_z`.
   Pose pose(const YAML::Node& node, double default_z, const std::string& what) const {
-    if (!node["position"]) fail(node, fmt::format("{}: no position [x, y] or [x, y, z]", what));
-    const auto position = numbers(node["position"], 2, 3, what + " position");
+    const auto position = numbers(reader_.require(node, "position", what), 2, 3, what + " position");
     Pose pose;
     pose.position = Eigen::Vector3d(position[0], position[1], position.size() == 3 ? position[2] : default_z);
     if (node["yaw_deg"] && node["orientation"])
@@ -86,7 +66,7 @@ class WorkcellParser {
   }
 
  private:
-  const std::string& source_;
+  const YamlReader& reader_;
   std::set<std::string> names_;
 };
 
@@ -152,24 +132,22 @@ std::vector<SceneObject> Workcell::collision_shapes(const SceneObject& object) c
   return open_box_shapes(object, open->wall);
 }
 
-Workcell parse_workcell(const std::string& yaml_text, const std::string& source_name, const SceneDescription* scene) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(yaml_text);
-  } catch (const YAML::ParserException& error) {
-    throw InvalidInputError(fmt::format("{}:{}: {}", source_name, error.mark.line + 1, error.msg));
-  }
-  if (!root.IsMap()) {
-    throw InvalidInputError(
-        fmt::format("{}:1: the workcell file must be a mapping with 'robot_base' and 'objects'", source_name));
-  }
-  WorkcellParser parser(source_name);
+Workcell parse_workcell(const std::string& yaml_text, const std::string& source_name, const SceneDescription* scene,
+                        SourceLines* lines) {
+  const YamlReader reader(source_name);
+  const YAML::Node root = reader.load(yaml_text);
+  if (!root.IsMap()) reader.fail_at_line(1, "the workcell file must be a mapping with 'robot_base' and 'objects'");
+  reader.expect_keys(root, {"robot_base", "table", "initial_joints", "objects"});
+  WorkcellParser parser(reader);
   Workcell cell;
-  if (!root["robot_base"]) parser.fail(root, "no robot_base: {position: [x, y, z], yaw_deg: a}");
-  cell.robot_base = parser.pose(root["robot_base"], 0.0, "robot_base");
+  const YAML::Node base = reader.require(root, "robot_base", "the workcell ({position: [x, y, z], yaw_deg: a})");
+  reader.map(base, "robot_base", "{position: [x, y, z], yaw_deg: a}");
+  reader.expect_keys(base, {"position", "yaw_deg", "orientation"});
+  cell.robot_base = parser.pose(base, 0.0, "robot_base");
   if (const YAML::Node table = root["table"]) {
-    if (!table["size"]) parser.fail(table, "table: no size [dx, dy]");
-    const auto size = parser.numbers(table["size"], 2, 2, "table size [dx, dy]");
+    reader.map(table, "table", "{position: [x, y], size: [dx, dy]}");
+    reader.expect_keys(table, {"position", "size"});
+    const auto size = parser.numbers(reader.require(table, "size", "table"), 2, 2, "table size [dx, dy]");
     if (size[0] <= 0.0 || size[1] <= 0.0) parser.fail(table["size"], "table size entries must be positive metres");
     SceneObject box{"table", ShapeType::kBox, {size[0], size[1], kTableThickness}, {}};
     if (table["position"]) {
@@ -187,8 +165,9 @@ Workcell parse_workcell(const std::string& yaml_text, const std::string& source_
   if (!objects || !objects.IsSequence()) parser.fail(objects ? objects : root, "'objects' must be a list of objects");
   for (const auto& entry : objects) {
     if (!entry.IsMap()) parser.fail(entry, "an object must be {name: ..., position: [x, y(, z)], ...}");
+    reader.expect_keys(entry, {"name", "position", "yaw_deg", "orientation", "size", "open_top"});
     SceneObject object;
-    object.name = parser.name(entry["name"]);
+    object.name = parser.name(reader.require(entry, "name", "an object entry"));
     if (cell.table && object.name == "table") parser.fail(entry, "'table' names the table; call the object otherwise");
     const ObjectDescription* described = find_described(scene, object.name);
     if (scene != nullptr && described == nullptr) {
@@ -213,13 +192,15 @@ Workcell parse_workcell(const std::string& yaml_text, const std::string& source_
       }
       cell.open_boxes.push_back({object.name, wall});
     }
+    if (lines != nullptr) lines->note(object.name, entry);
     cell.objects.push_back(std::move(object));
   }
   return cell;
 }
 
-Workcell read_workcell(const std::filesystem::path& path, const SceneDescription* scene) {
-  return parse_workcell(read_text_file(path, "workcell file"), path.string(), scene);
+Workcell read_workcell(const std::filesystem::path& path, const SceneDescription* scene, SourceLines* lines) {
+  if (lines != nullptr) lines->source = path.string();
+  return parse_workcell(read_text_file(path, "workcell file"), path.string(), scene, lines);
 }
 
 Workcell read_workcell_with_scene(const std::filesystem::path& path, const std::string& scene_path) {

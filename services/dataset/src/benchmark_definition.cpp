@@ -1,81 +1,71 @@
 #include "showme/dataset/benchmark_definition.hpp"
 
 #include <fmt/format.h>
-#include <yaml-cpp/yaml.h>
-
 #include <cmath>
 #include <set>
 #include <tuple>
 
 #include "showme/core/error.hpp"
 #include "showme/core/text_file.hpp"
+#include "showme/core/yaml_reader.hpp"
 
 namespace showme::dataset {
 namespace {
 
 class EntryReader {
  public:
-  explicit EntryReader(const std::string& source) : source_(source) {}
+  explicit EntryReader(const YamlReader& reader) : reader_(reader) {}
 
-  [[noreturn]] void fail(const YAML::Node& node, const std::string& problem) const {
-    throw InvalidInputError(fmt::format("{}:{}: {}", source_, node.Mark().line + 1, problem));
+  [[noreturn]] void fail(const YAML::Node& node, const std::string& problem) const { reader_.fail(node, problem); }
+
+  std::string text(const YAML::Node& entry, const char* key, const char* what) const {
+    return reader_.text(reader_.require(entry, key, what), fmt::format("'{}'", key));
   }
-
-  template <typename T>
-  T value(const YAML::Node& entry, const char* key, const char* what) const {
-    const YAML::Node node = entry[key];
-    if (!node) fail(entry, fmt::format("a demonstration needs '{}'", key));
-    try {
-      return node.as<T>();
-    } catch (const YAML::Exception&) {
-      fail(node, fmt::format("'{}' must be {}, not '{}'", key, what, node.Scalar()));
-    }
+  int integer(const YAML::Node& entry, const char* key, const char* what) const {
+    return reader_.integer(reader_.require(entry, key, what), fmt::format("'{}'", key));
   }
-
-  template <typename T>
-  T optional(const YAML::Node& entry, const char* key, const char* what, T fallback) const {
-    return entry[key] ? value<T>(entry, key, what) : fallback;
+  std::uint64_t seed(const YAML::Node& entry, const char* what) const {
+    return reader_.unsigned_integer(reader_.require(entry, "seed", what), "'seed'");
+  }
+  double optional_number(const YAML::Node& entry, const char* key) const {
+    return entry[key] ? reader_.number(entry[key], fmt::format("'{}'", key)) : 0.0;
   }
 
  private:
-  const std::string& source_;
+  const YamlReader& reader_;
 };
 
 }  // namespace
 
 BenchmarkDefinition parse_benchmark_definition(const std::string& yaml_text, const std::string& source_name) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(yaml_text);
-  } catch (const YAML::ParserException& error) {
-    throw InvalidInputError(fmt::format("{}:{}: {}", source_name, error.mark.line + 1, error.msg));
-  }
-  const EntryReader reader(source_name);
-  if (!root.IsMap())
-    throw InvalidInputError(
-        fmt::format("{}:1: a benchmark is a mapping with 'name' and 'demonstrations'", source_name));
+  const YamlReader yaml(source_name);
+  const YAML::Node root = yaml.load(yaml_text);
+  const EntryReader reader(yaml);
+  if (!root.IsMap()) yaml.fail_at_line(1, "a benchmark is a mapping with 'name' and 'demonstrations'");
+  yaml.expect_keys(root, {"name", "demonstrations"});
   BenchmarkDefinition benchmark;
-  benchmark.name = reader.value<std::string>(root, "name", "a string");
+  benchmark.name = reader.text(root, "name", "the benchmark");
   const YAML::Node entries = root["demonstrations"];
   if (!entries || !entries.IsSequence() || entries.size() == 0) {
-    throw InvalidInputError(fmt::format("{}:{}: the benchmark lists no demonstrations", source_name,
-                                        entries ? entries.Mark().line + 1 : 1));
+    yaml.fail_at_line(entries ? entries.Mark().line + 1 : 1, "the benchmark lists no demonstrations");
   }
   std::set<std::tuple<std::string, double, double>> seen;
   for (const auto& entry : entries) {
     if (!entry.IsMap()) reader.fail(entry, "a demonstration is {task: NAME, subject: N, repetition: R, seed: S}");
+    yaml.expect_keys(entry, {"task", "subject", "repetition", "seed", "noise", "dropout"});
     DemonstrationSpec spec;
-    const auto task = reader.value<std::string>(entry, "task", "a task name");
+    const char* const what = "a demonstration";
+    const auto task = reader.text(entry, "task", what);
     try {
       spec.task = task_from_name(task);
     } catch (const InvalidInputError& error) {
       reader.fail(entry["task"], error.what());
     }
-    spec.subject = reader.value<int>(entry, "subject", "a whole number");
-    spec.repetition = reader.value<int>(entry, "repetition", "a whole number");
-    spec.seed = reader.value<std::uint64_t>(entry, "seed", "a whole number, 0 or more");
-    spec.noise_sigma_m = reader.optional<double>(entry, "noise", "a number of metres", 0.0);
-    spec.dropout_rate = reader.optional<double>(entry, "dropout", "a number in [0, 1)", 0.0);
+    spec.subject = reader.integer(entry, "subject", what);
+    spec.repetition = reader.integer(entry, "repetition", what);
+    spec.seed = reader.seed(entry, what);
+    spec.noise_sigma_m = reader.optional_number(entry, "noise");
+    spec.dropout_rate = reader.optional_number(entry, "dropout");
     if (spec.subject < 1) reader.fail(entry["subject"], "subject must be 1 or more");
     if (spec.repetition < 1) reader.fail(entry["repetition"], "repetition must be 1 or more");
     if (!std::isfinite(spec.noise_sigma_m) || spec.noise_sigma_m < 0.0)

@@ -11,6 +11,7 @@
 
 #include "showme/core/error.hpp"
 #include "showme/core/text_file.hpp"
+#include "showme/core/yaml_reader.hpp"
 
 namespace showme::perception {
 namespace {
@@ -69,15 +70,18 @@ CameraCalibration parse_camera_calibration(const std::string& text, const std::s
   const auto first_line_end = body.find('\n');
   body = first_line_end == std::string::npos ? std::string() : body.substr(first_line_end);
 
+  const YamlReader reader(source_name);
   try {
-    const YAML::Node top = YAML::Load(body);
+    const YAML::Node top = reader.load(body);
     if (!top.IsMap()) throw fail("the camera calibration must be a mapping of keys ('camera_matrix', ...)");
+    reader.expect_keys(top, {"camera_matrix", "distortion_coefficients", "image_width", "image_height",
+                             "camera_in_table", "reprojection_error"});
     // An !!opencv-matrix: rows, cols, dt and its data row by row.
     const auto matrix = [&](const char* key) {
-      const YAML::Node node = top[key];
-      if (!node) throw fail(fmt::format("missing '{}'", key));
+      const YAML::Node node = reader.require(top, key, "the camera calibration");
       if (!node.IsMap() || !node["rows"] || !node["cols"] || !node["data"])
         throw fail(fmt::format("'{}' is not an !!opencv-matrix", key));
+      reader.expect_keys(node, {"rows", "cols", "dt", "data"});
       int sides[2] = {0, 0};
       for (int i = 0; i < 2; ++i) {
         const char* side = i == 0 ? "rows" : "cols";
@@ -111,8 +115,7 @@ CameraCalibration parse_camera_calibration(const std::string& text, const std::s
       return value;
     };
     const auto integer = [&](const char* key) {
-      const YAML::Node node = top[key];
-      if (!node) throw fail(fmt::format("missing '{}'", key));
+      const YAML::Node node = reader.require(top, key, "the camera calibration");
       int value = 0;
       if (!node.IsScalar() || !YAML::convert<int>::decode(node, value))
         throw fail(fmt::format("'{}' must be an integer", key));

@@ -8,6 +8,7 @@
 
 #include "showme/core/error.hpp"
 #include "showme/core/text_file.hpp"
+#include "showme/core/yaml_reader.hpp"
 #include "showme/perception/marker_map.hpp"
 
 namespace showme::perception {
@@ -72,42 +73,20 @@ void write_charuco_board(const CharucoBoardDescription& board, const std::filesy
 }
 
 CharucoBoardDescription parse_charuco_board(const std::string& yaml_text, const std::string& source_name) {
-  const auto fail = [&](const YAML::Node& node, const std::string& problem) {
-    return InvalidInputError(fmt::format("{}:{}: {}", source_name, node.Mark().line + 1, problem));
-  };
-  YAML::Node root;
-  try {
-    root = YAML::Load(yaml_text);
-  } catch (const YAML::ParserException& error) {
-    throw InvalidInputError(fmt::format("{}:{}: {}", source_name, error.mark.line + 1, error.msg));
-  }
+  const YamlReader reader(source_name);
+  const YAML::Node root = reader.load(yaml_text);
   if (!root.IsMap()) {
-    throw InvalidInputError(fmt::format(
-        "{}:1: a ChArUco board must be a mapping with squares_x, squares_y, square_length, marker_length, dictionary",
-        source_name));
+    reader.fail_at_line(
+        1, "a ChArUco board must be a mapping with squares_x, squares_y, square_length, marker_length, dictionary");
   }
+  reader.expect_keys(root, {"squares_x", "squares_y", "square_length", "marker_length", "dictionary"});
   const auto require = [&](const char* key) {
-    const YAML::Node node = root[key];
-    if (!node) throw fail(root, fmt::format("missing '{}'", key));
-    if (!node.IsScalar()) throw fail(node, fmt::format("'{}' must be a single value", key));
+    const YAML::Node node = reader.require(root, key, "the ChArUco board");
+    if (!node.IsScalar()) reader.fail(node, fmt::format("'{}' must be a single value", key));
     return node;
   };
-  const auto integer = [&](const char* key) {
-    const YAML::Node node = require(key);
-    try {
-      return node.as<int>();
-    } catch (const YAML::Exception&) {
-      throw fail(node, fmt::format("'{}' is not an integer: '{}'", key, node.Scalar()));
-    }
-  };
-  const auto number = [&](const char* key) {
-    const YAML::Node node = require(key);
-    try {
-      return node.as<double>();
-    } catch (const YAML::Exception&) {
-      throw fail(node, fmt::format("'{}' is not a number: '{}'", key, node.Scalar()));
-    }
-  };
+  const auto integer = [&](const char* key) { return reader.integer(require(key), fmt::format("'{}'", key)); };
+  const auto number = [&](const char* key) { return reader.number(require(key), fmt::format("'{}'", key)); };
   CharucoBoardDescription board;
   board.squares_x = integer("squares_x");
   board.squares_y = integer("squares_y");
@@ -117,7 +96,7 @@ CharucoBoardDescription parse_charuco_board(const std::string& yaml_text, const 
   try {
     board.validate();
   } catch (const InvalidInputError& error) {
-    throw fail(root, error.what());
+    reader.fail(root, error.what());
   }
   return board;
 }

@@ -1,8 +1,6 @@
 #include "showme/perception/marker_map.hpp"
 
 #include <fmt/format.h>
-#include <yaml-cpp/yaml.h>
-
 #include <opencv2/aruco/dictionary.hpp>
 
 #include <algorithm>
@@ -13,6 +11,7 @@
 
 #include "showme/core/error.hpp"
 #include "showme/core/text_file.hpp"
+#include "showme/core/yaml_reader.hpp"
 
 namespace showme::perception {
 namespace {
@@ -93,52 +92,33 @@ std::string yaml_pose(const Pose& pose) {
 
 class MapParser {
  public:
-  explicit MapParser(const std::string& source) : source_(source) {}
+  explicit MapParser(const YamlReader& reader) : reader_(reader) {}
 
-  [[noreturn]] void fail(const YAML::Node& node, const std::string& problem) const {
-    throw InvalidInputError(fmt::format("{}:{}: {}", source_, node.Mark().line + 1, problem));
-  }
+  [[noreturn]] void fail(const YAML::Node& node, const std::string& problem) const { reader_.fail(node, problem); }
 
-  YAML::Node require(const YAML::Node& parent, const YAML::Node& child, const char* key) const {
-    if (!child) fail(parent, fmt::format("missing '{}'", key));
-    return child;
+  YAML::Node require(const YAML::Node& parent, const char* key, const std::string& what) const {
+    return reader_.require(parent, key, what);
   }
 
   double number(const YAML::Node& node, const char* what) const {
-    if (!node.IsScalar()) fail(node, fmt::format("'{}' must be a number", what));
-    double value = 0.0;
-    try {
-      value = node.as<double>();
-    } catch (const YAML::Exception&) {
-      fail(node, fmt::format("'{}' is not a number: '{}'", what, node.Scalar()));
-    }
-    if (!std::isfinite(value)) fail(node, fmt::format("'{}' must be finite", what));
-    return value;
+    return reader_.number(node, fmt::format("'{}'", what));
   }
 
   int integer(const YAML::Node& node, const char* what) const {
-    if (!node.IsScalar()) fail(node, fmt::format("'{}' must be an integer", what));
-    try {
-      return node.as<int>();
-    } catch (const YAML::Exception&) {
-      fail(node, fmt::format("'{}' is not an integer: '{}'", what, node.Scalar()));
-    }
+    return reader_.integer(node, fmt::format("'{}'", what));
   }
 
   std::vector<double> numbers(const YAML::Node& node, std::size_t count, const char* what) const {
-    if (!node.IsSequence() || node.size() != count)
-      fail(node, fmt::format("'{}' must be a list of {} numbers", what, count));
-    std::vector<double> values;
-    for (std::size_t i = 0; i < count; ++i) values.push_back(number(node[i], what));
-    return values;
+    return reader_.numbers(node, count, count, fmt::format("'{}'", what));
   }
 
-  Pose pose(const YAML::Node& parent, const char* key) const {
-    const YAML::Node node = require(parent, parent[key], key);
+  Pose pose(const YAML::Node& parent, const char* key, const std::string& what) const {
+    const YAML::Node node = require(parent, key, what);
     if (!node.IsMap())
       fail(node, fmt::format("'{}' must be {{position: [x, y, z], orientation: [qx, qy, qz, qw]}}", key));
-    const auto p = numbers(require(node, node["position"], "position"), 3, "position");
-    const YAML::Node orientation = require(node, node["orientation"], "orientation");
+    reader_.expect_keys(node, {"position", "orientation"});
+    const auto p = numbers(require(node, "position", fmt::format("'{}'", key)), 3, "position");
+    const YAML::Node orientation = require(node, "orientation", fmt::format("'{}'", key));
     const auto q = numbers(orientation, 4, "orientation");
     Pose pose;
     pose.position = Eigen::Vector3d(p[0], p[1], p[2]);
@@ -150,7 +130,7 @@ class MapParser {
   }
 
  private:
-  const std::string& source_;
+  const YamlReader& reader_;
 };
 
 }  // namespace
@@ -243,20 +223,15 @@ void write_marker_map(const MarkerMap& map, const std::filesystem::path& path) {
   write_text_file(path, text.str(), "marker map");
 }
 
-MarkerMap parse_marker_map(const std::string& yaml_text, const std::string& source_name) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(yaml_text);
-  } catch (const YAML::ParserException& error) {
-    throw InvalidInputError(fmt::format("{}:{}: {}", source_name, error.mark.line + 1, error.msg));
-  }
-  const MapParser parser(source_name);
-  if (!root.IsMap())
-    throw InvalidInputError(
-        fmt::format("{}:1: the marker map must be a mapping with 'dictionary' and 'markers'", source_name));
+MarkerMap parse_marker_map(const std::string& yaml_text, const std::string& source_name, SourceLines* lines) {
+  const YamlReader reader(source_name);
+  const YAML::Node root = reader.load(yaml_text);
+  const MapParser parser(reader);
+  if (!root.IsMap()) reader.fail_at_line(1, "the marker map must be a mapping with 'dictionary' and 'markers'");
+  reader.expect_keys(root, {"dictionary", "table_reference", "markers"});
   MarkerMap map;
   map.markers.clear();
-  const YAML::Node dictionary = parser.require(root, root["dictionary"], "dictionary");
+  const YAML::Node dictionary = parser.require(root, "dictionary", "the marker map");
   if (!dictionary.IsScalar()) parser.fail(dictionary, "'dictionary' must be a name such as DICT_4X4_50");
   map.dictionary = dictionary.Scalar();
   try {
@@ -266,21 +241,25 @@ MarkerMap parse_marker_map(const std::string& yaml_text, const std::string& sour
   }
   if (const YAML::Node reference = root["table_reference"]) {
     if (!reference.IsMap()) parser.fail(reference, "'table_reference' must be {id, side, table_from_marker}");
-    map.table_reference = TableReference{parser.integer(parser.require(reference, reference["id"], "id"), "id"),
-                                         parser.number(parser.require(reference, reference["side"], "side"), "side"),
-                                         parser.pose(reference, "table_from_marker")};
+    reader.expect_keys(reference, {"id", "side", "table_from_marker"});
+    map.table_reference = TableReference{parser.integer(parser.require(reference, "id", "table_reference"), "id"),
+                                         parser.number(parser.require(reference, "side", "table_reference"), "side"),
+                                         parser.pose(reference, "table_from_marker", "table_reference")};
   }
-  const YAML::Node markers = parser.require(root, root["markers"], "markers");
+  const YAML::Node markers = parser.require(root, "markers", "the marker map");
   if (!markers.IsSequence()) parser.fail(markers, "'markers' must be a list");
   for (const auto& node : markers) {
     if (!node.IsMap()) parser.fail(node, "a marker must be {id, element, side, element_from_marker}");
+    reader.expect_keys(node, {"id", "element", "side", "element_from_marker"});
     MarkerPlacement marker;
-    marker.id = parser.integer(parser.require(node, node["id"], "id"), "id");
-    const YAML::Node element = parser.require(node, node["element"], "element");
+    marker.id = parser.integer(parser.require(node, "id", "a marker entry"), "id");
+    const std::string what = fmt::format("marker {}", marker.id);
+    const YAML::Node element = parser.require(node, "element", what);
     if (!element.IsScalar() || element.Scalar().empty()) parser.fail(element, "'element' must be a non-empty name");
     marker.element = element.Scalar();
-    marker.side = parser.number(parser.require(node, node["side"], "side"), "side");
-    marker.element_from_marker = parser.pose(node, "element_from_marker");
+    marker.side = parser.number(parser.require(node, "side", what), "side");
+    marker.element_from_marker = parser.pose(node, "element_from_marker", what);
+    if (lines != nullptr) lines->note(marker.element, node);
     map.markers.push_back(marker);
   }
   try {
@@ -291,8 +270,9 @@ MarkerMap parse_marker_map(const std::string& yaml_text, const std::string& sour
   return map;
 }
 
-MarkerMap read_marker_map(const std::filesystem::path& path) {
-  return parse_marker_map(read_text_file(path, "marker map"), path.string());
+MarkerMap read_marker_map(const std::filesystem::path& path, SourceLines* lines) {
+  if (lines != nullptr) lines->source = path.string();
+  return parse_marker_map(read_text_file(path, "marker map"), path.string(), lines);
 }
 
 }  // namespace showme::perception

@@ -10,6 +10,8 @@
 
 namespace showme {
 
+struct SourceLines;
+
 struct ObjectDescription {
   std::string name;
   std::optional<std::array<double, 3>> size;  // box dx, dy, dz in metres
@@ -28,8 +30,11 @@ struct SceneDescription {
 
 // Throws InvalidInputError "<source>:<line>: <problem>" for YAML that does not parse, no hands,
 // an empty or repeated name, a name used for a hand and an object, or a size that is not three
-// positive numbers.
-[[nodiscard]] SceneDescription parse_scene_description(const std::string& yaml_text, const std::string& source_name);
-[[nodiscard]] SceneDescription read_scene_description(const std::filesystem::path& path);
+// positive numbers, and for a key the format does not have (docs/formats.md, "Strict files").
+// `lines`, when given, gets the line of every hand and object by name.
+[[nodiscard]] SceneDescription parse_scene_description(const std::string& yaml_text, const std::string& source_name,
+                                                       SourceLines* lines = nullptr);
+[[nodiscard]] SceneDescription read_scene_description(const std::filesystem::path& path,
+                                                      SourceLines* lines = nullptr);
 
 }  // namespace showme

@@ -15,6 +15,8 @@
 
 namespace showme {
 
+struct SourceLines;
+
 // A box open at the top (a container): a floor and four walls of `wall` metres.
 struct OpenBox {
   std::string name;
@@ -56,9 +58,12 @@ struct Workcell {
 // positive metres (an object without `size` takes the scene's), a pose that is not finite, a
 // quaternion that is not unit, or initial joints that are not numbers. The workcell may lack
 // objects of the scene (one taken away for the replica); the executive names any the plan needs.
+// A key the format does not have is refused (docs/formats.md, "Strict files"). `lines`, when
+// given, gets the line of every object by name.
 [[nodiscard]] Workcell parse_workcell(const std::string& yaml_text, const std::string& source_name,
-                                      const SceneDescription* scene = nullptr);
-[[nodiscard]] Workcell read_workcell(const std::filesystem::path& path, const SceneDescription* scene = nullptr);
+                                      const SceneDescription* scene = nullptr, SourceLines* lines = nullptr);
+[[nodiscard]] Workcell read_workcell(const std::filesystem::path& path, const SceneDescription* scene = nullptr,
+                                     SourceLines* lines = nullptr);
 // read_workcell with the scene of the file `scene_path` (a service's --scene), none when it is
 // empty; the scene's errors come first.
 [[nodiscard]] Workcell read_workcell_with_scene(const std::filesystem::path& path, const std::string& scene_path);

@@ -12,6 +12,10 @@
 #include "showme/core/pose.hpp"
 #include "showme/core/scene_description.hpp"
 
+namespace showme {
+struct SourceLines;
+}  // namespace showme
+
 namespace showme::perception {
 
 // Marker frame as cv::aruco uses it (estimatePoseSingleMarkers, SOLVEPNP_IPPE_SQUARE): origin at
@@ -80,9 +84,12 @@ inline constexpr double kTableReferenceSide = 0.08;
 void write_marker_map(const MarkerMap& map, const std::filesystem::path& path);
 
 // Throws InvalidInputError "<file>:<line>: <problem>" for anything write_marker_map would not
-// write or MarkerMap::validate refuses. Orientations are normalized.
-[[nodiscard]] MarkerMap parse_marker_map(const std::string& yaml_text, const std::string& source_name);
-[[nodiscard]] MarkerMap read_marker_map(const std::filesystem::path& path);
+// write or MarkerMap::validate refuses, and for a key the format does not have (docs/formats.md,
+// "Strict files"). Orientations are normalized. `lines`, when given, gets the line of each
+// element's first marker by element name.
+[[nodiscard]] MarkerMap parse_marker_map(const std::string& yaml_text, const std::string& source_name,
+                                         SourceLines* lines = nullptr);
+[[nodiscard]] MarkerMap read_marker_map(const std::filesystem::path& path, SourceLines* lines = nullptr);
 
 // The cv::aruco::PREDEFINED_DICTIONARY_NAME value of a dictionary name ("DICT_4X4_50", ...), and
 // the number of markers it holds. Throw InvalidInputError for an unknown name.
