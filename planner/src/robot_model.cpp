@@ -474,6 +474,36 @@ std::vector<Eigen::Isometry3d> RobotModel::link_poses(const Eigen::VectorXd& q,
 
 const std::vector<std::vector<double>>& RobotModel::joint_reach() const { return impl_->reach; }
 
+double RobotModel::tip_reach() const {
+  constexpr int kStarts = 27;
+  constexpr int kSteps = 300;
+  constexpr double kStep = 0.05;  // rad per metre of the tip's distance gained per radian
+  const auto& bounds = limits();
+  Eigen::Isometry3d tip;
+  Eigen::Matrix<double, 6, Eigen::Dynamic> jacobian(6, static_cast<Eigen::Index>(dof()));
+  double farthest = 0.0;
+  for (int start = 0; start < kStarts; ++start) {
+    // Starts spread over the range of every joint, a different fraction per joint and start.
+    Eigen::VectorXd q(static_cast<Eigen::Index>(dof()));
+    for (std::size_t j = 0; j < dof(); ++j) {
+      const double fraction = std::fmod(0.5 + 0.618033988749895 * static_cast<double>(start * (j + 1)), 1.0);
+      q[static_cast<Eigen::Index>(j)] = bounds[j].lower + fraction * (bounds[j].upper - bounds[j].lower);
+    }
+    for (int step = 0; step <= kSteps; ++step) {
+      tip_pose_and_jacobian(q, tip, jacobian);
+      const Eigen::Vector3d p = tip.translation();
+      farthest = std::max(farthest, p.norm());
+      if (p.norm() == 0.0) break;
+      const Eigen::VectorXd gradient = jacobian.topRows<3>().transpose() * (p / p.norm());
+      for (std::size_t j = 0; j < dof(); ++j) {
+        const auto i = static_cast<Eigen::Index>(j);
+        q[i] = std::clamp(q[i] + kStep * gradient[i], bounds[j].lower, bounds[j].upper);
+      }
+    }
+  }
+  return farthest;
+}
+
 void RobotModel::link_poses(const Eigen::VectorXd& q, double gripper_width,
                             std::vector<Eigen::Isometry3d>& poses) const {
   const Impl& m = *impl_;

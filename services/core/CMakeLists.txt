@@ -5,6 +5,7 @@ showme_add_library(showme_core
   SOURCES
     src/command_runner.cpp
     src/message_json.cpp
+    src/input_check.cpp
     src/planning.cpp
     src/pose.cpp
     src/pose_json.cpp

@@ -3,10 +3,13 @@
 
 #include <CLI/CLI.hpp>
 
+#include <filesystem>
 #include <functional>
 #include <string>
+#include <vector>
 
 #include "showme/analysis/analysis_parameters.hpp"
+#include "showme/core/input_check.hpp"
 
 namespace showme::cli {
 
@@ -47,5 +50,24 @@ void add_echo_command(CLI::App& app, Action& action);
 void add_topics_command(CLI::App& app, Action& action);
 // `export` (export_command.cpp): the robot and a workcell as URDF or MJCF.
 void add_export_command(CLI::App& app, Action& action);
+void add_check_command(CLI::App& app, Action& action);
+
+// The files of one job as `check` and `run` are given them; empty: not given.
+struct JobInputs {
+  std::string scene;
+  std::string markers;
+  std::string workcell;
+  std::string calibration;
+  std::string video;
+  std::vector<std::filesystem::path> output_directories;
+};
+
+// Reads every file given, each with its strict reader (which throws InvalidInputError naming file
+// and line), and checks that they belong together (showme::check_inputs). Writes nothing.
+[[nodiscard]] InputCheck check_job_inputs(const JobInputs& job);
+
+// Nothing for no mismatch; otherwise throws InvalidInputError with the first mismatch (and how many
+// more), or with `allow_partial` prints every mismatch on stderr and returns.
+void require_consistent_inputs(const InputCheck& check, bool allow_partial, const std::string& command);
 
 }  // namespace showme::cli

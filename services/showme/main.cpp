@@ -24,6 +24,7 @@ int main(int argc, char** argv) {
   showme::cli::add_perceive_command(app, action);
   showme::cli::add_calibrate_command(app, action);
   showme::cli::add_markers_command(app, action);
+  showme::cli::add_check_command(app, action);
   showme::cli::add_dds_check_command(app, action);
   showme::cli::add_echo_command(app, action);
   showme::cli::add_topics_command(app, action);

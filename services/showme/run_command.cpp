@@ -2,6 +2,7 @@
 // perceived, analysed into a task plan, and the plan replayed by the simulated Panda in a workcell
 // (a new arrangement of the objects); the analysis outputs, the replica's record and a summary.
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 #include <CLI/CLI.hpp>
 
 #include <chrono>
@@ -39,14 +40,20 @@ struct RunOptions {
   std::string out;
   std::string report;
   AnalysisOptions analysis;
+  bool allow_partial{false};
 };
 
 int run_main_job(const RunOptions& options) {
   const auto start = std::chrono::steady_clock::now();
   const auto parameters = analysis_parameters_of(options.analysis);
+  const fs::path out(options.out);
+  // The inputs must belong together before any work (`showme check`).
+  JobInputs job{options.scene, options.video.markers, options.workcell, options.video.calibration,
+                options.video.video, {out}};
+  if (!options.report.empty()) job.output_directories.push_back(fs::path(options.report).parent_path());
+  require_consistent_inputs(check_job_inputs(job), options.allow_partial, "run");
   const SceneDescription scene = read_scene_description(options.scene);
   const Workcell cell = read_workcell(options.workcell, &scene);
-  const fs::path out(options.out);
 
   std::optional<PerceivedStream> perceived;
   if (!options.video.video.empty()) perceived = perceive_video(options.video);
@@ -54,6 +61,7 @@ int run_main_job(const RunOptions& options) {
   if (!perceived) read = read_pose_stream(fs::path(options.poses));
   const PoseStream& poses = perceived ? perceived->stream : *read;  // no copy of a long stream
   const std::string source = perceived ? options.video.video : options.poses;
+  const std::vector<std::string> never_seen = elements_never_seen(scene, poses);
 
   const analysis::AnalysisResult result = analysis::analyze_demonstration(poses, source, scene, parameters);
   analysis::write_analysis_outputs(result, out);  // replaces the directory whole: first
@@ -66,6 +74,7 @@ int run_main_job(const RunOptions& options) {
 
   report::ReportInputs report_inputs;
   report_inputs.source_name = source;
+  report_inputs.unseen_elements = never_seen;
   if (perceived) {
     report_inputs.keyframes = render_report_keyframes(options.video, result);
   } else {
@@ -114,8 +123,11 @@ int run_main_job(const RunOptions& options) {
   const auto elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   fmt::print(
       "outputs in {}: segmentation.json, task.xml, scene_graphs.jsonl, signals.csv, {}replica.json; report {} ({:.1f} "
-      "s)\n",
-      out.string(), perceived ? "poses.csv, " : "", report_path.string(), elapsed);
+      "s){}\n",
+      out.string(), perceived ? "poses.csv, " : "", report_path.string(), elapsed,
+      never_seen.empty() ? ""
+                         : fmt::format("; never seen in the {}: {}", perceived ? "video" : "pose stream",
+                                       fmt::join(never_seen, ", ")));
   if (!report.succeeded) {
     fmt::print(stderr, "showme run: the replica failed: {}\n", report.failure);
     return EXIT_FAILURE;
@@ -150,6 +162,8 @@ void add_run_command(CLI::App& app, Action& action) {
   add_analysis_options(*command, options->analysis);
   command->add_option("--report", options->report,
                       "Where to write the visual report (HTML); default <out>/report.html");
+  command->add_flag("--allow-partial", options->allow_partial,
+                    "Go on when the inputs do not all belong together (`showme check`), naming each mismatch");
   command->callback([&action, options] {
     if (options->video.video.empty() == options->poses.empty())
       throw CLI::ValidationError("run", "give either --video FILE or --poses FILE");

@@ -9,3 +9,4 @@ showme_add_test(test_core_pose_stream_frames SOURCES test_pose_stream_frames.cpp
 showme_add_test(test_core_subprocess SOURCES test_subprocess.cpp DEPENDS showme::showme_core LABELS process)
 
 showme_add_test(test_core_yaml_reader SOURCES test_yaml_reader.cpp DEPENDS showme::showme_core LABELS unit)
+showme_add_test(test_core_input_check SOURCES test_input_check.cpp DEPENDS showme::showme_core LABELS unit)

@@ -28,3 +28,11 @@ showme_add_test(test_executive_executed_trajectories
 showme_add_test(test_executive_placement_check
   SOURCES test_placement_check.cpp
   DEPENDS showme::showme_executive)
+
+# Strict input files, `showme check` and the same checks at the start of `showme run`.
+showme_add_test(test_executive_check_command
+  SOURCES test_check_command.cpp
+  DEPENDS showme_test_support fmt::fmt
+  RUNS showme
+  DEFINITIONS ${_examples}
+  LABELS process TIMEOUT 600)

@@ -100,8 +100,9 @@ TEST_F(RunCommand, ReplaysTheBundledVideoWithTheTrayMoved) {
 }
 
 TEST_F(RunCommand, ReplaysAPoseStreamAndReportsAFailedReplica) {
-  // The cups beyond the robot's reach: the plan cannot be executed, and the command says which
-  // node failed, still writing the analysis and the replica record.
+  // The cups beyond the robot's reach, past the check with --allow-partial: the plan cannot be
+  // executed, and the command says which node failed, still writing the analysis and the replica
+  // record.
   const fs::path workcell = directory_ / "far.yaml";
   std::ofstream(workcell) << "robot_base: {position: [0.6, -0.1, 0.0], yaw_deg: 90}\n"
                              "objects:\n"
@@ -111,7 +112,7 @@ TEST_F(RunCommand, ReplaysAPoseStreamAndReportsAFailedReplica) {
   const fs::path out = directory_ / "out";
   const CommandResult result =
       run({"--poses", (kDemonstration / "poses.csv").string(), "--scene", (kDemonstration / "scene.yaml").string(),
-           "--workcell", workcell.string(), "--out", out.string()});
+           "--workcell", workcell.string(), "--out", out.string(), "--allow-partial"});
   EXPECT_EQ(result.exit_status, 1);
   EXPECT_NE(result.standard_error.find("showme run: the replica failed: move_to(cup_1): planning failed"),
             std::string::npos)

@@ -161,6 +161,23 @@ TEST_F(PandaModel, JointLimitCornersAndRandomStatesMatchTheDhTable) {
   EXPECT_LT(worst, 1e-9);  // well under the 1e-6 m the planner needs
 }
 
+// The tip is farthest from the base when every offset of the chain points away from it in one
+// line: the shoulder 0.333 m up, then the upper arm (0.316 with its 0.0825 offset), the forearm
+// (0.384, 0.0825) and the wrist to the tip (0.088 across, 0.107 + 0.1034 along), each at its full
+// length, which the elbow and the wrist bend within their limits to allow.
+TEST_F(PandaModel, TipReachIsTheFarthestTheTipGets) {
+  const double reach = model_.tip_reach();
+  const double aligned =
+      0.333 + std::hypot(0.316, 0.0825) + std::hypot(0.384, 0.0825) + std::hypot(0.088, 0.107 + 0.1034);
+  EXPECT_LE(reach, aligned + 1e-9);
+  EXPECT_GT(reach, aligned - 0.002);
+  std::mt19937_64 rng(11);
+  for (int n = 0; n < 5000; ++n) {
+    EXPECT_LE(model_.tip_pose(random_state(model_, rng)).translation().norm(), reach + 1e-9);
+  }
+  EXPECT_EQ(model_.tip_reach(), reach) << "the same on every call";
+}
+
 TEST_F(PandaModel, FingersSitAtHalfTheGripperWidthWithinTheirTravel) {
   const auto link_position = [&](double width, const char* name) {
     const auto poses = model_.link_poses(ready(), width);

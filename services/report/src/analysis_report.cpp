@@ -1,6 +1,7 @@
 #include "showme/report/analysis_report.hpp"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
@@ -309,6 +310,12 @@ std::string analysis_report_html(const analysis::AnalysisResult& result, const R
   html += fmt::format("<h1>showme report: {}</h1><p>{} frames at {} frames/s, {} activities, {} scene graphs.</p>",
                       escape_markup(source_name), result.segmentation.frames, result.segmentation.fps,
                       result.segmentation.activities.size(), result.scene_graphs.size());
+  if (!inputs.unseen_elements.empty()) {
+    std::vector<std::string> names;
+    for (const auto& name : inputs.unseen_elements) names.push_back(escape_markup(name));
+    html += fmt::format(R"svg(<p class="note" id="unseen">Never seen in the demonstration: {}.</p>)svg",
+                        fmt::join(names, ", "));
+  }
   html += R"svg(<section id="activities"><h2>Activities: hand–object and object–object signals</h2>)svg";
   for (std::size_t a = 0; a < result.segmentation.activities.size(); ++a) {
     html += activity_section(result, signals, a + 1, result.segmentation.activities[a]);

@@ -91,6 +91,11 @@ class RobotModel {
   // value when it does not. With it a caller bounds how far any point of a link can move for a
   // joint-space step (|dq_j| times the point's distance from axis j, summed over the joints).
   [[nodiscard]] const std::vector<std::vector<double>>& joint_reach() const;
+  // The farthest the tip gets from the base frame's origin over the joint limits (m): no grasp
+  // beyond it can be reached, and one within it may still not be. Found by gradient ascent from
+  // fixed starts (within a few millimetres below the true farthest), the same on every call; it
+  // costs some thousands of forward kinematics.
+  [[nodiscard]] double tip_reach() const;
   // T_base_tip.
   [[nodiscard]] Eigen::Isometry3d tip_pose(const Eigen::VectorXd& q) const;
   // 6 x dof geometric Jacobian of the tip in the base frame, linear rows first.

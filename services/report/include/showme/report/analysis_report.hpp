@@ -23,6 +23,7 @@ struct ReportInputs {
   std::string keyframes_note;                     // why there are none, e.g. "no video given"
   std::optional<nlohmann::ordered_json> replica;  // a replica record (replica.json, docs/formats.md)
   std::string replica_note;                       // why there is none
+  std::vector<std::string> unseen_elements;       // scene elements no frame of the demonstration showed
 };
 
 // Throws InvalidInputError when the task plan does not load as a Behavior Tree, or for a replica
