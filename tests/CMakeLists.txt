@@ -19,6 +19,7 @@ add_subdirectory(controller)
 add_subdirectory(executive)
 add_subdirectory(pipeline)
 add_subdirectory(report)
+add_subdirectory(showme)
 # Another vendor's DDS (Fast DDS and fastddsgen, which deploy/install-deps.sh installs) against
 # showme's IDL and services.
 find_package(fastrtps QUIET)

@@ -13,6 +13,7 @@ showme_add_library(showme_core
     src/pose_stream_frames.cpp
     src/primitive.cpp
     src/program_main.cpp
+    src/progress.cpp
     src/scene_description.cpp
     src/scene_graph.cpp
     src/scene_object_geometry.cpp

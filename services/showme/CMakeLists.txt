@@ -23,4 +23,5 @@ showme_add_executable(showme
     topics_command.cpp
     export_command.cpp
     check_command.cpp
+    help_command.cpp
   DEPENDS showme::showme_analysis showme::showme_bench showme::showme_dataset showme::showme_dds showme::showme_evaluation showme::showme_executive showme::showme_report showme::showme_video_synthesis showme::showme_perception showme::showme_planner CLI11::CLI11)

@@ -76,7 +76,8 @@ void add_analysis_options(CLI::App& command, AnalysisOptions& options) {
   command.add_option("--config", options.config, "YAML file overriding analysis parameters")->check(CLI::ExistingFile);
   command
       .add_option("--mode", options.mode,
-                  "Interaction detection: paper (docs/algorithm.md exactly as the paper) or robust")
+                  "Interaction detection: paper (docs/algorithm.md exactly as the paper) or robust "
+                  "(default: the --config file's, else paper)")
       ->check(CLI::IsMember({"paper", "robust"}));
   command.add_flag("--strict", options.strict, "Treat pose-stream elements missing from the scene as an error");
 }

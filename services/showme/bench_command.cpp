@@ -22,6 +22,7 @@
 #include <Eigen/Core>
 
 #include "commands.hpp"
+#include "showme/core/progress.hpp"
 #include "showme/bench/process_usage.hpp"
 #include "showme/bench/synthetic_demonstration.hpp"
 #include "showme/core/error.hpp"
@@ -220,7 +221,9 @@ int run_bench_analysis(const BenchAnalysisOptions& options) {
   Rate direct{direct_frames};
   std::vector<it::SignalRow> incremental_rows;
   std::vector<it::SignalRow> direct_rows;
+  Progress progress("bench analysis", options.repeat, "repeats");
   for (int repeat = 0; repeat < options.repeat; ++repeat) {
+    progress.update(repeat);
     incremental.best_seconds =
         std::min(incremental.best_seconds,
                  seconds_of([&] { run_incremental(demonstration, positions, parameters, incremental_rows); }));
@@ -228,6 +231,7 @@ int run_bench_analysis(const BenchAnalysisOptions& options) {
                                      direct_rows = it::compute_signals_direct(direct_hands, direct_objects, parameters);
                                    }));
   }
+  progress.clear();
   const std::size_t incremental_row_count = incremental_rows.size();
   // A prefix has its own ends (windows past its last frame do not exist), so it is compared
   // with the incremental computation of the same prefix.

@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "commands.hpp"
+#include "showme/core/progress.hpp"
 #include "showme/core/error.hpp"
 #include "showme/core/text_file.hpp"
 #include "showme/perception/perception_pipeline.hpp"
@@ -128,7 +129,9 @@ int run_bench_perception(const BenchPerceptionOptions& options) {
   Rate bare{images.size()};
   Rate pipeline_rate{images.size()};
   std::size_t element_poses = 0;
+  Progress progress("bench perception", options.repeat, "repeats");
   for (int repeat = 0; repeat < options.repeat; ++repeat) {
+    progress.update(repeat);
     // Interleaved, so a neighbour's load on the shared machine falls on both alike.
     std::size_t markers = 0;
     bare.best_seconds = std::min(bare.best_seconds, seconds_of([&] {
@@ -155,6 +158,7 @@ int run_bench_perception(const BenchPerceptionOptions& options) {
     pipeline_rate.markers = markers;
     element_poses = poses;
   }
+  progress.clear();
   const double ratio = pipeline_rate.frames_per_second() / bare.frames_per_second();
   const bool rate_met = pipeline_rate.frames_per_second() >= kGoalFramesPerSecond;
   const bool ratio_met = ratio >= kGoalRatio;

@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "commands.hpp"
+#include "showme/core/progress.hpp"
 #include "showme/bench/percentile.hpp"
 #include "showme/core/error.hpp"
 #include "showme/core/text_file.hpp"
@@ -194,7 +195,10 @@ int run_bench_planner(const BenchPlannerOptions& options) {
       problems.resize(static_cast<std::size_t>(options.limit));
     ScenarioRun scenario;
     scenario.name = directory.filename().string();
+    Progress progress(fmt::format("planning {}", scenario.name), static_cast<std::int64_t>(problems.size()),
+                      "problems");
     for (const auto& problem : problems) {
+      progress.update(scenario.problems);
       ++scenario.problems;
       pl::CollisionWorld world(model, self_collision);
       world.set_objects(problem.scene.objects);
@@ -219,6 +223,7 @@ int run_bench_planner(const BenchPlannerOptions& options) {
     }
     const auto& p = scenario.project;
     const auto& b = scenario.baseline;
+    progress.clear();
     fmt::print("{}: {} problems, {} valid under the project's collision model\n", scenario.name, scenario.problems,
                scenario.valid);
     fmt::print(

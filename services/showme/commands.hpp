@@ -16,6 +16,11 @@ namespace showme::cli {
 // A subcommand's work, run after parsing; returns the process exit status.
 using Action = std::function<int()>;
 
+// The help footer of the long commands (showme/core/progress.hpp).
+inline constexpr const char* kProgressHelp =
+    "Progress: one line with the count and an ETA on stderr, redrawn in place, when stderr is a terminal; "
+    "nothing when it is not (a pipe, a file, a log) or with --quiet.";
+
 void add_dds_check_command(CLI::App& app, Action& action);
 void add_analyze_command(CLI::App& app, Action& action);
 void add_run_command(CLI::App& app, Action& action);
@@ -69,5 +74,9 @@ struct JobInputs {
 // Nothing for no mismatch; otherwise throws InvalidInputError with the first mismatch (and how many
 // more), or with `allow_partial` prints every mismatch on stderr and returns.
 void require_consistent_inputs(const InputCheck& check, bool allow_partial, const std::string& command);
+
+// `showme help [COMMAND [SUBCOMMAND]]`: the help of `app` or of one of its subcommands, looked up
+// after parsing, so it may be added in any order (help_command.cpp).
+void add_help_command(CLI::App& app, Action& action);
 
 }  // namespace showme::cli

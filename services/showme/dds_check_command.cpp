@@ -21,7 +21,7 @@ namespace {
 
 struct DdsCheckOptions {
   int domain_id{dds::kDomainFromEnvironment};
-  int timeout_ms{5000};
+  double timeout_s{5.0};
 };
 
 int run_dds_check(const DdsCheckOptions& options) {
@@ -29,7 +29,7 @@ int run_dds_check(const DdsCheckOptions& options) {
   const char* uri = std::getenv("CYCLONEDDS_URI");
   const auto domain = dds::domain_of(options.domain_id);
   fmt::print("DDS check: domain {}, CYCLONEDDS_URI={}\n", domain, uri != nullptr ? uri : "(unset: Cyclone's default)");
-  const milliseconds timeout(options.timeout_ms);
+  const auto timeout = duration_cast<milliseconds>(duration<double>(options.timeout_s));
   const auto start = steady_clock::now();
 
   dds::Participant participant(domain);
@@ -72,7 +72,13 @@ void add_dds_check_command(CLI::App& app, Action& action) {
   CLI::App* command =
       app.add_subcommand("dds-check", "Check that DDS works here: pub/sub and request/reply in one process");
   dds::add_domain_option(*command, options->domain_id);
-  command->add_option("--timeout-ms", options->timeout_ms, "How long each step may take")->check(CLI::PositiveNumber);
+  command->add_option("--timeout", options->timeout_s, "Seconds each step may take")->check(CLI::PositiveNumber);
+  // The name it had when it took milliseconds: still taken, not shown.
+  command
+      ->add_option_function<double>(
+          "--timeout-ms", [options](double milliseconds) { options->timeout_s = milliseconds / 1000.0; },
+          "Deprecated: --timeout in seconds")
+      ->group("");
   command->callback([&action, options] { action = [options] { return run_dds_check(*options); }; });
 }
 

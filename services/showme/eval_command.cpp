@@ -16,6 +16,7 @@
 #include "commands.hpp"
 #include "showme/analysis/analysis_parameters.hpp"
 #include "showme/core/error.hpp"
+#include "showme/core/progress.hpp"
 #include "showme/core/text_file.hpp"
 #include "showme/dataset/benchmark_definition.hpp"
 #include "showme/evaluation/benchmark_evaluation.hpp"
@@ -58,31 +59,15 @@ std::string markdown_of(const evaluation::EvaluationReport& report) {
   return text;
 }
 
-// A progress line only where a person watches: never into a log or a test's pipe.
-class ProgressLine {
- public:
-  ProgressLine() : shown_(isatty(STDERR_FILENO) != 0) {}
-  ProgressLine(const ProgressLine&) = delete;
-  ProgressLine& operator=(const ProgressLine&) = delete;
-  ~ProgressLine() { clear(); }
-  void show(const std::string& text) const {
-    if (shown_) fmt::print(stderr, "\r{:<70}", text);
-  }
-  void clear() const {
-    if (shown_) fmt::print(stderr, "\r{:70}\r", "");
-  }
-
- private:
-  bool shown_;
-};
-
 int run_tuning(const EvalOptions& options, const dataset::BenchmarkDefinition& definition) {
-  const ProgressLine progress;
   const evaluation::VelocityTuningGrid grid;
+  std::optional<Progress> progress(std::in_place, "tuning the velocity baseline", std::nullopt, "grid points");
   const auto results = evaluation::tune_velocity_parameters(
       definition, options.noise_levels_m, options.dropout_rate, grid, options.threads,
-      [&](std::size_t done, std::size_t total) { progress.show(fmt::format("grid point {}/{}", done, total)); });
-  progress.clear();
+      [&](std::size_t done, std::size_t total) {
+        progress->update(static_cast<std::int64_t>(done), static_cast<std::int64_t>(total));
+      });
+  progress.reset();
   fmt::print("velocity baseline tuned on {} ({} demonstrations x {} noise levels, dropouts {:.1f}%), {} grid points:\n",
              definition.name, definition.demonstrations.size(), options.noise_levels_m.size(),
              100.0 * options.dropout_rate, results.size());
@@ -130,12 +115,13 @@ int run_eval(const EvalOptions& options) {
 
   evaluation::EvaluationReport report;
   {
-    const ProgressLine progress;
+    // One count over every noise level, so that the ETA covers the whole evaluation.
+    const std::size_t levels = options.through_video ? 1 : benchmark.noise_levels_m.size();
+    Progress progress(options.through_video ? "rendering and perceiving" : "evaluating", std::nullopt,
+                      "demonstrations");
     report = evaluation::evaluate_benchmark(
         definition, benchmark, [&](std::size_t level, std::size_t done, std::size_t total) {
-          progress.show(options.through_video ? fmt::format("rendered and perceived: {}/{} demonstrations", done, total)
-                                              : fmt::format("noise {:.3f} m: {}/{} demonstrations",
-                                                            benchmark.noise_levels_m[level], done, total));
+          progress.update(static_cast<std::int64_t>(level * total + done), static_cast<std::int64_t>(levels * total));
         });
   }
   if (scratch && options.work_directory.empty()) std::filesystem::remove_all(*scratch);
@@ -163,6 +149,7 @@ void add_eval_command(CLI::App& app, Action& action) {
   auto options = std::make_shared<EvalOptions>();
   CLI::App* command =
       app.add_subcommand("eval", "Judge showme and the velocity baseline against a benchmark's ground truth");
+  command->footer(kProgressHelp);
   command
       ->add_option("--benchmark", options->benchmark,
                    "Benchmark definition YAML (e.g. examples/benchmark/paper_250.yaml)")

@@ -9,6 +9,7 @@
 #include <string>
 
 #include "commands.hpp"
+#include "showme/core/progress.hpp"
 #include "showme/core/error.hpp"
 #include "showme/dataset/benchmark_definition.hpp"
 #include "showme/dataset/demonstration_generator.hpp"
@@ -82,7 +83,11 @@ int run_generate(const GenerateOptions& options) {
           "--benchmark lists its demonstrations: give it without --task, --subject, --repetition, --seed");
     }
     const auto benchmark = dataset::read_benchmark_definition(options.benchmark);
+    Progress progress(fmt::format("generating {}", benchmark.name),
+                      static_cast<std::int64_t>(benchmark.demonstrations.size()), "demonstrations");
+    std::int64_t generated = 0;
     for (auto spec : benchmark.demonstrations) {
+      progress.update(generated++);
       // The command line's noise applies to every demonstration of the benchmark.
       if (options.noise) spec.noise_sigma_m = *options.noise;
       if (options.dropout) spec.dropout_rate = *options.dropout;
@@ -119,16 +124,17 @@ void add_generate_command(CLI::App& app, Action& action) {
   auto options = std::make_shared<GenerateOptions>();
   CLI::App* command = app.add_subcommand(
       "generate", "Write synthetic demonstrations (poses.csv, scene.yaml, ground_truth.json) of the paper's tasks");
-  command->add_option("--task", options->task, "Task name (move_cup, toast, ..., polish_stone)");
+  command->footer(kProgressHelp);
+  command->add_option("--task", options->task, "Task name (move_cup, toast, ..., polish_stone); required without --benchmark");
   command->add_option("--subject", options->subject, "Simulated subject, 1 or more (habits follow from it)")
       ->check(CLI::PositiveNumber);
   command->add_option("--repetition", options->repetition, "Repetition number, 1 or more")->check(CLI::PositiveNumber);
-  command->add_option("--seed", options->seed, "Seed of the repetition's layout and timing");
+  command->add_option("--seed", options->seed, "Seed of the repetition's layout and timing; required without --benchmark");
   command->add_option("--benchmark", options->benchmark, "Benchmark YAML: generate every demonstration it lists")
       ->check(CLI::ExistingFile);
   command->add_option("--noise", options->noise,
-                      "Gaussian position noise sigma in metres (paper: 0, 0.01, 0.03, 0.05)");
-  command->add_option("--dropout", options->dropout, "Fraction of pose rows lost, singly and in bursts, in [0, 1)");
+                      "Gaussian position noise sigma in metres (paper: 0, 0.01, 0.03, 0.05; default: the benchmark's, else 0)");
+  command->add_option("--dropout", options->dropout, "Fraction of pose rows lost, singly and in bursts, in [0, 1) (default: the benchmark's, else 0)");
   command->add_flag("--video", options->video,
                     "Also render video.mp4 (1280x720, 30 fps, ArUco markers) with its calibration and marker map");
   command->add_option("--out", options->out, "Output directory (one subdirectory per demonstration with --benchmark)");

@@ -9,10 +9,14 @@
 #include "showme/core/program_main.hpp"
 
 int main(int argc, char** argv) {
-  CLI::App app{"showme: robot programs from one RGB video of a manual task"};
+  CLI::App app{"showme: robot programs from one RGB video of a manual task", "showme"};
   app.require_subcommand(0, 1);
-  bool verbose = false;
-  showme::add_program_options(app, "showme", verbose);
+  // Set before any subcommand is added, which inherits them: every default shows in --help, and
+  // the global options (-v, --quiet, --log-format) are taken after the subcommand too.
+  app.option_defaults()->always_capture_default();
+  app.fallthrough();
+  showme::ProgramOptions program;
+  showme::add_program_options(app, "showme", program);
 
   showme::cli::Action action;
   showme::cli::add_run_command(app, action);
@@ -29,11 +33,12 @@ int main(int argc, char** argv) {
   showme::cli::add_echo_command(app, action);
   showme::cli::add_topics_command(app, action);
   showme::cli::add_export_command(app, action);
+  showme::cli::add_help_command(app, action);
 
-  CLI11_PARSE(app, argc, argv);
+  if (const auto status = showme::parse_command_line(app, "showme", argc, argv)) return *status;
   if (!action) {
     fmt::print("{}", app.help());
     return EXIT_SUCCESS;
   }
-  return showme::run_program("showme", verbose, action);
+  return showme::run_program("showme", program, action);
 }

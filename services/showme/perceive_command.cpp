@@ -23,6 +23,7 @@
 #include "commands.hpp"
 #include "showme/core/error.hpp"
 #include "showme/core/pose_stream.hpp"
+#include "showme/core/progress.hpp"
 #include "showme/core/shutdown_signal.hpp"
 #include "showme/perception/camera_calibration.hpp"
 #include "showme/perception/marker_map.hpp"
@@ -130,11 +131,12 @@ void quiet_video_backend() {
 
 }  // namespace
 
-void write_pose_stream_file(const PoseStream& stream, const fs::path& path) {
+void write_pose_stream_file(const PoseStream& stream, const fs::path& path, const std::string& note) {
   const fs::path partial = partial_path_for(path);
   {
     std::ofstream out(partial);
     if (!out) throw OutputError(fmt::format("{}: cannot write the pose stream", path.string()));
+    if (!note.empty()) out << "# " << note << "\n";
     write_pose_stream(out, stream);
     out.close();
     if (!out) {
@@ -171,11 +173,18 @@ std::string PerceivedStream::summary(const std::filesystem::path& out) const {
     text += fmt::format("; {} partly covered markers dropped", report.unfitted_detections);
   text += fmt::format("; {} rows written to {}", stream.samples.size(), out.string());
   if (truncated) text += " (the video ended early: truncated or damaged)";
-  if (interrupted) text += " (interrupted)";
+  if (interrupted) text += fmt::format(" (interrupted by {} at frame {})", interrupted_by, frames_read);
   return text + ".";
 }
 
-PerceivedStream perceive_video(const VideoInputs& inputs, const std::string& debug_video) {
+std::string PerceivedStream::partial_note() const {
+  if (!interrupted || source_is_live) return {};
+  return fmt::format("partial: interrupted by {} at frame {}; the rows of the frames before it are complete",
+                     interrupted_by, frames_read);
+}
+
+PerceivedStream perceive_video(const VideoInputs& inputs, const ShutdownSignal& shutdown,
+                               const std::string& debug_video) {
   quiet_video_backend();
   const auto calibration = perception::read_camera_calibration(inputs.calibration);
   auto map = perception::read_marker_map(inputs.markers);
@@ -192,21 +201,29 @@ PerceivedStream perceive_video(const VideoInputs& inputs, const std::string& deb
   std::optional<DebugVideo> debug;
   if (!debug_video.empty()) debug.emplace(debug_video, source.fps(), source.frame_size());
 
-  const ShutdownSignal shutdown;
   PerceivedStream perceived;
-  while (!shutdown.requested()) {
-    auto frame = source.next();
-    if (!frame) break;
-    const FramePoses poses = pipeline.perceive(*frame);
-    for (const auto& element : poses.elements) {
-      perceived.stream.samples.push_back({frame->index, frame->time_s, element.name, element.pose, 0});
+  perceived.source_is_live = source.is_live();
+  const auto announced = source.announced_frames();
+  spdlog::info("perceiving {} ({} frames)", source.name(), announced ? std::to_string(*announced) : "live");
+  {
+    Progress progress(fmt::format("perceiving {}", fs::path(source.name()).filename().string()), announced,
+                      "frames");
+    while (!shutdown.requested()) {
+      auto frame = source.next();
+      if (!frame) break;
+      const FramePoses poses = pipeline.perceive(*frame);
+      for (const auto& element : poses.elements) {
+        perceived.stream.samples.push_back({frame->index, frame->time_s, element.name, element.pose, 0});
+      }
+      if (debug) debug->write(*frame, poses, pipeline);
+      progress.update(++perceived.frames_read);
     }
-    if (debug) debug->write(*frame, poses, pipeline);
   }
   perceived.interrupted = shutdown.requested();
   if (perceived.interrupted) {
-    spdlog::warn("{}: interrupted (signal {}); keeping what was perceived so far", source.name(),
-                 shutdown.signal_number());
+    perceived.interrupted_by = shutdown.signal_name();
+    spdlog::warn("{}: interrupted by {} at frame {}; keeping what was perceived so far", source.name(),
+                 perceived.interrupted_by, perceived.frames_read);
   }
   perceived.report = pipeline.report();
   perceived.source_name = source.name();
@@ -233,12 +250,31 @@ std::vector<report::Keyframe> render_report_keyframes(const VideoInputs& inputs,
 
 namespace {
 
+// The directory of `path`, created when missing (as `analyze` creates its output directory).
+void create_directory_of(const fs::path& path, const char* what) {
+  if (!path.has_parent_path()) return;
+  std::error_code error;
+  fs::create_directories(path.parent_path(), error);
+  if (error) {
+    throw OutputError(fmt::format("{}: cannot write the {}: cannot create the directory {} ({})", path.string(),
+                                  what, path.parent_path().string(), error.message()));
+  }
+}
+
 int run_perceive(const PerceiveOptions& options) {
   const fs::path out(options.out);
-  require_directory_of(out, "pose stream");
-  const PerceivedStream perceived = perceive_video(options.inputs, options.debug_video);
-  write_pose_stream_file(perceived.stream, out);
+  create_directory_of(out, "pose stream");
+  if (!options.debug_video.empty()) create_directory_of(options.debug_video, "debug video");
+  const ShutdownSignal shutdown;
+  const PerceivedStream perceived = perceive_video(options.inputs, shutdown, options.debug_video);
+  write_pose_stream_file(perceived.stream, out, perceived.partial_note());
   fmt::print("{}\n", perceived.summary(out));
+  // Ctrl-C is how a live capture ends; a file cut short by it is partial, and the status says so.
+  if (!perceived.partial_note().empty()) {
+    throw InterruptedError(fmt::format("interrupted by {} at frame {}: {} holds the frames before it, marked partial",
+                                       perceived.interrupted_by, perceived.frames_read, out.string()),
+                           shutdown.signal_number());
+  }
   return EXIT_SUCCESS;
 }
 
@@ -248,20 +284,25 @@ void add_perceive_command(CLI::App& app, Action& action) {
   auto options = std::make_shared<PerceiveOptions>();
   CLI::App* command =
       app.add_subcommand("perceive", "Turn an ArUco video or a camera into a pose stream (docs/formats.md)");
-  auto* video = command->add_option("--video", options->inputs.video, "Video file (mp4, avi, anything FFmpeg reads)");
+  command->footer(kProgressHelp);
+  auto* video = command->add_option("--video", options->inputs.video, "Video file (mp4, avi, anything FFmpeg reads)")
+                    ->check(CLI::ExistingFile);
   auto* camera = command->add_option("--camera", options->inputs.camera, "V4L2 camera, e.g. /dev/video0");
   video->excludes(camera);
   camera->excludes(video);
   command
       ->add_option("--calib", options->inputs.calibration,
                    "Camera calibration YAML (showme calibrate, or <stem>_calibration.yaml)")
-      ->required();
-  command->add_option("--markers", options->inputs.markers, "Marker map YAML (<stem>_markers.yaml)")->required();
-  command->add_option("--out", options->out, "Pose stream CSV to write")->required();
+      ->required()
+      ->check(CLI::ExistingFile);
+  command->add_option("--markers", options->inputs.markers, "Marker map YAML (<stem>_markers.yaml)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  command->add_option("--out", options->out, "Pose stream CSV to write (its directory is created)")->required();
   command->add_flag("--filter", options->inputs.filter,
                     "Smooth each element's jitter with a one-euro filter (off by default)");
   command->add_option("--debug-video", options->debug_video,
-                      "Also write the video with markers and element axes drawn (.mp4, .avi)");
+                      "Also write the video with markers and element axes drawn (.mp4, .avi; default: none)");
   command->callback([&action, options] {
     if (options->inputs.video.empty() == options->inputs.camera.empty()) {
       throw CLI::ValidationError("perceive", "give either --video FILE or --camera DEVICE");

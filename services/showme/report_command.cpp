@@ -39,8 +39,10 @@ int run_report(const ReportOptions& options) {
   const SceneDescription scene = read_scene_description(options.scene);
   std::optional<PerceivedStream> perceived;
   std::optional<PoseStream> read;
+  const ShutdownSignal shutdown;
   if (options.poses.empty()) {
-    perceived = perceive_video(options.video);
+    perceived = perceive_video(options.video, shutdown);
+    shutdown.throw_if_requested("while perceiving the video: no report written");
   } else {
     read = read_pose_stream(fs::path(options.poses));
   }

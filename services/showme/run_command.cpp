@@ -17,6 +17,7 @@
 #include "showme/analysis/demonstration_analysis.hpp"
 #include "showme/core/error.hpp"
 #include "showme/core/scene_description.hpp"
+#include "showme/core/shutdown_signal.hpp"
 #include "showme/core/text_file.hpp"
 #include "showme/core/workcell.hpp"
 #include "showme/executive/execution_report_json.hpp"
@@ -43,8 +44,55 @@ struct RunOptions {
   bool allow_partial{false};
 };
 
+// Thrown through the executor (which turns a showme::Error into a failed node and a retry) when a
+// signal asks to stop: no plan is asked for and no motion started after it.
+class ReplicaInterrupted : public std::exception {
+ public:
+  [[nodiscard]] const char* what() const noexcept override { return "the replica was interrupted"; }
+};
+
+class InterruptiblePlanner final : public executive::PlannerClient {
+ public:
+  InterruptiblePlanner(executive::PlannerClient& planner, const ShutdownSignal& shutdown)
+      : planner_(planner), shutdown_(shutdown) {}
+  [[nodiscard]] PlanReply plan(const PlanRequest& request, std::chrono::milliseconds deadline) override {
+    if (shutdown_.requested()) throw ReplicaInterrupted();
+    return planner_.plan(request, deadline);
+  }
+
+ private:
+  executive::PlannerClient& planner_;
+  const ShutdownSignal& shutdown_;
+};
+
+class InterruptibleRobot final : public executive::RobotClient {
+ public:
+  InterruptibleRobot(executive::RobotClient& robot, const ShutdownSignal& shutdown)
+      : robot_(robot), shutdown_(shutdown) {}
+  [[nodiscard]] std::optional<JointState> joint_state(std::chrono::milliseconds timeout) override {
+    return robot_.joint_state(timeout);
+  }
+  [[nodiscard]] executive::CommandOutcome execute(const JointTrajectory& trajectory,
+                                                  std::chrono::milliseconds deadline) override {
+    if (shutdown_.requested()) throw ReplicaInterrupted();
+    return robot_.execute(trajectory, deadline);
+  }
+  [[nodiscard]] executive::CommandOutcome move_gripper(GripperAction action, double width, double speed, double force,
+                                                       std::chrono::milliseconds deadline) override {
+    if (shutdown_.requested()) throw ReplicaInterrupted();
+    return robot_.move_gripper(action, width, speed, force, deadline);
+  }
+
+ private:
+  executive::RobotClient& robot_;
+  const ShutdownSignal& shutdown_;
+};
+
 int run_main_job(const RunOptions& options) {
   const auto start = std::chrono::steady_clock::now();
+  // Ctrl-C or SIGTERM: stop at the next step, keep only the poses (marked partial when perception
+  // was cut), analyse, plan and move nothing more, exit 128 + the signal (docs/cli.md).
+  const ShutdownSignal shutdown;
   const auto parameters = analysis_parameters_of(options.analysis);
   const fs::path out(options.out);
   // The inputs must belong together before any work (`showme check`).
@@ -56,14 +104,29 @@ int run_main_job(const RunOptions& options) {
   const Workcell cell = read_workcell(options.workcell, &scene);
 
   std::optional<PerceivedStream> perceived;
-  if (!options.video.video.empty()) perceived = perceive_video(options.video);
+  if (!options.video.video.empty()) perceived = perceive_video(options.video, shutdown);
+  const auto stop_if_requested = [&](const char* stage) {
+    if (!shutdown.requested()) return;
+    std::string kept = "nothing written";
+    if (perceived) {
+      fs::create_directories(out);
+      write_pose_stream_file(perceived->stream, out / "poses.csv", perceived->partial_note());
+      fmt::print("{}\n", perceived->summary(out / "poses.csv"));
+      kept = fmt::format("{} kept{}", (out / "poses.csv").string(), perceived->interrupted ? ", marked partial" : "");
+    }
+    shutdown.throw_if_requested(fmt::format("{}: {}; nothing analysed, planned or moved", stage, kept));
+  };
+  stop_if_requested("during perception");
   std::optional<PoseStream> read;
   if (!perceived) read = read_pose_stream(fs::path(options.poses));
   const PoseStream& poses = perceived ? perceived->stream : *read;  // no copy of a long stream
   const std::string source = perceived ? options.video.video : options.poses;
   const std::vector<std::string> never_seen = elements_never_seen(scene, poses);
 
-  const analysis::AnalysisResult result = analysis::analyze_demonstration(poses, source, scene, parameters);
+  // Each stage of the analysis looks at the signal before it starts.
+  const analysis::AnalysisResult result = analysis::analyze_demonstration(
+      poses, source, scene, parameters, [&](std::string_view) { stop_if_requested("during the analysis"); });
+  stop_if_requested("during the analysis");
   analysis::write_analysis_outputs(result, out);  // replaces the directory whole: first
   if (perceived) {
     write_pose_stream_file(poses, out / "poses.csv");
@@ -88,11 +151,21 @@ int run_main_job(const RunOptions& options) {
   executive::ExecutionReport report;
   try {
     simulation.emplace(model, cell);
-    executive::LocalPlanner planner(planning);
-    executive::TaskExecutor executor(model, cell, planner, *simulation, *simulation);
+    executive::LocalPlanner local_planner(planning);
+    InterruptiblePlanner planner(local_planner, shutdown);
+    InterruptibleRobot robot(*simulation, shutdown);
+    shutdown.throw_if_requested("before the replica: the analysis outputs are written; nothing planned or moved");
+    executive::TaskExecutor executor(model, cell, planner, robot, *simulation);
     report = executor.run(result.task_plan, [&simulation](const NodeStatus& status) {
       if (status.state == NodeState::kRunning) simulation->executed().begin_node(status.node_id, status.node_name);
     });
+    shutdown.throw_if_requested("during the replica: no replica.json written");
+  } catch (const ReplicaInterrupted&) {
+    shutdown.throw_if_requested(
+        "during the replica: nothing planned or moved after it, no replica.json written (the analysis outputs are)");
+    throw;
+  } catch (const InterruptedError&) {
+    throw;
   } catch (const Error& error) {
     // The analysis is done and worth seeing: its report first, then the one line of why.
     report_inputs.replica_note = fmt::format("it could not start: {}", error.what());
@@ -141,6 +214,7 @@ void add_run_command(CLI::App& app, Action& action) {
   auto options = std::make_shared<RunOptions>();
   CLI::App* command = app.add_subcommand(
       "run", "The main job in one process: video or poses -> analysis -> task plan -> replica by the simulated Panda");
+  command->footer(kProgressHelp);
   auto* video = command->add_option("--video", options->video.video, "Demonstration video")->check(CLI::ExistingFile);
   auto* poses = command->add_option("--poses", options->poses, "Or its pose stream CSV")->check(CLI::ExistingFile);
   video->excludes(poses);

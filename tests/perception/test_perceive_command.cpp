@@ -1,7 +1,7 @@
 // `showme perceive` as the real binary: rendered mp4 and avi videos give back the poses they were
 // rendered from, with rows absent exactly where an element was out of view; bad input (an
 // unreadable or truncated video, a calibration missing a key, a marker id listed twice, a marker
-// the map does not list, a missing output directory) gives one clear line and never a crash, and
+// the map does not list) gives one clear line and never a crash, and
 // leaves nothing half-written.
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -282,16 +282,17 @@ TEST_F(PerceiveCommand, AMarkerTheMapDoesNotListIsIgnoredCountedAndReportedOnce)
   EXPECT_EQ(elements, (std::set<std::string>{"hand", "cup", "book"}));
 }
 
-TEST_F(PerceiveCommand, AMissingOutputDirectoryIsOneErrorBeforeAnyWork) {
+// As `analyze` does with its output directory.
+TEST_F(PerceiveCommand, AMissingOutputDirectoryIsCreated) {
   const fs::path out = work_ / "no" / "such" / "poses.csv";
-  const std::string line = single_error(perceive(video(".mp4"), out));
-  EXPECT_TRUE(contains(line, (work_ / "no" / "such").string())) << line;
-  EXPECT_TRUE(contains(line, "does not exist")) << line;
-  EXPECT_TRUE(names_in(work_).empty());
+  const CommandResult result = perceive(video(".mp4"), out);
+  ASSERT_EQ(result.exit_status, 0) << result.standard_error;
+  EXPECT_FALSE(read_pose_stream(out).samples.empty());
+  EXPECT_EQ(names_in(out.parent_path()), (std::set<std::string>{"poses.csv"}));
 }
 
 // Ctrl-C halfway through a long video: the rows perceived until then are written, whole and
-// valid, and the debug video is closed properly too.
+// valid and marked partial, and the debug video is closed properly too.
 TEST_F(PerceiveCommand, AnInterruptionWritesWhatWasPerceivedSoFar) {
   constexpr int kLongFrames = 400;
   video_synthesis::DemonstrationRenderer renderer(clip_.poses, clip_.scene, video_synthesis::RenderOptions{});
@@ -323,8 +324,10 @@ TEST_F(PerceiveCommand, AnInterruptionWritesWhatWasPerceivedSoFar) {
   ASSERT_EQ(::kill(child.pid(), SIGINT), 0);
   std::string summary;
   while (auto line = child.read_line(std::chrono::seconds(120))) summary += *line;
-  ASSERT_EQ(child.wait_for_exit(std::chrono::seconds(120)), 0);
-  EXPECT_TRUE(contains(summary, "(interrupted)")) << summary;
+  // A file cut short is partial: it says so, in the CSV too, and the status is 128 + SIGINT.
+  ASSERT_EQ(child.wait_for_exit(std::chrono::seconds(120)), 130);
+  EXPECT_TRUE(contains(summary, "(interrupted by SIGINT at frame ")) << summary;
+  EXPECT_TRUE(contains(read_text(out), "# partial: interrupted by SIGINT at frame "));
   const PoseStream perceived = read_pose_stream(out);
   ASSERT_FALSE(perceived.samples.empty());
   const std::int64_t last = perceived.samples.back().frame;

@@ -1,5 +1,7 @@
 #include "showme/core/shutdown_signal.hpp"
 
+#include <fmt/format.h>
+
 #include <atomic>
 #include <csignal>
 
@@ -38,5 +40,24 @@ ShutdownSignal::~ShutdownSignal() {
 
 bool ShutdownSignal::requested() const noexcept { return g_signal.load() != 0; }
 int ShutdownSignal::signal_number() const noexcept { return g_signal.load(); }
+
+const char* ShutdownSignal::signal_name() const noexcept {
+  switch (g_signal.load()) {
+    case 0:
+      return "";
+    case SIGINT:
+      return "SIGINT";
+    case SIGTERM:
+      return "SIGTERM";
+    default:
+      return "a signal";
+  }
+}
+
+void ShutdownSignal::throw_if_requested(const std::string& while_doing) const {
+  if (requested()) {
+    throw InterruptedError(fmt::format("interrupted by {} {}", signal_name(), while_doing), signal_number());
+  }
+}
 
 }  // namespace showme

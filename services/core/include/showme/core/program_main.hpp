@@ -7,9 +7,19 @@
 
 namespace showme {
 
-// Sets spdlog's default logger to stderr named `program` (debug level when verbose, else info),
-// runs `body` and returns its status; a showme::Error it throws becomes "<program>: <message>"
-// on stderr and status 1, any other exception "<program>: internal error: <message>" and 3.
+// The logging options of a program's command line (program_command_line.hpp adds them).
+struct ProgramOptions {
+  bool verbose{false};             // debug messages too
+  bool quiet{false};               // warnings and errors only; no progress display
+  std::string log_format{"text"};  // "text", or "json": one {"time","level","logger","message"} a line
+};
+
+// Sets spdlog's default logger to stderr named `program` (debug level when verbose, warnings when
+// quiet, else info; JSON lines when asked), runs `body` and returns its status; a showme::Error it
+// throws becomes "<program>: <message>" on stderr (an error log line in JSON) and status 1, any
+// other exception "<program>: internal error: <message>" and 3.
+[[nodiscard]] int run_program(const std::string& program, const ProgramOptions& options,
+                              const std::function<int()>& body);
 [[nodiscard]] int run_program(const std::string& program, bool verbose, const std::function<int()>& body);
 
 }  // namespace showme
