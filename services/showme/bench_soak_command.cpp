@@ -126,7 +126,7 @@ void validate(const SoakOptions& options) {
   if (options.demonstrations < 1) throw InvalidInputError("bench soak: --demonstrations must be at least 1");
   if (!(options.rate_hz > 0.0) || options.rate_hz > 1000.0)
     throw InvalidInputError("bench soak: --rate must be in (0, 1000] Hz");
-  if (!(options.minutes > 0.0)) throw InvalidInputError("bench soak: --minutes must be positive");
+  if (!(options.minutes > 0.0)) throw InvalidInputError("bench soak: --duration must be positive");
 }
 
 int run_bench_soak(const SoakOptions& options) {
@@ -395,10 +395,13 @@ void add_bench_soak_command(CLI::App& bench, Action& action) {
       ->check(CLI::Range(0.1, 1000.0))
       ->capture_default_str();
   command
-      ->add_option("--minutes", options->minutes,
-                   "How long new demonstrations are started (those running then are played to their end)")
+      ->add_option_function<double>(
+          "--duration", [options](double seconds) { options->minutes = seconds / 60.0; },
+          "Seconds during which new demonstrations are started (those running then are played to their end)")
       ->check(CLI::PositiveNumber)
-      ->capture_default_str();
+      ->default_str(fmt::format("{:g}", options->minutes * 60.0));
+  // The name it had when it took minutes: still taken, not shown.
+  command->add_option("--minutes", options->minutes, "Deprecated: --duration in minutes")->group("");
   dds::add_domain_option(*command, options->domain_id, "A DDS domain of its own");
   command
       ->add_option("--demonstration", options->demonstration,

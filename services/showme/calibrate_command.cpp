@@ -158,7 +158,8 @@ void add_calibrate_command(CLI::App& app, Action& action) {
   command->add_option("--video", options->video, "Video of the board moved in front of the fixed camera")
       ->check(CLI::ExistingFile);
   command->add_option("--images", options->images, "Images of the board, or directories of them (name order)")
-      ->expected(1, -1);
+      ->expected(1, -1)
+      ->check(CLI::ExistingPath);
   command->add_option("--every", options->every, "With --video: take every Nth frame")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);

@@ -204,7 +204,7 @@ PerceivedStream perceive_video(const VideoInputs& inputs, const ShutdownSignal& 
   PerceivedStream perceived;
   perceived.source_is_live = source.is_live();
   const auto announced = source.announced_frames();
-  spdlog::info("perceiving {} ({} frames)", source.name(), announced ? std::to_string(*announced) : "live");
+  spdlog::debug("perceiving {} ({} frames)", source.name(), announced ? std::to_string(*announced) : "live");
   {
     Progress progress(fmt::format("perceiving {}", fs::path(source.name()).filename().string()), announced,
                       "frames");

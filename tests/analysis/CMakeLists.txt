@@ -31,7 +31,7 @@ showme_add_test(test_analysis_service
 # `showme bench soak` for 12 s with two demonstrations: the soak command itself against the real
 # service (every graph and plan received, as offline). Domain 178 is no other test's.
 showme_add_command_test(bench_soak_short
-  COMMAND showme bench soak --minutes 0.2 --demonstrations 2 --domain 178
+  COMMAND showme bench soak --duration 12 --demonstrations 2 --domain 178
   LABELS dds process)
 
 # The analysis service's logic on in-memory ports: resume after a lost publisher, republish

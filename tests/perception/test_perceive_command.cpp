@@ -164,8 +164,13 @@ TEST_F(PerceiveCommand, AnUnreadableVideoIsOneErrorNamingIt) {
   const std::string line = single_error(perceive(fake, work_ / "poses.csv"));
   EXPECT_TRUE(line.starts_with("showme: ")) << line;
   EXPECT_TRUE(contains(line, fake.string())) << line;
-  const std::string missing = single_error(perceive(work_ / "nowhere.avi", work_ / "poses.csv"));
-  EXPECT_TRUE(contains(missing, "nowhere.avi")) << missing;
+  // A path that is not there is a usage error, caught with the command line.
+  const CommandResult missing = perceive(work_ / "nowhere.avi", work_ / "poses.csv");
+  EXPECT_EQ(missing.exit_status, 2);
+  const auto lines = lines_of(missing.standard_error);
+  ASSERT_EQ(lines.size(), 2U) << missing.standard_error;
+  EXPECT_TRUE(contains(lines[0], "nowhere.avi")) << lines[0];
+  EXPECT_EQ(lines[1], "see `showme perceive --help`");
   EXPECT_EQ(names_in(work_), (std::set<std::string>{"holiday.mp4"}));
 }
 

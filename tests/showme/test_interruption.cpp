@@ -34,7 +34,7 @@ std::string first_line_of(const fs::path& path) {
 }
 
 // `showme ARGUMENTS` with stderr into stdout (exec keeps the pid the shell's, so the signal reaches
-// showme itself); SIGINT once it logs that perception started. Returns the status and every line.
+// showme itself); SIGINT once it logs (with -v) that perception started. Returns the status and every line.
 struct Interrupted {
   int status{-1};
   std::vector<std::string> lines;
@@ -43,6 +43,7 @@ struct Interrupted {
 Interrupted interrupt_during_perception(const std::vector<std::string>& arguments) {
   std::string command = "exec '" SHOWME_BINARY "'";
   for (const auto& argument : arguments) command += " '" + argument + "'";
+  command += " -v";  // the "perceiving" line is a debug message (and -v goes after the subcommand)
   testing::ChildProcess child("/bin/sh", {"-c", command + " 2>&1"});
   Interrupted result;
   bool perceiving = false;
