@@ -192,7 +192,9 @@ void expect_rejection(const CommandResult& result, const Rejection& expected) {
   EXPECT_NE(result.exit_status, 0) << describe(result);
   // A signal or a timeout is a crash, not a rejection.
   EXPECT_LT(result.exit_status, 128) << describe(result);
-  const auto lines = lines_of(result.standard_error);
+  auto lines = lines_of(result.standard_error);
+  // A usage error (status 2: a path that does not exist) adds where to read the command's help.
+  if (result.exit_status == 2 && lines.size() == 2 && lines[1] == "see `showme analyze --help`") lines.pop_back();
   ASSERT_EQ(lines.size(), 1U) << "stderr must hold exactly one line\n" << describe(result);
   const std::string& message = lines.front();
   EXPECT_NE(message.find(expected.file_name), std::string::npos)
