@@ -83,6 +83,7 @@ int run_markers(const MarkersOptions& options) {
     const std::size_t count = map->markers.size() + (map->table_reference ? 1 : 0);
     for (const auto& file : sheets) fmt::print("{}\n", file.string());
     fmt::print("{}: the marker map of these {} markers; record and perceive with it\n", map_file.string(), count);
+    fmt::print("{}\n", perception::kObjectFrameNote);
   }
   if (board) {
     sheet.title.clear();

@@ -117,7 +117,7 @@ inline Trial random_trial(std::mt19937_64& random, const SceneDescription& scene
       if (!apart || !in_view(Eigen::Vector3d(xy.x(), xy.y(), top), 60.0F)) continue;
       const double yaw = (2.0 * unit(random) - 1.0) * std::numbers::pi;
       const double tilt = hand ? 15.0 * std::numbers::pi / 180.0 : 0.0;
-      const Eigen::Vector3d origin(xy.x(), xy.y(), hand ? top : 0.0);
+      const Eigen::Vector3d origin(xy.x(), xy.y(), hand ? top : 0.5 * top);  // an object's box centre
       trial.poses[name] = pose_of(origin, yaw, (2.0 * unit(random) - 1.0) * tilt, (2.0 * unit(random) - 1.0) * tilt);
       const double speed = max_speed * unit(random);
       const double heading = 2.0 * std::numbers::pi * unit(random);
@@ -274,9 +274,9 @@ inline ScriptedClip scripted_clip(int frames = 30, int leave = 12, int back = 18
       clip.poses.samples.push_back(sample);
     };
     if (frame < leave || frame >= back) add("hand", pose_of({-0.30 + 0.60 * t, -0.25, 0.12}, 0.2));
-    add("cup", pose_of({-0.35, 0.12, 0.0}, -0.3));
-    add("book", pose_of({0.0 + 0.10 * t, 0.20, 0.0}, 0.1));
-    add("plate", pose_of({0.35, 0.05, 0.0}, 0.7));
+    add("cup", pose_of({-0.35, 0.12, 0.05}, -0.3));  // box centres: z = h / 2
+    add("book", pose_of({0.0 + 0.10 * t, 0.20, 0.02}, 0.1));
+    add("plate", pose_of({0.35, 0.05, 0.01}, 0.7));
   }
   return clip;
 }

@@ -5,7 +5,9 @@
 #include <unistd.h>
 #include <filesystem>
 #include <fstream>
+#include <regex>
 #include <set>
+#include <sstream>
 #include <string>
 
 #include "showme/core/error.hpp"
@@ -35,7 +37,7 @@ TEST(MarkerMap, DefaultGivesHandsTheFirstIdsAndPutsObjectMarkersOnTopFaces) {
 
   const auto cup = map.markers_of("cup");
   ASSERT_EQ(cup.size(), 1u);
-  EXPECT_TRUE(cup[0].element_from_marker.position.isApprox(Eigen::Vector3d(0.0, 0.0, 0.10)));
+  EXPECT_TRUE(cup[0].element_from_marker.position.isApprox(Eigen::Vector3d(0.0, 0.0, 0.05)));
   EXPECT_GE(cup[0].side, 0.04);
   EXPECT_LE(cup[0].side, 0.06);
 
@@ -43,11 +45,11 @@ TEST(MarkerMap, DefaultGivesHandsTheFirstIdsAndPutsObjectMarkersOnTopFaces) {
   ASSERT_EQ(tray.size(), 2u);
   EXPECT_NEAR(tray[0].element_from_marker.position.x(), -0.075, 1e-12);
   EXPECT_NEAR(tray[1].element_from_marker.position.x(), 0.075, 1e-12);
-  EXPECT_NEAR(tray[0].element_from_marker.position.z(), 0.02, 1e-12);
+  EXPECT_NEAR(tray[0].element_from_marker.position.z(), 0.01, 1e-12);  // top face: h / 2
 
   const auto spoon = map.markers_of("spoon");
   ASSERT_EQ(spoon.size(), 1u);
-  EXPECT_NEAR(spoon[0].element_from_marker.position.z(), kDefaultObjectSize[2], 1e-12);
+  EXPECT_NEAR(spoon[0].element_from_marker.position.z(), kDefaultObjectSize[2] / 2.0, 1e-12);
 
   ASSERT_TRUE(map.table_reference.has_value());
   EXPECT_EQ(map.table_reference->id, 49);
@@ -80,6 +82,29 @@ TEST(MarkerMap, WrittenFileReadsBackToTheSameMap) {
   }
   ASSERT_TRUE(read.table_reference.has_value());
   EXPECT_EQ(*read.table_reference, *map.table_reference);
+  std::filesystem::remove_all(dir);
+}
+
+// A cup of 8 cm gets a marker of 0.9 * 80 * 6 / 8 = 54 mm: written "0.054", not the
+// 0.054000000000000006 the arithmetic gives; any length to 0.1 mm, the orientation exact.
+TEST(MarkerMap, WritesLengthsRoundedToATenthOfAMillimetre) {
+  const auto dir = std::filesystem::temp_directory_path() / ("showme_rounded_markers_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  MarkerMap map = default_marker_map(kitchen());
+  EXPECT_EQ(map.markers_of("cup").front().side, 0.054);
+  map.table_reference->table_from_marker.position = Eigen::Vector3d(-0.18513606295482787, 0.7810645495035562, -0.0);
+  map.markers.push_back({7, "odd", 0.04725000000000001, Pose{}});
+  map.markers.back().element_from_marker.position = Eigen::Vector3d(0.123456789, -0.00004, 0.1);
+  write_marker_map(map, dir / "markers.yaml");
+  std::ifstream input(dir / "markers.yaml");
+  std::stringstream text;
+  text << input.rdbuf();
+  const std::string yaml = text.str();
+  EXPECT_NE(yaml.find("element: cup, side: 0.054, element_from_marker: {position: [0, 0, 0.05],"), std::string::npos)
+      << yaml;
+  EXPECT_NE(yaml.find("table_from_marker: {position: [-0.1851, 0.7811, 0]"), std::string::npos) << yaml;
+  EXPECT_NE(yaml.find("side: 0.0473, element_from_marker: {position: [0.1235, 0, 0.1]"), std::string::npos) << yaml;
+  EXPECT_FALSE(std::regex_search(yaml, std::regex("[0-9]{8}"))) << yaml;
   std::filesystem::remove_all(dir);
 }
 

@@ -58,8 +58,8 @@ constexpr int kCupId = 1;
 
 const std::vector<Placement> kPlacements = {
     {"hand", pose_at(0.25, -0.05, 0.12, 30.0)},
-    {"cup", pose_at(-0.30, -0.05, 0.0, -20.0)},
-    {"book", pose_at(-0.05, 0.20, 0.0, 65.0)},
+    {"cup", pose_at(-0.30, -0.05, 0.05, -20.0)},  // objects: box centres, resting on the table
+    {"book", pose_at(-0.05, 0.20, 0.015, 65.0)},
 };
 
 struct Accuracy {
@@ -151,7 +151,7 @@ TEST(DemonstrationRenderer, FastMotionSmearsTheMarkerAlongItsPath) {
   RenderOptions options;
   options.effects = RenderEffects::none();
   options.effects.motion_blur.enabled = true;
-  const std::vector<Placement> cup_only = {{"cup", pose_at(0.0, 0.0, 0.0, 0.0)}};
+  const std::vector<Placement> cup_only = {{"cup", pose_at(0.0, 0.0, 0.05, 0.0)}};
   const cv::Mat still = render_frame(stream_of(cup_only, 3), three_element_scene(), options, 1);
   // 1 m/s along table x: 30 px/frame, a 15 px smear along the image rows.
   const cv::Mat moving =
@@ -179,7 +179,7 @@ TEST(DemonstrationRenderer, AHandOverAnObjectHidesItsMarker) {
   RenderOptions options;
   options.effects = RenderEffects::none();
   const auto scene = three_element_scene();
-  const Pose cup = pose_at(0.05, 0.0, 0.0, 10.0);
+  const Pose cup = pose_at(0.05, 0.0, 0.05, 10.0);
   const cv::Mat uncovered = render_frame(stream_of({{"cup", cup}}), scene, options, 0);
   ASSERT_TRUE(detect_markers(uncovered).contains(kCupId));
   // The hand hovers just above the cup, its palm over the cup's marker.

@@ -31,7 +31,7 @@ class RenderVideo : public ::testing::Test {
     scene_.objects = {{"cup", std::array<double, 3>{0.08, 0.08, 0.10}}};
     // 20 frames: the hand slides towards the cup, the cup stands still.
     for (int frame = 0; frame < kFrames; ++frame) {
-      stream_.samples.push_back({frame, frame / 30.0, "cup", pose_at(-0.2, 0.05, 0.0, 15.0), 0});
+      stream_.samples.push_back({frame, frame / 30.0, "cup", pose_at(-0.2, 0.05, 0.05, 15.0), 0});  // its box centre
       stream_.samples.push_back({frame, frame / 30.0, "hand", pose_at(0.3 - 0.005 * frame, -0.1, 0.1, 160.0), 0});
     }
   }

@@ -54,9 +54,13 @@ const DictionaryName& dictionary_named(const std::string& name) {
 constexpr double kPrintedOverBlack = 8.0 / 6.0;
 constexpr double kFaceUse = 0.9;
 
+// Rounded down, so that the marker still leaves its margin: a side of 0.054 m, not 0.054000000000000006.
 double marker_side_for(double face_short, double face_long) {
   const double fits = std::min(face_short, face_long) * kFaceUse / kPrintedOverBlack;
-  return std::clamp(fits, kMinObjectMarkerSide, kMaxObjectMarkerSide);
+  // A quotient a rounding error short of a whole step counts as that step.
+  const double steps =
+      std::floor(std::clamp(fits, kMinObjectMarkerSide, kMaxObjectMarkerSide) / kMarkerMapResolution + 1e-9);
+  return steps / (1.0 / kMarkerMapResolution);
 }
 
 // Names that YAML would read as something else (or not at all) are written double-quoted.
@@ -86,8 +90,8 @@ std::string yaml_string(const std::string& text) {
 std::string yaml_pose(const Pose& pose) {
   const auto& p = pose.position;
   const auto& q = pose.orientation;
-  return fmt::format("{{position: [{}, {}, {}], orientation: [{}, {}, {}, {}]}}", p.x(), p.y(), p.z(), q.x(), q.y(),
-                     q.z(), q.w());
+  return fmt::format("{{position: [{}, {}, {}], orientation: [{}, {}, {}, {}]}}", round_to_map_resolution(p.x()),
+                     round_to_map_resolution(p.y()), round_to_map_resolution(p.z()), q.x(), q.y(), q.z(), q.w());
 }
 
 class MapParser {
@@ -170,6 +174,11 @@ void MarkerMap::validate() const {
 
 std::array<double, 3> box_size(const ObjectDescription& object) { return object.size.value_or(kDefaultObjectSize); }
 
+double round_to_map_resolution(double metres) {
+  // Divided by the steps per metre, not multiplied by the step: 540 / 1e4 is the double nearest 0.054.
+  return std::round(metres / kMarkerMapResolution) / (1.0 / kMarkerMapResolution) + 0.0;
+}
+
 MarkerMap default_marker_map(const SceneDescription& scene) {
   MarkerMap map;
   map.table_reference = TableReference{kTableReferenceId, kTableReferenceSide, Pose{}};
@@ -193,12 +202,12 @@ MarkerMap default_marker_map(const SceneDescription& scene) {
       const double side = marker_side_for(width, length / 2.0);
       for (const double offset : {-length / 4.0, length / 4.0}) {
         Pose on_top;
-        on_top.position = along_x ? Eigen::Vector3d(offset, 0.0, dz) : Eigen::Vector3d(0.0, offset, dz);
+        on_top.position = along_x ? Eigen::Vector3d(offset, 0.0, dz / 2.0) : Eigen::Vector3d(0.0, offset, dz / 2.0);
         map.markers.push_back({take_id(object.name), object.name, side, on_top});
       }
     } else {
       Pose on_top;
-      on_top.position = Eigen::Vector3d(0.0, 0.0, dz);
+      on_top.position = Eigen::Vector3d(0.0, 0.0, dz / 2.0);
       map.markers.push_back({take_id(object.name), object.name, marker_side_for(width, length), on_top});
     }
   }
@@ -209,16 +218,20 @@ void write_marker_map(const MarkerMap& map, const std::filesystem::path& path) {
   std::ostringstream text;
   text << "# showme marker map: which ArUco marker is on which element. Marker frame as cv::aruco's\n"
           "# (x right, y up the marker image, z out of the face); side = black square, metres;\n"
-          "# element_from_marker = T_element_marker, orientation as [qx, qy, qz, qw].\n";
+          "# element_from_marker = T_element_marker, orientation as [qx, qy, qz, qw]; an object's frame is\n"
+          "# the centre of its box [dx, dy, dz], x along dx, z up: a marker at the centre of its top face\n"
+          "# is at (0, 0, h/2), h = dz (docs/formats.md).\n";
   text << "dictionary: " << map.dictionary << '\n';
   if (map.table_reference) {
     text << fmt::format("table_reference: {{id: {}, side: {}, table_from_marker: {}}}\n", map.table_reference->id,
-                        map.table_reference->side, yaml_pose(map.table_reference->table_from_marker));
+                        round_to_map_resolution(map.table_reference->side),
+                        yaml_pose(map.table_reference->table_from_marker));
   }
   text << "markers:" << (map.markers.empty() ? " []\n" : "\n");
   for (const auto& marker : map.markers) {
     text << fmt::format("  - {{id: {}, element: {}, side: {}, element_from_marker: {}}}\n", marker.id,
-                        yaml_string(marker.element), marker.side, yaml_pose(marker.element_from_marker));
+                        yaml_string(marker.element), round_to_map_resolution(marker.side),
+                        yaml_pose(marker.element_from_marker));
   }
   write_text_file(path, text.str(), "marker map");
 }

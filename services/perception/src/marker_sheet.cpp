@@ -517,6 +517,7 @@ std::vector<std::filesystem::path> write_marker_sheets(const MarkerMap& map, con
     const Painter painter = writer.begin_page(kA4WidthMm, kA4HeightMm);
     draw_header(painter, fmt::format("showme markers{}{}  ·  page {} of {}", options.title.empty() ? "" : "  ·  ",
                                      options.title, p + 1, pages));
+    painter.text(kMarginMm, kMarginMm + kTitleSize + 2.0 * (kTextSize + 2.0), kObjectFrameNote, kTextSize, false);
     for (const auto& item : placed) {
       if (item.page == p) draw_tile(painter, tiles[item.tile], item.x, item.y, dictionary);
     }

@@ -213,7 +213,7 @@ struct DemonstrationRenderer::Impl {
     for (const auto& element : elements) {
       const Pose* pose = pose_at(frame, element.name);
       if (pose == nullptr) continue;  // left the view
-      const double top = element.is_hand ? 0.0 : element.size[2];
+      const double top = element.is_hand ? 0.0 : element.size[2] / 2.0;
       visible.push_back({&element, pose, (pose->to_isometry() * Eigen::Vector3d(0.0, 0.0, top)).z()});
     }
     std::stable_sort(visible.begin(), visible.end(), [](const Visible& a, const Visible& b) {

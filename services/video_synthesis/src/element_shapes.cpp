@@ -49,13 +49,13 @@ std::vector<Eigen::Vector3d> rounded_rectangle(double half_x, double half_y, dou
 std::vector<Face> box_faces(const std::array<double, 3>& size, const cv::Scalar& colour) {
   const double hx = size[0] / 2.0;
   const double hy = size[1] / 2.0;
-  const double h = size[2];
+  const double h = size[2] / 2.0;  // the object's frame is its box centre
   using V = Eigen::Vector3d;
   return {
-      {{V(hx, -hy, 0), V(hx, hy, 0), V(hx, hy, h), V(hx, -hy, h)}, V::UnitX(), shaded(colour, 0.72)},
-      {{V(-hx, hy, 0), V(-hx, -hy, 0), V(-hx, -hy, h), V(-hx, hy, h)}, -V::UnitX(), shaded(colour, 0.60)},
-      {{V(hx, hy, 0), V(-hx, hy, 0), V(-hx, hy, h), V(hx, hy, h)}, V::UnitY(), shaded(colour, 0.80)},
-      {{V(-hx, -hy, 0), V(hx, -hy, 0), V(hx, -hy, h), V(-hx, -hy, h)}, -V::UnitY(), shaded(colour, 0.66)},
+      {{V(hx, -hy, -h), V(hx, hy, -h), V(hx, hy, h), V(hx, -hy, h)}, V::UnitX(), shaded(colour, 0.72)},
+      {{V(-hx, hy, -h), V(-hx, -hy, -h), V(-hx, -hy, h), V(-hx, hy, h)}, -V::UnitX(), shaded(colour, 0.60)},
+      {{V(hx, hy, -h), V(-hx, hy, -h), V(-hx, hy, h), V(hx, hy, h)}, V::UnitY(), shaded(colour, 0.80)},
+      {{V(-hx, -hy, -h), V(hx, -hy, -h), V(hx, -hy, h), V(-hx, -hy, h)}, -V::UnitY(), shaded(colour, 0.66)},
       {{V(-hx, -hy, h), V(hx, -hy, h), V(hx, hy, h), V(-hx, hy, h)}, V::UnitZ(), colour},
   };
 }

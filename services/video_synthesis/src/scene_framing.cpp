@@ -38,7 +38,7 @@ void keep_markers_clear_of_what_rests_on_top(const PoseStream& poses, const Scen
       const Eigen::Vector3d local = table_from_object.inverse() * other_pose->second.position;
       const auto other_size = perception::box_size(other);
       const bool on_face = std::abs(local.x()) < 0.5 * size[0] && std::abs(local.y()) < 0.5 * size[1] &&
-                           std::abs(local.z() - size[2]) < 0.5 * other_size[2] + 0.01;
+                           std::abs(local.z() - 0.5 * (size[2] + other_size[2])) < 0.5 * other_size[2] + 0.01;
       if (on_face) resting.emplace_back(local.head<2>(), 0.5 * std::hypot(other_size[0], other_size[1]));
     }
     if (resting.empty()) continue;
@@ -62,7 +62,8 @@ void keep_markers_clear_of_what_rests_on_top(const PoseStream& poses, const Scen
           }
         }
       }
-      marker.element_from_marker.position.head<2>() = best;
+      marker.element_from_marker.position.head<2>() =
+          Eigen::Vector2d(perception::round_to_map_resolution(best.x()), perception::round_to_map_resolution(best.y()));
       placed.push_back(best);
     }
   }
@@ -90,7 +91,7 @@ void frame_camera_over(const PoseStream& poses, const SceneDescription& scene, R
   // A point at height z is seen |offset| / (H - z) off the axis from a camera at height H: the
   // tops of tall objects (the top face carries the marker) reach farther out than their feet.
   std::map<std::string, double> top_above_pose;
-  for (const auto& object : scene.objects) top_above_pose[object.name] = perception::box_size(object)[2];
+  for (const auto& object : scene.objects) top_above_pose[object.name] = perception::box_size(object)[2] / 2.0;
   double height = std::max(
       {kDefaultCameraHeight, 0.5 * (high.x() - low.x()) / half_width, 0.5 * (high.y() - low.y()) / half_height});
   for (const auto& sample : poses.samples) {
@@ -105,7 +106,8 @@ void frame_camera_over(const PoseStream& poses, const SceneDescription& scene, R
   keep_markers_clear_of_what_rests_on_top(poses, scene, markers);
   if (markers.table_reference) {
     markers.table_reference->table_from_marker.position =
-        Eigen::Vector3d(centre.x() - 0.85 * half_width * height, centre.y() + 0.8 * half_height * height, 0.0);
+        Eigen::Vector3d(perception::round_to_map_resolution(centre.x() - 0.85 * half_width * height),
+                        perception::round_to_map_resolution(centre.y() + 0.8 * half_height * height), 0.0);
   }
   options.marker_map = markers;
 }

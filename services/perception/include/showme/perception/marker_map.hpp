@@ -54,8 +54,9 @@ struct MarkerMap {
 // Conventions of the default map and of the renderer, in one place:
 // - a hand's frame has its origin at the centre of the marker on the back of the hand, x along
 //   the fingers, z out of the back of the hand: its one marker has identity T_element_marker;
-// - an object's frame has its origin at the centre of its box's bottom face (on the table when it
-//   rests there), axes along the box edges, z up; its markers lie on the top face;
+// - an object's frame has its origin at the centre of its box (docs/formats.md, "Element frames"):
+//   x along the box's size[0], y along size[1], z up along size[2]; one resting on the table has
+//   z = size[2] / 2, and its markers lie on the top face, at z = size[2] / 2 in its frame;
 // - an object without a size is drawn as a kDefaultObjectSize box.
 inline constexpr double kHandMarkerSide = 0.05;
 inline constexpr double kMinObjectMarkerSide = 0.04;
@@ -64,17 +65,28 @@ inline constexpr double kTwoMarkerObjectLength = 0.18;  // a top face this long 
 inline constexpr std::array<double, 3> kDefaultObjectSize{0.08, 0.08, 0.05};
 inline constexpr int kTableReferenceId = 49;  // the last id of DICT_4X4_50, clear of element ids
 inline constexpr double kTableReferenceSide = 0.08;
+inline constexpr double kMarkerMapResolution = 1e-4;  // metres: what a marker map writes and prints
+// The object frame in one sentence, as `showme markers` prints it and its sheets show it.
+inline constexpr const char* kObjectFrameNote =
+    "Object frame (docs/formats.md): the centre of the object's box [dx, dy, dz], x along dx, z up; "
+    "a marker at the centre of its top face is at (0, 0, h/2), h = dz.";
 
 [[nodiscard]] std::array<double, 3> box_size(const ObjectDescription& object);
 
+// A length rounded to kMarkerMapResolution (never -0): what a written marker map holds, so that a
+// map built in code and the file written from it describe the same markers.
+[[nodiscard]] double round_to_map_resolution(double metres);
+
 // Hands get ids 0, 1, ... in scene order, then objects in scene order; one 5 cm marker on the back
-// of each hand; one marker of 4–6 cm (the largest that leaves a margin on the top face) at the
-// centre of each object's top face, or two along the long axis of a face kTwoMarkerObjectLength
-// long or longer; the table reference at the table's back-left corner (x = -0.6, y = 0.3),
-// inside the default camera's view. Throws InvalidInputError when the dictionary runs out of ids.
+// of each hand; one marker of 4–6 cm (the largest that leaves a margin on the top face, rounded
+// down to kMarkerMapResolution) at the centre of each object's top face, (0, 0, size[2] / 2) in
+// its frame, or two along the long axis of a face kTwoMarkerObjectLength long or longer; the
+// table reference at the table's back-left corner (x = -0.6, y = 0.3), inside the default
+// camera's view. Throws InvalidInputError when the dictionary runs out of ids.
 [[nodiscard]] MarkerMap default_marker_map(const SceneDescription& scene);
 
-// YAML, numbers in shortest round-trip form:
+// YAML; lengths rounded to 0.1 mm (kMarkerMapResolution), every number in the shortest form that
+// reads back to the value written:
 //   dictionary: DICT_4X4_50
 //   table_reference: {id: 49, side: 0.08, table_from_marker: {position: [x, y, z], orientation: [qx, qy, qz, qw]}}
 //   markers:
