@@ -27,3 +27,12 @@ showme_add_test(test_perception_service
   DEPENDS showme::showme_dds showme::showme_video_synthesis showme_test_support
   RUNS showme showme-perception
   LABELS dds process)
+
+# docs/recording.md followed literally: a demonstration filmed with the markers `showme markers`
+# prints, perceived and replicated by `showme run` (acceptance: every placement within 1 cm, 5°).
+showme_add_test(test_perception_recording_convention
+  SOURCES test_recording_convention.cpp
+  DEPENDS showme::showme_perception showme::showme_video_synthesis showme_test_support nlohmann_json::nlohmann_json
+  RUNS showme
+  DEFINITIONS SHOWME_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples"
+  LABELS process)
