@@ -1,6 +1,8 @@
 // From one image's marker detections to the 6D pose of every element in the table frame:
 // solvePnP (IPPE_SQUARE) per marker with the tabletop's choice between its two solutions, one
 // joint pose per element over all its markers, and a running estimate of where the camera hangs.
+// An element's pose is T_camera_marker * T_element_marker^-1: the element's own frame (an
+// object's box centre, docs/formats.md), whatever face its markers are on.
 #pragma once
 
 #include <cstdint>
