@@ -22,10 +22,10 @@
 #include <Eigen/Core>
 
 #include "commands.hpp"
-#include "showme/core/progress.hpp"
 #include "showme/bench/process_usage.hpp"
 #include "showme/bench/synthetic_demonstration.hpp"
 #include "showme/core/error.hpp"
+#include "showme/core/progress.hpp"
 #include "showme/core/text_file.hpp"
 #include "showme/infotheory/gap_filler.hpp"
 #include "showme/infotheory/information_parameters.hpp"

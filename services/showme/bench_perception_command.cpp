@@ -18,8 +18,8 @@
 #include <vector>
 
 #include "commands.hpp"
-#include "showme/core/progress.hpp"
 #include "showme/core/error.hpp"
+#include "showme/core/progress.hpp"
 #include "showme/core/text_file.hpp"
 #include "showme/perception/perception_pipeline.hpp"
 #include "showme/video_synthesis/demonstration_renderer.hpp"

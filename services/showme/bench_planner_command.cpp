@@ -18,9 +18,9 @@
 #include <vector>
 
 #include "commands.hpp"
-#include "showme/core/progress.hpp"
 #include "showme/bench/percentile.hpp"
 #include "showme/core/error.hpp"
+#include "showme/core/progress.hpp"
 #include "showme/core/text_file.hpp"
 #include "showme/planner/collision_world.hpp"
 #include "showme/planner/motion_bench_maker.hpp"

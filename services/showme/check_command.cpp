@@ -94,7 +94,8 @@ void add_check_command(CLI::App& app, Action& action) {
   command->add_option("--calib", options->job.calibration, "Camera calibration YAML")->check(CLI::ExistingFile);
   command->add_option("--video", options->job.video, "Demonstration video (its frame size against --calib)")
       ->check(CLI::ExistingFile);
-  command->add_option("--out", options->out, "An output directory to be written (run's --out); need not exist");
+  command->add_option("--out", options->out,
+                      "An output directory to be written (run's --out); need not exist (default: none checked)");
   command->callback([&action, options] { action = [options] { return check_main(*options); }; });
 }
 

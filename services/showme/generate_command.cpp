@@ -9,8 +9,8 @@
 #include <string>
 
 #include "commands.hpp"
-#include "showme/core/progress.hpp"
 #include "showme/core/error.hpp"
+#include "showme/core/progress.hpp"
 #include "showme/dataset/benchmark_definition.hpp"
 #include "showme/dataset/demonstration_generator.hpp"
 #include "showme/dataset/demonstration_writer.hpp"
@@ -125,21 +125,28 @@ void add_generate_command(CLI::App& app, Action& action) {
   CLI::App* command = app.add_subcommand(
       "generate", "Write synthetic demonstrations (poses.csv, scene.yaml, ground_truth.json) of the paper's tasks");
   command->footer(kProgressHelp);
-  command->add_option("--task", options->task, "Task name (move_cup, toast, ..., polish_stone); required without --benchmark");
+  command->add_option("--task", options->task,
+                      "Task name (move_cup, toast, ..., polish_stone); required without --benchmark");
   command->add_option("--subject", options->subject, "Simulated subject, 1 or more (habits follow from it)")
       ->check(CLI::PositiveNumber);
   command->add_option("--repetition", options->repetition, "Repetition number, 1 or more")->check(CLI::PositiveNumber);
-  command->add_option("--seed", options->seed, "Seed of the repetition's layout and timing; required without --benchmark");
+  command->add_option("--seed", options->seed,
+                      "Seed of the repetition's layout and timing; required without --benchmark");
   command->add_option("--benchmark", options->benchmark, "Benchmark YAML: generate every demonstration it lists")
       ->check(CLI::ExistingFile);
-  command->add_option("--noise", options->noise,
-                      "Gaussian position noise sigma in metres (paper: 0, 0.01, 0.03, 0.05; default: the benchmark's, else 0)");
-  command->add_option("--dropout", options->dropout, "Fraction of pose rows lost, singly and in bursts, in [0, 1) (default: the benchmark's, else 0)");
+  command->add_option(
+      "--noise", options->noise,
+      "Gaussian position noise sigma in metres (paper: 0, 0.01, 0.03, 0.05; default: the benchmark's, else 0)");
+  command->add_option("--dropout", options->dropout,
+                      "Fraction of pose rows lost, singly and in bursts, in [0, 1) (default: the benchmark's, else 0)");
   command->add_flag("--video", options->video,
                     "Also render video.mp4 (1280x720, 30 fps, ArUco markers) with its calibration and marker map");
-  command->add_option("--out", options->out, "Output directory (one subdirectory per demonstration with --benchmark)");
+  command->add_option(
+      "--out", options->out,
+      "Output directory (one subdirectory per demonstration with --benchmark); required without --board-views");
   command->add_option("--board-views", options->board_views,
-                      "Instead: render views of the ChArUco board into this directory, for `showme calibrate`");
+                      "Instead: render views of the ChArUco board into this directory, for `showme calibrate` "
+                      "(default: none, demonstrations are generated)");
   command->add_option("--views", options->views, "With --board-views: how many views")
       ->check(CLI::Range(1, 100))
       ->capture_default_str();

@@ -16,8 +16,7 @@ namespace showme::cli {
 void add_help_command(CLI::App& app, Action& action) {
   auto path = std::make_shared<std::vector<std::string>>();
   CLI::App* command = app.add_subcommand("help", "Print the help of showme or of one of its commands");
-  command->add_option("command", *path, "The command and subcommand, e.g. `run` or `bench planner`")
-      ->default_str("");
+  command->add_option("command", *path, "The command and subcommand, e.g. `run` or `bench planner`")->default_str("");
   command->callback([&app, &action, path] {
     const CLI::App* target = &app;
     std::string name = "showme";

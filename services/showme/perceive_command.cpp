@@ -206,8 +206,7 @@ PerceivedStream perceive_video(const VideoInputs& inputs, const ShutdownSignal& 
   const auto announced = source.announced_frames();
   spdlog::debug("perceiving {} ({} frames)", source.name(), announced ? std::to_string(*announced) : "live");
   {
-    Progress progress(fmt::format("perceiving {}", fs::path(source.name()).filename().string()), announced,
-                      "frames");
+    Progress progress(fmt::format("perceiving {}", fs::path(source.name()).filename().string()), announced, "frames");
     while (!shutdown.requested()) {
       auto frame = source.next();
       if (!frame) break;
@@ -256,8 +255,8 @@ void create_directory_of(const fs::path& path, const char* what) {
   std::error_code error;
   fs::create_directories(path.parent_path(), error);
   if (error) {
-    throw OutputError(fmt::format("{}: cannot write the {}: cannot create the directory {} ({})", path.string(),
-                                  what, path.parent_path().string(), error.message()));
+    throw OutputError(fmt::format("{}: cannot write the {}: cannot create the directory {} ({})", path.string(), what,
+                                  path.parent_path().string(), error.message()));
   }
 }
 

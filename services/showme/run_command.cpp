@@ -96,8 +96,8 @@ int run_main_job(const RunOptions& options) {
   const auto parameters = analysis_parameters_of(options.analysis);
   const fs::path out(options.out);
   // The inputs must belong together before any work (`showme check`).
-  JobInputs job{options.scene, options.video.markers, options.workcell, options.video.calibration,
-                options.video.video, {out}};
+  JobInputs job{options.scene, options.video.markers, options.workcell, options.video.calibration, options.video.video,
+                {out}};
   if (!options.report.empty()) job.output_directories.push_back(fs::path(options.report).parent_path());
   require_consistent_inputs(check_job_inputs(job), options.allow_partial, "run");
   const SceneDescription scene = read_scene_description(options.scene);

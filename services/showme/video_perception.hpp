@@ -29,10 +29,10 @@ struct PerceivedStream {
   perception::PerceptionReport report;
   std::string source_name;
   double fps{0.0};
-  bool source_is_live{false};  // a camera, not a file
-  bool truncated{false};    // the video ended before its declared length
-  bool interrupted{false};  // a signal ended it; the stream holds what came before
-  std::string interrupted_by;  // "SIGINT" or "SIGTERM" when interrupted
+  bool source_is_live{false};   // a camera, not a file
+  bool truncated{false};        // the video ended before its declared length
+  bool interrupted{false};      // a signal ended it; the stream holds what came before
+  std::string interrupted_by;   // "SIGINT" or "SIGTERM" when interrupted
   std::int64_t frames_read{0};  // frames taken from the source (perceived whole)
 
   // One line: frames, detection rates, what was dropped, where the rows went.

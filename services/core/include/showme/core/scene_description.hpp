@@ -34,7 +34,6 @@ struct SceneDescription {
 // `lines`, when given, gets the line of every hand and object by name.
 [[nodiscard]] SceneDescription parse_scene_description(const std::string& yaml_text, const std::string& source_name,
                                                        SourceLines* lines = nullptr);
-[[nodiscard]] SceneDescription read_scene_description(const std::filesystem::path& path,
-                                                      SourceLines* lines = nullptr);
+[[nodiscard]] SceneDescription read_scene_description(const std::filesystem::path& path, SourceLines* lines = nullptr);
 
 }  // namespace showme
