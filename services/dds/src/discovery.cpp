@@ -35,7 +35,9 @@ std::vector<DiscoveredTopic> Discovery::topics(std::string_view prefix) {
   take(publications_.handle(), true);
   take(subscriptions_.handle(), false);
   std::vector<DiscoveredTopic> topics;
-  for (const auto& [handle, endpoint] : endpoints_) {
+  for (const auto& entry : endpoints_) {
+    // Not a structured binding: clang 14 cannot capture one in the lambda below.
+    const auto& endpoint = entry.second;
     if (!endpoint.topic.starts_with(prefix)) continue;
     auto found = std::find_if(topics.begin(), topics.end(), [&](const DiscoveredTopic& topic) {
       return topic.name == endpoint.topic && topic.type == endpoint.type;
