@@ -68,7 +68,8 @@ struct WorldSetup {
 struct Approach {
   Eigen::Isometry3d above;
   Eigen::Isometry3d at;
-  std::string what;  // e.g. "grasp of 'cup' across its y axis"
+  std::string what;    // e.g. "grasp of 'cup' across its y axis"
+  bool beside{false};  // `above` is kApproachDistance beside `at`, not above it
 };
 
 class PrimitivePlanner {
@@ -252,7 +253,8 @@ class PrimitivePlanner {
   }
 
   // A joint motion to above one of the approaches and the straight line down to it: of those whose
-  // line can be followed, the one whose state above is nearest the current state. The refusal is
+  // line can be followed, the one whose state above is nearest the current state (one from the
+  // side only when no approach from above can be followed). The refusal is
   // the one of the approach that got furthest.
   void add_approach(const std::vector<Approach>& approaches, const CollisionWorld& free,
                     const CollisionWorld& descent) {
@@ -275,7 +277,8 @@ class PrimitivePlanner {
       const auto above = detail::goal_states(ik_, free, approach.above, current_, width_);
       if (above.status != PlanStatus::kSuccess) {
         fail(0, above.status,
-             fmt::format("{}: {:.2f} m above it, {}", approach.what, kApproachDistance, above.message));
+             fmt::format("{}: {:.2f} m {} it, {}", approach.what, kApproachDistance,
+                         approach.beside ? "beside" : "above", above.message));
         continue;
       }
       for (const auto& q : above.states) {
@@ -287,7 +290,10 @@ class PrimitivePlanner {
         fail(1, status_of(down), fmt::format("{}: the straight descent: {}", approach.what, down.message));
       }
     }
-    std::stable_sort(options.begin(), options.end(), [](const Option& a, const Option& b) { return a.cost < b.cost; });
+    // An approach from the side is a fallback: it is taken only when none from above can be.
+    std::stable_sort(options.begin(), options.end(), [](const Option& a, const Option& b) {
+      return std::pair(a.approach->beside, a.cost) < std::pair(b.approach->beside, b.cost);
+    });
     for (const auto& option : options) {
       if (time_left() <= 0.0) {
         fail(3, PlanStatus::kTimeout,
@@ -300,15 +306,16 @@ class PrimitivePlanner {
       simplification_time_s_ += motion.simplification_time_s;
       if (motion.status != PlanStatus::kSuccess) {
         fail(2, motion.status,
-             fmt::format("{}: the joint motion to {:.2f} m above it: {}", option.approach->what, kApproachDistance,
-                         motion.message));
+             fmt::format("{}: the joint motion to {:.2f} m {} it: {}", option.approach->what, kApproachDistance,
+                         option.approach->beside ? "beside" : "above", motion.message));
         continue;
       }
       if (!motion.path.empty() && (motion.path.back() - motion.path.front()).cwiseAbs().maxCoeff() > 1e-9) {
         add_segment(motion.path, free, fmt::format("joint motion to above the {}", option.approach->what));
       }
       add_segment(option.down, descent,
-                  fmt::format("descent of {:.2f} m to the {}", kApproachDistance, option.approach->what));
+                  fmt::format("{} of {:.2f} m to the {}", option.approach->beside ? "approach" : "descent",
+                              kApproachDistance, option.approach->what));
       return;
     }
     throw failure.value_or(refusal(PlanStatus::kPlanningFailed, fmt::format("{}: no approach to try", notation())));
@@ -385,7 +392,7 @@ class PrimitivePlanner {
     std::vector<Approach> approaches;
     const std::pair<Eigen::Vector3d, const char*> across[] = {{first, "first"}, {second, "second"}};
     for (const auto& [axis, label] : across) {
-      if (2.0 * half_extent(object, axis) > opening) continue;
+      if (2.0 * half_extent(object, axis) > opening + 1e-9) continue;  // an object of exactly `opening` fits
       for (const double sign : {1.0, -1.0}) {
         const Eigen::Vector3d y = sign * axis;
         const Eigen::Vector3d z = -kUp;
@@ -560,7 +567,21 @@ class PrimitivePlanner {
     CollisionWorld& free = world({.held = true, .hand_contacts = {}, .held_contacts = {}});
     CollisionWorld& descent = world({.held = true, .hand_contacts = {}, .held_contacts = contacts});
     const Eigen::Isometry3d at = goal * object.pose.to_isometry().inverse();
-    add_approach({{shifted(at, kApproachDistance * kUp), at, description}}, free, descent);
+    std::vector<Approach> approaches{{shifted(at, kApproachDistance * kUp), at, description}};
+    if (target != nullptr) {
+      // Put beside its target below the target's top (a glass against another), the object may
+      // have to come from the side: from above it would pass through the target.
+      SceneObject placed = object;
+      placed.pose = Pose::from_isometry(goal);
+      const double bottom = goal.translation().z() - half_extent(placed, kUp);
+      Eigen::Vector3d away = goal.translation() - target->pose.position;
+      away.z() = 0.0;
+      if (bottom < target->pose.position.z() + half_extent(*target, kUp) && away.norm() > 1e-6) {
+        approaches.push_back({shifted(at, kApproachDistance * away.normalized()), at,
+                              fmt::format("{} from the side", description), true});
+      }
+    }
+    add_approach(approaches, free, descent);
     gripper_note_ = fmt::format("fingers stay at {:.3f} m", width_);
   }
 

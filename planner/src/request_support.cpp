@@ -120,10 +120,12 @@ GoalStates goal_states(const InverseKinematics& ik, const CollisionWorld& world,
   GoalStates goals;
   for (auto& solution : ik.solve_many(target, seed, max_solutions, cost)) goals.states.push_back(std::move(solution.q));
   if (goals.states.empty()) {
-    const bool reachable = ik.solve(target, seed).has_value();
-    goals.status = reachable ? PlanStatus::kGoalInCollision : PlanStatus::kNoIkSolution;
-    goals.message =
-        reachable ? "every inverse kinematics solution collides" : "no joint state within the limits reaches it";
+    const auto nearest = ik.solve(target, seed);
+    goals.status = nearest ? PlanStatus::kGoalInCollision : PlanStatus::kNoIkSolution;
+    // The solution nearest the seed names what is in the way, so a user can see which object to move.
+    goals.message = nearest ? fmt::format("every inverse kinematics solution collides (the nearest: {})",
+                                          collision_text(world, *nearest, gripper_width))
+                            : "no joint state within the limits reaches it";
   }
   return goals;
 }

@@ -63,13 +63,17 @@ Workcell demonstration_workcell(const dataset::Demonstration& demonstration, con
   if (cell.objects.empty()) {
     throw InvalidInputError(fmt::format("{}: no object at the first frame", demonstration.id));
   }
-  // What is put inside something (below its top face) goes into an open box.
+  // What is put inside something (below its top face and within its footprint) goes into an open
+  // box; what is put beside something below its top (a glass against another) does not.
   std::set<std::string> containers;
   for (const ActivityPlan& activity : plan.activities) {
     for (const Primitive& primitive : activity.primitives) {
       if (primitive.type != PrimitiveType::kMoveTo || primitive.target.empty() || !primitive.relative_pose) continue;
       const SceneObject* target = cell.find_object(primitive.target);
-      if (target != nullptr && primitive.relative_pose->position.z() < 0.5 * target->dimensions[2]) {
+      if (target == nullptr) continue;
+      const Eigen::Vector3d& at = primitive.relative_pose->position;
+      if (at.z() < 0.5 * target->dimensions[2] && std::abs(at.x()) < 0.5 * target->dimensions[0] &&
+          std::abs(at.y()) < 0.5 * target->dimensions[1]) {
         containers.insert(primitive.target);
       }
     }
