@@ -1,9 +1,10 @@
 // The executive's success is physical success: a node whose held object slipped in the hand, or
-// is no longer between the fingers after a motion that carried it, fails with the reason. The
-// kinematic world cannot slip, so a robot in front of the simulated cell makes the world's report
-// say so for the motion that carries cup_1 to the tray; the cell's own reports are checked too.
+// is no longer between the fingers after a motion that carried it, fails with the reason. In
+// MuJoCo a cup too slippery for the grasping force slips on its own; a robot in front of the
+// simulated cell makes the world's report say so in the cases MuJoCo would not produce on cue.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <functional>
 #include <utility>
 #include <vector>
@@ -96,6 +97,27 @@ TEST(PhysicalSuccess, TheCellReportsWhatTheHandHolds) {
   EXPECT_EQ(robot.outcomes[1].hand->held, std::optional<std::string>("cup_1")) << "the fingers closed on it";
   EXPECT_EQ(robot.outcomes[3].hand->held, std::optional<std::string>("cup_1")) << "carried to the tray";
   EXPECT_FALSE(robot.outcomes[4].hand->held) << "released";
+}
+
+TEST(PhysicalSuccess, ACupTooSlipperyForTheGripSlipsInMujocoAndFailsItsNode) {
+  // 2 x 0.03 x 20 N of friction cannot hold 0.3 kg (2.9 N): the cup slides out of the fingers
+  // while the arm lifts it.
+  Workcell cell = tray_moved();
+  cell.physics_keys.push_back({"cup_1", 0.3, 0.03});
+  SimulatedCell simulation(planning().model(), cell, controller::WorldKind::kMujoco);
+  LocalPlanner planner(planning());
+  TaskExecutor executive(planning().model(), cell, planner, simulation, simulation);
+  const ExecutionReport report = executive.run(cups_on_tray_plan());
+  EXPECT_FALSE(report.succeeded) << "a slipped cup is not a success";
+  const bool slipped = report.failure.find("'cup_1' slipped") != std::string::npos;
+  const bool dropped = report.failure.find("'cup_1' was dropped") != std::string::npos;
+  EXPECT_TRUE(slipped || dropped) << report.failure;
+  const auto failed = std::find_if(report.nodes.begin(), report.nodes.end(), [](const NodeStatus& node) {
+    return node.state == NodeState::kFailure && !node.reason.empty();
+  });
+  ASSERT_NE(failed, report.nodes.end());
+  EXPECT_NE(failed->reason.find("cup_1"), std::string::npos) << failed->reason;
+  EXPECT_FALSE(simulation.physics(cups_on_tray_plan()).slips.empty()) << "the world recorded the slip";
 }
 
 TEST(PhysicalSuccess, ASlipOfTheHeldObjectFailsItsNode) {
