@@ -35,6 +35,10 @@ constexpr double kNearObject = 0.05;
 constexpr double kOpeningStep = 0.005;
 // The grasp must find the tip within this (m) of the object's shape.
 constexpr double kGraspReach = 0.01;
+// Joint motions through free space keep this far (m) from every object where their ends allow it:
+// the arm under impedance control lags its plan, and a path that grazes an object in the plan
+// strikes it in the physics world (docs/planner.md, "Clearance").
+constexpr double kMotionClearance = 0.02;
 
 const Eigen::Vector3d kUp = Eigen::Vector3d::UnitZ();
 
@@ -62,6 +66,7 @@ struct WorldSetup {
   bool held{true};                         // the held object attached
   std::vector<std::string> hand_contacts;  // objects the hand's links may touch
   std::vector<std::string> held_contacts;  // objects the held object may touch
+  double padding{0.0};                     // m added to every object's shape on each side
 };
 
 // A straight line down onto, or a joint motion to above, a goal: one way to approach it.
@@ -193,15 +198,52 @@ class PrimitivePlanner {
 
   CollisionWorld& world(const WorldSetup& setup) {
     CollisionWorld& made = worlds_.emplace_back(model_, context_.self_collision());
+    setups_.push_back(setup);
     std::vector<std::string> held_contacts = request_.allowed_contacts;
     held_contacts.insert(held_contacts.end(), setup.held_contacts.begin(), setup.held_contacts.end());
-    detail::populate_world(made, scene(), setup.held ? held_ : std::nullopt, held_contacts);
+    std::vector<SceneObject> objects = scene();
+    for (auto& object : objects) {
+      for (double& dimension : object.dimensions) dimension += 2.0 * setup.padding;
+    }
+    detail::populate_world(made, objects, setup.held ? held_ : std::nullopt, held_contacts);
     for (const auto& object : setup.hand_contacts) {
       for (const auto& link : CollisionWorldOptions{}.end_effector_links) {
         if (model_.link_index(link) && made.has_object(object)) made.allow(link, object);
       }
     }
     return made;
+  }
+
+  // `free` with kMotionClearance around every object, for a joint motion from the current state to
+  // `goal`; nullptr when either end is nearer than that to something (a grasp's own object, a
+  // neighbour): the motion then keeps only to `free`.
+  [[nodiscard]] const CollisionWorld* with_clearance(const CollisionWorld& free, const Eigen::VectorXd& goal) {
+    std::size_t index = 0;
+    while (index < worlds_.size() && &worlds_[index] != &free) ++index;
+    if (index == worlds_.size() || setups_[index].padding > 0.0) return nullptr;
+    WorldSetup setup = setups_[index];
+    setup.padding = kMotionClearance;
+    const CollisionWorld& padded = world(setup);
+    if (padded.in_collision(current_, width_) || padded.in_collision(goal, width_)) return nullptr;
+    return &padded;
+  }
+
+  // A joint motion from the current state to `goal` in `free`, with kMotionClearance where the ends
+  // allow it and where a path with it is found in time; the world it keeps to.
+  [[nodiscard]] std::pair<detail::JointMotion, const CollisionWorld*> joint_motion_in(const CollisionWorld& free,
+                                                                                      const Eigen::VectorXd& goal) {
+    if (const CollisionWorld* padded = with_clearance(free, goal)) {
+      auto motion = detail::joint_motion(model_, padded->validity_function(width_), current_, goal, request_.planner,
+                                         0.5 * time_left());
+      planning_time_s_ += motion.planning_time_s;
+      simplification_time_s_ += motion.simplification_time_s;
+      if (motion.status == PlanStatus::kSuccess) return {std::move(motion), padded};
+    }
+    auto motion =
+        detail::joint_motion(model_, free.validity_function(width_), current_, goal, request_.planner, time_left());
+    planning_time_s_ += motion.planning_time_s;
+    simplification_time_s_ += motion.simplification_time_s;
+    return {std::move(motion), &free};
   }
 
   [[nodiscard]] double time_left() const {
@@ -243,13 +285,10 @@ class PrimitivePlanner {
 
   void add_joint_motion(const Eigen::VectorXd& goal, const CollisionWorld& world, const std::string& what) {
     if ((goal - current_).cwiseAbs().maxCoeff() < 1e-9) return;
-    const auto motion =
-        detail::joint_motion(model_, world.validity_function(width_), current_, goal, request_.planner, time_left());
-    planning_time_s_ += motion.planning_time_s;
-    simplification_time_s_ += motion.simplification_time_s;
+    const auto [motion, kept_to] = joint_motion_in(world, goal);
     if (motion.status != PlanStatus::kSuccess)
       throw refusal(motion.status, fmt::format("{}: {}: {}", notation(), what, motion.message));
-    add_segment(motion.path, world, what);
+    add_segment(motion.path, *kept_to, what);
   }
 
   // A joint motion to above one of the approaches and the straight line down to it: of those whose
@@ -300,10 +339,7 @@ class PrimitivePlanner {
              fmt::format("{}: the time limit of {} s ran out", option.approach->what, request_.time_limit_s));
         break;
       }
-      const auto motion = detail::joint_motion(model_, free.validity_function(width_), current_, option.above,
-                                               request_.planner, time_left());
-      planning_time_s_ += motion.planning_time_s;
-      simplification_time_s_ += motion.simplification_time_s;
+      const auto [motion, kept_to] = joint_motion_in(free, option.above);
       if (motion.status != PlanStatus::kSuccess) {
         fail(2, motion.status,
              fmt::format("{}: the joint motion to {:.2f} m {} it: {}", option.approach->what, kApproachDistance,
@@ -311,7 +347,7 @@ class PrimitivePlanner {
         continue;
       }
       if (!motion.path.empty() && (motion.path.back() - motion.path.front()).cwiseAbs().maxCoeff() > 1e-9) {
-        add_segment(motion.path, free, fmt::format("joint motion to above the {}", option.approach->what));
+        add_segment(motion.path, *kept_to, fmt::format("joint motion to above the {}", option.approach->what));
       }
       add_segment(option.down, descent,
                   fmt::format("{} of {:.2f} m to the {}", option.approach->beside ? "approach" : "descent",
@@ -656,6 +692,7 @@ class PrimitivePlanner {
   std::optional<SceneObject> held_;
   std::vector<SceneObject> extra_objects_;
   std::deque<CollisionWorld> worlds_;  // a deque: the segments' validity functions refer to them
+  std::vector<WorldSetup> setups_;     // each world's, by index
   std::vector<PathSegment> segments_;
   std::vector<std::string> segment_names_;
   std::string gripper_note_;

@@ -384,6 +384,47 @@ Held grasped_cup() {
   return held;
 }
 
+// A pole stands between the ready pose and a box to grasp beside it. Path simplification pulls a
+// joint motion tight against what it passes, so without a clearance the arm grazes the pole (3.6 mm
+// once); the arm under impedance control lags its plan and would strike it (docs/planner.md,
+// "Clearance"). Every sample of the joint motion to above the grasp keeps kMotionClearance from
+// it, less what the sampling between checked states may lose.
+TEST(PrimitivePlanner, JointMotionsKeepClearOfWhatTheyPass) {
+  const SceneObject wall{"pole",
+                         ShapeType::kBox,
+                         {0.05, 0.05, 0.5},
+                         Pose{Eigen::Vector3d(0.45, 0.15, 0.25), Eigen::Quaterniond::Identity()}};
+  const SceneObject box{"box",
+                        ShapeType::kBox,
+                        {0.04, 0.04, 0.08},
+                        Pose{Eigen::Vector3d(0.45, 0.35, 0.04), Eigen::Quaterniond::Identity()}};
+  CollisionWorldOptions only_wall;  // the clearance of the arm from the wall, not from itself
+  only_wall.self_collision_exclusions.emplace();
+  for (std::size_t i = 0; i < panda().links().size(); ++i) {
+    for (std::size_t j = i + 1; j < panda().links().size(); ++j) {
+      only_wall.self_collision_exclusions->emplace_back(panda().links()[i].name, panda().links()[j].name);
+    }
+  }
+  CollisionWorld measure(panda(), only_wall);
+  measure.set_objects({wall});
+  measure.allow(panda().links().front().name, wall.name);
+  double nearest = 1.0;
+  for (int run = 0; run < 5; ++run) {
+    const PlanRequest request = primitive_request({PrimitiveType::kMoveTo, "", box.name, std::nullopt, {}}, ready(),
+                                                  open_hand(), {table(), wall, box});
+    const PlanReply reply = plan_request(panda_context(), request);
+    ASSERT_EQ(reply.status, PlanStatus::kSuccess) << reply.message;
+    const Eigen::Vector3d above =
+        panda().tip_pose(last_state(reply)).translation() + kApproachDistance * Eigen::Vector3d::UnitZ();
+    for (const auto& point : reply.trajectory.points) {
+      if ((panda().tip_pose(state_of(point)).translation() - above).norm() < 0.001) break;  // the descent begins
+      nearest = std::min(nearest, measure.clearance(state_of(point), reply.gripper_width));
+    }
+  }
+  std::cout << "nearest the pole over 5 joint motions: " << nearest << " m\n";
+  EXPECT_GT(nearest, 0.02 - 0.002);
+}
+
 TEST(PrimitivePlanner, UnreachablePlacementIsNoIkSolution) {
   const Held held = grasped_cup();
   const Pose far{Eigen::Vector3d(1.5, 0.0, 0.015), Eigen::Quaterniond::Identity()};
