@@ -10,6 +10,7 @@
 #include <numbers>
 #include <optional>
 #include <string>
+#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -39,6 +40,9 @@ constexpr double kGraspReach = 0.01;
 // the arm under impedance control lags its plan, and a path that grazes an object in the plan
 // strikes it in the physics world (docs/planner.md, "Clearance").
 constexpr double kMotionClearance = 0.02;
+// A place beside its target that overlaps it moves away in steps of this (m), up to the most.
+constexpr double kSideClearanceStep = 0.001;
+constexpr double kMaxSideClearance = 0.03;
 
 const Eigen::Vector3d kUp = Eigen::Vector3d::UnitZ();
 
@@ -75,6 +79,9 @@ struct Approach {
   Eigen::Isometry3d at;
   std::string what;    // e.g. "grasp of 'cup' across its y axis"
   bool beside{false};  // `above` is kApproachDistance beside `at`, not above it
+  // Of the approaches from above, those of a lower rank are taken first, whatever their cost: a
+  // grasp across the finger axis that relative_pose asks for before one across the other axis.
+  int rank{0};
 };
 
 class PrimitivePlanner {
@@ -292,8 +299,8 @@ class PrimitivePlanner {
   }
 
   // A joint motion to above one of the approaches and the straight line down to it: of those whose
-  // line can be followed, the one whose state above is nearest the current state (one from the
-  // side only when no approach from above can be followed). The refusal is
+  // line can be followed, the one of the lowest rank whose state above is nearest the current
+  // state (one from the side only when no approach from above can be followed). The refusal is
   // the one of the approach that got furthest.
   void add_approach(const std::vector<Approach>& approaches, const CollisionWorld& free,
                     const CollisionWorld& descent) {
@@ -331,7 +338,8 @@ class PrimitivePlanner {
     }
     // An approach from the side is a fallback: it is taken only when none from above can be.
     std::stable_sort(options.begin(), options.end(), [](const Option& a, const Option& b) {
-      return std::pair(a.approach->beside, a.cost) < std::pair(b.approach->beside, b.cost);
+      return std::tuple(a.approach->beside, a.approach->rank, a.cost) <
+             std::tuple(b.approach->beside, b.approach->rank, b.cost);
     });
     for (const auto& option : options) {
       if (time_left() <= 0.0) {
@@ -405,7 +413,8 @@ class PrimitivePlanner {
   // --- the primitives -----------------------------------------------------------------------
 
   // move_to(o) for a grasp: a top grasp, hand z down, the fingers across a horizontal axis of o
-  // (its yaw or yaw + 90 degrees, each either way round) along which it fits between them.
+  // (its yaw or yaw + 90 degrees, each either way round) along which it fits between them. With a
+  // relative_pose (the hand w.r.t. o), the axis nearer its hand y axis is tried first.
   void approach_grasp(const std::string& name) {
     require_empty_hand();
     const SceneObject& object = in_scene(name);
@@ -425,6 +434,18 @@ class PrimitivePlanner {
     const Eigen::Vector3d grasp_point(object.pose.position.x(), object.pose.position.y(),
                                       top - std::min(kGraspDepth, 0.5 * height));
 
+    // Which axis the fingers should take: the one the asked-for hand y is nearer (none at 45 deg).
+    std::optional<Eigen::Vector3d> asked;
+    if (primitive_.relative_pose) {
+      Eigen::Vector3d y = object.pose.to_isometry().linear() * primitive_.relative_pose->to_isometry().linear().col(1);
+      y -= y.dot(kUp) * kUp;
+      if (y.norm() > 0.1 && std::abs(std::abs(y.normalized().dot(first)) - std::abs(y.normalized().dot(second))) > 1e-3)
+        asked = y.normalized();
+    }
+    const auto rank = [&](const Eigen::Vector3d& axis) {
+      return asked && std::abs(asked->dot(axis)) < std::abs(asked->dot(kUp.cross(axis))) ? 1 : 0;
+    };
+
     std::vector<Approach> approaches;
     const std::pair<Eigen::Vector3d, const char*> across[] = {{first, "first"}, {second, "second"}};
     for (const auto& [axis, label] : across) {
@@ -437,9 +458,10 @@ class PrimitivePlanner {
         at.linear().col(1) = y;
         at.linear().col(2) = z;
         at.translation() = grasp_point;
-        approaches.push_back({shifted(at, kApproachDistance * kUp), at,
-                              fmt::format("grasp of '{}' across its {} horizontal axis{}", name, label,
-                                          sign > 0 ? "" : ", hand turned")});
+        approaches.push_back(
+            {shifted(at, kApproachDistance * kUp), at,
+             fmt::format("grasp of '{}' across its {} horizontal axis{}", name, label, sign > 0 ? "" : ", hand turned"),
+             false, rank(axis)});
       }
     }
     if (approaches.empty()) {
@@ -589,9 +611,10 @@ class PrimitivePlanner {
   // The held object to `goal` (base frame): a lift when it rests on something, a joint motion to
   // 0.10 m above the goal and a straight descent, the object allowed to touch `target` (when
   // given) and what it rests on there; inside anything else at the goal, kGoalInCollision.
-  void place_at(const Eigen::Isometry3d& goal, const SceneObject* target, const std::string& description) {
+  void place_at(Eigen::Isometry3d goal, const SceneObject* target, const std::string& description) {
     const SceneObject& object = *held_;
     lift_if_resting(object.name);
+    if (target != nullptr) goal = clear_of_side(goal, *target);
     std::vector<std::string> contacts = resting_on(goal);
     for (const auto& inside : touched_by_held(shifted(goal, kContactTolerance * kUp))) {
       if (target == nullptr || inside != target->name) {
@@ -619,6 +642,27 @@ class PrimitivePlanner {
     }
     add_approach(approaches, free, descent);
     gripper_note_ = fmt::format("fingers stay at {:.3f} m", width_);
+  }
+
+  // A goal beside `target` (the held object's bottom below its top, its centre outside its
+  // footprint) where the held object overlaps it, as boxes standing for round things do (a glass
+  // against another), moved horizontally away from the target until they no longer overlap: one
+  // rigid object cannot be put inside another, and the arm could not leave it there.
+  [[nodiscard]] Eigen::Isometry3d clear_of_side(const Eigen::Isometry3d& goal, const SceneObject& target) {
+    SceneObject placed = *held_;
+    placed.pose = Pose::from_isometry(goal);
+    const Eigen::Vector3d level(goal.translation().x(), goal.translation().y(), target.pose.position.z());
+    const double top = target.pose.position.z() + half_extent(target, kUp);
+    if (goal.translation().z() - half_extent(placed, kUp) >= top || outside_by(target, level) <= 0.0) return goal;
+    Eigen::Vector3d away = goal.translation() - target.pose.position;
+    away.z() = 0.0;
+    away.normalize();
+    for (double moved = 0.0; moved <= kMaxSideClearance; moved += kSideClearanceStep) {
+      const Eigen::Isometry3d at = shifted(goal, moved * away);
+      const auto touched = touched_by_held(shifted(at, kContactTolerance * kUp));
+      if (std::find(touched.begin(), touched.end(), target.name) == touched.end()) return at;
+    }
+    return goal;
   }
 
   // move_pattern(o, bg): o, held, along pattern (its poses in bg's frame): a joint motion to

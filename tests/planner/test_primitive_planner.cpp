@@ -545,5 +545,104 @@ TEST(PrimitivePlanner, MoveAwayWithAReleasePosePutsTheObjectDownThere) {
   EXPECT_EQ(empty_hand.status, PlanStatus::kInvalidRequest) << empty_hand.message;
 }
 
+// A grasp's relative_pose (the hand w.r.t. the object) says which finger axis to take: the one
+// nearer its hand y, whichever is nearer in joint space (the executive asks for the fingers off
+// the faces a later primitive brings against something).
+TEST(PrimitivePlanner, GraspTakesTheFingerAxisItsRelativePoseAsksFor) {
+  const std::vector<SceneObject> scene{
+      table(), {"glass", ShapeType::kBox, {0.05, 0.05, 0.10}, Pose{Eigen::Vector3d(0.45, 0.1, 0.05), yaw(0.3)}}};
+  const Eigen::Matrix3d glass = scene[1].pose.orientation.toRotationMatrix();
+  const auto fingers_across = [&](const std::optional<Pose>& asked) {
+    const PlanReply reply =
+        plan_request(panda_context(),
+                     primitive_request({PrimitiveType::kMoveTo, "", "glass", asked, {}}, ready(), open_hand(), scene));
+    EXPECT_EQ(reply.status, PlanStatus::kSuccess) << reply.message;
+    if (reply.status != PlanStatus::kSuccess) return Eigen::Vector3d(Eigen::Vector3d::Zero());
+    return Eigen::Vector3d(glass.transpose() * panda().tip_pose(last_state(reply)).linear().col(1));
+  };
+  // The hand w.r.t. the glass, z down, its y axis along the glass's axis `axis`.
+  const auto hand_along = [](const Eigen::Vector3d& axis) {
+    Eigen::Matrix3d hand;
+    hand.col(1) = axis;
+    hand.col(2) = -Eigen::Vector3d::UnitZ();
+    hand.col(0) = hand.col(1).cross(hand.col(2));
+    return Pose{Eigen::Vector3d(0.0, 0.0, 0.03), Eigen::Quaterniond(hand)};
+  };
+  const Eigen::Vector3d nearest = fingers_across(std::nullopt);
+  ASSERT_GT(nearest.head<2>().cwiseAbs().maxCoeff(), 0.999) << "across one of the glass's horizontal axes";
+  const Eigen::Vector3d other = Eigen::Vector3d::UnitZ().cross(nearest);
+  EXPECT_GT(std::abs(fingers_across(hand_along(other)).dot(other)), 0.999) << "the other axis, when asked for";
+  EXPECT_GT(std::abs(fingers_across(hand_along(nearest)).dot(nearest)), 0.999);
+  // Asked for 40 degrees off the other axis: still the nearer of the two.
+  const Eigen::Vector3d skewed = Eigen::AngleAxisd(0.7, Eigen::Vector3d::UnitZ()) * other;
+  EXPECT_GT(std::abs(fingers_across(hand_along(skewed)).dot(other)), 0.999);
+}
+
+// A glass held 0.03 m above the table beside another as tall, the demonstrated pose overlapping
+// it (box approximations of round glasses): by 3 mm, the place moves away until they no longer
+// overlap and is approached from above; by more than the 0.03 m it moves, the held glass would
+// pass through the other from above, so it comes from the side. Beside a low tray, 1 mm from it,
+// it comes from above to the asked pose.
+TEST(PrimitivePlanner, PlaceBesideATallerTargetComesFromTheSide) {
+  const SceneObject glass_1{
+      "glass_1", ShapeType::kBox, {0.05, 0.05, 0.15}, Pose{Eigen::Vector3d(0.4, 0.15, 0.075), yaw(0.3)}};
+  std::vector<SceneObject> scene{table(), glass_1};
+  const PlanReply approached = plan_request(
+      panda_context(),
+      primitive_request({PrimitiveType::kMoveTo, "", "glass_1", std::nullopt, {}}, ready(), open_hand(), scene));
+  ASSERT_EQ(approached.status, PlanStatus::kSuccess) << approached.message;
+  const PlanReply closed =
+      plan_request(panda_context(), primitive_request({PrimitiveType::kGrasp, "glass_1", "", std::nullopt, {}},
+                                                      last_state(approached), open_hand(), scene));
+  ASSERT_EQ(closed.status, PlanStatus::kSuccess) << closed.message;
+  SceneObject held = glass_1;
+  held.pose = Pose::from_isometry(panda().tip_pose(last_state(closed)).inverse() * glass_1.pose.to_isometry());
+  // Which faces of the glass the fingers hold: it is put against one of the others.
+  const Eigen::Vector3d fingers = held.pose.orientation.toRotationMatrix().transpose().col(1);
+  const bool fingers_on_x = std::abs(fingers.x()) > std::abs(fingers.y());
+
+  struct Placed {
+    std::string message;
+    double moved{-1.0};  // m, the reached place from the asked one, away from the target
+  };
+  const auto place = [&](const SceneObject& target, double overlap) {
+    const double reach = 0.5 * target.dimensions[0] + 0.5 * glass_1.dimensions[0] - overlap;
+    Pose relative{fingers_on_x ? Eigen::Vector3d(0.0, reach, 0.0) : Eigen::Vector3d(-reach, 0.0, 0.0),
+                  Eigen::Quaterniond::Identity()};
+    relative.position.z() = 0.03 + 0.5 * glass_1.dimensions[2] - target.pose.position.z();
+    const PlanRequest request = primitive_request({PrimitiveType::kMoveTo, "glass_1", target.name, relative, {}},
+                                                  last_state(closed), closed.gripper_width, {table(), target}, held);
+    const PlanReply reply = plan_request(panda_context(), request);
+    EXPECT_EQ(reply.status, PlanStatus::kSuccess) << reply.message;
+    Placed placed{reply.message};
+    if (reply.status == PlanStatus::kSuccess) {
+      const Eigen::Isometry3d reached = panda().tip_pose(last_state(reply)) * held.pose.to_isometry();
+      const Eigen::Isometry3d asked = target.pose.to_isometry() * relative.to_isometry();
+      Eigen::Vector3d away = asked.translation() - target.pose.position;
+      away.z() = 0.0;
+      placed.moved = (reached.translation() - asked.translation()).dot(away.normalized());
+      EXPECT_LT((reached.translation() - asked.translation() - placed.moved * away.normalized()).norm(), 0.001);
+      const Check check = recheck(reply, request, {{}, {"table", target.name}});
+      EXPECT_EQ(check.collisions, 0u) << check.first_problem;
+    }
+    return placed;
+  };
+  const SceneObject glass_2{
+      "glass_2", ShapeType::kBox, {0.05, 0.05, 0.15}, Pose{Eigen::Vector3d(0.45, -0.1, 0.075), yaw(-0.2)}};
+  const Placed moved_away = place(glass_2, 0.003);
+  EXPECT_EQ(moved_away.message.find("from the side"), std::string::npos) << moved_away.message;
+  EXPECT_GT(moved_away.moved, 0.003 - 0.001);
+  EXPECT_LT(moved_away.moved, 0.003 + 0.002);
+  const Placed deep = place(glass_2, 0.035);
+  EXPECT_NE(deep.message.find("from the side"), std::string::npos) << deep.message;
+  EXPECT_NEAR(deep.moved, 0.0, 0.001);
+  // The held glass's bottom below the tray's top, as beside glass_2, but not 0.10 m above it.
+  SceneObject tray{"tray", ShapeType::kBox, {0.05, 0.05, 0.06}, glass_2.pose};
+  tray.pose.position.z() = 0.03;
+  const Placed low = place(tray, -0.001);
+  EXPECT_EQ(low.message.find("from the side"), std::string::npos) << low.message;
+  EXPECT_NEAR(low.moved, 0.0, 0.001);
+}
+
 }  // namespace
 }  // namespace showme::planner
