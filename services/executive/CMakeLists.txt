@@ -7,6 +7,7 @@ showme_add_library(showme_executive
     src/executed_trajectories.cpp
     src/execution_progress.cpp
     src/execution_report_json.cpp
+    src/grasp_choice.cpp
     src/placement_check.cpp
     src/replica_physics.cpp
     src/settling.cpp

@@ -3,8 +3,10 @@
 // within 1 cm and 5 deg, no unplanned contact, no slip; a failure names its reason).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <iostream>
 
+#include "showme/analysis/demonstration_analysis.hpp"
 #include "showme/dataset/benchmark_definition.hpp"
 #include "showme/dataset/demonstration_generator.hpp"
 #include "showme/evaluation/replica_evaluation.hpp"
@@ -38,6 +40,40 @@ TEST(DemonstrationWorkcell, StandsThePandaBeforeTheFirstArrangementWithTheBoxOpe
     EXPECT_GT(in_base.x(), 0.15) << object.name << " stands before the arm";
     EXPECT_LT(in_base.head<2>().norm(), 0.855) << object.name << " within the Panda's reach";
   }
+}
+
+// The toast demonstration puts glass_1 beside glass_2, below its top: glass_2 stays a plain box
+// (the held glass clinks against its side); a box something is put into becomes an open box.
+TEST(DemonstrationWorkcell, AGlassClinkedBesideAnotherIsNoOpenBox) {
+  const auto demonstration = dataset::generate_demonstration({dataset::Task::kToast, 1, 1, 1031});
+  const TaskPlan plan = analysis::analyze_demonstration(demonstration.poses, demonstration.id, demonstration.scene,
+                                                        analysis::AnalysisParameters{})
+                            .task_plan;
+  ASSERT_FALSE(plan.activities.empty());
+  const auto& primitives = plan.activities.front().primitives;
+  ASSERT_TRUE(std::any_of(primitives.begin(), primitives.end(), [](const Primitive& primitive) {
+    return primitive.type == PrimitiveType::kMoveTo && primitive.target == "glass_2" && primitive.relative_pose &&
+           primitive.relative_pose->position.z() < 0.075;
+  })) << "glass_1 is put beside glass_2, below its top";
+  EXPECT_TRUE(demonstration_workcell(demonstration, plan).open_boxes.empty());
+
+  TaskPlan into = plan;
+  Primitive inside{PrimitiveType::kMoveTo, "glass_1", "plate", Pose{}, {}};
+  inside.relative_pose->position = Eigen::Vector3d(0.02, -0.03, 0.0);  // within the plate's footprint, below its top
+  into.activities.front().primitives.push_back(inside);
+  const Workcell cell = demonstration_workcell(demonstration, into);
+  ASSERT_EQ(cell.open_boxes.size(), 1U);
+  EXPECT_EQ(cell.open_boxes.front().name, "plate");
+}
+
+// glass_1 is clinked against glass_2's side: its grasp keeps the fingers off the faces that meet
+// glass_2, or the strokes bring a finger against it. The kinematic world: the plan alone decides.
+TEST(ReplicaEvaluation, ToastGraspsTheGlassWithItsFingersOffTheClinkingFaces) {
+  const ReplicaCase toast =
+      replicate_demonstration(dataset::generate_demonstration({dataset::Task::kToast, 1, 1, 1031}), planning(),
+                              controller::WorldKind::kKinematic);
+  EXPECT_TRUE(toast.executed) << toast.failure;
+  EXPECT_TRUE(toast.succeeded()) << toast.failure;
 }
 
 TEST(ReplicaEvaluation, ReplicatesTheTenTasksInThePhysicsWorldAndNamesWhyEachFailed) {

@@ -50,3 +50,7 @@ showme_add_test(test_executive_physical_success
   DEPENDS showme::showme_executive showme::showme_analysis
   DEFINITIONS ${_examples}
   LABELS slow)
+# The grasp asked for when the held object is later brought against something.
+showme_add_test(test_executive_grasp_choice
+  SOURCES test_grasp_choice.cpp
+  DEPENDS showme::showme_executive)

@@ -13,6 +13,7 @@
 #include "showme/bt/node_registry.hpp"
 #include "showme/core/error.hpp"
 #include "showme/executive/execution_progress.hpp"
+#include "showme/executive/grasp_choice.hpp"
 
 namespace showme::executive {
 namespace {
@@ -53,6 +54,22 @@ void flatten(const bt::TreeNode& node, std::vector<FlatNode>& nodes) {
   nodes[id].primitive = model->read(node);
 }
 
+// The primitives after node `id` (in pre-order) while the object it names stays held: up to its
+// release, or the approach to another grasp.
+std::vector<Primitive> held_after(const std::vector<FlatNode>& nodes, std::uint32_t id) {
+  std::vector<Primitive> later;
+  const Primitive& first = *nodes[id].primitive;
+  const std::string& name = first.object.empty() ? first.target : first.object;
+  for (std::size_t next = id + 1; next < nodes.size(); ++next) {
+    if (!nodes[next].primitive) continue;
+    const Primitive& primitive = *nodes[next].primitive;
+    if (primitive.type == PrimitiveType::kMoveTo && primitive.object.empty()) break;
+    if (primitive.type == PrimitiveType::kRelease && primitive.object == name) break;
+    later.push_back(primitive);
+  }
+  return later;
+}
+
 std::string display_name(const bt::TreeNode& node) { return node.name.empty() ? node.kind : node.name; }
 
 // The services an action needs that may be lost and come back.
@@ -83,10 +100,11 @@ class ActionRunner {
                WorldObserver& world, const ExecutiveOptions& options)
       : model_(model), cell_(cell), planner_(planner), robot_(robot), world_(world), options_(options) {}
 
-  // Runs action node `node_id`; on failure why, and whether a peer was lost.
-  ActionOutcome run(const Primitive& primitive, std::uint32_t node_id) {
+  // Runs action node `node_id`; on failure why, and whether a peer was lost. `later` are the
+  // primitives that follow it while its object is held (for a grasp's approach).
+  ActionOutcome run(const Primitive& primitive, std::uint32_t node_id, const std::vector<Primitive>& later) {
     try {
-      return {run_or_throw(primitive, node_id), std::nullopt};
+      return {run_or_throw(primitive, node_id, later), std::nullopt};
     } catch (const PeerUnavailable& lost) {
       return {lost.what(), lost.peer()};
     } catch (const Error& error) {
@@ -138,7 +156,7 @@ class ActionRunner {
   [[nodiscard]] const std::optional<std::vector<ElementPose>>& first_observation() const { return first_observation_; }
 
  private:
-  std::string run_or_throw(const Primitive& primitive, std::uint32_t node_id) {
+  std::string run_or_throw(const Primitive& primitive, std::uint32_t node_id, const std::vector<Primitive>& later) {
     if (primitive.type == PrimitiveType::kGrasp && fingers_done_ == node_id) {
       // Run again after its fingers closed: a grasp's trajectory is its start alone, nothing is left.
       fingers_done_.reset();
@@ -170,17 +188,15 @@ class ActionRunner {
       for (SceneObject& shape : cell_.collision_shapes(object)) request.scene.push_back(std::move(shape));
       seen.insert(element.name);
     }
-    if (!primitive.target.empty() && !primitive.object.empty()) {
-      // Poses relative to the target are relative to the shape that carries its name.
-      const Pose shape_from_target = cell_.named_shape_offset(primitive.target).inverse();
-      if (request.goal_primitive.relative_pose && primitive.type != PrimitiveType::kMoveAway) {
-        request.goal_primitive.relative_pose = shape_from_target * *request.goal_primitive.relative_pose;
-      }
-      for (Pose& pose : request.goal_primitive.pattern) pose = shape_from_target * pose;
-    }
+    relative_to_shapes(request.goal_primitive);
     for (const std::string* name : {&primitive.object, &primitive.target}) {
       if (name->empty() || seen.count(*name) > 0 || (held_ && held_->name == *name)) continue;
       throw InvalidInputError(fmt::format("'{}' is not seen", *name));
+    }
+    if (primitive.type == PrimitiveType::kMoveTo && primitive.object.empty()) {
+      // The demonstrated hand is a human's, whose yaw says nothing of the object's faces: ask for
+      // the fingers off the faces a later primitive brings against its target, or for any grasp.
+      request.goal_primitive.relative_pose = grasp_for(primitive.target, request.scene, later);
     }
     request.attached_object = held_;
     request.planner = options_.planner;
@@ -195,6 +211,7 @@ class ActionRunner {
     if (reply.status != PlanStatus::kSuccess) {
       return fmt::format("planning failed ({}): {}", to_string(reply.status), reply.message);
     }
+    spdlog::debug("{} (planned in {:.3f} s)", reply.message, reply.planning_time_s);
 
     const bool grasp = primitive.type == PrimitiveType::kGrasp;
     // A run again (after a lost peer or a restart) does not repeat a finger motion that ended.
@@ -233,6 +250,43 @@ class ActionRunner {
     if (auto lost = lost_in_hand(motion)) return *lost;
     fingers_done_.reset();
     return "";
+  }
+
+  // The primitive's poses relative to its target made relative to the shape that carries the
+  // target's name, as the planner's scene has it (a move_away's release pose is absolute).
+  void relative_to_shapes(Primitive& primitive) const {
+    if (primitive.target.empty() || primitive.object.empty()) return;
+    const Pose shape_from_target = cell_.named_shape_offset(primitive.target).inverse();
+    if (primitive.relative_pose && primitive.type != PrimitiveType::kMoveAway) {
+      primitive.relative_pose = shape_from_target * *primitive.relative_pose;
+    }
+    for (Pose& pose : primitive.pattern) pose = shape_from_target * pose;
+  }
+
+  // The hand pose w.r.t. `name` to ask its grasp for (grasp_choice.hpp), from the placements and
+  // patterns among `later` that bring it to a target in `scene`.
+  [[nodiscard]] std::optional<Pose> grasp_for(const std::string& name, const std::vector<SceneObject>& scene,
+                                              const std::vector<Primitive>& later) const {
+    const auto find = [&](const std::string& wanted) -> const SceneObject* {
+      const auto found =
+          std::find_if(scene.begin(), scene.end(), [&](const SceneObject& object) { return object.name == wanted; });
+      return found == scene.end() ? nullptr : &*found;
+    };
+    const SceneObject* object = find(name);
+    if (object == nullptr) return std::nullopt;
+    std::vector<LaterContact> contacts;
+    for (Primitive next : later) {
+      const bool placement = next.type == PrimitiveType::kMoveTo && next.relative_pose;
+      if (next.object != name || next.target.empty() || (!placement && next.type != PrimitiveType::kMovePattern))
+        continue;
+      const SceneObject* target = find(next.target);
+      if (target == nullptr) continue;
+      relative_to_shapes(next);
+      LaterContact contact{*target, next.pattern};
+      if (placement) contact.object_in_target.push_back(*next.relative_pose);
+      contacts.push_back(std::move(contact));
+    }
+    return grasp_clear_of(*object, contacts);
   }
 
   // Physical success: what the executive holds must still be in the hand, where it was put.
@@ -418,8 +472,9 @@ ExecutionReport TaskExecutor::run(const TaskPlan& plan, const StatusCallback& on
 
   // An action whose planner or controller was lost waits for it and runs again, a few times.
   const auto run_action = [&](std::uint32_t id, const Primitive& primitive) -> std::string {
+    const std::vector<Primitive> later = held_after(nodes, id);
     for (int recoveries = 0;; ++recoveries) {
-      const ActionOutcome outcome = actions.run(primitive, id);
+      const ActionOutcome outcome = actions.run(primitive, id, later);
       if (outcome.failure.empty() || !outcome.unavailable || recoveries >= options_.max_recoveries)
         return outcome.failure;
       const auto peer = peer_name(*outcome.unavailable);

@@ -34,7 +34,8 @@ struct ReplicaCase {
 
 // The demonstration's objects where they stood at its first frame, on a table around them, with
 // the Panda 0.2 m before the nearest of them, facing them; an object something is put inside
-// (a placement's relative position below the target's top) is an open box with a 1 cm wall.
+// (a placement's relative position below the target's top and within its footprint) is an open
+// box with a 1 cm wall, one something is put beside (a glass against another) is not.
 [[nodiscard]] Workcell demonstration_workcell(const dataset::Demonstration& demonstration, const TaskPlan& plan);
 
 // Analyses `demonstration`'s poses (default parameters), then executes the plan in `world` and
