@@ -88,10 +88,13 @@ TEST(ReplicaEvaluation, ReplicatesTheTenTasksInThePhysicsWorldAndNamesWhyEachFai
   const std::string table = replica_table_markdown(cases);
   std::cout << table;
   const auto replicated = std::count_if(cases.begin(), cases.end(), [](const ReplicaCase& c) { return c.succeeded(); });
-  // The goal is six of ten (docs/results.md); two replicate today, the others refused at a grasp
-  // the Franka Hand cannot make or failed by a slip or a contact, each with its reason. A floor,
-  // so that a regression shows.
-  EXPECT_GE(replicated, 2) << table;
+  // The goal is six of ten (docs/results.md); four replicate today, toast among them (its glass
+  // clinked against the other), the others refused at a grasp the Franka Hand cannot make or
+  // failed by a slip or a contact, each with its reason. A floor, so that a regression shows.
+  EXPECT_GE(replicated, 4) << table;
+  const auto toast = std::find_if(cases.begin(), cases.end(), [](const ReplicaCase& c) { return c.task == "toast"; });
+  ASSERT_NE(toast, cases.end());
+  EXPECT_TRUE(toast->succeeded()) << toast->failure;
   for (const ReplicaCase& replica : cases) {
     if (!replica.succeeded()) {
       EXPECT_FALSE(replica.failure.empty()) << replica.demonstration << ": a failure names its reason";
