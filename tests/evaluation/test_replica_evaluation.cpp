@@ -67,12 +67,22 @@ TEST(DemonstrationWorkcell, AGlassClinkedBesideAnotherIsNoOpenBox) {
 }
 
 // glass_1 is clinked against glass_2's side: its grasp keeps the fingers off the faces that meet
-// glass_2, or the strokes bring a finger against it. The kinematic world: the plan alone decides.
+// glass_2, or a finger meets glass_2 during the strokes. In the physics world, where the glass
+// sits in the hand as the fingers centred it (the kinematic world's exact grasp happens to leave
+// the finger a hair clear).
 TEST(ReplicaEvaluation, ToastGraspsTheGlassWithItsFingersOffTheClinkingFaces) {
+  const ReplicaCase toast = replicate_demonstration(
+      dataset::generate_demonstration({dataset::Task::kToast, 1, 1, 1031}), planning(), controller::WorldKind::kMujoco);
+  EXPECT_TRUE(toast.executed) << toast.failure;
+  EXPECT_TRUE(toast.succeeded()) << toast.failure;
+}
+
+// Put beside glass_2 where the demonstration's boxes overlap, glass_1 stops clear of it: the
+// kinematic world pushes nothing aside, and the pattern starts from there.
+TEST(ReplicaEvaluation, ToastPutsTheGlassBesideTheOtherNotIntoIt) {
   const ReplicaCase toast =
       replicate_demonstration(dataset::generate_demonstration({dataset::Task::kToast, 1, 1, 1031}), planning(),
                               controller::WorldKind::kKinematic);
-  EXPECT_TRUE(toast.executed) << toast.failure;
   EXPECT_TRUE(toast.succeeded()) << toast.failure;
 }
 
