@@ -218,6 +218,9 @@ class PrimitivePlanner {
         if (model_.link_index(link) && made.has_object(object)) made.allow(link, object);
       }
     }
+    if (!setup.hand_contacts.empty() || (setup.held && held_ && !setup.held_contacts.empty())) {
+      near_contact_.push_back(&made);
+    }
     return made;
   }
 
@@ -265,7 +268,8 @@ class PrimitivePlanner {
 
   void add_segment(std::vector<Eigen::VectorXd> path, const CollisionWorld& world, std::string what) {
     current_ = path.back();
-    segments_.push_back({std::move(path), world.validity_function(width_)});
+    const bool slow = std::find(near_contact_.begin(), near_contact_.end(), &world) != near_contact_.end();
+    segments_.push_back({std::move(path), world.validity_function(width_), slow ? kNearContactSpeed : 1.0});
     segment_names_.push_back(std::move(what));
   }
 
@@ -737,6 +741,8 @@ class PrimitivePlanner {
   std::vector<SceneObject> extra_objects_;
   std::deque<CollisionWorld> worlds_;  // a deque: the segments' validity functions refer to them
   std::vector<WorldSetup> setups_;     // each world's, by index
+  // Those of worlds_ that allow the hand or the held object a contact: their segments go slower.
+  std::vector<const CollisionWorld*> near_contact_;
   std::vector<PathSegment> segments_;
   std::vector<std::string> segment_names_;
   std::string gripper_note_;

@@ -1,5 +1,7 @@
 #include "showme/planner/trajectory_timing.hpp"
 
+#include <fmt/format.h>
+
 #include "showme/core/error.hpp"
 #include "showme/planner/time_parameterization.hpp"
 
@@ -44,8 +46,12 @@ TimedPath time_segments(const RobotModel& model, const std::vector<PathSegment>&
   joined.trajectory.joint_names = model.joint_names();
   for (const auto& segment : segments) {
     if (segment.path.empty()) throw InvalidInputError("time_segments: an empty segment");
-    TimedPath timed =
-        time_path(model, segment.path, segment.valid, velocity_scaling, acceleration_scaling, check_step_rad);
+    if (!(segment.speed_fraction > 0.0 && segment.speed_fraction <= 1.0)) {
+      throw InvalidInputError(
+          fmt::format("time_segments: a segment's speed fraction {} is outside (0, 1]", segment.speed_fraction));
+    }
+    TimedPath timed = time_path(model, segment.path, segment.valid, velocity_scaling * segment.speed_fraction,
+                                acceleration_scaling * segment.speed_fraction, check_step_rad);
     const double offset = joined.duration_s;
     auto& points = timed.trajectory.points;
     // The first sample of a later segment is the last of the one before, both at rest.

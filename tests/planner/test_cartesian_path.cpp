@@ -1,6 +1,7 @@
 // Straight-line tool motions on the project's Panda: a descent stays on its line (waypoints and
-// every 1 kHz sample of the timed path), steps are at most 5 mm and 2 degrees, and a target out
-// of reach, a box in the way and a branch flip each fail with their status.
+// every 1 kHz sample of the timed path, also timed at a fraction of the speed), steps are at most
+// 5 mm and 2 degrees, and a target out of reach, a box in the way and a branch flip each fail with
+// their status.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -79,6 +80,28 @@ TEST(CartesianPath, StraightDescentStaysOnTheLineAtEveryTimedSample) {
   std::cout << "descent: " << path.waypoints.size() << " waypoints, " << timed.trajectory.points.size()
             << " samples, worst distance from the line " << worst * 1000 << " mm, "
             << worst_angle * 180 / std::numbers::pi << " deg\n";
+}
+
+TEST(CartesianPath, ASegmentTimedAtAFractionOfTheSpeedTakesLongerWithinTheLowerLimits) {
+  const CollisionWorld world(panda(), panda_self_collision());
+  const StateValidity valid = world.validity_function();
+  const Eigen::VectorXd start = state_at(hand_down({0.5, 0.1, 0.35}));
+  const CartesianPath path = plan_cartesian_path(ik(), valid, start, hand_down({0.5, 0.1, 0.15}));
+  ASSERT_EQ(path.status, CartesianPathStatus::kSuccess) << path.message;
+  const TimedPath fast = time_segments(panda(), {{path.waypoints, valid}});
+  const TimedPath slow = time_segments(panda(), {{path.waypoints, valid, 0.25}});
+  // Velocities scaled by a quarter take four times as long, accelerations twice: in between.
+  EXPECT_GE(slow.duration_s, 2.0 * fast.duration_s - 1e-3);
+  EXPECT_LE(slow.duration_s, 4.0 * fast.duration_s + 1e-3);
+  for (const auto& point : slow.trajectory.points) {
+    for (std::size_t j = 0; j < 7; ++j) {
+      EXPECT_LE(std::abs(point.velocities[j]), 0.25 * panda().limits()[j].velocity * (1 + 1e-6) + 1e-9);
+      EXPECT_LE(std::abs(point.accelerations[j]), 0.25 * panda().limits()[j].acceleration * (1 + 1e-6) + 1e-6);
+    }
+  }
+  for (const double fraction : {0.0, -0.5, 1.5, std::nan("")}) {
+    EXPECT_THROW((void)time_segments(panda(), {{path.waypoints, valid, fraction}}), InvalidInputError) << fraction;
+  }
 }
 
 TEST(CartesianPath, RotationStepsAreAtMostTwoDegrees) {

@@ -644,5 +644,50 @@ TEST(PrimitivePlanner, PlaceBesideATallerTargetComesFromTheSide) {
   EXPECT_NEAR(low.moved, 0.0, 0.001);
 }
 
+// A bar 0.03 m across on the table, picked across its short axis (the planned approach and
+// grasp), and the base-frame direction the fingers open along.
+struct HeldBar {
+  SceneObject bar;
+  Eigen::VectorXd state;
+  double width{0.0};
+  Eigen::Vector3d fingers;
+};
+
+HeldBar grasped_bar() {
+  const SceneObject bar{"bar", ShapeType::kBox, {0.3, 0.03, 0.03}, Pose{Eigen::Vector3d(0.5, 0.0, 0.015), yaw(0.2)}};
+  const std::vector<SceneObject> scene{table(), bar};
+  const PlanReply approached = plan_request(
+      panda_context(),
+      primitive_request({PrimitiveType::kMoveTo, "", "bar", std::nullopt, {}}, ready(), open_hand(), scene));
+  if (approached.status != PlanStatus::kSuccess) throw std::runtime_error("test set-up: " + approached.message);
+  const PlanReply closed =
+      plan_request(panda_context(), primitive_request({PrimitiveType::kGrasp, "bar", "", std::nullopt, {}},
+                                                      last_state(approached), open_hand(), scene));
+  if (closed.status != PlanStatus::kSuccess) throw std::runtime_error("test set-up: " + closed.message);
+  const Eigen::Vector3d fingers = panda().tip_pose(last_state(closed)).linear().col(1);
+  return {bar, last_state(closed), closed.gripper_width, fingers};
+}
+
+TEST(PrimitivePlanner, MotionsBesideOrOnAnObjectAreTimedSlower) {
+  // The release's only motion is its retreat from the object just let go of: every sample within
+  // kNearContactSpeed of the joints' velocity and acceleration limits.
+  const HeldBar held = grasped_bar();
+  const PlanReply opened =
+      plan_request(panda_context(), primitive_request({PrimitiveType::kRelease, "bar", "", std::nullopt, {}},
+                                                      held.state, held.width, {table(), held.bar}));
+  ASSERT_EQ(opened.status, PlanStatus::kSuccess) << opened.message;
+  double velocity = 0.0;
+  double acceleration = 0.0;
+  for (const auto& point : opened.trajectory.points) {
+    for (std::size_t j = 0; j < 7; ++j) {
+      velocity = std::max(velocity, std::abs(point.velocities[j]) / panda().limits()[j].velocity);
+      acceleration = std::max(acceleration, std::abs(point.accelerations[j]) / panda().limits()[j].acceleration);
+    }
+  }
+  EXPECT_LE(velocity, kNearContactSpeed + 1e-6);
+  EXPECT_LE(acceleration, kNearContactSpeed + 1e-6);
+  EXPECT_GT(std::max(velocity, acceleration), 0.5 * kNearContactSpeed) << "time-optimal within the slower limits";
+}
+
 }  // namespace
 }  // namespace showme::planner

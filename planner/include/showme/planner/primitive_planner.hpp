@@ -17,6 +17,11 @@ inline constexpr double kApproachDistance = 0.10;
 inline constexpr double kGraspDepth = 0.02;
 // What a top grasp leaves between the open fingers (the hand's full opening) and the object, m.
 inline constexpr double kFingerMargin = 0.01;
+// A motion planned with a contact allowed (a descent, lift, retreat or stroke beside or on an
+// object) is timed at this fraction of the request's velocity and acceleration scalings: under
+// joint impedance control the arm follows a slow motion within a fraction of the clearances the
+// planner keeps there, and a fast one not (docs/planner.md, "Speed near contact").
+inline constexpr double kNearContactSpeed = 0.25;
 
 // The Panda's ready pose (0, -pi/4, 0, -3pi/4, 0, pi/2, pi/4), where move_away ends when it
 // carries no release pose.

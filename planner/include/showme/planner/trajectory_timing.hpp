@@ -32,17 +32,21 @@ struct TimedPath {
                                   const PathValidity& certified = {});
 
 // One part of a path with the validity it was planned under (its allowed contacts, its gripper
-// width).
+// width), and how fast it may go: a fraction in (0, 1] of the path's velocity and acceleration
+// scalings (a motion close to or in contact with an object goes slower, so the arm tracks it
+// closely).
 struct PathSegment {
   std::vector<Eigen::VectorXd> path;
   StateValidity valid;
+  double speed_fraction{1.0};
 };
 
 // Each segment timed by time_path on its own, at rest where one ends and the next begins, and the
 // samples joined into one trajectory: no blend joins two segments, so a straight Cartesian segment
-// is not cut short at its ends by the corner into the next. Each segment must start where the one
-// before ends. blended and collision_free hold for every segment. Throws InvalidInputError for no
-// segments or an empty one.
+// is not cut short at its ends by the corner into the next. Each segment is timed with the
+// scalings times its speed_fraction, and must start where the one before ends. blended and
+// collision_free hold for every segment. Throws InvalidInputError for no segments, an empty one or
+// a speed_fraction outside (0, 1].
 [[nodiscard]] TimedPath time_segments(const RobotModel& model, const std::vector<PathSegment>& segments,
                                       double velocity_scaling = 1.0, double acceleration_scaling = 1.0,
                                       double check_step_rad = 0.005);
