@@ -32,8 +32,8 @@ using detail::refused;
 constexpr double kContactTolerance = 0.002;
 // move_away retreats first when the hand is nearer than this (m) to the object.
 constexpr double kNearObject = 0.05;
-// Release opens the fingers in steps of this (m) until they fit.
-constexpr double kOpeningStep = 0.005;
+// Release searches its opening down in steps of this (m).
+constexpr double kOpeningStep = 0.0005;
 // The grasp must find the tip within this (m) of the object's shape.
 constexpr double kGraspReach = 0.01;
 // Joint motions through free space keep this far (m) from every object where their ends allow it:
@@ -400,6 +400,25 @@ class PrimitivePlanner {
 
   [[nodiscard]] Eigen::Isometry3d tip() const { return model_.tip_pose(current_); }
 
+  // `object` alone with the hand: no self pairs and the arm's other links unchecked, so the
+  // world's clearance is the hand's (its links and fingers) from `object`.
+  [[nodiscard]] CollisionWorld hand_and(const SceneObject& object) const {
+    CollisionWorldOptions only_object;
+    only_object.self_collision_exclusions.emplace();
+    for (std::size_t i = 0; i < model_.links().size(); ++i) {
+      for (std::size_t j = i + 1; j < model_.links().size(); ++j) {
+        only_object.self_collision_exclusions->emplace_back(model_.links()[i].name, model_.links()[j].name);
+      }
+    }
+    CollisionWorld alone(model_, only_object);
+    alone.set_objects({object});
+    const auto& hand = CollisionWorldOptions{}.end_effector_links;
+    for (const auto& link : model_.links()) {
+      if (std::find(hand.begin(), hand.end(), link.name) == hand.end()) alone.allow(link.name, object.name);
+    }
+    return alone;
+  }
+
   [[nodiscard]] Eigen::Isometry3d held_pose() const { return tip() * held_->pose.to_isometry(); }
 
   // When the held object rests on something (it was just grasped, or placed), a straight lift
@@ -504,32 +523,71 @@ class PrimitivePlanner {
     gripper_note_ = fmt::format("fingers close to {:.3f} m across '{}'", width_, object.name);
   }
 
-  // release(o): the fingers open as far as they fit (up to the hand's opening), then a straight retreat along
-  // -hand z; o stays where it is, as a scene object.
+  // release(o): the fingers open to o's width across them plus kReleaseGap a side (at most the
+  // hand's opening; narrower, down to kLeastReleaseGap a side, where that is not free or comes
+  // within kReleaseClearance of another body), then a straight retreat along -hand z; o stays
+  // where it is, as a scene object.
   void release() {
     const std::string& name = primitive_.object;
     if (held_ && held_->name != name) {
       throw refusal(PlanStatus::kInvalidRequest,
                     fmt::format("{}: the hand holds '{}', not '{}'", notation(), held_->name, name));
     }
-    if (scene_object(name) == nullptr) {
+    SceneObject released;
+    if (const SceneObject* object = scene_object(name)) {
+      released = *object;
+    } else {
       // Not passed as a scene object yet: it stays where the hand holds it.
-      SceneObject object = held(name);
-      object.pose = Pose::from_isometry(held_pose());
-      extra_objects_.push_back(object);
+      released = held(name);
+      released.pose = Pose::from_isometry(held_pose());
+      extra_objects_.push_back(released);
     }
     held_.reset();
     CollisionWorld& open = world({.held = false, .hand_contacts = {name}, .held_contacts = {}});
     check_start(open);
-    for (double width = max_opening_; width > width_; width -= kOpeningStep) {
-      if (!open.in_collision(current_, width)) {
-        width_ = width;
-        break;
-      }
-    }
+    width_ = release_opening(released, open);
     add_line(shifted(tip(), -kApproachDistance * tip().linear().col(2)), open,
              fmt::format("retreat of {:.2f} m from '{}'", kApproachDistance, name));
     gripper_note_ = fmt::format("fingers open to {:.3f} m", width_);
+  }
+
+  // The width the fingers open to to let go of `released`: see release().
+  [[nodiscard]] double release_opening(const SceneObject& released, const CollisionWorld& open) const {
+    const double across = std::max(width_, 2.0 * half_extent(released, tip().linear().col(1)));
+    const double widest = std::min(max_opening_, across + 2.0 * kReleaseGap);
+    const double narrowest = std::min(max_opening_, across + 2.0 * kLeastReleaseGap);
+    if (width_ >= narrowest) return width_;  // already open: o was let go of
+    // The bodies a finger could come near while opening, and how near the hand is to each now.
+    struct Near {
+      std::string name;
+      CollisionWorld alone;
+      double before;
+    };
+    std::vector<Near> near;
+    for (const auto& other : scene()) {
+      if (other.name == released.name) continue;
+      CollisionWorld alone = hand_and(other);
+      const double before = alone.clearance(current_, width_);
+      if (before < kReleaseClearance + 0.5 * (widest - width_)) near.push_back({other.name, std::move(alone), before});
+    }
+    // The first body that `width` brings too near, or none.
+    const auto too_near = [&](double width) -> const Near* {
+      for (const auto& body : near) {
+        // 0.1 mm: FCL's distance tolerance.
+        if (body.alone.clearance(current_, width) < std::min(kReleaseClearance, body.before) - 1e-4) return &body;
+      }
+      return nullptr;
+    };
+    for (double width = widest; width >= narrowest - 1e-9; width -= kOpeningStep) {
+      if (!open.in_collision(current_, width) && too_near(width) == nullptr) return width;
+    }
+    const Near* blocking = too_near(narrowest);
+    throw refusal(PlanStatus::kGoalInCollision,
+                  fmt::format("{}: the fingers cannot open {:.3f} m beyond '{}' without {}", notation(),
+                              narrowest - across, released.name,
+                              blocking != nullptr
+                                  ? fmt::format("coming within {:.3f} m of '{}'", kReleaseClearance, blocking->name)
+                                  : fmt::format("a collision: {}", detail::collision_text(open, current_, narrowest))));
   }
 
   // move_away(o): with a release pose (docs/algorithm.md, "Primitives": the held object put down away from any other
@@ -561,21 +619,7 @@ class PrimitivePlanner {
       near = !resting.empty();
     } else {
       // Near means the hand at o; the arm may pass close to a tall object anywhere.
-      const SceneObject& object = in_scene(name);
-      CollisionWorldOptions only_object;  // no self pairs: the clearance is the hand's from o
-      only_object.self_collision_exclusions.emplace();
-      for (std::size_t i = 0; i < model_.links().size(); ++i) {
-        for (std::size_t j = i + 1; j < model_.links().size(); ++j) {
-          only_object.self_collision_exclusions->emplace_back(model_.links()[i].name, model_.links()[j].name);
-        }
-      }
-      CollisionWorld alone(model_, only_object);
-      alone.set_objects({object});
-      const auto& hand = CollisionWorldOptions{}.end_effector_links;
-      for (const auto& link : model_.links()) {
-        if (std::find(hand.begin(), hand.end(), link.name) == hand.end()) alone.allow(link.name, object.name);
-      }
-      near = alone.clearance(current_, width_) < kNearObject;
+      near = hand_and(in_scene(name)).clearance(current_, width_) < kNearObject;
     }
     CollisionWorld& retreating = world({.held = true, .hand_contacts = {name}, .held_contacts = resting});
     check_start(retreating);

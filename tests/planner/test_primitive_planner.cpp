@@ -4,7 +4,9 @@
 // from the previous reply's last state. The object's final pose is the asked one within 1 mm and
 // 0.5 degrees; every trajectory passes an independent dense collision re-check and the limits;
 // descents and retreats stay on their lines at 1 kHz. Then the refusals: out of reach, nothing
-// held, unknown names, NaNs, an object too wide for the fingers; and a move_pattern.
+// held, unknown names, NaNs, an object too wide for the fingers; a move_pattern; release opening
+// only as far as letting go needs, clear of what lies beside; the motions near contact timed
+// slower.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -666,6 +668,69 @@ HeldBar grasped_bar() {
   if (closed.status != PlanStatus::kSuccess) throw std::runtime_error("test set-up: " + closed.message);
   const Eigen::Vector3d fingers = panda().tip_pose(last_state(closed)).linear().col(1);
   return {bar, last_state(closed), closed.gripper_width, fingers};
+}
+
+// The hand's clearance (its links at `width`) from `object` alone.
+double hand_clearance(const SceneObject& object, const Eigen::VectorXd& q, double width) {
+  CollisionWorldOptions options;
+  options.self_collision_exclusions.emplace();
+  for (std::size_t i = 0; i < panda().links().size(); ++i) {
+    for (std::size_t j = i + 1; j < panda().links().size(); ++j) {
+      options.self_collision_exclusions->emplace_back(panda().links()[i].name, panda().links()[j].name);
+    }
+  }
+  CollisionWorld world(panda(), options);
+  world.set_objects({object});
+  for (const auto& link : panda().links()) {
+    if (std::find(kHandLinks.begin(), kHandLinks.end(), link.name) == kHandLinks.end()) {
+      world.allow(link.name, object.name);
+    }
+  }
+  return world.clearance(q, width);
+}
+
+TEST(PrimitivePlanner, ReleaseOpensAsFarAsLettingGoNeedsAndKeepsClearOfWhatLiesBeside) {
+  const HeldBar held = grasped_bar();
+  // Another bar beside it, parallel, `gap` (m) between their faces, on the side a finger opens to.
+  const auto neighbour = [&](double gap) {
+    SceneObject other = held.bar;
+    other.name = "neighbour";
+    const Eigen::Vector3d across = Eigen::Vector3d(held.fingers.x(), held.fingers.y(), 0.0).normalized();
+    other.pose.position += (held.bar.dimensions[1] + gap) * across;
+    return other;
+  };
+  const auto release = [&](std::vector<SceneObject> scene) {
+    scene.insert(scene.begin(), {table(), held.bar});
+    return plan_request(panda_context(), primitive_request({PrimitiveType::kRelease, "bar", "", std::nullopt, {}},
+                                                           held.state, held.width, scene));
+  };
+  const double across = held.bar.dimensions[1];
+
+  // Alone, and with a neighbour far enough: the bar's width and kReleaseGap a side.
+  for (const double gap : {-1.0, 0.035}) {
+    SCOPED_TRACE(gap < 0.0 ? "alone" : "neighbour 35 mm away");
+    const PlanReply opened = release(gap < 0.0 ? std::vector<SceneObject>{} : std::vector{neighbour(gap)});
+    ASSERT_EQ(opened.status, PlanStatus::kSuccess) << opened.message;
+    EXPECT_NEAR(opened.gripper_width, across + 2.0 * kReleaseGap, 1e-3);
+    if (gap > 0.0) {
+      EXPECT_GE(hand_clearance(neighbour(gap), held.state, opened.gripper_width), kReleaseClearance);
+    }
+  }
+  // A neighbour nearer: less opening, the fingers still kReleaseClearance from it (less FCL's
+  // 0.1 mm distance tolerance).
+  const SceneObject near = neighbour(0.028);
+  ASSERT_GT(hand_clearance(near, held.state, held.width), kReleaseClearance);
+  const PlanReply narrow = release({near});
+  ASSERT_EQ(narrow.status, PlanStatus::kSuccess) << narrow.message;
+  EXPECT_LT(narrow.gripper_width, across + 2.0 * kReleaseGap - 1e-4);
+  EXPECT_GE(narrow.gripper_width, across + 2.0 * kLeastReleaseGap - 1e-9);
+  EXPECT_GE(hand_clearance(near, held.state, narrow.gripper_width), kReleaseClearance - 1e-4);
+  // One already within kReleaseClearance of a finger: no opening lets go without nearing it.
+  const SceneObject touching = neighbour(0.0245);
+  ASSERT_GT(hand_clearance(touching, held.state, held.width), 0.0);
+  const PlanReply blocked = release({touching});
+  EXPECT_EQ(blocked.status, PlanStatus::kGoalInCollision) << blocked.message;
+  EXPECT_NE(blocked.message.find("'neighbour'"), std::string::npos) << blocked.message;
 }
 
 TEST(PrimitivePlanner, MotionsBesideOrOnAnObjectAreTimedSlower) {

@@ -17,6 +17,14 @@ inline constexpr double kApproachDistance = 0.10;
 inline constexpr double kGraspDepth = 0.02;
 // What a top grasp leaves between the open fingers (the hand's full opening) and the object, m.
 inline constexpr double kFingerMargin = 0.01;
+// How far (m) release opens the fingers beyond the released object's faces, on each side: enough
+// to let go of it and to leave it behind on the retreat, and no wider, so that the fingers keep
+// away from what lies beside it. Where that is not free, down to kLeastReleaseGap.
+inline constexpr double kReleaseGap = 0.005;
+inline constexpr double kLeastReleaseGap = 0.001;
+// The opening fingers come no nearer than this (m) to any other body they were farther from (the
+// physics world counts a contact from 1 mm), and no nearer to one they were already within it of.
+inline constexpr double kReleaseClearance = 0.003;
 // A motion planned with a contact allowed (a descent, lift, retreat or stroke beside or on an
 // object) is timed at this fraction of the request's velocity and acceleration scalings: under
 // joint impedance control the arm follows a slow motion within a fraction of the clearances the
