@@ -32,6 +32,8 @@ using detail::refused;
 constexpr double kContactTolerance = 0.002;
 // move_away retreats first when the hand is nearer than this (m) to the object.
 constexpr double kNearObject = 0.05;
+// A pattern pose inside its target is raised onto the target's surface to within this (m).
+constexpr double kSurfaceResolution = 1e-4;
 // Release searches its opening down in steps of this (m).
 constexpr double kOpeningStep = 0.0005;
 // The grasp must find the tip within this (m) of the object's shape.
@@ -713,9 +715,46 @@ class PrimitivePlanner {
     return goal;
   }
 
-  // move_pattern(o, bg): o, held, along pattern (its poses in bg's frame): a joint motion to
-  // 0.10 m above the first pose, a descent, then straight strokes through the others, o allowed
-  // to touch bg.
+  // `pose` (the held object's, base frame) where it would put the object's centre over `target`
+  // and the object into it, raised until the object rests on it (within kSurfaceResolution); any
+  // other pose as it is (one beside the target, pressing against its side, is the pattern's).
+  [[nodiscard]] Eigen::Isometry3d raised_onto(const Eigen::Isometry3d& pose, const SceneObject& target) const {
+    const Eigen::Vector3d below(pose.translation().x(), pose.translation().y(), target.pose.position.z());
+    if (outside_by(target, below) > 0.0) return pose;
+    CollisionWorld probe = context_.collision_world();
+    probe.set_objects({target});
+    SceneObject object = *held_;
+    // As in touched_by_held: the object at tip^-1 pose in the tip frame is at `pose` whatever the
+    // arm's state, and only its pairs with the target count.
+    const Eigen::Isometry3d to_tip = model_.tip_pose(current_).inverse();
+    const auto inside = [&](double lift) {
+      object.pose = Pose::from_isometry(to_tip * shifted(pose, lift * kUp));
+      probe.attach(object);
+      const auto pairs = probe.all_collisions(current_, width_);
+      return std::any_of(pairs.begin(), pairs.end(), [&](const CollidingPair& pair) {
+        return (pair.first == object.name && pair.second == target.name) ||
+               (pair.first == target.name && pair.second == object.name);
+      });
+    };
+    if (!inside(0.0)) return pose;
+    SceneObject placed = *held_;
+    placed.pose = Pose::from_isometry(pose);
+    // Raised by both heights, the object is above the target wherever it was.
+    double low = 0.0;
+    double high = 2.0 * (half_extent(target, kUp) + half_extent(placed, kUp));
+    if (inside(high)) return pose;
+    while (high - low > kSurfaceResolution) {
+      const double middle = 0.5 * (low + high);
+      (inside(middle) ? low : high) = middle;
+    }
+    return shifted(pose, high * kUp);
+  }
+
+  // move_pattern(o, bg): o, held, along pattern (its poses in bg's frame, each raised onto bg's
+  // top where it would put o inside bg from above): a joint motion to 0.10 m above the first pose, a
+  // descent, then straight strokes through the others, o allowed to touch bg. A stroke presses o
+  // onto bg no harder than the arm's tracking does: a pose inside bg would push o up in the
+  // fingers.
   void move_pattern() {
     const std::string& name = primitive_.object;
     const SceneObject& object = held(name);
@@ -724,7 +763,8 @@ class PrimitivePlanner {
       throw refusal(PlanStatus::kInvalidRequest, fmt::format("{}: the pattern has no pose", notation()));
     std::vector<Eigen::Isometry3d> tips;
     for (const auto& pose : primitive_.pattern) {
-      tips.push_back(target.pose.to_isometry() * pose.to_isometry() * object.pose.to_isometry().inverse());
+      tips.push_back(raised_onto(target.pose.to_isometry() * pose.to_isometry(), target) *
+                     object.pose.to_isometry().inverse());
     }
     lift_if_resting(name);
     CollisionWorld& free = world({.held = true, .hand_contacts = {}, .held_contacts = {}});

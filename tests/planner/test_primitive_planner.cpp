@@ -4,9 +4,9 @@
 // from the previous reply's last state. The object's final pose is the asked one within 1 mm and
 // 0.5 degrees; every trajectory passes an independent dense collision re-check and the limits;
 // descents and retreats stay on their lines at 1 kHz. Then the refusals: out of reach, nothing
-// held, unknown names, NaNs, an object too wide for the fingers; a move_pattern; release opening
-// only as far as letting go needs, clear of what lies beside; the motions near contact timed
-// slower.
+// held, unknown names, NaNs, an object too wide for the fingers; a move_pattern, one pressing into
+// its target raised onto it; release opening only as far as letting go needs, clear of what lies
+// beside; the motions near contact timed slower.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -16,6 +16,7 @@
 #include <random>
 
 #include "panda_states.hpp"
+#include "showme/core/scene_object_geometry.hpp"
 #include "showme/planner/collision_world.hpp"
 #include "showme/planner/planning_context.hpp"
 #include "showme/planner/primitive_planner.hpp"
@@ -752,6 +753,38 @@ TEST(PrimitivePlanner, MotionsBesideOrOnAnObjectAreTimedSlower) {
   EXPECT_LE(velocity, kNearContactSpeed + 1e-6);
   EXPECT_LE(acceleration, kNearContactSpeed + 1e-6);
   EXPECT_GT(std::max(velocity, acceleration), 0.5 * kNearContactSpeed) << "time-optimal within the slower limits";
+}
+
+TEST(PrimitivePlanner, PatternPosesInsideTheTargetAreRaisedOntoItsTop) {
+  const Held held = grasped_cup();
+  const SceneObject& tray = held.scene[1];
+  // The cup's centre over the tray, its bottom 3 mm into the tray's top (the tray's centre is
+  // half its height below it), three strokes.
+  const double resting = 0.5 * tray.dimensions[2] + 0.5 * held.attached.dimensions[2];
+  std::vector<Pose> pattern;
+  for (const auto& [x, y] : std::vector<std::pair<double, double>>{{-0.01, 0.0}, {0.01, 0.0}, {0.01, 0.01}}) {
+    pattern.push_back({Eigen::Vector3d(x, y, resting - 0.003), yaw(0.0)});
+  }
+  const PlanRequest request = primitive_request({PrimitiveType::kMovePattern, "cup", "tray", std::nullopt, pattern},
+                                                held.state, held.width, held.scene, held.attached);
+  const PlanReply reply = plan_request(panda_context(), request);
+  ASSERT_EQ(reply.status, PlanStatus::kSuccess) << reply.message;
+  // Over the tray (after the lift off the table and the carry), the cup's bottom never below the
+  // tray's top, and on it along the strokes.
+  SceneObject cup = held.attached;
+  const double top = tray.pose.position.z() + 0.5 * tray.dimensions[2];
+  double lowest = 1.0;
+  for (const auto& point : reply.trajectory.points) {
+    cup.pose = Pose::from_isometry(panda().tip_pose(state_of(point)) * held.attached.pose.to_isometry());
+    if ((cup.pose.position - tray.pose.position).head<2>().norm() > 0.02) continue;
+    lowest = std::min(lowest, cup.pose.position.z() - half_extent(cup, Eigen::Vector3d::UnitZ()));
+  }
+  EXPECT_GT(lowest, top - 2e-4) << "the cup " << (top - lowest) * 1000 << " mm into the tray";
+  EXPECT_LT(lowest, top + 2e-4) << "the strokes rest on the tray";
+  const Eigen::Isometry3d reached = panda().tip_pose(last_state(reply)) * held.attached.pose.to_isometry();
+  const Eigen::Isometry3d asked = tray.pose.to_isometry() * pattern.back().to_isometry();
+  EXPECT_LT((reached.translation() - asked.translation()).head<2>().norm(), 0.001) << "raised, not moved aside";
+  EXPECT_NEAR(reached.translation().z() - asked.translation().z(), 0.003, 2e-4);
 }
 
 }  // namespace
