@@ -98,13 +98,17 @@ TEST(ReplicaEvaluation, ReplicatesTheTenTasksInThePhysicsWorldAndNamesWhyEachFai
   const std::string table = replica_table_markdown(cases);
   std::cout << table;
   const auto replicated = std::count_if(cases.begin(), cases.end(), [](const ReplicaCase& c) { return c.succeeded(); });
-  // The goal is six of ten (docs/results.md); four replicate today, toast among them (its glass
-  // clinked against the other), the others refused at a grasp the Franka Hand cannot make or
-  // failed by a slip or a contact, each with its reason. A floor, so that a regression shows.
-  EXPECT_GE(replicated, 4) << table;
-  const auto toast = std::find_if(cases.begin(), cases.end(), [](const ReplicaCase& c) { return c.task == "toast"; });
-  ASSERT_NE(toast, cases.end());
-  EXPECT_TRUE(toast->succeeded()) << toast->failure;
+  // Six of ten replicate (the goal, docs/results.md): toast since its glass is grasped with the
+  // fingers off the faces clinked against the other, weigh_and_box since release keeps the fingers
+  // clear of the box's other profiles and slow motions near contact keep a finger off the scale,
+  // mark_profile since the stamp rests on the pad rather than being pushed into it. The others are
+  // refused at a grasp the Franka Hand cannot make, each with its reason.
+  EXPECT_GE(replicated, 6) << table;
+  for (const char* task : {"toast", "clean_cooker", "move_profile", "move_assembly", "weigh_and_box", "mark_profile"}) {
+    const auto found = std::find_if(cases.begin(), cases.end(), [&](const ReplicaCase& c) { return c.task == task; });
+    ASSERT_NE(found, cases.end()) << task;
+    EXPECT_TRUE(found->succeeded()) << task << ": " << found->failure;
+  }
   for (const ReplicaCase& replica : cases) {
     if (!replica.succeeded()) {
       EXPECT_FALSE(replica.failure.empty()) << replica.demonstration << ": a failure names its reason";

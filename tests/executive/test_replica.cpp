@@ -51,19 +51,14 @@ double success_time(const ExecutionReport& report, const std::string& name) {
 // The physics of a replica that succeeded: nothing touched that no action planned, nothing slipped
 // in the hand, no joint past its torque limit, and the objects came to rest before the judging.
 // Returns the final poses once settled.
-// `contacts_known`: unplanned contacts docs/results.md reports as a known failure are printed,
-// not failed on.
-std::vector<ElementPose> settled_physically(SimulatedCell& simulation, const TaskPlan& plan,
-                                            bool contacts_known = false) {
+std::vector<ElementPose> settled_physically(SimulatedCell& simulation, const TaskPlan& plan) {
   ReplicaPhysics physics = simulation.physics(plan);
   physics.settling = simulation.settle();
   for (const auto& contact : physics.unplanned_contacts) {
     std::cout << "unplanned contact at " << contact.time_s << " s: " << contact.body_a << " - " << contact.body_b
               << "\n";
   }
-  if (!contacts_known) {
-    EXPECT_TRUE(physics.unplanned_contacts.empty()) << physics.unplanned_contacts.size() << " unplanned";
-  }
+  EXPECT_TRUE(physics.unplanned_contacts.empty()) << physics.unplanned_contacts.size() << " unplanned";
   EXPECT_TRUE(physics.slips.empty()) << physics.slips.front().object << " slipped";
   EXPECT_LE(physics.peak_torque_fraction, 1.0);
   EXPECT_TRUE(physics.settling->settled);
@@ -195,9 +190,9 @@ TEST(Replica, WeighAndBoxSucceedsWithoutAProfileItOnlyPassedBy) {
     if (status.state == NodeState::kRunning) simulation.begin_node(status.node_id, status.node_name);
   });
   ASSERT_TRUE(report.succeeded) << report.failure;
-  // Known failure (docs/results.md): a finger opening to let go of profile_c in the box touches
-  // profile_b2 beside it.
-  report.final_object_poses = settled_physically(simulation, plan, /*contacts_known=*/true);
+  // The fingers open to let go of profile_c in the box no further than keeps them clear of
+  // profile_b2 beside it (docs/planner.md, release).
+  report.final_object_poses = settled_physically(simulation, plan);
   const auto placements = check_placements(plan, report.final_object_poses);
   ASSERT_EQ(placements.size(), 1U);
   EXPECT_EQ(placements[0].target, "box");
