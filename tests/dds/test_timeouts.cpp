@@ -5,6 +5,8 @@
 #include <signal.h>
 
 #include <chrono>
+#include <filesystem>
+#include <fstream>
 #include <string>
 #include <thread>
 
@@ -26,6 +28,20 @@ using namespace std::chrono_literals;
 // Domains no other test uses.
 constexpr dds_domainid_t kSlowReplyDomain = 126;
 constexpr dds_domainid_t kUnacknowledgedDomain = 128;
+
+// Whether every thread of `pid` is stopped (state T in /proc/PID/task/TID/stat). kill(SIGSTOP)
+// returns before the signal has stopped them all, and a thread not yet stopped still acknowledges.
+bool all_threads_stopped(pid_t pid) {
+  std::error_code error;
+  for (const auto& task : std::filesystem::directory_iterator("/proc/" + std::to_string(pid) + "/task", error)) {
+    std::ifstream stat(task.path() / "stat");
+    std::string line;
+    std::getline(stat, line);
+    const auto name_end = line.rfind(')');  // the command name may hold spaces and parentheses
+    if (name_end == std::string::npos || name_end + 2 >= line.size() || line[name_end + 2] != 'T') return false;
+  }
+  return !error;
+}
 
 TEST(Check, MapsATimeoutToTimeoutError) {
   try {
@@ -63,6 +79,11 @@ TEST_F(TimeoutTest, AWriteNoReaderAcknowledgesTimesOut) {
   dds::Reader<JointState> echoes(participant, topics.out());  // so that the peer's echo finds a reader
   ASSERT_TRUE(writer.wait_for_readers(1, 10s)) << "the peer's reader did not match";
   ASSERT_EQ(::kill(peer.pid(), SIGSTOP), 0);
+  const auto deadline = std::chrono::steady_clock::now() + 10s;
+  while (!all_threads_stopped(peer.pid()) && std::chrono::steady_clock::now() < deadline) {
+    std::this_thread::sleep_for(1ms);
+  }
+  ASSERT_TRUE(all_threads_stopped(peer.pid())) << "the peer did not stop";
   writer.write(JointState{
       .robot = "panda", .time_s = 1.0, .names = {}, .positions = {}, .velocities = {}, .gripper_width = 0.0});
   const auto start = std::chrono::steady_clock::now();
