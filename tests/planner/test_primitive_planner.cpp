@@ -78,6 +78,18 @@ std::vector<SceneObject> layout(std::mt19937_64& rng) {
   }
 }
 
+// A world's options without any self pair: its clearance is the arm's from the objects alone.
+CollisionWorldOptions without_self_pairs() {
+  CollisionWorldOptions options;
+  options.self_collision_exclusions.emplace();
+  for (std::size_t i = 0; i < panda().links().size(); ++i) {
+    for (std::size_t j = i + 1; j < panda().links().size(); ++j) {
+      options.self_collision_exclusions->emplace_back(panda().links()[i].name, panda().links()[j].name);
+    }
+  }
+  return options;
+}
+
 Eigen::VectorXd last_state(const PlanReply& reply) {
   const auto& positions = reply.trajectory.points.back().positions;
   return Eigen::Map<const Eigen::VectorXd>(positions.data(), static_cast<Eigen::Index>(positions.size()));
@@ -368,16 +380,22 @@ std::vector<SceneObject> two_boxes() {
           {"tray", ShapeType::kBox, {0.06, 0.06, 0.05}, Pose{Eigen::Vector3d(0.5, -0.15, 0.025), yaw(-0.2)}}};
 }
 
-Held grasped_cup() {
-  const auto scene = two_boxes();
+// The grasp(name) reply after move_to(name) from the ready pose, both planned in `scene`.
+PlanReply picked(const std::string& name, const std::vector<SceneObject>& scene) {
   const PlanReply approached = plan_request(
       panda_context(),
-      primitive_request({PrimitiveType::kMoveTo, "", "cup", std::nullopt, {}}, ready(), open_hand(), scene));
+      primitive_request({PrimitiveType::kMoveTo, "", name, std::nullopt, {}}, ready(), open_hand(), scene));
   if (approached.status != PlanStatus::kSuccess) throw std::runtime_error("test set-up: " + approached.message);
   const PlanReply closed =
-      plan_request(panda_context(), primitive_request({PrimitiveType::kGrasp, "cup", "", std::nullopt, {}},
+      plan_request(panda_context(), primitive_request({PrimitiveType::kGrasp, name, "", std::nullopt, {}},
                                                       last_state(approached), open_hand(), scene));
   if (closed.status != PlanStatus::kSuccess) throw std::runtime_error("test set-up: " + closed.message);
+  return closed;
+}
+
+Held grasped_cup() {
+  const auto scene = two_boxes();
+  const PlanReply closed = picked("cup", scene);
   Held held;
   held.state = last_state(closed);
   held.width = closed.gripper_width;
@@ -393,7 +411,7 @@ Held grasped_cup() {
 // "Clearance"). Every sample of the joint motion to above the grasp keeps kMotionClearance from
 // it, less what the sampling between checked states may lose.
 TEST(PrimitivePlanner, JointMotionsKeepClearOfWhatTheyPass) {
-  const SceneObject wall{"pole",
+  const SceneObject pole{"pole",
                          ShapeType::kBox,
                          {0.05, 0.05, 0.5},
                          Pose{Eigen::Vector3d(0.45, 0.15, 0.25), Eigen::Quaterniond::Identity()}};
@@ -401,20 +419,13 @@ TEST(PrimitivePlanner, JointMotionsKeepClearOfWhatTheyPass) {
                         ShapeType::kBox,
                         {0.04, 0.04, 0.08},
                         Pose{Eigen::Vector3d(0.45, 0.35, 0.04), Eigen::Quaterniond::Identity()}};
-  CollisionWorldOptions only_wall;  // the clearance of the arm from the wall, not from itself
-  only_wall.self_collision_exclusions.emplace();
-  for (std::size_t i = 0; i < panda().links().size(); ++i) {
-    for (std::size_t j = i + 1; j < panda().links().size(); ++j) {
-      only_wall.self_collision_exclusions->emplace_back(panda().links()[i].name, panda().links()[j].name);
-    }
-  }
-  CollisionWorld measure(panda(), only_wall);
-  measure.set_objects({wall});
-  measure.allow(panda().links().front().name, wall.name);
+  CollisionWorld measure(panda(), without_self_pairs());  // the arm's clearance from the pole alone
+  measure.set_objects({pole});
+  measure.allow(panda().links().front().name, pole.name);
   double nearest = 1.0;
   for (int run = 0; run < 5; ++run) {
     const PlanRequest request = primitive_request({PrimitiveType::kMoveTo, "", box.name, std::nullopt, {}}, ready(),
-                                                  open_hand(), {table(), wall, box});
+                                                  open_hand(), {table(), pole, box});
     const PlanReply reply = plan_request(panda_context(), request);
     ASSERT_EQ(reply.status, PlanStatus::kSuccess) << reply.message;
     const Eigen::Vector3d above =
@@ -659,28 +670,14 @@ struct HeldBar {
 HeldBar grasped_bar() {
   const SceneObject bar{"bar", ShapeType::kBox, {0.3, 0.03, 0.03}, Pose{Eigen::Vector3d(0.5, 0.0, 0.015), yaw(0.2)}};
   const std::vector<SceneObject> scene{table(), bar};
-  const PlanReply approached = plan_request(
-      panda_context(),
-      primitive_request({PrimitiveType::kMoveTo, "", "bar", std::nullopt, {}}, ready(), open_hand(), scene));
-  if (approached.status != PlanStatus::kSuccess) throw std::runtime_error("test set-up: " + approached.message);
-  const PlanReply closed =
-      plan_request(panda_context(), primitive_request({PrimitiveType::kGrasp, "bar", "", std::nullopt, {}},
-                                                      last_state(approached), open_hand(), scene));
-  if (closed.status != PlanStatus::kSuccess) throw std::runtime_error("test set-up: " + closed.message);
+  const PlanReply closed = picked("bar", scene);
   const Eigen::Vector3d fingers = panda().tip_pose(last_state(closed)).linear().col(1);
   return {bar, last_state(closed), closed.gripper_width, fingers};
 }
 
 // The hand's clearance (its links at `width`) from `object` alone.
 double hand_clearance(const SceneObject& object, const Eigen::VectorXd& q, double width) {
-  CollisionWorldOptions options;
-  options.self_collision_exclusions.emplace();
-  for (std::size_t i = 0; i < panda().links().size(); ++i) {
-    for (std::size_t j = i + 1; j < panda().links().size(); ++j) {
-      options.self_collision_exclusions->emplace_back(panda().links()[i].name, panda().links()[j].name);
-    }
-  }
-  CollisionWorld world(panda(), options);
+  CollisionWorld world(panda(), without_self_pairs());
   world.set_objects({object});
   for (const auto& link : panda().links()) {
     if (std::find(kHandLinks.begin(), kHandLinks.end(), link.name) == kHandLinks.end()) {
