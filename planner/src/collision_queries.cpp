@@ -15,6 +15,7 @@ namespace showme::planner {
 namespace {
 
 using detail::capsule_box_distance;
+using detail::capsule_capsule_distance;
 using detail::kDistanceTolerance;
 using detail::Kind;
 using detail::kTreeThreshold;
@@ -76,7 +77,9 @@ std::optional<CollidingPair> CollisionWorld::Impl::collide(Scratch& scratch, std
   };
   for (const auto& pair : self_pairs) {
     if (!scratch.boxes[pair.a].overlaps(scratch.boxes[pair.b])) continue;
-    if (touching(fcl_body(scratch, pair.a), fcl_body(scratch, pair.b)) && found(shape_pair_names(pair))) return first;
+    const bool touches = both_capsules(pair) ? capsule_distance(scratch, pair) <= 0.0
+                                             : touching(fcl_body(scratch, pair.a), fcl_body(scratch, pair.b));
+    if (touches && found(shape_pair_names(pair))) return first;
   }
   if (attached) {
     const std::size_t a = shapes.size();
@@ -123,30 +126,52 @@ double CollisionWorld::Impl::clearance(Scratch& scratch) const {
   return best;
 }
 
-double CollisionWorld::Impl::clearance_within(Scratch& scratch, double cap) const {
-  double best = cap;
-  const auto consider = [&](std::size_t b, const fcl::CollisionObjectd& other, const Box& other_box,
-                            const SceneEntry* entry = nullptr) {
-    if (scratch.boxes[b].gap(other_box) >= best) return true;
+double CollisionWorld::Impl::clearance_within(Scratch& scratch, double cap, const std::vector<double>* ratios,
+                                              double* isotropic) const {
+  double best = cap;        // the result (plus the tolerance), self pairs divided by their ratios
+  double plain_best = cap;  // the plain clearance (plus the tolerance), for `isotropic`
+  // A pair is skipped when its boxes' gap shows it cannot lower either; a ratio of 0 (the pair's
+  // relative pose fixed along the segment) never lowers the result, except by touching here.
+  // `other` gives the other FCL object, placed only when FCL is asked.
+  const auto consider = [&](std::size_t b, const auto& other, const Box& other_box,
+                            const SceneEntry* entry = nullptr, double ratio = 1.0,
+                            const ShapePair* pair = nullptr) {
+    const double gap = scratch.boxes[b].gap(other_box);
+    if (gap >= ratio * best && (isotropic == nullptr || gap >= plain_best)) return true;
     double distance = 0.0;
-    if (entry != nullptr && entry->kind == Kind::kBox && b < shapes.size() && shapes[b].kind == Kind::kCapsule) {
+    if (pair != nullptr && both_capsules(*pair)) {
+      distance = capsule_distance(scratch, *pair);
+    } else if (entry != nullptr && entry->kind == Kind::kBox && b < shapes.size() && shapes[b].kind == Kind::kCapsule) {
       distance =
           capsule_box_distance(scratch.transforms[b], shapes[b].size[0], shapes[b].size[1], entry->pose, entry->size);
     } else {
       fcl::DistanceRequestd request;
       fcl::DistanceResultd result;
-      distance = fcl::distance(&fcl_body(scratch, b), &other, request, result);
+      distance = fcl::distance(&fcl_body(scratch, b), &other(), request, result);
     }
-    best = std::min(best, distance);
+    plain_best = std::min(plain_best, distance);
+    if (distance <= kDistanceTolerance) {
+      best = std::min(best, distance);
+    } else if (ratio > 0.0) {
+      best = std::min(best, (distance - kDistanceTolerance) / ratio + kDistanceTolerance);
+    }
     return best > kDistanceTolerance;
   };
-  for (const auto& pair : self_pairs) {
-    if (!consider(pair.a, fcl_body(scratch, pair.b), scratch.boxes[pair.b])) return best - kDistanceTolerance;
+  const auto result = [&] {
+    if (isotropic != nullptr) *isotropic = std::min(plain_best, best) - kDistanceTolerance;
+    return best - kDistanceTolerance;
+  };
+  for (std::size_t k = 0; k < self_pairs.size(); ++k) {
+    const auto& pair = self_pairs[k];
+    const double ratio = ratios == nullptr ? 1.0 : (*ratios)[k];
+    const auto other = [&]() -> const fcl::CollisionObjectd& { return fcl_body(scratch, pair.b); };
+    if (!consider(pair.a, other, scratch.boxes[pair.b], nullptr, ratio, &pair)) return result();
   }
   const std::size_t a = shapes.size();
   if (attached) {
     for (const auto s : attached_vs_shapes) {
-      if (!consider(a, fcl_body(scratch, s), scratch.boxes[s])) return best - kDistanceTolerance;
+      const auto other = [&]() -> const fcl::CollisionObjectd& { return fcl_body(scratch, s); };
+      if (!consider(a, other, scratch.boxes[s])) return result();
     }
   }
   if (!scene.empty()) {
@@ -156,11 +181,25 @@ double CollisionWorld::Impl::clearance_within(Scratch& scratch, double cap) cons
       const std::size_t owner = body_owner(b);
       for (const SceneEntry* entry : scratch.candidates) {
         if (entry->allowed_with[owner] != 0) continue;
-        if (!consider(b, *entry->fcl_object, entry->box, entry)) return best - kDistanceTolerance;
+        const auto other = [entry]() -> const fcl::CollisionObjectd& { return *entry->fcl_object; };
+        if (!consider(b, other, entry->box, entry)) return result();
       }
     }
   }
-  return best - kDistanceTolerance;
+  return result();
+}
+
+void CollisionWorld::Impl::set_pair_ratios(Scratch& scratch, const Eigen::VectorXd& step) const {
+  double bound = 0.0;
+  for (std::size_t j = 0; j < levers.size(); ++j) bound += levers[j] * std::abs(step[static_cast<Eigen::Index>(j)]);
+  scratch.pair_ratios.assign(self_pairs.size(), 1.0);
+  if (!(bound > 0.0)) return;
+  for (std::size_t k = 0; k < self_pairs.size(); ++k) {
+    double pair_bound = 0.0;
+    for (std::size_t j = 0; j < levers.size(); ++j)
+      pair_bound += self_pair_levers[k][j] * std::abs(step[static_cast<Eigen::Index>(j)]);
+    scratch.pair_ratios[k] = std::min(1.0, pair_bound / bound);
+  }
 }
 
 bool CollisionWorld::in_collision(const Eigen::VectorXd& q, std::optional<double> gripper_width) const {

@@ -48,6 +48,46 @@ double capsule_box_distance(const Eigen::Isometry3d& capsule, double radius, dou
   return best - (b - a) * length - radius;
 }
 
+double capsule_capsule_distance(const Eigen::Isometry3d& a, double radius_a, double length_a,
+                                const Eigen::Isometry3d& b, double radius_b, double length_b) {
+  // Closest points of segments p1 + s d1 and p2 + t d2, s and t in [0, 1] (Ericson, Real-Time
+  // Collision Detection, 5.1.9).
+  const Eigen::Vector3d d1 = a.linear().col(2) * length_a;
+  const Eigen::Vector3d d2 = b.linear().col(2) * length_b;
+  const Eigen::Vector3d p1 = a.translation() - 0.5 * d1;
+  const Eigen::Vector3d p2 = b.translation() - 0.5 * d2;
+  const Eigen::Vector3d r = p1 - p2;
+  const double aa = d1.squaredNorm();
+  const double ee = d2.squaredNorm();
+  const double f = d2.dot(r);
+  constexpr double kEpsilon = 1e-18;
+  double s = 0.0;
+  double t = 0.0;
+  if (aa <= kEpsilon && ee <= kEpsilon) {
+    // Both degenerate: two spheres.
+  } else if (aa <= kEpsilon) {
+    t = std::clamp(f / ee, 0.0, 1.0);
+  } else {
+    const double c = d1.dot(r);
+    if (ee <= kEpsilon) {
+      s = std::clamp(-c / aa, 0.0, 1.0);
+    } else {
+      const double bb = d1.dot(d2);
+      const double denominator = aa * ee - bb * bb;
+      s = denominator > 0.0 ? std::clamp((bb * f - c * ee) / denominator, 0.0, 1.0) : 0.0;
+      t = (bb * s + f) / ee;
+      if (t < 0.0) {
+        t = 0.0;
+        s = std::clamp(-c / aa, 0.0, 1.0);
+      } else if (t > 1.0) {
+        t = 1.0;
+        s = std::clamp((bb - c) / aa, 0.0, 1.0);
+      }
+    }
+  }
+  return ((p1 + s * d1) - (p2 + t * d2)).norm() - radius_a - radius_b;
+}
+
 double bounding_radius(Kind kind, const Eigen::Vector3d& size) {
   switch (kind) {
     case Kind::kBox:

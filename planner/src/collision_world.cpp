@@ -83,6 +83,24 @@ void CollisionWorld::Impl::refresh() {
       levers[j] = std::max(levers[j], lever(reach[j][tip], attached_origin, attached_kind, attached_size));
     }
   }
+  // A joint that moves both links of a pair, or neither, leaves their relative pose as it is.
+  self_pair_levers.clear();
+  {
+    const auto& reach = model.joint_reach();
+    for (const auto& pair : self_pairs) {
+      const LinkShape& a = shapes[pair.a];
+      const LinkShape& b = shapes[pair.b];
+      std::vector<double> pair_levers(reach.size(), 0.0);
+      for (std::size_t j = 0; j < reach.size(); ++j) {
+        const bool moves_a = reach[j][a.link] >= 0.0;
+        const bool moves_b = reach[j][b.link] >= 0.0;
+        if (moves_a == moves_b) continue;
+        const LinkShape& moved = moves_a ? a : b;
+        pair_levers[j] = std::min(levers[j], lever(reach[j][moved.link], moved.origin, moved.kind, moved.size));
+      }
+      self_pair_levers.push_back(std::move(pair_levers));
+    }
+  }
   attached_vs_shapes.clear();
   if (attached) {
     for (std::size_t s = 0; s < shapes.size(); ++s) {

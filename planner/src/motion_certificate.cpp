@@ -69,12 +69,15 @@ bool CollisionWorld::Impl::path_free(const std::vector<Eigen::VectorXd>& path, d
   if (path.empty()) return true;
   ScratchLease lease{*this, acquire()};
   Scratch& scratch = *lease.scratch;
-  auto clear = [&](const Eigen::VectorXd& q) {
+  // Along one segment, self pairs count with their own (smaller) relative motion bound; a ball
+  // kept from one segment to the next is the plain clearance, valid in every direction.
+  auto clear_along = [&](const Eigen::VectorXd& q) {
     place(scratch, q, gripper_width);
-    return clearance_within(scratch, kCertificateCap);
+    return clearance_within(scratch, kCertificateCap, &scratch.pair_ratios);
   };
   const Eigen::VectorXd* centre = &path.front();
-  double centre_clearance = clear(*centre);
+  place(scratch, *centre, gripper_width);
+  double centre_clearance = clearance_within(scratch, kCertificateCap);
   if (centre_clearance <= 0.0) return false;
   for (std::size_t i = 1; i < path.size(); ++i) {
     const Eigen::VectorXd& to = path[i];
@@ -82,10 +85,13 @@ bool CollisionWorld::Impl::path_free(const std::vector<Eigen::VectorXd>& path, d
     // The segment's start lies in the centre's ball: its clearance is at least what is left of it.
     const Eigen::VectorXd& from = path[i - 1];
     const double from_clearance = centre_clearance - motion_bound(*centre, from);
-    const double to_clearance = clear(to);
-    if (to_clearance <= 0.0 || !walk(from, from_clearance, to, to_clearance, clear)) return false;
+    set_pair_ratios(scratch, to - from);
+    place(scratch, to, gripper_width);
+    double to_plain = 0.0;
+    const double to_clearance = clearance_within(scratch, kCertificateCap, &scratch.pair_ratios, &to_plain);
+    if (to_clearance <= 0.0 || !walk(from, from_clearance, to, to_clearance, clear_along)) return false;
     centre = &to;
-    centre_clearance = to_clearance;
+    centre_clearance = to_plain;
   }
   return true;
 }

@@ -10,6 +10,7 @@
 #include <fcl/geometry/shape/sphere.h>
 #include <fcl/narrowphase/collision.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <iostream>
@@ -345,6 +346,45 @@ TEST(CollisionWorld, BroadPhaseAgreesWithBruteForceOnRandomScenes) {
   // The scenes are cluttered enough to exercise both answers.
   EXPECT_GT(colliding, checked / 10);
   EXPECT_LT(colliding, checked * 9 / 10);
+}
+
+// The self pairs (capsule pairs in closed form, the others with FCL) against FCL on every link
+// pair the self-collision model keeps, no broad phase.
+TEST(CollisionWorld, SelfCollisionsAgreeWithBruteForceOnRandomStates) {
+  const CollisionWorld world(panda(), panda_self_collision());
+  const auto& excluded = panda_self_collision().pairs();
+  const auto& links = panda().links();
+  std::mt19937_64 random(11);
+  int colliding = 0;
+  constexpr int kStates = 3000;
+  for (int n = 0; n < kStates; ++n) {
+    const Eigen::VectorXd q = random_state(random);
+    const auto poses = panda().link_poses(q);
+    std::set<std::string> expected;
+    for (std::size_t i = 0; i < links.size(); ++i) {
+      for (std::size_t j = i + 1; j < links.size(); ++j) {
+        const auto pair = std::find_if(excluded.begin(), excluded.end(), [&](const NamePair& e) {
+          return (e.first == links[i].name && e.second == links[j].name) ||
+                 (e.first == links[j].name && e.second == links[i].name);
+        });
+        if (pair != excluded.end()) continue;
+        for (const auto& a : links[i].shapes) {
+          for (const auto& b : links[j].shapes) {
+            const fcl::CollisionObjectd first(geometry(a.kind, a.size), poses[i] * a.origin);
+            const fcl::CollisionObjectd second(geometry(b.kind, b.size), poses[j] * b.origin);
+            fcl::CollisionResultd result;
+            if (fcl::collide(&first, &second, fcl::CollisionRequestd(), result) > 0)
+              expected.insert(links[i].name + "|" + links[j].name);
+          }
+        }
+      }
+    }
+    std::set<std::string> got;
+    for (const auto& pair : world.all_collisions(q)) got.insert(pair.first + "|" + pair.second);
+    ASSERT_EQ(got, expected) << "state " << n;
+    colliding += expected.empty() ? 0 : 1;
+  }
+  EXPECT_GT(colliding, kStates / 20);
 }
 
 TEST(CollisionWorld, ObjectsAreAddedAndRemovedByName) {

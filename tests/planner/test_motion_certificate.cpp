@@ -158,6 +158,35 @@ TEST(MotionCertificate, AcceptedMotionsHaveNoCollidingSampleAndObstaclesAreRefus
   EXPECT_GT(refused, 30u);
 }
 
+// Self pairs count with the levers of the joints between their links only: motions that fold the
+// arm onto itself are still refused where they collide and accepted only where every sample is free.
+TEST(MotionCertificate, AcceptedMotionsNearSelfContactHaveNoCollidingSample) {
+  const CollisionWorld world(panda(), panda_self_collision());
+  const auto valid = world.validity_function(0.065);
+  std::mt19937_64 rng(13);
+  std::size_t accepted = 0;
+  std::size_t refused = 0;
+  for (int trial = 0; trial < 600 && accepted < 150; ++trial) {
+    const Eigen::VectorXd a = random_state(panda(), rng);
+    if (!valid(a)) continue;
+    Eigen::VectorXd b = a;
+    // Large steps of the elbow and the wrist, small ones of the shoulder.
+    for (Eigen::Index j = 0; j < 7; ++j) {
+      const double reach = j >= 3 ? 1.5 : 0.3;
+      b[j] += std::uniform_real_distribution<double>(-reach, reach)(rng);
+    }
+    b = b.cwiseMax(Eigen::VectorXd::Constant(7, -2.8)).cwiseMin(Eigen::VectorXd::Constant(7, 2.8));
+    if (!world.motion_free(a, b, 0.065)) {
+      ++refused;
+      continue;
+    }
+    ++accepted;
+    for (int k = 0; k <= 2000; ++k) ASSERT_TRUE(valid(a + (b - a) * (k / 2000.0))) << "trial " << trial;
+  }
+  EXPECT_GT(accepted, 50u);
+  EXPECT_GT(refused, 20u);
+}
+
 TEST(MotionCertificate, MotionThroughABoxIsRefusedAndDenseSamplesAreCoveredCheaply) {
   CollisionWorld world(panda(), panda_self_collision());
   Eigen::VectorXd a = ready();

@@ -85,6 +85,12 @@ class BoundedObject : public fcl::CollisionObjectd {
 [[nodiscard]] double capsule_box_distance(const Eigen::Isometry3d& capsule, double radius, double length,
                                           const Eigen::Isometry3d& box, const Eigen::Vector3d& size);
 
+// The distance between two capsules (radius, length along their z axes), negative when they
+// overlap: the closest points of their segments in closed form, where FCL's call costs several
+// times as much for the robot's self pairs, most of which sit close together at every state.
+[[nodiscard]] double capsule_capsule_distance(const Eigen::Isometry3d& a, double radius_a, double length_a,
+                                              const Eigen::Isometry3d& b, double radius_b, double length_b);
+
 // The largest distance of a point of the shape from its frame's origin.
 [[nodiscard]] double bounding_radius(Kind kind, const Eigen::Vector3d& size);
 

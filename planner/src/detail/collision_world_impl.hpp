@@ -56,6 +56,7 @@ struct Scratch {
   std::vector<Box> boxes;                     // per body
   std::vector<char> placed;                   // per body: its FCL object is at transforms[body]
   std::vector<const SceneEntry*> candidates;  // scene objects near the robot
+  std::vector<double> pair_ratios;            // per self pair, along a certified segment: see clearance_within
   std::unique_ptr<BoundedObject> probe;       // the robot's box, for the scene's AABB tree
 };
 
@@ -104,6 +105,9 @@ struct CollisionWorld::Impl {
   Eigen::Isometry3d attached_origin{Eigen::Isometry3d::Identity()};
 
   std::vector<ShapePair> self_pairs;
+  // Per self pair, per joint: the lever of the pair's relative motion (only the joints that move
+  // one of its links and not the other move one shape relative to the other), at most levers[j].
+  std::vector<std::vector<double>> self_pair_levers;
   std::vector<std::size_t> attached_vs_shapes;  // robot shapes the attached object is checked against
   std::vector<std::size_t> scene_order;  // bodies against the scene: attached object, then the shapes from the tip back
   std::vector<double> shape_levers;      // per joint, bound over the shapes: see refresh()
@@ -161,6 +165,17 @@ struct CollisionWorld::Impl {
     return object;
   }
 
+  [[nodiscard]] bool both_capsules(const ShapePair& pair) const {
+    return shapes[pair.a].kind == Kind::kCapsule && shapes[pair.b].kind == Kind::kCapsule;
+  }
+  // The pair's distance when both_capsules(pair), in closed form (no FCL object placed).
+  [[nodiscard]] double capsule_distance(const Scratch& scratch, const ShapePair& pair) const {
+    const LinkShape& a = shapes[pair.a];
+    const LinkShape& b = shapes[pair.b];
+    return detail::capsule_capsule_distance(scratch.transforms[pair.a], a.size[0], a.size[1],
+                                            scratch.transforms[pair.b], b.size[0], b.size[1]);
+  }
+
   [[nodiscard]] CollidingPair shape_pair_names(const ShapePair& pair) const {
     return {link_names[shapes[pair.a].link], link_names[shapes[pair.b].link]};
   }
@@ -185,7 +200,17 @@ struct CollisionWorld::Impl {
   // min(cap, the smallest distance of a checked pair) less kDistanceTolerance; 0 or less when a
   // pair touches or comes within the tolerance. Only pairs whose boxes come within the running
   // minimum reach FCL's distance query.
-  double clearance_within(Scratch& scratch, double cap) const;
+  //
+  // With `ratios` (per self pair, in [0, 1]: the pair's relative motion bound over motion_bound
+  // along one straight segment), a self pair's distance counts divided by its ratio: along that
+  // segment the pair's shapes close in at that fraction of motion_bound, so a state whose
+  // motion_bound from here stays below the result is free. `isotropic` then receives the plain
+  // clearance, valid in every direction.
+  double clearance_within(Scratch& scratch, double cap, const std::vector<double>* ratios = nullptr,
+                          double* isotropic = nullptr) const;
+
+  // scratch.pair_ratios for the straight motion along `step`.
+  void set_pair_ratios(Scratch& scratch, const Eigen::VectorXd& step) const;
 
   // Runs `body` with a scratch set taken from the pool and given back afterwards, even on throw.
   template <typename Body>
