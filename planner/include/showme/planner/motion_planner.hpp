@@ -31,7 +31,7 @@ struct MotionPlanningOptions {
   // The planner's step instead when a certificate proves every returned path: sampling is then
   // only a filter, and a coarser one finds paths sooner (a path it let graze is proven wrong and
   // planned again).
-  double certified_check_step_rad{0.03};
+  double certified_check_step_rad{0.08};
   // RRTConnect's (and the other planners') "range", the longest extension; 0: OMPL's default
   // (a fifth of the space's extent, 2.5 rad here). Shorter extensions waste fewer checks on
   // motions into obstacles.
