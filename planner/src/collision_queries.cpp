@@ -14,6 +14,7 @@
 namespace showme::planner {
 namespace {
 
+using detail::capsule_box_apart;
 using detail::capsule_box_distance;
 using detail::capsule_capsule_distance;
 using detail::kDistanceTolerance;
@@ -97,6 +98,9 @@ std::optional<CollidingPair> CollisionWorld::Impl::collide(Scratch& scratch, std
     const std::size_t owner = body_owner(b);
     for (const SceneEntry* entry : scratch.candidates) {
       if (entry->allowed_with[owner] != 0 || !scratch.boxes[b].overlaps(entry->box)) continue;
+      if (entry->kind == Kind::kBox && b < shapes.size() && shapes[b].kind == Kind::kCapsule &&
+          capsule_box_apart(scratch.transforms[b], shapes[b].size[0], shapes[b].size[1], entry->pose, entry->size))
+        continue;
       if (!touching(fcl_body(scratch, b), *entry->fcl_object)) continue;
       if (found({body_name(b), entry->object.name})) return first;
     }
@@ -133,9 +137,8 @@ double CollisionWorld::Impl::clearance_within(Scratch& scratch, double cap, cons
   // A pair is skipped when its boxes' gap shows it cannot lower either; a ratio of 0 (the pair's
   // relative pose fixed along the segment) never lowers the result, except by touching here.
   // `other` gives the other FCL object, placed only when FCL is asked.
-  const auto consider = [&](std::size_t b, const auto& other, const Box& other_box,
-                            const SceneEntry* entry = nullptr, double ratio = 1.0,
-                            const ShapePair* pair = nullptr) {
+  const auto consider = [&](std::size_t b, const auto& other, const Box& other_box, const SceneEntry* entry = nullptr,
+                            double ratio = 1.0, const ShapePair* pair = nullptr) {
     const double gap = scratch.boxes[b].gap(other_box);
     if (gap >= ratio * best && (isotropic == nullptr || gap >= plain_best)) return true;
     double distance = 0.0;

@@ -88,6 +88,38 @@ double capsule_capsule_distance(const Eigen::Isometry3d& a, double radius_a, dou
   return ((p1 + s * d1) - (p2 + t * d2)).norm() - radius_a - radius_b;
 }
 
+bool capsule_box_apart(const Eigen::Isometry3d& capsule, double radius, double length, const Eigen::Isometry3d& box,
+                       const Eigen::Vector3d& size) {
+  // Separating axis test of two oriented boxes (Gottschalk, Lin and Manocha's OBBTree): the
+  // capsule's in box b's frame, the 15 axes of the faces and the edges' cross products.
+  const Eigen::Vector3d a_half(radius, radius, 0.5 * length + radius);
+  const Eigen::Vector3d b_half = 0.5 * size;
+  const Eigen::Matrix3d r = box.linear().transpose() * capsule.linear();  // a's axes in b's frame
+  const Eigen::Vector3d t = box.linear().transpose() * (capsule.translation() - box.translation());
+  // A little slack against rounding: "apart" only with a clear gap.
+  constexpr double kSlack = 1e-9;
+  const Eigen::Matrix3d abs_r = r.cwiseAbs().array() + 1e-12;
+  for (int i = 0; i < 3; ++i) {
+    if (std::abs(t[i]) > b_half[i] + abs_r.row(i).dot(a_half) + kSlack) return true;
+  }
+  for (int j = 0; j < 3; ++j) {
+    if (std::abs(r.col(j).dot(t)) > a_half[j] + abs_r.col(j).dot(b_half) + kSlack) return true;
+  }
+  for (int i = 0; i < 3; ++i) {
+    const int i1 = (i + 1) % 3;
+    const int i2 = (i + 2) % 3;
+    for (int j = 0; j < 3; ++j) {
+      const int j1 = (j + 1) % 3;
+      const int j2 = (j + 2) % 3;
+      const double distance = std::abs(t[i2] * r(i1, j) - t[i1] * r(i2, j));
+      const double extent =
+          b_half[i1] * abs_r(i2, j) + b_half[i2] * abs_r(i1, j) + a_half[j1] * abs_r(i, j2) + a_half[j2] * abs_r(i, j1);
+      if (distance > extent + kSlack) return true;
+    }
+  }
+  return false;
+}
+
 double bounding_radius(Kind kind, const Eigen::Vector3d& size) {
   switch (kind) {
     case Kind::kBox:

@@ -91,6 +91,12 @@ class BoundedObject : public fcl::CollisionObjectd {
 [[nodiscard]] double capsule_capsule_distance(const Eigen::Isometry3d& a, double radius_a, double length_a,
                                               const Eigen::Isometry3d& b, double radius_b, double length_b);
 
+// True when a separating axis shows the capsule's box (its segment grown by the radius) apart
+// from the box: then the capsule cannot touch it. False says nothing. A few dozen flops, where
+// FCL's narrow phase costs several times as much for the pairs whose axis-aligned boxes overlap.
+[[nodiscard]] bool capsule_box_apart(const Eigen::Isometry3d& capsule, double radius, double length,
+                                     const Eigen::Isometry3d& box, const Eigen::Vector3d& size);
+
 // The largest distance of a point of the shape from its frame's origin.
 [[nodiscard]] double bounding_radius(Kind kind, const Eigen::Vector3d& size);
 
