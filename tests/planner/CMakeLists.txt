@@ -47,3 +47,14 @@ showme_add_test(test_planner_workcell_export
 if(SHOWME_MUJOCO_INCLUDE_DIR AND SHOWME_MUJOCO_LIBRARY)
   target_include_directories(test_planner_workcell_export SYSTEM PRIVATE ${SHOWME_MUJOCO_INCLUDE_DIR})
 endif()
+
+# The Panda's collision shapes against its collision meshes, in shared/reference beside the clone
+# (skipped without).
+if(NOT DEFINED SHOWME_REFERENCE_DIR)
+  set(SHOWME_REFERENCE_DIR "${CMAKE_SOURCE_DIR}/../shared/reference")
+endif()
+cmake_path(ABSOLUTE_PATH SHOWME_REFERENCE_DIR NORMALIZE)
+showme_add_test(test_planner_collision_geometry
+  SOURCES test_collision_geometry.cpp
+  DEPENDS showme::showme_planner urdfdom::urdfdom_model
+  DEFINITIONS SHOWME_REFERENCE_DIR="${SHOWME_REFERENCE_DIR}")
