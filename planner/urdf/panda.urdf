@@ -44,8 +44,14 @@
              x 0.08, y -0.01..0.035                           r 0.052  (joint 7 housing)
       link7  z 0.04..0.07                                     r 0.05   (flange body)
              box 0.074 x 0.078 x 0.05 at (0.038,0.038,0.08), yaw pi/4  (connector ring, 45 deg)
-      hand   box 0.06 x 0.21 x 0.08 at z 0.03 (hand z -0.01..0.07)
-      finger box 0.022 x 0.022 x 0.054, inner face on the finger's y = 0 plane, z 0..0.054
+      hand and fingers: boxes fitted to franka_description's collision meshes (hand.obj,
+             finger.obj; the right finger's turned half a turn about z), each the smallest box on
+             the link's axes around the mesh's vertices and points on its triangles (2 mm apart)
+             within a region: the hand's mount (z below -0.01) and body (above), each split at
+             |y| 0.08 into its middle and the ends; a finger's base (z 0..0.03), middle
+             (0.03..0.04) and tip (above 0.04). Sizes rounded up to 0.1 mm, plus 0.4 mm, so that
+             rounding keeps the mesh inside. tests/planner/test_collision_geometry.cpp holds the
+             fit and checks that the shapes contain the meshes.
 
   Dynamics (the physics world; docs/controller.md, "Physics world", says where each number comes from).
   Links 1-7 <inertial>: mass, centre of mass and the inertia about it (link axes) as identified in
@@ -271,9 +277,25 @@
       <mass value="0.73"/>
       <inertia ixx="0.001" ixy="0" ixz="0" iyy="0.0025" iyz="0" izz="0.0017"/>
     </inertial>
-    <collision name="panda_hand_box">
-      <origin xyz="0 0 0.03" rpy="0 0 0"/>
-      <geometry><box size="0.06 0.21 0.08"/></geometry>
+    <collision name="panda_hand_mount_box">
+      <origin xyz="0 0 -0.018" rpy="0 0 0"/>
+      <geometry><box size="0.0467 0.1604 0.0164"/></geometry>
+    </collision>
+    <collision name="panda_hand_mount_right_box">
+      <origin xyz="-0.0001 -0.0914 -0.0179" rpy="0 0 0"/>
+      <geometry><box size="0.0272 0.0233 0.0163"/></geometry>
+    </collision>
+    <collision name="panda_hand_body_box">
+      <origin xyz="0 0 0.028" rpy="0 0 0"/>
+      <geometry><box size="0.0637 0.1604 0.0764"/></geometry>
+    </collision>
+    <collision name="panda_hand_left_end_box">
+      <origin xyz="0 0.0902 0.028" rpy="0 0 0"/>
+      <geometry><box size="0.0515 0.0209 0.0764"/></geometry>
+    </collision>
+    <collision name="panda_hand_right_end_box">
+      <origin xyz="0 -0.092 0.028" rpy="0 0 0"/>
+      <geometry><box size="0.0407 0.0244 0.0764"/></geometry>
     </collision>
   </link>
 
@@ -301,9 +323,17 @@
       <mass value="0.015"/>
       <inertia ixx="2.375e-06" ixy="0" ixz="0" iyy="2.375e-06" iyz="0" izz="7.5e-07"/>
     </inertial>
-    <collision name="panda_leftfinger_box">
-      <origin xyz="0 0.011 0.027" rpy="0 0 0"/>
-      <geometry><box size="0.022 0.022 0.054"/></geometry>
+    <collision name="panda_leftfinger_base_box">
+      <origin xyz="0 0.0134 0.0151" rpy="0 0 0"/>
+      <geometry><box size="0.0214 0.0264 0.0303"/></geometry>
+    </collision>
+    <collision name="panda_leftfinger_middle_box">
+      <origin xyz="0 0.0109 0.035" rpy="0 0 0"/>
+      <geometry><box size="0.0202 0.0223 0.0105"/></geometry>
+    </collision>
+    <collision name="panda_leftfinger_tip_box">
+      <origin xyz="-0.0001 0.0091 0.0469" rpy="0 0 0"/>
+      <geometry><box size="0.0191 0.0189 0.0143"/></geometry>
     </collision>
   </link>
 
@@ -322,9 +352,17 @@
       <mass value="0.015"/>
       <inertia ixx="2.375e-06" ixy="0" ixz="0" iyy="2.375e-06" iyz="0" izz="7.5e-07"/>
     </inertial>
-    <collision name="panda_rightfinger_box">
-      <origin xyz="0 -0.011 0.027" rpy="0 0 0"/>
-      <geometry><box size="0.022 0.022 0.054"/></geometry>
+    <collision name="panda_rightfinger_base_box">
+      <origin xyz="0 -0.0134 0.0151" rpy="0 0 0"/>
+      <geometry><box size="0.0214 0.0264 0.0303"/></geometry>
+    </collision>
+    <collision name="panda_rightfinger_middle_box">
+      <origin xyz="0 -0.0109 0.035" rpy="0 0 0"/>
+      <geometry><box size="0.0202 0.0223 0.0105"/></geometry>
+    </collision>
+    <collision name="panda_rightfinger_tip_box">
+      <origin xyz="0.0001 -0.0091 0.0469" rpy="0 0 0"/>
+      <geometry><box size="0.0191 0.0189 0.0143"/></geometry>
     </collision>
   </link>
 </robot>

@@ -4,9 +4,11 @@
 // mesh by no more than a stated bound. VAMP's spheres are measured the same way, for the record.
 //
 // Stand-out: points are sampled on each shape's surface every kSampleStep (those inside another
-// shape of the link are not on the union's surface and are left out); a sample's stand-out is its
-// distance to the nearest triangle of the mesh. The largest is a one-sided Hausdorff distance from
-// the shapes' surface to the mesh's.
+// shape of the link are not on the union's surface, and those inside the mesh do not stand out:
+// both are left out); a sample's stand-out is its distance to the nearest triangle of the mesh. The
+// largest is the one-sided Hausdorff distance from the shapes' surface to the mesh. "Beyond the
+// robot" leaves out the samples inside a neighbouring link's mesh at every angle of the joint
+// between them too: a capsule's cap that reaches into the next link on the joint axis.
 #include <gtest/gtest.h>
 #include <urdf_model/model.h>
 #include <urdf_parser/urdf_parser.h>
@@ -17,6 +19,7 @@
 #include <fstream>
 #include <iostream>
 #include <map>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -71,6 +74,21 @@ Mesh read_obj(const fs::path& path, const Eigen::Isometry3d& placement) {
     }
   }
   return mesh;
+}
+
+// The mesh's vertices and points on its triangles about kSampleStep apart: what must lie inside.
+std::vector<Vector3d> surface_points(const Mesh& mesh) {
+  std::vector<Vector3d> points = mesh.vertices;
+  for (const auto& t : mesh.triangles) {
+    const Vector3d& a = mesh.vertices[t[0]];
+    const Vector3d& b = mesh.vertices[t[1]];
+    const Vector3d& c = mesh.vertices[t[2]];
+    const double longest = std::max({(b - a).norm(), (c - b).norm(), (a - c).norm()});
+    const int n = static_cast<int>(std::ceil(longest / kSampleStep));
+    for (int i = 0; i <= n; ++i)
+      for (int j = 0; i + j <= n; ++j) points.push_back(a + (b - a) * i / n + (c - a) * j / n);
+  }
+  return points;
 }
 
 // Closest point on triangle abc to p (Ericson, Real-Time Collision Detection, 5.1.5).
@@ -192,14 +210,33 @@ std::vector<Vector3d> surface_samples(const CollisionShape& shape) {
   return local;
 }
 
+// Whether p lies inside the closed mesh: its winding number (the triangles' solid angles seen from
+// p, van Oosterom and Strackee) is about 1 inside and 0 outside, whichever way the faces turn.
+bool inside_mesh(const Vector3d& p, const Mesh& mesh) {
+  double solid = 0.0;
+  for (const auto& t : mesh.triangles) {
+    const Vector3d a = mesh.vertices[t[0]] - p, b = mesh.vertices[t[1]] - p, c = mesh.vertices[t[2]] - p;
+    const double la = a.norm(), lb = b.norm(), lc = c.norm();
+    solid += 2.0 * std::atan2(a.dot(b.cross(c)), la * lb * lc + a.dot(b) * lc + a.dot(c) * lb + b.dot(c) * la);
+  }
+  return std::abs(solid) > 2.0 * M_PI;
+}
+
+// A neighbouring link's mesh in this link's frame, at each sampled angle of the joint between them:
+// a point inside it at every angle is inside the robot whatever that joint does.
+using Neighbour = std::vector<Mesh>;
+
 struct Fit {
-  double outside{0.0};    // m: the farthest a mesh vertex lies outside the shapes (0: all inside)
-  double stand_out{0.0};  // m: the farthest a point of the shapes' surface lies from the mesh
+  double outside{0.0};               // m: the farthest a point of the mesh lies outside the shapes (0: all inside)
+  double stand_out{0.0};             // m: the farthest a point of the shapes' surface lies from the link's mesh
+  double beyond_robot{0.0};          // m: the same over the points outside the neighbours' meshes too
+  Vector3d worst{Vector3d::Zero()};  // where beyond_robot is reached (link frame)
 };
 
-Fit measure(const std::vector<CollisionShape>& shapes, const Mesh& mesh) {
+Fit measure(const std::vector<CollisionShape>& shapes, const Mesh& mesh,
+            const std::vector<Neighbour>& neighbours = {}) {
   Fit fit;
-  for (const Vector3d& v : mesh.vertices) {
+  for (const Vector3d& v : surface_points(mesh)) {
     double inside = std::numeric_limits<double>::infinity();
     for (const CollisionShape& shape : shapes) inside = std::min(inside, signed_distance(shape, v));
     fit.outside = std::max(fit.outside, inside);
@@ -209,7 +246,14 @@ Fit measure(const std::vector<CollisionShape>& shapes, const Mesh& mesh) {
       bool covered = false;
       for (std::size_t o = 0; o < shapes.size() && !covered; ++o)
         covered = o != s && signed_distance(shapes[o], p) < -1e-6;
-      if (!covered) fit.stand_out = std::max(fit.stand_out, distance_to_mesh(p, mesh));
+      if (covered || inside_mesh(p, mesh)) continue;
+      const double distance = distance_to_mesh(p, mesh);
+      fit.stand_out = std::max(fit.stand_out, distance);
+      if (distance <= fit.beyond_robot) continue;
+      const bool in_neighbour = std::any_of(neighbours.begin(), neighbours.end(), [&](const Neighbour& n) {
+        return std::all_of(n.begin(), n.end(), [&](const Mesh& m) { return inside_mesh(p, m); });
+      });
+      if (!in_neighbour) fit.beyond_robot = distance, fit.worst = p;
     }
   return fit;
 }
@@ -233,6 +277,51 @@ std::vector<LinkMesh> link_meshes() {
   return meshes;
 }
 
+Mesh transformed(const Mesh& mesh, const Eigen::Isometry3d& pose) {
+  Mesh result = mesh;
+  for (Vector3d& v : result.vertices) v = pose * v;
+  return result;
+}
+
+// The meshes of the links next to `link` in its frame: the chain's neighbours across their joint
+// at 24 angles over its limits (the other joints mid-range), the hand and link 7 as fixed to each
+// other. The fingers, which slide, are nobody's neighbour.
+std::vector<Neighbour> neighbours_of(const RobotModel& model, const std::string& link) {
+  std::map<std::string, LinkMesh> by_link;
+  for (const LinkMesh& entry : link_meshes()) by_link[entry.link] = entry;
+  const auto mesh_of = [&](const std::string& name) {
+    const LinkMesh& entry = by_link.at(name);
+    return read_obj(kReference / "meshes" / "collision" / entry.file, entry.placement);
+  };
+  Eigen::VectorXd mid(model.dof());
+  for (std::size_t j = 0; j < model.dof(); ++j) mid[j] = (model.limits()[j].lower + model.limits()[j].upper) / 2.0;
+  const std::size_t self = *model.link_index(link);
+  const auto across = [&](const std::string& other, std::optional<std::size_t> joint) {
+    const Mesh mesh = mesh_of(other);
+    const std::size_t index = *model.link_index(other);
+    Neighbour placements;
+    for (int k = 0; k < (joint ? 24 : 1); ++k) {
+      Eigen::VectorXd q = mid;
+      if (joint) {
+        const JointLimits& limits = model.limits()[*joint];
+        q[*joint] = limits.lower + (limits.upper - limits.lower) * k / 23.0;
+      }
+      const auto poses = model.link_poses(q);
+      placements.push_back(transformed(mesh, poses[self].inverse() * poses[index]));
+    }
+    return placements;
+  };
+  std::vector<Neighbour> neighbours;
+  for (std::size_t i = 0; i <= 7; ++i) {
+    if (link != fmt::format("panda_link{}", i)) continue;
+    if (i > 0) neighbours.push_back(across(fmt::format("panda_link{}", i - 1), i - 1));
+    if (i < 7) neighbours.push_back(across(fmt::format("panda_link{}", i + 1), i));
+    if (i == 7) neighbours.push_back(across("panda_hand", std::nullopt));
+  }
+  if (link == "panda_hand") neighbours.push_back(across("panda_link7", std::nullopt));
+  return neighbours;
+}
+
 // VAMP's spheres per link, from its spherized URDF.
 std::map<std::string, std::vector<CollisionShape>> vamp_spheres() {
   std::map<std::string, std::vector<CollisionShape>> spheres;
@@ -252,36 +341,143 @@ std::map<std::string, std::vector<CollisionShape>> vamp_spheres() {
   return spheres;
 }
 
-// Today's shapes, measured: {vertex outside, stand-out} (m) per link, the ceilings they keep to
-// until they are fitted to the meshes.
-const std::map<std::string, std::pair<double, double>> kCeilings{
-    {"panda_link0", {0.083, 0.044}},       {"panda_link1", {0.0005, 0.046}},      {"panda_link2", {0.0005, 0.046}},
-    {"panda_link3", {0.006, 0.051}},       {"panda_link4", {0.0046, 0.053}},      {"panda_link5", {0.0078, 0.052}},
-    {"panda_link6", {0.0146, 0.036}},      {"panda_link7", {0.0072, 0.062}},      {"panda_hand", {0.016, 0.023}},
-    {"panda_leftfinger", {0.0045, 0.009}}, {"panda_rightfinger", {0.0045, 0.009}}};
+// The fit that gave planner/urdf/panda.urdf the hand's and the fingers' boxes: the link's frame is
+// cut into regions, each mesh point (surface_points) goes to the first region that holds it, and
+// each region's box is the smallest on the link's axes around its points (sizes rounded up to
+// 0.1 mm, plus 0.4 mm so that rounding the centre keeps every point inside).
+struct BoxSpec {
+  Vector3d lo{Vector3d::Constant(-1.0)};  // the link-frame region of the mesh points it takes
+  Vector3d hi{Vector3d::Constant(1.0)};
+};
+
+// The smallest box on the link's axes around the points, reaching the region's faces where the
+// mesh goes on beyond them (so that neighbouring boxes meet).
+CollisionShape fit_box(const BoxSpec& spec, const std::vector<Vector3d>& points, const Vector3d& mesh_lo,
+                       const Vector3d& mesh_hi) {
+  Vector3d lo = Vector3d::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
+  for (const Vector3d& p : points) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
+  for (int axis = 0; axis < 3; ++axis) {
+    if (spec.lo[axis] > mesh_lo[axis]) lo[axis] = spec.lo[axis];
+    if (spec.hi[axis] < mesh_hi[axis]) hi[axis] = spec.hi[axis];
+  }
+  CollisionShape shape;
+  shape.kind = CollisionShape::Kind::kBox;
+  const auto round = [](double x) { return std::round(x * 1e4) / 1e4; };
+  const Vector3d centre = (lo + hi) / 2.0;
+  shape.size = ((hi - lo) * 1e4).array().ceil() / 1e4 + 0.0004;
+  shape.origin = Eigen::Isometry3d::Identity();
+  shape.origin.translation() = Vector3d(round(centre.x()), round(centre.y()), round(centre.z()));
+  return shape;
+}
+
+std::vector<CollisionShape> fit_boxes(const std::vector<BoxSpec>& specs, const Mesh& mesh) {
+  const std::vector<Vector3d> points = surface_points(mesh);
+  Vector3d mesh_lo = Vector3d::Constant(std::numeric_limits<double>::infinity()), mesh_hi = -mesh_lo;
+  for (const Vector3d& p : points) mesh_lo = mesh_lo.cwiseMin(p), mesh_hi = mesh_hi.cwiseMax(p);
+  std::vector<std::vector<Vector3d>> given(specs.size());
+  for (const Vector3d& v : points) {
+    const auto taker = std::find_if(specs.begin(), specs.end(), [&](const BoxSpec& spec) {
+      return (v.array() >= spec.lo.array()).all() && (v.array() <= spec.hi.array()).all();
+    });
+    if (taker == specs.end()) throw std::runtime_error("a mesh point in no box's region");
+    given[taker - specs.begin()].push_back(v);
+  }
+  std::vector<CollisionShape> shapes;
+  for (std::size_t i = 0; i < specs.size(); ++i) {
+    if (given[i].empty()) throw std::runtime_error("a box's region holds no mesh point");
+    shapes.push_back(fit_box(specs[i], given[i], mesh_lo, mesh_hi));
+  }
+  return shapes;
+}
+
+std::string urdf_of(const std::string& name, const CollisionShape& box) {
+  const Vector3d t = box.origin.translation();
+  return fmt::format(
+      "    <collision name=\"{}\">\n      <origin xyz=\"{:.4f} {:.4f} {:.4f}\" rpy=\"0 0 0\"/>\n"
+      "      <geometry><box size=\"{:.4f} {:.4f} {:.4f}\"/></geometry>\n    </collision>\n",
+      name, t.x(), t.y(), t.z(), box.size.x(), box.size.y(), box.size.z());
+}
+
+// The regions of the fitted links' boxes, in their frames.
+const std::map<std::string, std::vector<std::pair<std::string, BoxSpec>>> kBoxes = [] {
+  const auto box = [](double z_lo, double z_hi, double y_lo = -1, double y_hi = 1) {
+    return BoxSpec{Vector3d(-1, y_lo, z_lo), Vector3d(1, y_hi, z_hi)};
+  };
+  std::map<std::string, std::vector<std::pair<std::string, BoxSpec>>> boxes;
+  // The hand: the mount below z -0.01 apart from the body, and each split into its middle and its
+  // ends beyond |y| 0.08 (the mount has no left end).
+  boxes["panda_hand"] = {{"mount_box", box(-1, -0.01, -0.08, 0.08)},
+                         {"mount_right_box", box(-1, -0.01, -1, -0.08)},
+                         {"body_box", box(-0.01, 1, -0.08, 0.08)},
+                         {"left_end_box", box(-0.01, 1, 0.08, 1)},
+                         {"right_end_box", box(-0.01, 1, -1, -0.08)}};
+  // A finger: its base, and its tip (which narrows towards the object) in two steps.
+  for (const char* finger : {"panda_leftfinger", "panda_rightfinger"})
+    boxes[finger] = {{"base_box", box(-1, 0.03)}, {"middle_box", box(0.03, 0.04)}, {"tip_box", box(0.04, 1)}};
+  return boxes;
+}();
+
+// {mesh outside, stand-out} (m) per link. The hand and the fingers are fitted to their meshes:
+// they contain them and stand out by at most the bound. The arm's capsules are not fitted yet (two
+// capsules cannot hold the triangles that blend a link's column into its joint housing without
+// standing out far): their values are what they measure, ceilings that keep them from growing.
+const std::map<std::string, std::pair<double, double>> kBounds{{"panda_link0", {0.083, 0.031}},
+                                                               {"panda_link1", {0.036, 0.045}},
+                                                               {"panda_link2", {0.036, 0.045}},
+                                                               {"panda_link3", {0.032, 0.040}},
+                                                               {"panda_link4", {0.032, 0.032}},
+                                                               {"panda_link5", {0.050, 0.019}},
+                                                               {"panda_link6", {0.0146, 0.036}},
+                                                               {"panda_link7", {0.0072, 0.062}},
+                                                               {"panda_hand", {kContainTolerance, 0.020}},
+                                                               {"panda_leftfinger", {kContainTolerance, 0.006}},
+                                                               {"panda_rightfinger", {kContainTolerance, 0.006}}};
+
+// Prints the fitted boxes as URDF (what planner/urdf/panda.urdf holds) and checks them as the
+// URDF's shapes are checked below.
+TEST(CollisionGeometry, FitsBoxesToTheHandAndFingers) {
+  SKIP_WITHOUT_MESHES();
+  const RobotModel model = RobotModel::panda();
+  for (const LinkMesh& entry : link_meshes()) {
+    const auto found = kBoxes.find(entry.link);
+    if (found == kBoxes.end()) continue;
+    SCOPED_TRACE(entry.link);
+    const Mesh mesh = read_obj(kReference / "meshes" / "collision" / entry.file, entry.placement);
+    std::vector<BoxSpec> specs;
+    for (const auto& [name, spec] : found->second) specs.push_back(spec);
+    const std::vector<CollisionShape> boxes = fit_boxes(specs, mesh);
+    const Fit fit = measure(boxes, mesh, neighbours_of(model, entry.link));
+    std::cout << fmt::format("{}: outside {:.2f} mm, stand-out {:.1f} mm ({:.1f} mm beyond the robot)\n", entry.link,
+                             1e3 * fit.outside, 1e3 * fit.stand_out, 1e3 * fit.beyond_robot);
+    for (std::size_t i = 0; i < boxes.size(); ++i)
+      std::cout << urdf_of(entry.link + "_" + found->second[i].first, boxes[i]);
+    EXPECT_LE(fit.outside, kContainTolerance);
+    EXPECT_LE(fit.stand_out, kBounds.at(entry.link).second);
+  }
+}
 
 TEST(CollisionGeometry, ShapesContainTheMeshesAndStandOutLittle) {
   SKIP_WITHOUT_MESHES();
   const RobotModel model = RobotModel::panda();
   const auto spheres = vamp_spheres();
-  std::cout << fmt::format("{:<18} {:>8} {:>12} {:>14} {:>16}\n", "link", "vertices", "outside mm", "stand-out mm",
-                           "VAMP out/stand mm");
+  std::cout << fmt::format("{:<18} {:>8} {:>11} {:>13} {:>13} {:>18}\n", "link", "vertices", "outside mm",
+                           "stand-out mm", "beyond robot", "VAMP out/stand mm");
   for (const LinkMesh& entry : link_meshes()) {
     SCOPED_TRACE(entry.link);
     const Mesh mesh = read_obj(kReference / "meshes" / "collision" / entry.file, entry.placement);
     const auto index = model.link_index(entry.link);
     ASSERT_TRUE(index.has_value());
-    const Fit fit = measure(model.links()[*index].shapes, mesh);
+    const Fit fit = measure(model.links()[*index].shapes, mesh, neighbours_of(model, entry.link));
     std::string vamp = "-";
     if (const auto found = spheres.find(entry.link); found != spheres.end()) {
       const Fit v = measure(found->second, mesh);
       vamp = fmt::format("{:.1f} / {:.1f}", 1e3 * v.outside, 1e3 * v.stand_out);
     }
-    std::cout << fmt::format("{:<18} {:>8} {:>12.2f} {:>14.1f} {:>16}\n", entry.link, mesh.vertices.size(),
-                             1e3 * fit.outside, 1e3 * fit.stand_out, vamp);
-    EXPECT_LE(fit.outside, std::max(kContainTolerance, kCeilings.at(entry.link).first))
-        << "a mesh vertex lies outside " << entry.link << "'s shapes";
-    EXPECT_LE(fit.stand_out, kCeilings.at(entry.link).second) << entry.link << "'s shapes stand out too far";
+    std::cout << fmt::format("{:<18} {:>8} {:>11.2f} {:>13.1f} {:>13.1f} {:>18}\n", entry.link, mesh.vertices.size(),
+                             1e3 * fit.outside, 1e3 * fit.stand_out, 1e3 * fit.beyond_robot, vamp);
+    EXPECT_LE(fit.outside, kBounds.at(entry.link).first)
+        << "a point of the mesh lies outside " << entry.link << "'s shapes";
+    EXPECT_LE(fit.stand_out, kBounds.at(entry.link).second) << entry.link << "'s shapes stand out too far";
   }
 }
 
