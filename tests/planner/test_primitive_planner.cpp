@@ -6,7 +6,7 @@
 // descents and retreats stay on their lines at 1 kHz. Then the refusals: out of reach, nothing
 // held, unknown names, NaNs, an object too wide for the fingers; a move_pattern, one pressing into
 // its target raised onto it; release opening only as far as letting go needs, clear of what lies
-// beside; the motions near contact timed slower.
+// beside; the motions near contact timed slower; a grasp between two boxes where the hand fits.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -488,6 +488,31 @@ TEST(PrimitivePlanner, ObjectWiderThanTheFingersHasNoGrasp) {
       primitive_request({PrimitiveType::kMoveTo, "", "crate", std::nullopt, {}}, ready(), open_hand(), scene));
   EXPECT_EQ(reply.status, PlanStatus::kNoIkSolution) << reply.message;
   EXPECT_NE(reply.message.find("no top grasp"), std::string::npos) << reply.message;
+}
+
+// A box between two others whose gap is 2 cm wider than the open fingers' outer faces: the real
+// hand fits there (1 cm each side), so the pick is planned.
+TEST(PrimitivePlanner, GraspBetweenTwoBoxesWhereTheHandFits) {
+  double finger_depth = 0.0;  // the finger's outer face from its joint's plane
+  for (const CollisionShape& shape : panda().links()[*panda().link_index("panda_leftfinger")].shapes)
+    finger_depth = std::max(finger_depth, shape.origin.translation().y() + 0.5 * shape.size.y());
+  const double gap = open_hand() + 2.0 * finger_depth + 0.02;
+  // Only the box's x (4 cm) fits between the fingers, so they close along x, towards its neighbours.
+  const auto box = [](const std::string& name, double x) {
+    return SceneObject{name, ShapeType::kBox, {0.04, 0.10, 0.08}, Pose{Eigen::Vector3d(x, 0.0, 0.04), yaw(0.0)}};
+  };
+  const std::vector<SceneObject> scene{table(), box("left", 0.5 - 0.5 * gap - 0.02), box("target", 0.5),
+                                       box("right", 0.5 + 0.5 * gap + 0.02)};
+  const PlanReply approached = plan_request(
+      panda_context(),
+      primitive_request({PrimitiveType::kMoveTo, "", "target", std::nullopt, {}}, ready(), open_hand(), scene));
+  ASSERT_EQ(approached.status, PlanStatus::kSuccess) << approached.message;
+  const Eigen::Vector3d fingers = panda().tip_pose(last_state(approached)).linear().col(1);
+  EXPECT_GT(std::abs(fingers.x()), 0.99) << "the fingers close along " << fingers.transpose();
+  const PlanReply closed =
+      plan_request(panda_context(), primitive_request({PrimitiveType::kGrasp, "target", "", std::nullopt, {}},
+                                                      last_state(approached), open_hand(), scene));
+  EXPECT_EQ(closed.status, PlanStatus::kSuccess) << closed.message;
 }
 
 TEST(PrimitivePlanner, GraspAwayFromTheObjectIsInvalid) {
