@@ -36,6 +36,14 @@ const std::vector<std::string> kHandLinks{"panda_hand", "panda_leftfinger", "pan
 // The fingers fully open, as the URDF's limits give them.
 double open_hand() { return panda().hand().max_opening(); }
 
+// How far a finger's outer face lies from its inner face (the finger joint's plane), in its shapes.
+double finger_depth() {
+  double depth = 0.0;
+  for (const CollisionShape& shape : panda().links()[*panda().link_index("panda_leftfinger")].shapes)
+    depth = std::max(depth, shape.origin.translation().y() + 0.5 * shape.size.y());
+  return depth;
+}
+
 Eigen::Quaterniond yaw(double angle) { return Eigen::Quaterniond(Eigen::AngleAxisd(angle, Eigen::Vector3d::UnitZ())); }
 
 // The table's top is the base's z = 0; boxes stand on it in front of the robot.
@@ -493,10 +501,7 @@ TEST(PrimitivePlanner, ObjectWiderThanTheFingersHasNoGrasp) {
 // A box between two others whose gap is 2 cm wider than the open fingers' outer faces: the real
 // hand fits there (1 cm each side), so the pick is planned.
 TEST(PrimitivePlanner, GraspBetweenTwoBoxesWhereTheHandFits) {
-  double finger_depth = 0.0;  // the finger's outer face from its joint's plane
-  for (const CollisionShape& shape : panda().links()[*panda().link_index("panda_leftfinger")].shapes)
-    finger_depth = std::max(finger_depth, shape.origin.translation().y() + 0.5 * shape.size.y());
-  const double gap = open_hand() + 2.0 * finger_depth + 0.02;
+  const double gap = open_hand() + 2.0 * finger_depth() + 0.02;
   // Only the box's x (4 cm) fits between the fingers, so they close along x, towards its neighbours.
   const auto box = [](const std::string& name, double x) {
     return SceneObject{name, ShapeType::kBox, {0.04, 0.10, 0.08}, Pose{Eigen::Vector3d(x, 0.0, 0.04), yaw(0.0)}};
@@ -714,12 +719,13 @@ double hand_clearance(const SceneObject& object, const Eigen::VectorXd& q, doubl
 
 TEST(PrimitivePlanner, ReleaseOpensAsFarAsLettingGoNeedsAndKeepsClearOfWhatLiesBeside) {
   const HeldBar held = grasped_bar();
-  // Another bar beside it, parallel, `gap` (m) between their faces, on the side a finger opens to.
+  // Another bar beside it, parallel, a finger's depth and `gap` (m) between their faces, on the
+  // side a finger opens to.
   const auto neighbour = [&](double gap) {
     SceneObject other = held.bar;
     other.name = "neighbour";
     const Eigen::Vector3d across = Eigen::Vector3d(held.fingers.x(), held.fingers.y(), 0.0).normalized();
-    other.pose.position += (held.bar.dimensions[1] + gap) * across;
+    other.pose.position += (held.bar.dimensions[1] + finger_depth() + gap) * across;
     return other;
   };
   const auto release = [&](std::vector<SceneObject> scene) {
@@ -730,8 +736,8 @@ TEST(PrimitivePlanner, ReleaseOpensAsFarAsLettingGoNeedsAndKeepsClearOfWhatLiesB
   const double across = held.bar.dimensions[1];
 
   // Alone, and with a neighbour far enough: the bar's width and kReleaseGap a side.
-  for (const double gap : {-1.0, 0.035}) {
-    SCOPED_TRACE(gap < 0.0 ? "alone" : "neighbour 35 mm away");
+  for (const double gap : {-1.0, 0.013}) {
+    SCOPED_TRACE(gap < 0.0 ? "alone" : "neighbour 13 mm beyond a finger's depth");
     const PlanReply opened = release(gap < 0.0 ? std::vector<SceneObject>{} : std::vector{neighbour(gap)});
     ASSERT_EQ(opened.status, PlanStatus::kSuccess) << opened.message;
     EXPECT_NEAR(opened.gripper_width, across + 2.0 * kReleaseGap, 1e-3);
@@ -741,7 +747,7 @@ TEST(PrimitivePlanner, ReleaseOpensAsFarAsLettingGoNeedsAndKeepsClearOfWhatLiesB
   }
   // A neighbour nearer: less opening, the fingers still kReleaseClearance from it (less FCL's
   // 0.1 mm distance tolerance).
-  const SceneObject near = neighbour(0.028);
+  const SceneObject near = neighbour(0.006);
   ASSERT_GT(hand_clearance(near, held.state, held.width), kReleaseClearance);
   const PlanReply narrow = release({near});
   ASSERT_EQ(narrow.status, PlanStatus::kSuccess) << narrow.message;
@@ -749,7 +755,7 @@ TEST(PrimitivePlanner, ReleaseOpensAsFarAsLettingGoNeedsAndKeepsClearOfWhatLiesB
   EXPECT_GE(narrow.gripper_width, across + 2.0 * kLeastReleaseGap - 1e-9);
   EXPECT_GE(hand_clearance(near, held.state, narrow.gripper_width), kReleaseClearance - 1e-4);
   // One already within kReleaseClearance of a finger: no opening lets go without nearing it.
-  const SceneObject touching = neighbour(0.0245);
+  const SceneObject touching = neighbour(0.0025);
   ASSERT_GT(hand_clearance(touching, held.state, held.width), 0.0);
   const PlanReply blocked = release({touching});
   EXPECT_EQ(blocked.status, PlanStatus::kGoalInCollision) << blocked.message;
