@@ -117,9 +117,11 @@ TEST_F(PandaModel, HasTheChainLimitsAndLinksOfThePanda) {
   EXPECT_DOUBLE_EQ(link1.shapes[0].size[1], 0.17);
   EXPECT_NEAR(link1.shapes[0].origin.translation().z(), -0.085, 1e-12);
   const auto& hand = model_.links()[*model_.link_index("panda_hand")];
-  ASSERT_EQ(hand.shapes.size(), 1U);
-  EXPECT_EQ(hand.shapes[0].kind, CollisionShape::Kind::kBox);
-  EXPECT_TRUE(hand.shapes[0].size.isApprox(Eigen::Vector3d(0.06, 0.21, 0.08)));
+  // The hand's five boxes fitted to its mesh; the body box (the third) as the URDF gives it.
+  ASSERT_EQ(hand.shapes.size(), 5U);
+  for (const auto& shape : hand.shapes) EXPECT_EQ(shape.kind, CollisionShape::Kind::kBox);
+  EXPECT_TRUE(hand.shapes[2].size.isApprox(Eigen::Vector3d(0.0637, 0.1604, 0.0764)));
+  EXPECT_NEAR(hand.shapes[2].origin.translation().z(), 0.028, 1e-12);
 }
 
 TEST_F(PandaModel, ReadyAndZeroPosesMatchTheDhTable) {
