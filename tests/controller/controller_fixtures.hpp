@@ -5,9 +5,14 @@
 
 #include <Eigen/Core>
 
+#include <cmath>
+#include <cstdint>
 #include <stdexcept>
+#include <string>
+#include <utility>
 #include <vector>
 
+#include "showme/controller/robot_simulation.hpp"
 #include "showme/core/planning.hpp"
 #include "showme/planner/planning_context.hpp"
 #include "showme/planner/primitive_planner.hpp"
@@ -73,6 +78,45 @@ inline JointTrajectory timed(const std::vector<Eigen::VectorXd>& waypoints, doub
   }
   const auto trajectory = planner::parameterize_time_optimal(waypoints, velocity, acceleration);
   return planner::sample_joint_trajectory(trajectory, panda().joint_names());
+}
+
+inline TrajectoryCommand command(std::uint64_t id, JointTrajectory trajectory) {
+  return {"panda", id, std::move(trajectory)};
+}
+
+// Steps until nothing runs (bounded, so a stuck simulation fails instead of hanging); the ticks taken.
+inline std::size_t run_until_idle(RobotSimulation& robot, std::size_t limit = 60000) {
+  std::size_t ticks = 0;
+  while ((robot.executing() || robot.gripper_moving()) && ticks < limit) {
+    robot.step();
+    ++ticks;
+  }
+  return ticks;
+}
+
+// As the executive does it: the fingers to the reply's width first (a grasp for grasp(o), a move
+// when they are more than `width_tolerance` from it), then the trajectory. "" or what went wrong.
+inline std::string run_reply(RobotSimulation& robot, const PlanReply& reply, bool grasp, std::uint64_t id,
+                             double width_tolerance) {
+  if (reply.status != PlanStatus::kSuccess) return "planning: " + reply.message;
+  if (grasp || std::abs(reply.gripper_width - robot.gripper_width()) > width_tolerance) {
+    const GripperResult accepted = robot.move_gripper(
+        {"panda", id, grasp ? GripperAction::kGrasp : GripperAction::kMove, reply.gripper_width, 0.1, 20.0});
+    if (accepted.outcome != TrajectoryOutcome::kAccepted) return "gripper: " + accepted.message;
+    run_until_idle(robot);
+    const auto results = robot.take_gripper_results();
+    if (results.size() != 1 || results[0].outcome != TrajectoryOutcome::kSucceeded) {
+      return "gripper: " + (results.empty() ? std::string("no result") : results.back().message);
+    }
+  }
+  const TrajectoryResult accepted = robot.execute(command(id, reply.trajectory));
+  if (accepted.outcome != TrajectoryOutcome::kAccepted) return "trajectory: " + accepted.message;
+  run_until_idle(robot);
+  const auto results = robot.take_results();
+  if (results.size() != 1 || results[0].outcome != TrajectoryOutcome::kSucceeded) {
+    return "trajectory: " + (results.empty() ? std::string("no result") : results.back().message);
+  }
+  return "";
 }
 
 }  // namespace showme::controller::testing

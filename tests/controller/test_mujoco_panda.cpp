@@ -19,23 +19,15 @@ namespace showme::controller {
 namespace {
 
 using std::numbers::pi;
+using testing::command;
 using testing::far_goal;
 using testing::panda;
 using testing::panda_context;
 using testing::planned_from_ready;
 using testing::ready;
+using testing::run_reply;
+using testing::run_until_idle;
 using testing::to_vector;
-
-TrajectoryCommand command(std::uint64_t id, JointTrajectory trajectory) { return {"panda", id, std::move(trajectory)}; }
-
-std::size_t run_until_idle(RobotSimulation& robot, std::size_t limit = 60000) {
-  std::size_t ticks = 0;
-  while ((robot.executing() || robot.gripper_moving()) && ticks < limit) {
-    robot.step();
-    ++ticks;
-  }
-  return ticks;
-}
 
 Eigen::Quaterniond yaw(double angle) { return Eigen::Quaterniond(Eigen::AngleAxisd(angle, Eigen::Vector3d::UnitZ())); }
 
@@ -232,28 +224,11 @@ PlanReply plan(const MujocoPanda& robot, const Workcell& workcell, const Primiti
   request.time_limit_s = 5.0;
   return planner::plan_request(panda_context(), request);
 }
-
+// The reply run as the executive runs it (fingers to within 1 mm of its width), then 0.3 s to settle.
 std::string run(MujocoPanda& robot, const PlanReply& reply, bool grasp, std::uint64_t id) {
-  if (reply.status != PlanStatus::kSuccess) return "planning: " + reply.message;
-  if (grasp || std::abs(reply.gripper_width - robot.gripper_width()) > 1e-3) {
-    const GripperResult accepted = robot.move_gripper(
-        {"panda", id, grasp ? GripperAction::kGrasp : GripperAction::kMove, reply.gripper_width, 0.1, 20.0});
-    if (accepted.outcome != TrajectoryOutcome::kAccepted) return "gripper: " + accepted.message;
-    run_until_idle(robot);
-    const auto results = robot.take_gripper_results();
-    if (results.size() != 1 || results[0].outcome != TrajectoryOutcome::kSucceeded) {
-      return "gripper: " + (results.empty() ? std::string("no result") : results.back().message);
-    }
-  }
-  const TrajectoryResult accepted = robot.execute(command(id, reply.trajectory));
-  if (accepted.outcome != TrajectoryOutcome::kAccepted) return "trajectory: " + accepted.message;
-  run_until_idle(robot);
-  robot.step(300);  // settle
-  const auto results = robot.take_results();
-  if (results.size() != 1 || results[0].outcome != TrajectoryOutcome::kSucceeded) {
-    return "trajectory: " + (results.empty() ? std::string("no result") : results.back().message);
-  }
-  return "";
+  std::string problem = run_reply(robot, reply, grasp, id, 1e-3);
+  robot.step(300);
+  return problem;
 }
 
 TEST(MujocoPanda, GraspLiftAndPlaceLeavesTheCupAtTheRelativePose) {

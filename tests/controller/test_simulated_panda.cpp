@@ -18,25 +18,16 @@ namespace showme::controller {
 namespace {
 
 using std::numbers::pi;
+using testing::command;
 using testing::far_goal;
 using testing::open_hand;
 using testing::panda;
 using testing::panda_context;
 using testing::planned_from_ready;
 using testing::ready;
+using testing::run_reply;
+using testing::run_until_idle;
 using testing::to_vector;
-
-TrajectoryCommand command(std::uint64_t id, JointTrajectory trajectory) { return {"panda", id, std::move(trajectory)}; }
-
-// Steps until nothing runs (bounded, so a stuck simulation fails instead of hanging); the ticks taken.
-std::size_t run_until_idle(SimulatedPanda& robot, std::size_t limit = 60000) {
-  std::size_t ticks = 0;
-  while ((robot.executing() || robot.gripper_moving()) && ticks < limit) {
-    robot.step();
-    ++ticks;
-  }
-  return ticks;
-}
 
 TEST(SimulatedPanda, ThePlannersTrajectoryRunsToItsEndSampleBySample) {
   SimulatedPanda robot(panda(), ready());
@@ -289,28 +280,8 @@ PlanReply plan(const SimulatedPanda& robot, const Primitive& primitive) {
   return planner::plan_request(panda_context(), request);
 }
 
-// As the executive does it: the fingers to the reply's width first (a grasp for grasp(o), a move
-// otherwise), then the trajectory. Returns "" or what went wrong.
 std::string run(SimulatedPanda& robot, const PlanReply& reply, bool grasp, std::uint64_t id) {
-  if (reply.status != PlanStatus::kSuccess) return "planning: " + reply.message;
-  if (grasp || std::abs(reply.gripper_width - robot.gripper_width()) > 1e-9) {
-    const GripperResult accepted = robot.move_gripper(
-        {"panda", id, grasp ? GripperAction::kGrasp : GripperAction::kMove, reply.gripper_width, 0.1, 20.0});
-    if (accepted.outcome != TrajectoryOutcome::kAccepted) return "gripper: " + accepted.message;
-    run_until_idle(robot);
-    const auto results = robot.take_gripper_results();
-    if (results.size() != 1 || results[0].outcome != TrajectoryOutcome::kSucceeded) {
-      return "gripper: " + (results.empty() ? std::string("no result") : results.back().message);
-    }
-  }
-  const TrajectoryResult accepted = robot.execute(command(id, reply.trajectory));
-  if (accepted.outcome != TrajectoryOutcome::kAccepted) return "trajectory: " + accepted.message;
-  run_until_idle(robot);
-  const auto results = robot.take_results();
-  if (results.size() != 1 || results[0].outcome != TrajectoryOutcome::kSucceeded) {
-    return "trajectory: " + (results.empty() ? std::string("no result") : results.back().message);
-  }
-  return "";
+  return run_reply(robot, reply, grasp, id, 1e-9);
 }
 
 struct Arrangement {

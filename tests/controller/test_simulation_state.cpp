@@ -16,6 +16,7 @@ namespace {
 using testing::open_hand;
 using testing::panda;
 using testing::ready;
+using testing::run_until_idle;
 
 // A 3 cm cube held up between the open fingers at the ready pose, and a tray on the table.
 SimulatedWorld cube_world() {
@@ -25,10 +26,6 @@ SimulatedWorld cube_world() {
                           ShapeType::kBox,
                           {0.2, 0.14, 0.02},
                           Pose{Eigen::Vector3d(0.5, -0.2, 0.01), Eigen::Quaterniond::Identity()}}});
-}
-
-void run_until_idle(SimulatedPanda& robot) {
-  for (int tick = 0; tick < 60000 && (robot.executing() || robot.gripper_moving()); ++tick) robot.step();
 }
 
 // The cube gripped, then the arm moved a little (so positions differ from the ready pose).
