@@ -9,6 +9,7 @@
 #include <exception>
 #include <numbers>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <tuple>
 #include <utility>
@@ -208,6 +209,7 @@ class PrimitivePlanner {
   CollisionWorld& world(const WorldSetup& setup) {
     CollisionWorld& made = worlds_.emplace_back(model_, context_.self_collision());
     setups_.push_back(setup);
+    setups_.back().held = setup.held && held_.has_value();  // as built: with an object in the hand or not
     std::vector<std::string> held_contacts = request_.allowed_contacts;
     held_contacts.insert(held_contacts.end(), setup.held_contacts.begin(), setup.held_contacts.end());
     std::vector<SceneObject> objects = scene();
@@ -220,20 +222,29 @@ class PrimitivePlanner {
         if (model_.link_index(link) && made.has_object(object)) made.allow(link, object);
       }
     }
-    if (!setup.hand_contacts.empty() || (setup.held && held_ && !setup.held_contacts.empty())) {
-      near_contact_.push_back(&made);
-    }
     return made;
+  }
+
+  // The setup `world` was built with (one of worlds_).
+  [[nodiscard]] const WorldSetup& setup_of(const CollisionWorld& world) const {
+    for (std::size_t index = 0; index < worlds_.size(); ++index) {
+      if (&worlds_[index] == &world) return setups_[index];
+    }
+    throw std::logic_error("primitive planner: a world it did not build");
+  }
+
+  // Whether `world` lets the hand or the held object touch something: its segments go slower.
+  [[nodiscard]] bool near_contact(const CollisionWorld& world) const {
+    const WorldSetup& setup = setup_of(world);
+    return !setup.hand_contacts.empty() || (setup.held && !setup.held_contacts.empty());
   }
 
   // `free` with kMotionClearance around every object, for a joint motion from the current state to
   // `goal`; nullptr when either end is nearer than that to something (a grasp's own object, a
   // neighbour): the motion then keeps only to `free`.
   [[nodiscard]] const CollisionWorld* with_clearance(const CollisionWorld& free, const Eigen::VectorXd& goal) {
-    std::size_t index = 0;
-    while (index < worlds_.size() && &worlds_[index] != &free) ++index;
-    if (index == worlds_.size() || setups_[index].padding > 0.0) return nullptr;
-    WorldSetup setup = setups_[index];
+    if (setup_of(free).padding > 0.0) return nullptr;
+    WorldSetup setup = setup_of(free);
     setup.padding = kMotionClearance;
     const CollisionWorld& padded = world(setup);
     if (padded.in_collision(current_, width_) || padded.in_collision(goal, width_)) return nullptr;
@@ -270,8 +281,8 @@ class PrimitivePlanner {
 
   void add_segment(std::vector<Eigen::VectorXd> path, const CollisionWorld& world, std::string what) {
     current_ = path.back();
-    const bool slow = std::find(near_contact_.begin(), near_contact_.end(), &world) != near_contact_.end();
-    segments_.push_back({std::move(path), world.validity_function(width_), slow ? kNearContactSpeed : 1.0});
+    segments_.push_back(
+        {std::move(path), world.validity_function(width_), near_contact(world) ? kNearContactSpeed : 1.0});
     segment_names_.push_back(std::move(what));
   }
 
@@ -825,8 +836,6 @@ class PrimitivePlanner {
   std::vector<SceneObject> extra_objects_;
   std::deque<CollisionWorld> worlds_;  // a deque: the segments' validity functions refer to them
   std::vector<WorldSetup> setups_;     // each world's, by index
-  // Those of worlds_ that allow the hand or the held object a contact: their segments go slower.
-  std::vector<const CollisionWorld*> near_contact_;
   std::vector<PathSegment> segments_;
   std::vector<std::string> segment_names_;
   std::string gripper_note_;
