@@ -9,7 +9,7 @@ packages=(
   libopencv-dev libopencv-contrib-dev
   libcairo2-dev
   libeigen3-dev
-  libompl-dev libfcl-dev liburdfdom-dev
+  libompl-dev libfcl-dev liburdfdom-dev libqhull-dev
   # OMPL_LIBRARIES names these, but libompl-dev does not pull in their development links.
   libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
   libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libspdlog-dev libtinyxml2-dev

@@ -4,6 +4,8 @@ find_package(urdfdom REQUIRED)
 find_package(ompl REQUIRED)
 # FCL 0.7 (Debian's libfcl-dev) for collision checking; libccd and octomap come with its target.
 find_package(fcl REQUIRED)
+# Qhull (Debian's libqhull-dev) for the convex hulls of collision meshes.
+find_package(Qhull REQUIRED)
 
 showme_add_library(showme_planner
   SOURCES
@@ -23,6 +25,7 @@ showme_add_library(showme_planner
     src/self_collision_model.cpp
     src/time_parameterization.cpp
     src/trajectory_timing.cpp
+    src/triangle_mesh.cpp
     src/workcell_export.cpp
   PUBLIC_DEPENDS
     showme::showme_core
@@ -31,7 +34,14 @@ showme_add_library(showme_planner
     urdfdom::urdfdom_model
     yaml-cpp
     fmt::fmt
-    fcl)
+    fcl
+    Qhull::qhull_r)
+
+# The collision checks and the certificate run millions of small fixed-size Eigen operations per
+# plan; -O3 inlines and unrolls them (same results: no fast-math). The transforms they compose
+# most are written out (detail/rigid_transform.hpp), so the executables' link cannot swap in an
+# instance built at -O2.
+target_compile_options(showme_planner PRIVATE $<$<OR:$<CONFIG:Release>,$<CONFIG:RelWithDebInfo>>:-O3>)
 
 # RobotModel::panda() finds the URDF and limits file in the source tree when run from a build, in
 # $SHOWME_DATA_DIR/planner, beside the binary (<bin>/../share/showme/planner) or under the prefix.

@@ -8,15 +8,13 @@
 #include <utility>
 
 #include "detail/collision_world_impl.hpp"
+#include "detail/rigid_transform.hpp"
 #include "showme/core/error.hpp"
 #include "showme/planner/collision_world.hpp"
 
 namespace showme::planner {
 namespace {
 
-using detail::capsule_box_apart;
-using detail::capsule_box_distance;
-using detail::capsule_capsule_distance;
 using detail::kDistanceTolerance;
 using detail::Kind;
 using detail::kTreeThreshold;
@@ -42,14 +40,15 @@ void CollisionWorld::Impl::place(Scratch& scratch, const Eigen::VectorXd& q, dou
   }
   model.link_poses(q, gripper_width, scratch.poses);
   for (std::size_t s = 0; s < shapes.size(); ++s) {
-    scratch.transforms[s] = scratch.poses[shapes[s].link] * shapes[s].origin;
+    scratch.transforms[s] = detail::compose(scratch.poses[shapes[s].link], shapes[s].origin);
     scratch.boxes[s] = tight_box(scratch.transforms[s], shapes[s].kind, shapes[s].size);
     scratch.placed[s] = 0;
+    scratch.bounds_placed[s] = 0;
   }
   if (attached) {
     const std::size_t a = shapes.size();
     const Eigen::Isometry3d tip = tip_link ? scratch.poses[*tip_link] : model.tip_pose(q);
-    scratch.transforms[a] = tip * attached_origin;
+    scratch.transforms[a] = detail::compose(tip, attached_origin);
     scratch.boxes[a] = tight_box(scratch.transforms[a], attached_kind, attached_size);
     scratch.placed[a] = 0;
   }
@@ -78,8 +77,13 @@ std::optional<CollidingPair> CollisionWorld::Impl::collide(Scratch& scratch, std
   };
   for (const auto& pair : self_pairs) {
     if (!scratch.boxes[pair.a].overlaps(scratch.boxes[pair.b])) continue;
-    const bool touches = both_capsules(pair) ? capsule_distance(scratch, pair) <= 0.0
-                                             : touching(fcl_body(scratch, pair.a), fcl_body(scratch, pair.b));
+    bool touches = true;
+    if (both_bounded(pair)) {
+      const double bound = capsule_distance(scratch, pair, 0.0);
+      touches = bound <= 0.0 && (both_capsules(pair) || touching(fcl_body(scratch, pair.a), fcl_body(scratch, pair.b)));
+    } else {
+      touches = touching(fcl_body(scratch, pair.a), fcl_body(scratch, pair.b));
+    }
     if (touches && found(shape_pair_names(pair))) return first;
   }
   if (attached) {
@@ -98,9 +102,18 @@ std::optional<CollidingPair> CollisionWorld::Impl::collide(Scratch& scratch, std
     const std::size_t owner = body_owner(b);
     for (const SceneEntry* entry : scratch.candidates) {
       if (entry->allowed_with[owner] != 0 || !scratch.boxes[b].overlaps(entry->box)) continue;
-      if (entry->kind == Kind::kBox && b < shapes.size() && shapes[b].kind == Kind::kCapsule &&
-          capsule_box_apart(scratch.transforms[b], shapes[b].size[0], shapes[b].size[1], entry->pose, entry->size))
-        continue;
+      if (entry->kind == Kind::kBox && b < shapes.size()) {
+        if (!shapes[b].bounds.empty() && bound_box_apart(scratch, b, *entry)) continue;
+        if (shapes[b].planes) {
+          const double gap =
+              detail::convex_box_gap(*shapes[b].planes, scratch.transforms[b], entry->pose, entry->size, 0.0);
+          if (gap > 0.0) continue;
+          if (gap < 0.0) {
+            if (found({body_name(b), entry->object.name})) return first;
+            continue;
+          }
+        }
+      }
       if (!touching(fcl_body(scratch, b), *entry->fcl_object)) continue;
       if (found({body_name(b), entry->object.name})) return first;
     }
@@ -131,7 +144,7 @@ double CollisionWorld::Impl::clearance(Scratch& scratch) const {
 }
 
 double CollisionWorld::Impl::clearance_within(Scratch& scratch, double cap, const std::vector<double>* ratios,
-                                              double* isotropic) const {
+                                              double* isotropic, double lower_bound_share) const {
   double best = cap;        // the result (plus the tolerance), self pairs divided by their ratios
   double plain_best = cap;  // the plain clearance (plus the tolerance), for `isotropic`
   // A pair is skipped when its boxes' gap shows it cannot lower either; a ratio of 0 (the pair's
@@ -141,16 +154,36 @@ double CollisionWorld::Impl::clearance_within(Scratch& scratch, double cap, cons
                             double ratio = 1.0, const ShapePair* pair = nullptr) {
     const double gap = scratch.boxes[b].gap(other_box);
     if (gap >= ratio * best && (isotropic == nullptr || gap >= plain_best)) return true;
-    double distance = 0.0;
-    if (pair != nullptr && both_capsules(*pair)) {
-      distance = capsule_distance(scratch, *pair);
-    } else if (entry != nullptr && entry->kind == Kind::kBox && b < shapes.size() && shapes[b].kind == Kind::kCapsule) {
-      distance =
-          capsule_box_distance(scratch.transforms[b], shapes[b].size[0], shapes[b].size[1], entry->pose, entry->size);
-    } else {
+    // The bounding capsules' distance in closed form: the pair's own for two capsules or a capsule
+    // and a box; otherwise a lower bound that spares FCL's query when it cannot lower either.
+    double distance = -std::numeric_limits<double>::infinity();
+    bool exact = false;
+    // Enough: a distance that cannot lower either result.
+    const double enough = std::max(ratio * best + kDistanceTolerance, isotropic != nullptr ? plain_best : 0.0);
+    if (pair != nullptr && both_bounded(*pair)) {
+      distance = capsule_distance(scratch, *pair, enough);
+      exact = both_capsules(*pair);
+    } else if (entry != nullptr && entry->kind == Kind::kBox && b < shapes.size() && !shapes[b].bounds.empty()) {
+      distance = bound_box_distance(scratch, b, *entry, enough);
+      exact = shapes[b].kind == Kind::kCapsule;
+    }
+    // Whether the distance could lower the result below `share` of what it is now.
+    const auto below = [&](double share) {
+      return distance < share * ratio * best + kDistanceTolerance ||
+             (isotropic != nullptr && distance < share * plain_best);
+    };
+    if (!exact && !below(1.0)) return true;
+    if (!exact && below(lower_bound_share) && entry != nullptr && entry->kind == Kind::kBox && b < shapes.size() &&
+        shapes[b].planes) {
+      const double hull_gap =
+          detail::convex_box_gap(*shapes[b].planes, scratch.transforms[b], entry->pose, entry->size);
+      distance = hull_gap < 0.0 ? hull_gap : std::max(distance, hull_gap);
+      exact = hull_gap < 0.0;  // they intersect: the pair touches
+    }
+    if (!exact && below(lower_bound_share)) {
       fcl::DistanceRequestd request;
       fcl::DistanceResultd result;
-      distance = fcl::distance(&fcl_body(scratch, b), &other(), request, result);
+      distance = std::max(distance, fcl::distance(&fcl_body(scratch, b), &other(), request, result));
     }
     plain_best = std::min(plain_best, distance);
     if (distance <= kDistanceTolerance) {

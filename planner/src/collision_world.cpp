@@ -26,14 +26,23 @@ CollisionWorld::Impl::Impl(RobotModel robot, CollisionWorldOptions world_options
     : model(std::move(robot)), options(std::move(world_options)) {
   const auto& links = model.links();
   attached_body = links.size();
+  std::size_t bound_count = 0;
   shapes_of_link.resize(links.size());
   for (std::size_t l = 0; l < links.size(); ++l) {
     link_names.push_back(links[l].name);
     for (const auto& shape : links[l].shapes) {
       shapes_of_link[l].push_back(shapes.size());
-      shapes.push_back(LinkShape{l, shape.kind, shape.size, shape.origin, make_geometry(shape.kind, shape.size)});
+      LinkShape link_shape;
+      static_cast<detail::RobotShape&>(link_shape) = detail::robot_shape(shape);
+      link_shape.link = l;
+      shapes.push_back(std::move(link_shape));
     }
   }
+  for (const auto& shape : shapes) {
+    bound_offset.push_back(bound_count);
+    bound_count += shape.bounds.size();
+  }
+  bound_offset.push_back(bound_count);
   find_tip();
   scene_order.push_back(shapes.size());
   for (std::size_t b = shapes.size(); b-- > 0;) scene_order.push_back(b);
@@ -42,7 +51,7 @@ CollisionWorld::Impl::Impl(RobotModel robot, CollisionWorldOptions world_options
   for (std::size_t j = 0; j < reach.size(); ++j) {
     for (const auto& shape : shapes) {
       if (reach[j][shape.link] < 0.0) continue;
-      shape_levers[j] = std::max(shape_levers[j], lever(reach[j][shape.link], shape.origin, shape.kind, shape.size));
+      shape_levers[j] = std::max(shape_levers[j], lever(reach[j][shape.link], shape.extent));
     }
   }
   refresh();
@@ -96,7 +105,7 @@ void CollisionWorld::Impl::refresh() {
         const bool moves_b = reach[j][b.link] >= 0.0;
         if (moves_a == moves_b) continue;
         const LinkShape& moved = moves_a ? a : b;
-        pair_levers[j] = std::min(levers[j], lever(reach[j][moved.link], moved.origin, moved.kind, moved.size));
+        pair_levers[j] = std::min(levers[j], lever(reach[j][moved.link], moved.extent));
       }
       self_pair_levers.push_back(std::move(pair_levers));
     }
@@ -165,6 +174,8 @@ std::unique_ptr<detail::Scratch> CollisionWorld::Impl::acquire() const {
   if (attached) scratch->attached = std::make_unique<BoundedObject>(attached_geometry);
   const std::size_t bodies = shapes.size() + 1;
   scratch->transforms.assign(bodies, Eigen::Isometry3d::Identity());
+  scratch->bounds.assign(bound_offset.back(), Eigen::Isometry3d::Identity());
+  scratch->bounds_placed.assign(shapes.size(), 0);
   scratch->boxes.assign(bodies, Box{});
   scratch->placed.assign(bodies, 0);
   scratch->candidates.reserve(scene.size());

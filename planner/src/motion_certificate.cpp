@@ -69,15 +69,16 @@ bool CollisionWorld::Impl::path_free(const std::vector<Eigen::VectorXd>& path, d
   if (path.empty()) return true;
   ScratchLease lease{*this, acquire()};
   Scratch& scratch = *lease.scratch;
+  constexpr double share = detail::kCertificateBoundShare;
   // Along one segment, self pairs count with their own (smaller) relative motion bound; a ball
   // kept from one segment to the next is the plain clearance, valid in every direction.
   auto clear_along = [&](const Eigen::VectorXd& q) {
     place(scratch, q, gripper_width);
-    return clearance_within(scratch, kCertificateCap, &scratch.pair_ratios);
+    return clearance_within(scratch, kCertificateCap, &scratch.pair_ratios, nullptr, share);
   };
   const Eigen::VectorXd* centre = &path.front();
   place(scratch, *centre, gripper_width);
-  double centre_clearance = clearance_within(scratch, kCertificateCap);
+  double centre_clearance = clearance_within(scratch, kCertificateCap, nullptr, nullptr, share);
   if (centre_clearance <= 0.0) return false;
   for (std::size_t i = 1; i < path.size(); ++i) {
     const Eigen::VectorXd& to = path[i];
@@ -88,7 +89,7 @@ bool CollisionWorld::Impl::path_free(const std::vector<Eigen::VectorXd>& path, d
     set_pair_ratios(scratch, to - from);
     place(scratch, to, gripper_width);
     double to_plain = 0.0;
-    const double to_clearance = clearance_within(scratch, kCertificateCap, &scratch.pair_ratios, &to_plain);
+    const double to_clearance = clearance_within(scratch, kCertificateCap, &scratch.pair_ratios, &to_plain, share);
     if (to_clearance <= 0.0 || !walk(from, from_clearance, to, to_clearance, clear_along)) return false;
     centre = &to;
     centre_clearance = to_plain;

@@ -2,6 +2,7 @@
 // motions, the links hanging off it, and forward kinematics and the Jacobian over them.
 #include "showme/planner/robot_model.hpp"
 
+#include "detail/rigid_transform.hpp"
 #include "detail/urdf_file.hpp"
 #include "showme/core/error.hpp"
 #include "showme/core/text_file.hpp"
@@ -113,40 +114,39 @@ bool ends_with(std::string_view text, std::string_view suffix) {
   return text.size() >= suffix.size() && text.substr(text.size() - suffix.size()) == suffix;
 }
 
+// A <mesh filename>: a path relative to the URDF's folder, an absolute one (or file://), or
+// package://<package>/<path>, taken from the URDF's folder or one of its parents (the package
+// folder that holds the URDF, or the folder above it).
+std::filesystem::path resolve_mesh(const std::string& filename, const std::filesystem::path& urdf,
+                                   const std::string& link) {
+  namespace fs = std::filesystem;
+  const fs::path folder = fs::absolute(urdf).parent_path();
+  std::vector<fs::path> candidates;
+  if (filename.starts_with("file://")) {
+    candidates.emplace_back(filename.substr(7));
+  } else if (filename.starts_with("package://")) {
+    const fs::path rest = filename.substr(10);
+    for (fs::path dir = folder; !dir.empty(); dir = dir.parent_path()) {
+      candidates.push_back(dir / rest);
+      candidates.push_back(dir / rest.lexically_relative(*rest.begin()));  // without the package's name
+      if (dir == dir.root_path()) break;
+    }
+  } else {
+    candidates.push_back(fs::path(filename).is_absolute() ? fs::path(filename) : folder / filename);
+  }
+  for (const auto& candidate : candidates) {
+    std::error_code ignored;
+    if (fs::is_regular_file(candidate, ignored)) return candidate.lexically_normal();
+  }
+  throw InvalidInputError(fmt::format("{}: link \"{}\": cannot find the mesh '{}'", urdf.string(), link, filename));
+}
+
 Link read_link(const urdf::Link& link, const std::filesystem::path& path) {
   Link result;
   result.name = link.name;
   for (const auto& collision : link.collision_array) {
     if (!collision || !collision->geometry) continue;
-    CollisionShape shape;
-    shape.origin = to_isometry(collision->origin);
-    const auto& geometry = *collision->geometry;
-    switch (geometry.type) {
-      case urdf::Geometry::BOX: {
-        const auto& box = dynamic_cast<const urdf::Box&>(geometry);
-        shape.kind = CollisionShape::Kind::kBox;
-        shape.size = Eigen::Vector3d(box.dim.x, box.dim.y, box.dim.z);
-        break;
-      }
-      case urdf::Geometry::CYLINDER: {
-        const auto& cylinder = dynamic_cast<const urdf::Cylinder&>(geometry);
-        shape.kind =
-            ends_with(collision->name, "_capsule") ? CollisionShape::Kind::kCapsule : CollisionShape::Kind::kCylinder;
-        shape.size = Eigen::Vector3d(cylinder.radius, cylinder.length, 0.0);
-        break;
-      }
-      case urdf::Geometry::SPHERE: {
-        const auto& sphere = dynamic_cast<const urdf::Sphere&>(geometry);
-        shape.kind = CollisionShape::Kind::kSphere;
-        shape.size = Eigen::Vector3d(sphere.radius, 0.0, 0.0);
-        break;
-      }
-      default:
-        throw InvalidInputError(fmt::format(
-            "{}: link \"{}\" has a collision mesh; the planner takes boxes, cylinders, capsules and spheres only",
-            path.string(), link.name));
-    }
-    result.shapes.push_back(shape);
+    result.shapes.push_back(detail::read_collision_shape(*collision, path, link.name));
   }
   return result;
 }
@@ -193,6 +193,55 @@ urdf::ModelInterfaceSharedPtr parse_urdf(const std::filesystem::path& path) {
                                         handler.messages().empty() ? "" : ": ", handler.messages()));
   }
   return model;
+}
+
+CollisionShape read_collision_shape(const urdf::Collision& collision, const std::filesystem::path& path,
+                                    const std::string& link_name) {
+  CollisionShape shape;
+  shape.origin = to_isometry(collision.origin);
+  const auto& geometry = *collision.geometry;
+  switch (geometry.type) {
+    case urdf::Geometry::BOX: {
+      const auto& box = dynamic_cast<const urdf::Box&>(geometry);
+      shape.kind = CollisionShape::Kind::kBox;
+      shape.size = Eigen::Vector3d(box.dim.x, box.dim.y, box.dim.z);
+      break;
+    }
+    case urdf::Geometry::CYLINDER: {
+      const auto& cylinder = dynamic_cast<const urdf::Cylinder&>(geometry);
+      shape.kind =
+          ends_with(collision.name, "_capsule") ? CollisionShape::Kind::kCapsule : CollisionShape::Kind::kCylinder;
+      shape.size = Eigen::Vector3d(cylinder.radius, cylinder.length, 0.0);
+      break;
+    }
+    case urdf::Geometry::SPHERE: {
+      const auto& sphere = dynamic_cast<const urdf::Sphere&>(geometry);
+      shape.kind = CollisionShape::Kind::kSphere;
+      shape.size = Eigen::Vector3d(sphere.radius, 0.0, 0.0);
+      break;
+    }
+    case urdf::Geometry::MESH: {
+      const auto& mesh = dynamic_cast<const urdf::Mesh&>(geometry);
+      shape.kind = CollisionShape::Kind::kConvex;
+      shape.mesh = resolve_mesh(mesh.filename, path, link_name);
+      const Eigen::Vector3d scale(mesh.scale.x, mesh.scale.y, mesh.scale.z);
+      if (!scale.allFinite() || (scale.array() <= 0.0).any())
+        throw InvalidInputError(fmt::format("{}: link \"{}\": mesh scale must be positive", path.string(), link_name));
+      TriangleMesh read = read_obj(shape.mesh);
+      for (auto& v : read.vertices) v = v.cwiseProduct(scale);
+      try {
+        shape.hull = std::make_shared<const TriangleMesh>(convex_hull(read.vertices));
+      } catch (const InvalidInputError& error) {
+        throw InvalidInputError(fmt::format("{}: link \"{}\": the mesh {}: {}", path.string(), link_name,
+                                            shape.mesh.string(), error.what()));
+      }
+      break;
+    }
+    default:
+      throw InvalidInputError(
+          fmt::format("{}: link \"{}\" has a collision geometry of unknown type", path.string(), link_name));
+  }
+  return shape;
 }
 
 }  // namespace detail
@@ -514,12 +563,12 @@ void RobotModel::link_poses(const Eigen::VectorXd& q, double gripper_width,
   poses[0] = Eigen::Isometry3d::Identity();
   Eigen::Isometry3d frame = Eigen::Isometry3d::Identity();
   for (const ChainJoint& joint : m.chain) {
-    frame = frame * joint.origin;
+    frame = detail::compose(frame, joint.origin);
     if (joint.q_index >= 0) apply_motion(frame, joint.motion, joint.axis, q[joint.q_index]);
     poses[joint.child] = frame;
   }
   for (const Attachment& attachment : m.attachments) {
-    Eigen::Isometry3d pose = poses[attachment.parent] * attachment.origin;
+    Eigen::Isometry3d pose = detail::compose(poses[attachment.parent], attachment.origin);
     const double value = attachment.motion == Motion::kPrismatic
                              ? std::clamp(0.5 * gripper_width, attachment.lower, attachment.upper)
                              : std::clamp(0.0, attachment.lower, attachment.upper);

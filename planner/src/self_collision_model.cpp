@@ -3,6 +3,8 @@
 #include "showme/planner/self_collision_model.hpp"
 
 #include <algorithm>
+#include <cstdint>
+#include <cstring>
 #include <random>
 #include <sstream>
 #include <utility>
@@ -13,6 +15,20 @@
 namespace showme::planner {
 namespace {
 
+// FNV-1a over a hull's vertex coordinates: printing them all would cost more than a world.
+std::uint64_t hull_hash(const TriangleMesh& hull) {
+  std::uint64_t hash = 14695981039346656037ULL;
+  for (const auto& v : hull.vertices) {
+    for (int i = 0; i < 3; ++i) {
+      const double x = v[i];
+      unsigned char bytes[sizeof x];
+      std::memcpy(bytes, &x, sizeof x);
+      for (const unsigned char b : bytes) hash = (hash ^ b) * 1099511628211ULL;
+    }
+  }
+  return hash;
+}
+
 // The robot model as far as self-collisions depend on it: links, shapes, limits and the link poses
 // at three states.
 std::string fingerprint(const RobotModel& model) {
@@ -22,6 +38,7 @@ std::string fingerprint(const RobotModel& model) {
     out << link.name << '|';
     for (const auto& shape : link.shapes) {
       out << static_cast<int>(shape.kind) << ' ' << shape.size.transpose() << ' ' << shape.origin.matrix() << ';';
+      if (shape.hull) out << hull_hash(*shape.hull) << ';';
     }
   }
   const auto dof = static_cast<Eigen::Index>(model.dof());

@@ -6,8 +6,11 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <numbers>
+#include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "detail/urdf_file.hpp"
@@ -48,27 +51,47 @@ std::string mjcf_placement(const Pose& pose) {
                      q.w(), q.x(), q.y(), q.z());
 }
 
-// A shape of the robot: a URDF geometry, and whether its collision name makes it a capsule.
+// A shape of the robot: a URDF geometry, whether its collision name makes it a capsule, and for a
+// mesh its hull as the robot model checks it (the file resolved, the scale applied).
 struct RobotShape {
   std::string name;
   Pose origin;
   const urdf::Geometry* geometry{nullptr};
   bool capsule{false};
+  CollisionShape convex;  // a mesh's: kind kConvex, hull and mesh set
 };
 
-std::vector<RobotShape> shapes_of(const urdf::Link& link) {
+// A link's shapes in URDF order. A mesh's hull is the robot model's own when the link is one of
+// its links, so the export and the planner check the same solid; another link's is read the same
+// way.
+std::vector<RobotShape> shapes_of(const urdf::Link& link, const RobotModel& robot) {
+  const auto index = robot.link_index(link.name);
+  const std::vector<CollisionShape>* modelled = index ? &robot.links()[*index].shapes : nullptr;
   std::vector<RobotShape> shapes;
   for (const auto& collision : link.collision_array) {
     if (!collision || !collision->geometry) continue;
-    if (collision->geometry->type == urdf::Geometry::MESH)
-      throw InvalidInputError(fmt::format("link '{}': a mesh cannot be exported (primitives only)", link.name));
-    shapes.push_back({collision->name, pose_of(collision->origin), collision->geometry.get(),
-                      collision->name.ends_with("_capsule")});
+    RobotShape shape;
+    shape.name = collision->name;
+    shape.origin = pose_of(collision->origin);
+    shape.geometry = collision->geometry.get();
+    shape.capsule = collision->name.ends_with("_capsule");
+    if (collision->geometry->type == urdf::Geometry::MESH) {
+      const std::size_t k = shapes.size();
+      if (modelled != nullptr && k < modelled->size() && (*modelled)[k].kind == CollisionShape::Kind::kConvex) {
+        shape.convex = (*modelled)[k];
+      } else {
+        shape.convex = detail::read_collision_shape(*collision, robot.urdf_path(), link.name);
+      }
+    }
+    shapes.push_back(std::move(shape));
   }
   return shapes;
 }
 
-std::string urdf_geometry(const urdf::Geometry& geometry) {
+// A mesh by its resolved file, absolute and as a file:// URL, so that the exported URDF loads from
+// any folder (RViz and Foxglove want a URL); its URDF scale kept, since the file is unscaled.
+std::string urdf_geometry(const RobotShape& shape) {
+  const auto& geometry = *shape.geometry;
   switch (geometry.type) {
     case urdf::Geometry::BOX: {
       const auto& box = static_cast<const urdf::Box&>(geometry);
@@ -80,6 +103,12 @@ std::string urdf_geometry(const urdf::Geometry& geometry) {
     }
     case urdf::Geometry::SPHERE:
       return fmt::format(R"(<sphere radius="{}"/>)", static_cast<const urdf::Sphere&>(geometry).radius);
+    case urdf::Geometry::MESH: {
+      const auto& mesh = static_cast<const urdf::Mesh&>(geometry);
+      return fmt::format(R"(<mesh filename="file://{}" scale="{} {} {}"/>)",
+                         std::filesystem::absolute(shape.convex.mesh).lexically_normal().string(), mesh.scale.x,
+                         mesh.scale.y, mesh.scale.z);
+    }
     default:
       return {};
   }
@@ -98,7 +127,8 @@ std::string urdf_geometry(const SceneObject& shape) {
   return {};
 }
 
-std::string mjcf_geometry(const RobotShape& shape) {
+// A mesh names its asset (mjcf_mesh_asset), which MuJoCo collides as its convex hull.
+std::string mjcf_geometry(const RobotShape& shape, const std::string& mesh_asset) {
   const auto& geometry = *shape.geometry;
   switch (geometry.type) {
     case urdf::Geometry::BOX: {
@@ -113,9 +143,21 @@ std::string mjcf_geometry(const RobotShape& shape) {
     }
     case urdf::Geometry::SPHERE:
       return fmt::format(R"(type="sphere" size="{}")", static_cast<const urdf::Sphere&>(geometry).radius);
+    case urdf::Geometry::MESH:
+      return fmt::format(R"(type="mesh" mesh="{}")", mesh_asset);
     default:
       return {};
   }
+}
+
+// The hull's vertices inline, in the shape frame and scaled, so the model needs no file beside it.
+std::string mjcf_mesh_asset(const std::string& name, const TriangleMesh& hull) {
+  std::string vertices;
+  for (const auto& v : hull.vertices) {
+    if (!vertices.empty()) vertices += ' ';
+    vertices += fmt::format("{} {} {}", v.x(), v.y(), v.z());
+  }
+  return fmt::format(R"(<mesh name="{}" vertex="{}"/>)", name, vertices);
 }
 
 std::string mjcf_geometry(const SceneObject& shape) {
@@ -169,7 +211,7 @@ void append_urdf_link(std::string& xml, const std::string& name, const std::vect
   xml += fmt::format("  <link name=\"{}\">\n", name);
   for (const auto& shape : shapes) {
     const std::string origin = urdf_origin(shape.origin);
-    const std::string geometry = urdf_geometry(*shape.geometry);
+    const std::string geometry = urdf_geometry(shape);
     xml += fmt::format("    <visual>{}<geometry>{}</geometry><material name=\"robot\"/></visual>\n", origin, geometry);
     if (shape.capsule) {
       // URDF has no capsule: its caps are drawn as spheres on the cylinder's ends.
@@ -223,7 +265,7 @@ std::string workcell_urdf(const RobotModel& robot, const Workcell& workcell) {
   while (!pending.empty()) {
     const auto link = pending.front();
     pending.erase(pending.begin());
-    append_urdf_link(xml, link->name, shapes_of(*link));
+    append_urdf_link(xml, link->name, shapes_of(*link, robot));
     for (const auto& joint : link->child_joints) {
       xml += fmt::format("  <joint name=\"{}\" type=\"{}\">\n", joint->name, urdf_joint_type(joint->type));
       xml += fmt::format("    <parent link=\"{}\"/><child link=\"{}\"/>\n", joint->parent_link_name,
@@ -251,12 +293,13 @@ std::string workcell_urdf(const RobotModel& robot, const Workcell& workcell) {
 namespace {
 
 // Contact bits of the physics model: the robot meets the objects and the table, never itself (the
-// planner keeps its links apart, and its capsules of neighbouring links overlap).
+// planner keeps its links apart, and the shapes of neighbouring links overlap).
 constexpr std::string_view kRobotContact = R"(contype="1" conaffinity="2")";
 constexpr std::string_view kWorldContact = R"(contype="2" conaffinity="3")";
 
 struct MjcfWriter {
   std::string xml;
+  std::vector<std::string> assets;
   std::vector<std::string> equalities;
   std::vector<std::string> actuators;
   const MjcfOptions* options{nullptr};
@@ -327,9 +370,17 @@ struct MjcfWriter {
                                          stiff));
       }
     }
-    for (const auto& shape : shapes_of(link)) {
+    const auto shapes = shapes_of(link, *robot);
+    for (std::size_t k = 0; k < shapes.size(); ++k) {
+      const auto& shape = shapes[k];
+      std::string mesh;
+      if (shape.convex.hull) {
+        // Link names are unique, so "<link>/<index>" is, whatever the collision names are.
+        mesh = fmt::format("{}/{}", link.name, k);
+        assets.push_back(mjcf_mesh_asset(mesh, *shape.convex.hull));
+      }
       xml +=
-          fmt::format("{}  <geom name=\"{}\" {} {} rgba=\"{}\"{}{}/>\n", indent, shape.name, mjcf_geometry(shape),
+          fmt::format("{}  <geom name=\"{}\" {} {} rgba=\"{}\"{}{}/>\n", indent, shape.name, mjcf_geometry(shape, mesh),
                       mjcf_placement(shape.origin), kRobotColour, physics() ? " " : "", physics() ? kRobotContact : "");
     }
     for (const auto& child : link.child_joints) {
@@ -422,6 +473,7 @@ std::string workcell_mjcf(const RobotModel& robot, const Workcell& workcell, con
   } else {
     writer.xml += "  <compiler angle=\"radian\" inertiafromgeom=\"true\"/>\n";
   }
+  const std::size_t assets_at = writer.xml.size();
   writer.xml += "  <worldbody>\n";
   writer.xml += "    <light name=\"top\" pos=\"0 0 3\" dir=\"0 0 -1\"/>\n";
   if (options.physics) append_physics_bodies(writer.xml, workcell);
@@ -435,6 +487,12 @@ std::string workcell_mjcf(const RobotModel& robot, const Workcell& workcell, con
   }
   writer.body(*model->getRoot(), workcell.robot_base, nullptr, 2);
   writer.xml += "  </worldbody>\n";
+  if (!writer.assets.empty()) {
+    std::string assets = "  <asset>\n";
+    for (const auto& asset : writer.assets) assets += fmt::format("    {}\n", asset);
+    assets += "  </asset>\n";
+    writer.xml.insert(assets_at, assets);
+  }
   if (!writer.equalities.empty()) {
     writer.xml += "  <equality>\n";
     for (const auto& equality : writer.equalities) writer.xml += fmt::format("    {}\n", equality);

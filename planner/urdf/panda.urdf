@@ -19,39 +19,14 @@
   Franka Hand on the flange rotated -pi/4 about z; fingers prismatic 0-0.04 m each along +-y of
   the hand at z = 0.0584 m; tool centre point panda_hand_tcp 0.1034 m along the hand's z.
 
-  Collision shapes. A <cylinder> whose <collision name> ends in "_capsule" is a capsule: that
-  radius, that length between the centres of its two hemispherical caps (RobotModel's convention,
-  URDF has no capsule). Sizes follow the real links' published geometry as the widely used
-  sphere approximation of the Panda meshes gives it (link radii 0.05-0.06 m, elbow and wrist
-  housings 0.055-0.06 m, hand about 0.21 x 0.06 m): each capsule's segment joins the centres of
-  the spheres it replaces and keeps their largest radius, so the shapes cover the links without
-  padding beyond it. Segments (link frame, m) and radii:
-      link0  z 0.05..0.07 on the axis                         r 0.08   (base, z -0.03..0.15)
-      link1  z -0.17..0 on the axis                           r 0.06   (column)
-             y -0.08..0                                       r 0.06   (joint 2 housing, one half)
-      link2  z 0..0.08                                        r 0.06   (joint 2 housing, other half)
-             y -0.17..0                                       r 0.06   (upper arm, lower part)
-      link3  z -0.10..-0.04                                   r 0.06   (upper arm, upper part)
-             x 0.08, y 0.02..0.06                             r 0.055  (elbow housing, one half)
-      link4  z 0.02..0.06                                     r 0.055  (elbow housing, other half)
-             x -0.08, y 0.06..0.095                           r 0.06   (forearm start)
-      link5  (0,0,-0.22)..(0,0.03,-0.17)                      r 0.06   (forearm, joint 5 drive)
-             (0,0.08,-0.14)..(0,0.095,-0.05)                  r 0.035  (forearm web)
-             y 0.055..0.075                                   r 0.055  (joint 6 housing; 0.06 put
-                                                                        link 7's connector 4.8 mm into
-                                                                        it in 58 MotionBenchMaker goals)
-      link6  (0,0,0)..(0.08,-0.01,0)                          r 0.05   (wrist)
-             x 0.08, y -0.01..0.035                           r 0.052  (joint 7 housing)
-      link7  z 0.04..0.07                                     r 0.05   (flange body)
-             box 0.074 x 0.078 x 0.05 at (0.038,0.038,0.08), yaw pi/4  (connector ring, 45 deg)
-      hand and fingers: boxes fitted to franka_description's collision meshes (hand.obj,
-             finger.obj; the right finger's turned half a turn about z), each the smallest box on
-             the link's axes around the mesh's vertices and points on its triangles (2 mm apart)
-             within a region: the hand's mount (z below -0.01) and body (above), each split at
-             |y| 0.08 into its middle and the ends; a finger's base (z 0..0.03), middle
-             (0.03..0.04) and tip (above 0.04). Sizes rounded up to 0.1 mm, plus 0.4 mm, so that
-             rounding keeps the mesh inside. tests/planner/test_collision_geometry.cpp holds the
-             fit and checks that the shapes contain the meshes.
+  Collision shapes: franka_description's collision meshes (meshes/, Apache License 2.0, see
+  meshes/LICENSE.txt and meshes/README.md), one per link in the link's frame (the right finger's
+  turned half a turn about z). RobotModel checks each <mesh> as its convex hull, which contains
+  it: the meshes are convex to within 1 mm, except link 6's, whose wrist drum and joint-7 housing
+  meet in a concave corner. Link 6 is therefore two convex pieces, its mesh cut by one plane
+  (meshes/link6_drum.obj, meshes/link6_housing.obj: the hulls of the two sides).
+  tests/planner/test_collision_geometry.cpp cuts them and checks, link by link, that the hulls
+  contain the meshes and how far they stand out.
 
   Dynamics (the physics world; docs/controller.md, "Physics world", says where each number comes from).
   Links 1-7 <inertial>: mass, centre of mass and the inertia about it (link axes) as identified in
@@ -72,9 +47,9 @@
 -->
 <robot name="panda">
   <link name="panda_link0">
-    <collision name="panda_link0_capsule">
-      <origin xyz="0 0 0.06" rpy="0 0 0"/>
-      <geometry><cylinder radius="0.08" length="0.02"/></geometry>
+    <collision name="panda_link0_hull">
+      <origin xyz="0 0 0" rpy="0 0 0"/>
+      <geometry><mesh filename="meshes/link0.obj"/></geometry>
     </collision>
   </link>
 
@@ -93,13 +68,9 @@
       <mass value="4.970684"/>
       <inertia ixx="0.70337" ixy="-0.000139" ixz="0.006772" iyy="0.70661" iyz="0.019169" izz="0.009117"/>
     </inertial>
-    <collision name="panda_link1_column_capsule">
-      <origin xyz="0 0 -0.085" rpy="0 0 0"/>
-      <geometry><cylinder radius="0.06" length="0.17"/></geometry>
-    </collision>
-    <collision name="panda_link1_housing_capsule">
-      <origin xyz="0 -0.04 0" rpy="1.5707963267948966 0 0"/>
-      <geometry><cylinder radius="0.06" length="0.08"/></geometry>
+    <collision name="panda_link1_hull">
+      <origin xyz="0 0 0" rpy="0 0 0"/>
+      <geometry><mesh filename="meshes/link1.obj"/></geometry>
     </collision>
   </link>
 
@@ -118,13 +89,9 @@
       <mass value="0.646926"/>
       <inertia ixx="0.007962" ixy="-0.003925" ixz="0.010254" iyy="0.02811" iyz="0.000704" izz="0.025995"/>
     </inertial>
-    <collision name="panda_link2_housing_capsule">
-      <origin xyz="0 0 0.04" rpy="0 0 0"/>
-      <geometry><cylinder radius="0.06" length="0.08"/></geometry>
-    </collision>
-    <collision name="panda_link2_arm_capsule">
-      <origin xyz="0 -0.085 0" rpy="1.5707963267948966 0 0"/>
-      <geometry><cylinder radius="0.06" length="0.17"/></geometry>
+    <collision name="panda_link2_hull">
+      <origin xyz="0 0 0" rpy="0 0 0"/>
+      <geometry><mesh filename="meshes/link2.obj"/></geometry>
     </collision>
   </link>
 
@@ -143,13 +110,9 @@
       <mass value="3.228604"/>
       <inertia ixx="0.037242" ixy="-0.004761" ixz="-0.011396" iyy="0.036155" iyz="-0.012805" izz="0.01083"/>
     </inertial>
-    <collision name="panda_link3_arm_capsule">
-      <origin xyz="0 0 -0.07" rpy="0 0 0"/>
-      <geometry><cylinder radius="0.06" length="0.06"/></geometry>
-    </collision>
-    <collision name="panda_link3_elbow_capsule">
-      <origin xyz="0.08 0.04 0" rpy="1.5707963267948966 0 0"/>
-      <geometry><cylinder radius="0.055" length="0.04"/></geometry>
+    <collision name="panda_link3_hull">
+      <origin xyz="0 0 0" rpy="0 0 0"/>
+      <geometry><mesh filename="meshes/link3.obj"/></geometry>
     </collision>
   </link>
 
@@ -168,13 +131,9 @@
       <mass value="3.587895"/>
       <inertia ixx="0.025853" ixy="0.007796" ixz="-0.001332" iyy="0.019552" iyz="0.008641" izz="0.028323"/>
     </inertial>
-    <collision name="panda_link4_elbow_capsule">
-      <origin xyz="0 0 0.04" rpy="0 0 0"/>
-      <geometry><cylinder radius="0.055" length="0.04"/></geometry>
-    </collision>
-    <collision name="panda_link4_forearm_capsule">
-      <origin xyz="-0.08 0.0775 0" rpy="1.5707963267948966 0 0"/>
-      <geometry><cylinder radius="0.06" length="0.035"/></geometry>
+    <collision name="panda_link4_hull">
+      <origin xyz="0 0 0" rpy="0 0 0"/>
+      <geometry><mesh filename="meshes/link4.obj"/></geometry>
     </collision>
   </link>
 
@@ -193,17 +152,9 @@
       <mass value="1.225946"/>
       <inertia ixx="0.035549" ixy="-0.002117" ixz="-0.004037" iyy="0.029474" iyz="0.000229" izz="0.008627"/>
     </inertial>
-    <collision name="panda_link5_drive_capsule">
-      <origin xyz="0 0.015 -0.195" rpy="-0.5404195002705842 0 0"/>
-      <geometry><cylinder radius="0.06" length="0.05830951894845301"/></geometry>
-    </collision>
-    <collision name="panda_link5_web_capsule">
-      <origin xyz="0 0.0875 -0.095" rpy="-0.16514867741462683 0 0"/>
-      <geometry><cylinder radius="0.035" length="0.09124143795447329"/></geometry>
-    </collision>
-    <collision name="panda_link5_wrist_capsule">
-      <origin xyz="0 0.065 0" rpy="1.5707963267948966 0 0"/>
-      <geometry><cylinder radius="0.055" length="0.02"/></geometry>
+    <collision name="panda_link5_hull">
+      <origin xyz="0 0 0" rpy="0 0 0"/>
+      <geometry><mesh filename="meshes/link5.obj"/></geometry>
     </collision>
   </link>
 
@@ -222,13 +173,13 @@
       <mass value="1.666555"/>
       <inertia ixx="0.001964" ixy="0.000109" ixz="-0.001158" iyy="0.004354" iyz="0.000341" izz="0.005433"/>
     </inertial>
-    <collision name="panda_link6_wrist_capsule">
-      <origin xyz="0.04 -0.005 0" rpy="0 1.5707963267948966 -0.12435499454676144"/>
-      <geometry><cylinder radius="0.05" length="0.08062257748298549"/></geometry>
+    <collision name="panda_link6_drum_hull">
+      <origin xyz="0 0 0" rpy="0 0 0"/>
+      <geometry><mesh filename="meshes/link6_drum.obj"/></geometry>
     </collision>
-    <collision name="panda_link6_housing_capsule">
-      <origin xyz="0.08 0.0125 0" rpy="1.5707963267948966 0 0"/>
-      <geometry><cylinder radius="0.052" length="0.045"/></geometry>
+    <collision name="panda_link6_housing_hull">
+      <origin xyz="0 0 0" rpy="0 0 0"/>
+      <geometry><mesh filename="meshes/link6_housing.obj"/></geometry>
     </collision>
   </link>
 
@@ -247,13 +198,9 @@
       <mass value="0.735522"/>
       <inertia ixx="0.012516" ixy="-0.000428" ixz="-0.001196" iyy="0.010027" iyz="-0.000741" izz="0.004815"/>
     </inertial>
-    <collision name="panda_link7_flange_capsule">
-      <origin xyz="0 0 0.055" rpy="0 0 0"/>
-      <geometry><cylinder radius="0.05" length="0.03"/></geometry>
-    </collision>
-    <collision name="panda_link7_connector_box">
-      <origin xyz="0.0382 0.0382 0.08" rpy="0 0 0.7853981633974483"/>
-      <geometry><box size="0.074 0.078 0.05"/></geometry>
+    <collision name="panda_link7_hull">
+      <origin xyz="0 0 0" rpy="0 0 0"/>
+      <geometry><mesh filename="meshes/link7.obj"/></geometry>
     </collision>
   </link>
 
@@ -277,25 +224,9 @@
       <mass value="0.73"/>
       <inertia ixx="0.001" ixy="0" ixz="0" iyy="0.0025" iyz="0" izz="0.0017"/>
     </inertial>
-    <collision name="panda_hand_mount_box">
-      <origin xyz="0 0 -0.018" rpy="0 0 0"/>
-      <geometry><box size="0.0467 0.1604 0.0164"/></geometry>
-    </collision>
-    <collision name="panda_hand_mount_right_box">
-      <origin xyz="-0.0001 -0.0914 -0.0179" rpy="0 0 0"/>
-      <geometry><box size="0.0272 0.0233 0.0163"/></geometry>
-    </collision>
-    <collision name="panda_hand_body_box">
-      <origin xyz="0 0 0.028" rpy="0 0 0"/>
-      <geometry><box size="0.0637 0.1604 0.0764"/></geometry>
-    </collision>
-    <collision name="panda_hand_left_end_box">
-      <origin xyz="0 0.0902 0.028" rpy="0 0 0"/>
-      <geometry><box size="0.0515 0.0209 0.0764"/></geometry>
-    </collision>
-    <collision name="panda_hand_right_end_box">
-      <origin xyz="0 -0.092 0.028" rpy="0 0 0"/>
-      <geometry><box size="0.0407 0.0244 0.0764"/></geometry>
+    <collision name="panda_hand_hull">
+      <origin xyz="0 0 0" rpy="0 0 0"/>
+      <geometry><mesh filename="meshes/hand.obj"/></geometry>
     </collision>
   </link>
 
@@ -323,17 +254,9 @@
       <mass value="0.015"/>
       <inertia ixx="2.375e-06" ixy="0" ixz="0" iyy="2.375e-06" iyz="0" izz="7.5e-07"/>
     </inertial>
-    <collision name="panda_leftfinger_base_box">
-      <origin xyz="0 0.0134 0.0151" rpy="0 0 0"/>
-      <geometry><box size="0.0214 0.0264 0.0303"/></geometry>
-    </collision>
-    <collision name="panda_leftfinger_middle_box">
-      <origin xyz="0 0.0109 0.035" rpy="0 0 0"/>
-      <geometry><box size="0.0202 0.0223 0.0105"/></geometry>
-    </collision>
-    <collision name="panda_leftfinger_tip_box">
-      <origin xyz="-0.0001 0.0091 0.0469" rpy="0 0 0"/>
-      <geometry><box size="0.0191 0.0189 0.0143"/></geometry>
+    <collision name="panda_leftfinger_hull">
+      <origin xyz="0 0 0" rpy="0 0 0"/>
+      <geometry><mesh filename="meshes/finger.obj"/></geometry>
     </collision>
   </link>
 
@@ -352,17 +275,9 @@
       <mass value="0.015"/>
       <inertia ixx="2.375e-06" ixy="0" ixz="0" iyy="2.375e-06" iyz="0" izz="7.5e-07"/>
     </inertial>
-    <collision name="panda_rightfinger_base_box">
-      <origin xyz="0 -0.0134 0.0151" rpy="0 0 0"/>
-      <geometry><box size="0.0214 0.0264 0.0303"/></geometry>
-    </collision>
-    <collision name="panda_rightfinger_middle_box">
-      <origin xyz="0 -0.0109 0.035" rpy="0 0 0"/>
-      <geometry><box size="0.0202 0.0223 0.0105"/></geometry>
-    </collision>
-    <collision name="panda_rightfinger_tip_box">
-      <origin xyz="0.0001 -0.0091 0.0469" rpy="0 0 0"/>
-      <geometry><box size="0.0191 0.0189 0.0143"/></geometry>
+    <collision name="panda_rightfinger_hull">
+      <origin xyz="0 0 0" rpy="0 0 3.141592653589793"/>
+      <geometry><mesh filename="meshes/finger.obj"/></geometry>
     </collision>
   </link>
 </robot>

@@ -178,7 +178,13 @@ DoubledLimits write_doubled_limits(const std::filesystem::path& dir) {
   };
   const auto source = std::filesystem::path(SHOWME_SOURCE_DIR) / "planner" / "urdf";
   DoubledLimits files{dir / "panda_fast.urdf", dir / "panda_fast_limits.yaml"};
-  std::ofstream(files.urdf) << doubled(read(source / "panda.urdf"), std::regex(R"((velocity=")([0-9.]+))"));
+  // The copy lives elsewhere: its meshes are named by their absolute paths.
+  std::string urdf = read(source / "panda.urdf");
+  const std::string relative = R"(filename="meshes/)";
+  const std::string absolute = R"(filename=")" + (source / "meshes").string() + "/";
+  for (auto at = urdf.find(relative); at != std::string::npos; at = urdf.find(relative, at + absolute.size()))
+    urdf.replace(at, relative.size(), absolute);
+  std::ofstream(files.urdf) << doubled(urdf, std::regex(R"((velocity=")([0-9.]+))"));
   std::ofstream(files.limits) << doubled(read(source / "panda_limits.yaml"),
                                          std::regex(R"((max_acceleration: )([0-9.]+))"));
   return files;

@@ -36,7 +36,7 @@ find_package(tinyxml2 REQUIRED)
 # header and the library are found directly.
 find_path(SHOWME_MUJOCO_INCLUDE_DIR mujoco/mujoco.h)
 find_library(SHOWME_MUJOCO_LIBRARY mujoco)
-set(_export_depends showme::showme_planner urdfdom::urdfdom_model tinyxml2::tinyxml2)
+set(_export_depends showme::showme_planner showme_test_support urdfdom::urdfdom_model tinyxml2::tinyxml2)
 set(_export_definitions "")
 if(SHOWME_MUJOCO_INCLUDE_DIR AND SHOWME_MUJOCO_LIBRARY)
   list(APPEND _export_depends ${SHOWME_MUJOCO_LIBRARY})

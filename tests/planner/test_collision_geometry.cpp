@@ -1,32 +1,35 @@
-// The Panda's collision shapes (planner/urdf/panda.urdf) against the robot's collision meshes
-// (franka_description's, in shared/reference/panda-collision beside the clone; skipped without):
-// per link, every mesh vertex lies inside the link's shapes, and the shapes stand out beyond the
-// mesh by no more than a stated bound. VAMP's spheres are measured the same way, for the record.
+// The Panda's collision shapes (planner/urdf/panda.urdf: the convex hulls of franka_description's
+// collision meshes) against those meshes (in shared/reference/panda-collision beside the clone;
+// skipped without): per link, every point of the mesh lies inside the link's shapes, and the shapes
+// stand out beyond the mesh by no more than a stated bound. VAMP's spheres are measured the same
+// way, for the record. Link 6's mesh is not convex: the URDF gives it as convex pieces, which a
+// test here cuts from the mesh and checks against the URDF's.
 //
-// Stand-out: points are sampled on each shape's surface every kSampleStep (those inside another
-// shape of the link are not on the union's surface, and those inside the mesh do not stand out:
-// both are left out); a sample's stand-out is its distance to the nearest triangle of the mesh. The
-// largest is the one-sided Hausdorff distance from the shapes' surface to the mesh. "Beyond the
-// robot" leaves out the samples inside a neighbouring link's mesh at every angle of the joint
-// between them too: a capsule's cap that reaches into the next link on the joint axis.
+// Stand-out: points are sampled on each shape's surface every kSampleStep (those inside or on
+// another shape of the link are not on the union's surface, and those inside the mesh do not stand
+// out: both are left out); a sample's stand-out is its distance to the nearest triangle of the
+// mesh. The largest is the one-sided Hausdorff distance from the shapes' surface to the mesh.
+// "Beyond the robot" leaves out the samples inside a neighbouring link's mesh at every angle of
+// the joint between them too.
 #include <gtest/gtest.h>
 #include <urdf_model/model.h>
 #include <urdf_parser/urdf_parser.h>
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <map>
 #include <optional>
-#include <sstream>
 #include <string>
 #include <vector>
 
 #include <fmt/format.h>
 
 #include "showme/planner/robot_model.hpp"
+#include "showme/planner/triangle_mesh.hpp"
 
 namespace showme::planner {
 namespace {
@@ -35,56 +38,29 @@ namespace fs = std::filesystem;
 using Eigen::Vector3d;
 
 const fs::path kReference = fs::path(SHOWME_REFERENCE_DIR) / "panda-collision";
+const fs::path kMeshes = kReference / "meshes" / "collision";
 
-#define SKIP_WITHOUT_MESHES()                                 \
-  if (!fs::is_directory(kReference / "meshes" / "collision")) \
-  GTEST_SKIP() << "no Panda collision meshes in " << kReference
+#define SKIP_WITHOUT_MESHES() \
+  if (!fs::is_directory(kMeshes)) GTEST_SKIP() << "no Panda collision meshes in " << kReference
 
-constexpr double kContainTolerance = 0.0005;  // m: a vertex may lie this far outside the shapes
+constexpr double kContainTolerance = 0.0005;  // m: a point of the mesh may lie this far outside the shapes
 constexpr double kSampleStep = 0.002;         // m between surface samples
+constexpr double kOnShape = 1e-6;             // m: a sample this close to another shape is on it
 
-struct Mesh {
-  std::vector<Vector3d> vertices;
-  std::vector<std::array<int, 3>> triangles;
-};
-
-// The `v x y z` and `f a b c ...` lines of a Wavefront OBJ (faces fanned into triangles; the
-// `/vt/vn` parts of a face index and negative, relative indices are understood).
-Mesh read_obj(const fs::path& path, const Eigen::Isometry3d& placement) {
-  std::ifstream in(path);
-  if (!in) throw std::runtime_error("cannot read " + path.string());
-  Mesh mesh;
-  std::string line;
-  while (std::getline(in, line)) {
-    std::istringstream fields(line);
-    std::string tag;
-    fields >> tag;
-    if (tag == "v") {
-      Vector3d v;
-      fields >> v.x() >> v.y() >> v.z();
-      mesh.vertices.push_back(placement * v);
-    } else if (tag == "f") {
-      std::vector<int> face;
-      std::string corner;
-      while (fields >> corner) {
-        const int index = std::stoi(corner.substr(0, corner.find('/')));
-        face.push_back(index > 0 ? index - 1 : static_cast<int>(mesh.vertices.size()) + index);
-      }
-      for (std::size_t i = 2; i < face.size(); ++i) mesh.triangles.push_back({face[0], face[i - 1], face[i]});
-    }
-  }
+TriangleMesh transformed(TriangleMesh mesh, const Eigen::Isometry3d& pose) {
+  for (Vector3d& v : mesh.vertices) v = pose * v;
   return mesh;
 }
 
-// The mesh's vertices and points on its triangles about kSampleStep apart: what must lie inside.
-std::vector<Vector3d> surface_points(const Mesh& mesh) {
+// The mesh's vertices and points on its triangles about kSampleStep apart.
+std::vector<Vector3d> surface_points(const TriangleMesh& mesh) {
   std::vector<Vector3d> points = mesh.vertices;
   for (const auto& t : mesh.triangles) {
     const Vector3d& a = mesh.vertices[t[0]];
     const Vector3d& b = mesh.vertices[t[1]];
     const Vector3d& c = mesh.vertices[t[2]];
     const double longest = std::max({(b - a).norm(), (c - b).norm(), (a - c).norm()});
-    const int n = static_cast<int>(std::ceil(longest / kSampleStep));
+    const int n = std::max(1, static_cast<int>(std::ceil(longest / kSampleStep)));
     for (int i = 0; i <= n; ++i)
       for (int j = 0; i + j <= n; ++j) points.push_back(a + (b - a) * i / n + (c - a) * j / n);
   }
@@ -112,7 +88,7 @@ Vector3d closest_on_triangle(const Vector3d& p, const Vector3d& a, const Vector3
   return a + ab * (vb * denom) + ac * (vc * denom);
 }
 
-double distance_to_mesh(const Vector3d& p, const Mesh& mesh) {
+double distance_to_mesh(const Vector3d& p, const TriangleMesh& mesh) {
   double best = std::numeric_limits<double>::infinity();
   for (const auto& t : mesh.triangles) {
     const Vector3d& a = mesh.vertices[t[0]];
@@ -123,7 +99,10 @@ double distance_to_mesh(const Vector3d& p, const Mesh& mesh) {
   return std::sqrt(best);
 }
 
-// Signed distance from p (link frame) to the shape: negative inside.
+// Signed distance from p (link frame) to the shape: negative inside. A hull's deepest face plane
+// (hull_plane_distance) is exact inside but outside only a lower bound, positive exactly when p is
+// outside: that sign is all the coverage of a sample needs, but containment also asks how far out,
+// so outside a hull the distance is that to its nearest triangle.
 double signed_distance(const CollisionShape& shape, const Vector3d& p_link) {
   const Vector3d p = shape.origin.inverse() * p_link;
   switch (shape.kind) {
@@ -142,6 +121,10 @@ double signed_distance(const CollisionShape& shape, const Vector3d& p_link) {
       const double radial = std::hypot(p.x(), p.y()) - shape.size.x();
       const double axial = std::abs(p.z()) - shape.size.y() / 2.0;
       return std::hypot(std::max(radial, 0.0), std::max(axial, 0.0)) + std::min(std::max(radial, axial), 0.0);
+    }
+    case CollisionShape::Kind::kConvex: {
+      const double plane = hull_plane_distance(*shape.hull, p);
+      return plane <= 0.0 ? plane : distance_to_mesh(p, *shape.hull);
     }
   }
   return 0.0;
@@ -205,6 +188,9 @@ std::vector<Vector3d> surface_samples(const CollisionShape& shape) {
       }
       break;
     }
+    case CollisionShape::Kind::kConvex:
+      local = surface_points(*shape.hull);
+      break;
   }
   for (Vector3d& p : local) p = shape.origin * p;
   return local;
@@ -212,7 +198,7 @@ std::vector<Vector3d> surface_samples(const CollisionShape& shape) {
 
 // Whether p lies inside the closed mesh: its winding number (the triangles' solid angles seen from
 // p, van Oosterom and Strackee) is about 1 inside and 0 outside, whichever way the faces turn.
-bool inside_mesh(const Vector3d& p, const Mesh& mesh) {
+bool inside_mesh(const Vector3d& p, const TriangleMesh& mesh) {
   double solid = 0.0;
   for (const auto& t : mesh.triangles) {
     const Vector3d a = mesh.vertices[t[0]] - p, b = mesh.vertices[t[1]] - p, c = mesh.vertices[t[2]] - p;
@@ -224,16 +210,16 @@ bool inside_mesh(const Vector3d& p, const Mesh& mesh) {
 
 // A neighbouring link's mesh in this link's frame, at each sampled angle of the joint between them:
 // a point inside it at every angle is inside the robot whatever that joint does.
-using Neighbour = std::vector<Mesh>;
+using Neighbour = std::vector<TriangleMesh>;
 
 struct Fit {
   double outside{0.0};               // m: the farthest a point of the mesh lies outside the shapes (0: all inside)
   double stand_out{0.0};             // m: the farthest a point of the shapes' surface lies from the link's mesh
   double beyond_robot{0.0};          // m: the same over the points outside the neighbours' meshes too
-  Vector3d worst{Vector3d::Zero()};  // where beyond_robot is reached (link frame)
+  Vector3d worst{Vector3d::Zero()};  // where stand_out is reached (link frame)
 };
 
-Fit measure(const std::vector<CollisionShape>& shapes, const Mesh& mesh,
+Fit measure(const std::vector<CollisionShape>& shapes, const TriangleMesh& mesh,
             const std::vector<Neighbour>& neighbours = {}) {
   Fit fit;
   for (const Vector3d& v : surface_points(mesh)) {
@@ -243,17 +229,20 @@ Fit measure(const std::vector<CollisionShape>& shapes, const Mesh& mesh,
   }
   for (std::size_t s = 0; s < shapes.size(); ++s)
     for (const Vector3d& p : surface_samples(shapes[s])) {
+      // On or inside another shape: a convex piece's cut face lies on its neighbour's.
       bool covered = false;
       for (std::size_t o = 0; o < shapes.size() && !covered; ++o)
-        covered = o != s && signed_distance(shapes[o], p) < -1e-6;
-      if (covered || inside_mesh(p, mesh)) continue;
+        covered = o != s && signed_distance(shapes[o], p) < kOnShape;
+      if (covered) continue;
+      // Only a sample farther out than those so far can change the figures: the costlier tests
+      // (inside the mesh, inside a neighbour) are for those.
       const double distance = distance_to_mesh(p, mesh);
-      fit.stand_out = std::max(fit.stand_out, distance);
-      if (distance <= fit.beyond_robot) continue;
+      if (distance <= fit.beyond_robot || inside_mesh(p, mesh)) continue;
+      if (distance > fit.stand_out) fit.stand_out = distance, fit.worst = p;
       const bool in_neighbour = std::any_of(neighbours.begin(), neighbours.end(), [&](const Neighbour& n) {
-        return std::all_of(n.begin(), n.end(), [&](const Mesh& m) { return inside_mesh(p, m); });
+        return std::all_of(n.begin(), n.end(), [&](const TriangleMesh& m) { return inside_mesh(p, m); });
       });
-      if (!in_neighbour) fit.beyond_robot = distance, fit.worst = p;
+      if (!in_neighbour) fit.beyond_robot = distance;
     }
   return fit;
 }
@@ -277,10 +266,8 @@ std::vector<LinkMesh> link_meshes() {
   return meshes;
 }
 
-Mesh transformed(const Mesh& mesh, const Eigen::Isometry3d& pose) {
-  Mesh result = mesh;
-  for (Vector3d& v : result.vertices) v = pose * v;
-  return result;
+TriangleMesh reference_mesh(const LinkMesh& entry) {
+  return transformed(read_obj(kMeshes / entry.file), entry.placement);
 }
 
 // The meshes of the links next to `link` in its frame: the chain's neighbours across their joint
@@ -289,15 +276,11 @@ Mesh transformed(const Mesh& mesh, const Eigen::Isometry3d& pose) {
 std::vector<Neighbour> neighbours_of(const RobotModel& model, const std::string& link) {
   std::map<std::string, LinkMesh> by_link;
   for (const LinkMesh& entry : link_meshes()) by_link[entry.link] = entry;
-  const auto mesh_of = [&](const std::string& name) {
-    const LinkMesh& entry = by_link.at(name);
-    return read_obj(kReference / "meshes" / "collision" / entry.file, entry.placement);
-  };
   Eigen::VectorXd mid(model.dof());
   for (std::size_t j = 0; j < model.dof(); ++j) mid[j] = (model.limits()[j].lower + model.limits()[j].upper) / 2.0;
   const std::size_t self = *model.link_index(link);
   const auto across = [&](const std::string& other, std::optional<std::size_t> joint) {
-    const Mesh mesh = mesh_of(other);
+    const TriangleMesh mesh = reference_mesh(by_link.at(other));
     const std::size_t index = *model.link_index(other);
     Neighbour placements;
     for (int k = 0; k < (joint ? 24 : 1); ++k) {
@@ -341,143 +324,182 @@ std::map<std::string, std::vector<CollisionShape>> vamp_spheres() {
   return spheres;
 }
 
-// The fit that gave planner/urdf/panda.urdf the hand's and the fingers' boxes: the link's frame is
-// cut into regions, each mesh point (surface_points) goes to the first region that holds it, and
-// each region's box is the smallest on the link's axes around its points (sizes rounded up to
-// 0.1 mm, plus 0.4 mm so that rounding the centre keeps every point inside).
-struct BoxSpec {
-  Vector3d lo{Vector3d::Constant(-1.0)};  // the link-frame region of the mesh points it takes
-  Vector3d hi{Vector3d::Constant(1.0)};
-};
-
-// The smallest box on the link's axes around the points, reaching the region's faces where the
-// mesh goes on beyond them (so that neighbouring boxes meet).
-CollisionShape fit_box(const BoxSpec& spec, const std::vector<Vector3d>& points, const Vector3d& mesh_lo,
-                       const Vector3d& mesh_hi) {
-  Vector3d lo = Vector3d::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
-  for (const Vector3d& p : points) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
-  for (int axis = 0; axis < 3; ++axis) {
-    if (spec.lo[axis] > mesh_lo[axis]) lo[axis] = spec.lo[axis];
-    if (spec.hi[axis] < mesh_hi[axis]) hi[axis] = spec.hi[axis];
-  }
+CollisionShape convex_shape(const std::vector<Vector3d>& points) {
   CollisionShape shape;
-  shape.kind = CollisionShape::Kind::kBox;
-  const auto round = [](double x) { return std::round(x * 1e4) / 1e4; };
-  const Vector3d centre = (lo + hi) / 2.0;
-  shape.size = ((hi - lo) * 1e4).array().ceil() / 1e4 + 0.0004;
-  shape.origin = Eigen::Isometry3d::Identity();
-  shape.origin.translation() = Vector3d(round(centre.x()), round(centre.y()), round(centre.z()));
+  shape.kind = CollisionShape::Kind::kConvex;
+  shape.hull = std::make_shared<const TriangleMesh>(convex_hull(points));
   return shape;
 }
 
-std::vector<CollisionShape> fit_boxes(const std::vector<BoxSpec>& specs, const Mesh& mesh) {
-  const std::vector<Vector3d> points = surface_points(mesh);
-  Vector3d mesh_lo = Vector3d::Constant(std::numeric_limits<double>::infinity()), mesh_hi = -mesh_lo;
-  for (const Vector3d& p : points) mesh_lo = mesh_lo.cwiseMin(p), mesh_hi = mesh_hi.cwiseMax(p);
-  std::vector<std::vector<Vector3d>> given(specs.size());
-  for (const Vector3d& v : points) {
-    const auto taker = std::find_if(specs.begin(), specs.end(), [&](const BoxSpec& spec) {
-      return (v.array() >= spec.lo.array()).all() && (v.array() <= spec.hi.array()).all();
-    });
-    if (taker == specs.end()) throw std::runtime_error("a mesh point in no box's region");
-    given[taker - specs.begin()].push_back(v);
+// Link 6's convex pieces. Its mesh is several shells: the wrist drum about joint 6's axis (z) and
+// the housing of joint 7 beside it; one hull over both fills the concave corner between them. The
+// pieces are cut with planes: piece k takes what lies on the kept side of cut k and on the other
+// side of every cut before it, the last piece what is left, so that they part the link's frame.
+struct HalfSpace {
+  Vector3d normal;  // keeps the points p with normal . p <= offset
+  double offset{0.0};
+  [[nodiscard]] double excess(const Vector3d& p) const { return normal.dot(p) - offset; }
+  [[nodiscard]] HalfSpace opposite() const { return {-normal, -offset}; }
+};
+
+struct Cut {
+  std::string part;
+  HalfSpace keep;
+};
+
+// One cut, through the corner under the drum where it meets the housing, its plane turned 20 degrees
+// from x towards -z so that the drum's top, which leans over the housing, stays with the drum.
+const std::vector<Cut> kLink6Cuts{
+    {"drum", {Vector3d(std::cos(20.0 * M_PI / 180.0), 0.0, -std::sin(20.0 * M_PI / 180.0)), 0.038}}};
+const std::string kLink6Rest = "housing";
+
+// The part of a convex polygon in the half-space (Sutherland-Hodgman): its corners there and the
+// points where its edges cross the plane.
+std::vector<Vector3d> clip(const std::vector<Vector3d>& polygon, const HalfSpace& half) {
+  std::vector<Vector3d> kept;
+  for (std::size_t i = 0; i < polygon.size(); ++i) {
+    const Vector3d& a = polygon[i];
+    const Vector3d& b = polygon[(i + 1) % polygon.size()];
+    const double da = half.excess(a), db = half.excess(b);
+    if (da <= 0.0) kept.push_back(a);
+    if ((da < 0.0 && db > 0.0) || (da > 0.0 && db < 0.0)) kept.push_back(a + (b - a) * (da / (da - db)));
   }
-  std::vector<CollisionShape> shapes;
-  for (std::size_t i = 0; i < specs.size(); ++i) {
-    if (given[i].empty()) throw std::runtime_error("a box's region holds no mesh point");
-    shapes.push_back(fit_box(specs[i], given[i], mesh_lo, mesh_hi));
-  }
-  return shapes;
+  return kept;
 }
 
-std::string urdf_of(const std::string& name, const CollisionShape& box) {
-  const Vector3d t = box.origin.translation();
-  return fmt::format(
-      "    <collision name=\"{}\">\n      <origin xyz=\"{:.4f} {:.4f} {:.4f}\" rpy=\"0 0 0\"/>\n"
-      "      <geometry><box size=\"{:.4f} {:.4f} {:.4f}\"/></geometry>\n    </collision>\n",
-      name, t.x(), t.y(), t.z(), box.size.x(), box.size.y(), box.size.z());
+struct Piece {
+  std::string part;
+  std::vector<HalfSpace> region;
+  std::vector<Vector3d> points;  // of the mesh's triangles in the region
+};
+
+// Every triangle clipped to each piece's region: one that crosses a cut gives the points where its
+// edges cross the plane to both sides, so that the pieces' hulls hold all of it between them.
+std::vector<Piece> split(const TriangleMesh& mesh, const std::vector<Cut>& cuts, const std::string& rest) {
+  std::vector<Piece> pieces;
+  std::vector<HalfSpace> beyond;  // the far sides of the cuts so far
+  for (const Cut& cut : cuts) {
+    Piece piece{cut.part, beyond, {}};
+    piece.region.push_back(cut.keep);
+    pieces.push_back(piece);
+    beyond.push_back(cut.keep.opposite());
+  }
+  pieces.push_back({rest, beyond, {}});
+  for (const auto& t : mesh.triangles)
+    for (Piece& piece : pieces) {
+      std::vector<Vector3d> polygon{mesh.vertices[t[0]], mesh.vertices[t[1]], mesh.vertices[t[2]]};
+      for (const HalfSpace& half : piece.region)
+        if (!polygon.empty()) polygon = clip(polygon, half);
+      piece.points.insert(piece.points.end(), polygon.begin(), polygon.end());
+    }
+  return pieces;
 }
 
-// The regions of the fitted links' boxes, in their frames.
-const std::map<std::string, std::vector<std::pair<std::string, BoxSpec>>> kBoxes = [] {
-  const auto box = [](double z_lo, double z_hi, double y_lo = -1, double y_hi = 1) {
-    return BoxSpec{Vector3d(-1, y_lo, z_lo), Vector3d(1, y_hi, z_hi)};
-  };
-  std::map<std::string, std::vector<std::pair<std::string, BoxSpec>>> boxes;
-  // The hand: the mount below z -0.01 apart from the body, and each split into its middle and its
-  // ends beyond |y| 0.08 (the mount has no left end).
-  boxes["panda_hand"] = {{"mount_box", box(-1, -0.01, -0.08, 0.08)},
-                         {"mount_right_box", box(-1, -0.01, -1, -0.08)},
-                         {"body_box", box(-0.01, 1, -0.08, 0.08)},
-                         {"left_end_box", box(-0.01, 1, 0.08, 1)},
-                         {"right_end_box", box(-0.01, 1, -1, -0.08)}};
-  // A finger: its base, and its tip (which narrows towards the object) in two steps.
-  for (const char* finger : {"panda_leftfinger", "panda_rightfinger"})
-    boxes[finger] = {{"base_box", box(-1, 0.03)}, {"middle_box", box(0.03, 0.04)}, {"tip_box", box(0.04, 1)}};
-  return boxes;
-}();
+std::string describe(const HalfSpace& half) {
+  std::string terms;
+  for (int axis = 0; axis < 3; ++axis)
+    if (half.normal[axis] != 0.0)
+      terms += fmt::format("{}{:+g} {}", terms.empty() ? "" : " ", half.normal[axis], "xyz"[axis]);
+  return fmt::format("{} <= {:g} m", terms, half.offset);
+}
 
-// {mesh outside, stand-out} (m) per link. The hand and the fingers are fitted to their meshes:
-// they contain them and stand out by at most the bound. The arm's capsules are not fitted yet (two
-// capsules cannot hold the triangles that blend a link's column into its joint housing without
-// standing out far): their values are what they measure, ceilings that keep them from growing.
-const std::map<std::string, std::pair<double, double>> kBounds{{"panda_link0", {0.083, 0.031}},
-                                                               {"panda_link1", {0.036, 0.045}},
-                                                               {"panda_link2", {0.036, 0.045}},
-                                                               {"panda_link3", {0.032, 0.040}},
-                                                               {"panda_link4", {0.032, 0.032}},
-                                                               {"panda_link5", {0.050, 0.019}},
-                                                               {"panda_link6", {0.0146, 0.036}},
-                                                               {"panda_link7", {0.0072, 0.062}},
-                                                               {"panda_hand", {kContainTolerance, 0.020}},
-                                                               {"panda_leftfinger", {kContainTolerance, 0.006}},
-                                                               {"panda_rightfinger", {kContainTolerance, 0.006}}};
+std::string describe(const std::vector<HalfSpace>& region) {
+  std::string text;
+  for (const HalfSpace& half : region) text += (text.empty() ? "" : ", ") + describe(half);
+  return text;
+}
 
-// Prints the fitted boxes as URDF (what planner/urdf/panda.urdf holds) and checks them as the
-// URDF's shapes are checked below.
-TEST(CollisionGeometry, FitsBoxesToTheHandAndFingers) {
+// A piece's hull as an OBJ file: `v` and `f` lines under a header saying where it comes from.
+void write_piece(const fs::path& path, const Piece& piece, const TriangleMesh& hull) {
+  std::ofstream out(path);
+  if (!out) throw std::runtime_error("cannot write " + path.string());
+  out << fmt::format(
+      "# panda_link6's collision piece \"{}\" (planner/urdf/panda.urdf): the convex hull of the part\n"
+      "# of franka_description's meshes/collision/link6.obj (Apache License 2.0, LICENSE.txt) where\n"
+      "#   {} (link 6's frame),\n"
+      "# the triangles that cross a plane cut at it. Written by tests/planner/test_collision_geometry.cpp\n"
+      "# (CollisionGeometry.SplitsLinkSixIntoConvexPieces, with SHOWME_WRITE_LINK6_PIECES=<folder>).\n",
+      piece.part, describe(piece.region));
+  for (const Vector3d& v : hull.vertices) out << fmt::format("v {:.7f} {:.7f} {:.7f}\n", v.x(), v.y(), v.z());
+  for (const auto& t : hull.triangles) out << fmt::format("f {} {} {}\n", t[0] + 1, t[1] + 1, t[2] + 1);
+}
+
+// Whether every vertex of a lies inside b (convex), within kOnShape of its face planes.
+bool within(const TriangleMesh& a, const TriangleMesh& b) {
+  return std::all_of(a.vertices.begin(), a.vertices.end(),
+                     [&](const Vector3d& v) { return hull_plane_distance(b, v) <= kOnShape; });
+}
+
+// Cuts link 6's mesh into its convex pieces, prints how well they fit and checks that the URDF's
+// panda_link6 is those pieces (meshes/link6_<part>.obj). SHOWME_WRITE_LINK6_PIECES=<folder> writes
+// them there.
+TEST(CollisionGeometry, SplitsLinkSixIntoConvexPieces) {
   SKIP_WITHOUT_MESHES();
   const RobotModel model = RobotModel::panda();
-  for (const LinkMesh& entry : link_meshes()) {
-    const auto found = kBoxes.find(entry.link);
-    if (found == kBoxes.end()) continue;
-    SCOPED_TRACE(entry.link);
-    const Mesh mesh = read_obj(kReference / "meshes" / "collision" / entry.file, entry.placement);
-    std::vector<BoxSpec> specs;
-    for (const auto& [name, spec] : found->second) specs.push_back(spec);
-    const std::vector<CollisionShape> boxes = fit_boxes(specs, mesh);
-    const Fit fit = measure(boxes, mesh, neighbours_of(model, entry.link));
-    std::cout << fmt::format("{}: outside {:.2f} mm, stand-out {:.1f} mm ({:.1f} mm beyond the robot)\n", entry.link,
-                             1e3 * fit.outside, 1e3 * fit.stand_out, 1e3 * fit.beyond_robot);
-    for (std::size_t i = 0; i < boxes.size(); ++i)
-      std::cout << urdf_of(entry.link + "_" + found->second[i].first, boxes[i]);
-    EXPECT_LE(fit.outside, kContainTolerance);
-    EXPECT_LE(fit.stand_out, kBounds.at(entry.link).second);
+  const TriangleMesh mesh = read_obj(kMeshes / "link6.obj");
+  const std::vector<Piece> pieces = split(mesh, kLink6Cuts, kLink6Rest);
+  std::vector<CollisionShape> shapes;
+  for (const Piece& piece : pieces) {
+    shapes.push_back(convex_shape(piece.points));
+    std::cout << fmt::format("panda_link6_{}: {}; {} points, a hull of {} vertices\n", piece.part,
+                             describe(piece.region), piece.points.size(), shapes.back().hull->vertices.size());
+  }
+  const Fit whole = measure({convex_shape(mesh.vertices)}, mesh);
+  const Fit fit = measure(shapes, mesh, neighbours_of(model, "panda_link6"));
+  std::cout << fmt::format(
+      "panda_link6 as {} pieces: outside {:.2f} mm, stand-out {:.1f} mm ({:.1f} mm beyond the robot) at ({:.3f}, "
+      "{:.3f}, {:.3f}); as one hull: stand-out {:.1f} mm at ({:.3f}, {:.3f}, {:.3f})\n",
+      pieces.size(), 1e3 * fit.outside, 1e3 * fit.stand_out, 1e3 * fit.beyond_robot, fit.worst.x(), fit.worst.y(),
+      fit.worst.z(), 1e3 * whole.stand_out, whole.worst.x(), whole.worst.y(), whole.worst.z());
+  EXPECT_LE(fit.outside, kContainTolerance);
+
+  if (const char* folder = std::getenv("SHOWME_WRITE_LINK6_PIECES")) {
+    for (std::size_t i = 0; i < pieces.size(); ++i)
+      write_piece(fs::path(folder) / fmt::format("link6_{}.obj", pieces[i].part), pieces[i], *shapes[i].hull);
+    std::cout << "wrote the pieces to " << folder << "\n";
+  }
+  const auto& urdf_shapes = model.links()[*model.link_index("panda_link6")].shapes;
+  ASSERT_EQ(urdf_shapes.size(), pieces.size());
+  for (std::size_t i = 0; i < pieces.size(); ++i) {
+    SCOPED_TRACE(pieces[i].part);
+    ASSERT_EQ(urdf_shapes[i].kind, CollisionShape::Kind::kConvex);
+    EXPECT_EQ(urdf_shapes[i].mesh.filename(), fmt::format("link6_{}.obj", pieces[i].part));
+    EXPECT_TRUE(urdf_shapes[i].origin.isApprox(Eigen::Isometry3d::Identity()));
+    EXPECT_TRUE(within(*shapes[i].hull, *urdf_shapes[i].hull)) << "the URDF's piece is smaller than the cut's hull";
+    EXPECT_TRUE(within(*urdf_shapes[i].hull, *shapes[i].hull)) << "the URDF's piece is larger than the cut's hull";
   }
 }
+
+// The most each link's shapes may stand out beyond its mesh (m): what they measure, rounded up to
+// the next half millimetre (docs/planner.md gives the figures).
+const std::map<std::string, double> kStandOut{
+    {"panda_link0", 0.0005}, {"panda_link1", 0.0005},      {"panda_link2", 0.0005},      {"panda_link3", 0.0005},
+    {"panda_link4", 0.0005}, {"panda_link5", 0.0005},      {"panda_link6", 0.0085},      {"panda_link7", 0.0005},
+    {"panda_hand", 0.0005},  {"panda_leftfinger", 0.0005}, {"panda_rightfinger", 0.0005}};
 
 TEST(CollisionGeometry, ShapesContainTheMeshesAndStandOutLittle) {
   SKIP_WITHOUT_MESHES();
   const RobotModel model = RobotModel::panda();
   const auto spheres = vamp_spheres();
-  std::cout << fmt::format("{:<18} {:>8} {:>11} {:>13} {:>13} {:>18}\n", "link", "vertices", "outside mm",
-                           "stand-out mm", "beyond robot", "VAMP out/stand mm");
+  std::cout << fmt::format("{:<18} {:>8} {:>6} {:>11} {:>13} {:>13} {:>18}\n", "link", "vertices", "shapes",
+                           "outside mm", "stand-out mm", "beyond robot", "VAMP out/stand mm");
   for (const LinkMesh& entry : link_meshes()) {
     SCOPED_TRACE(entry.link);
-    const Mesh mesh = read_obj(kReference / "meshes" / "collision" / entry.file, entry.placement);
+    const TriangleMesh mesh = reference_mesh(entry);
     const auto index = model.link_index(entry.link);
     ASSERT_TRUE(index.has_value());
-    const Fit fit = measure(model.links()[*index].shapes, mesh, neighbours_of(model, entry.link));
+    const auto& shapes = model.links()[*index].shapes;
+    const Fit fit = measure(shapes, mesh, neighbours_of(model, entry.link));
     std::string vamp = "-";
     if (const auto found = spheres.find(entry.link); found != spheres.end()) {
       const Fit v = measure(found->second, mesh);
       vamp = fmt::format("{:.1f} / {:.1f}", 1e3 * v.outside, 1e3 * v.stand_out);
     }
-    std::cout << fmt::format("{:<18} {:>8} {:>11.2f} {:>13.1f} {:>13.1f} {:>18}\n", entry.link, mesh.vertices.size(),
-                             1e3 * fit.outside, 1e3 * fit.stand_out, 1e3 * fit.beyond_robot, vamp);
-    EXPECT_LE(fit.outside, kBounds.at(entry.link).first)
-        << "a point of the mesh lies outside " << entry.link << "'s shapes";
-    EXPECT_LE(fit.stand_out, kBounds.at(entry.link).second) << entry.link << "'s shapes stand out too far";
+    std::cout << fmt::format("{:<18} {:>8} {:>6} {:>11.2f} {:>13.1f} {:>13.1f} {:>18}\n", entry.link,
+                             mesh.vertices.size(), shapes.size(), 1e3 * fit.outside, 1e3 * fit.stand_out,
+                             1e3 * fit.beyond_robot, vamp);
+    EXPECT_LE(fit.outside, kContainTolerance) << "a point of the mesh lies outside " << entry.link << "'s shapes";
+    EXPECT_LE(fit.stand_out, kStandOut.at(entry.link)) << entry.link << "'s shapes stand out too far";
   }
 }
 

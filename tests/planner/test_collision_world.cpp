@@ -6,6 +6,7 @@
 
 #include <fcl/geometry/shape/box.h>
 #include <fcl/geometry/shape/capsule.h>
+#include <fcl/geometry/shape/convex.h>
 #include <fcl/geometry/shape/cylinder.h>
 #include <fcl/geometry/shape/sphere.h>
 #include <fcl/narrowphase/collision.h>
@@ -14,6 +15,8 @@
 #include <chrono>
 #include <cmath>
 #include <iostream>
+#include <limits>
+#include <map>
 #include <numbers>
 #include <random>
 #include <set>
@@ -144,28 +147,52 @@ TEST(CollisionWorld, AllowedPairIsIgnored) {
   EXPECT_TRUE(world.in_collision(folded()));
 }
 
-// A 2 cm box beside one of link 4's capsules at the ready pose, its face `gap` from the capsule's
-// surface, on the side facing away from the rest of the arm.
+// The farthest any point of the link's shapes reaches along `direction` at state q.
+double support(std::size_t l, const Eigen::Vector3d& direction, const Eigen::VectorXd& q,
+               Eigen::Vector3d* where = nullptr) {
+  const Eigen::Isometry3d pose = panda().link_poses(q)[l];
+  double best = -std::numeric_limits<double>::infinity();
+  for (const auto& shape : panda().links()[l].shapes) {
+    for (const auto& v : shape.hull->vertices) {
+      const Eigen::Vector3d p = pose * shape.origin * v;
+      if (p.dot(direction) > best) {
+        best = p.dot(direction);
+        if (where != nullptr) *where = p;
+      }
+    }
+  }
+  return best;
+}
+
+// A 2 cm box beside link 4's hull at the ready pose, its face `gap` from the hull's farthest
+// vertex along the direction in which link 4 stands out most beyond every other link (so that
+// the box meets link 4 first and no other link within 5 mm).
 SceneObject box_beside_link4(double gap) {
-  const auto poses = panda().link_poses(ready());
   const std::size_t l = link_index("panda_link4");
-  const auto& shapes = panda().links()[l].shapes;
-  const auto capsule = std::find_if(shapes.begin(), shapes.end(),
-                                    [](const CollisionShape& s) { return s.kind == CollisionShape::Kind::kCapsule; });
-  const Eigen::Isometry3d frame = poses[l] * capsule->origin;
-  const Eigen::Vector3d axis = frame.linear().col(2);
-  const double radius = capsule->size[0];
-  // Outwards: away from the base's vertical axis, made perpendicular to the capsule's axis.
-  Eigen::Vector3d out = frame.translation();
-  out.z() = 0.0;
-  out = (out - out.dot(axis) * axis).normalized();
+  Eigen::Vector3d out = Eigen::Vector3d::UnitX();
+  double best_margin = -std::numeric_limits<double>::infinity();
+  for (int x = -1; x <= 1; ++x)
+    for (int y = -1; y <= 1; ++y)
+      for (int z = -1; z <= 1; ++z) {
+        if (x == 0 && y == 0 && z == 0) continue;
+        const Eigen::Vector3d direction = Eigen::Vector3d(x, y, z).normalized();
+        double margin = support(l, direction, ready());
+        double others = -std::numeric_limits<double>::infinity();
+        for (std::size_t k = 0; k < panda().links().size(); ++k)
+          if (k != l && !panda().links()[k].shapes.empty()) others = std::max(others, support(k, direction, ready()));
+        margin -= others;
+        if (margin > best_margin) best_margin = margin, out = direction;
+      }
+  EXPECT_GT(best_margin, 0.005) << "no direction in which link 4 stands out alone";
+  Eigen::Vector3d vertex = Eigen::Vector3d::Zero();
+  (void)support(l, out, ready(), &vertex);
   const double half = 0.01;
   Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
-  // Box axes: x along `out`, z along the capsule axis.
+  // Box axes: x along `out`; its face through the vertex's projection, `gap` beyond it.
   pose.linear().col(0) = out;
-  pose.linear().col(2) = axis;
-  pose.linear().col(1) = axis.cross(out);
-  pose.translation() = frame.translation() + out * (radius + gap + half);
+  pose.linear().col(1) = out.unitOrthogonal();
+  pose.linear().col(2) = out.cross(out.unitOrthogonal());
+  pose.translation() = vertex + out * (gap + half);
   return box("probe", {2 * half, 2 * half, 2 * half}, pose);
 }
 
@@ -296,8 +323,25 @@ std::shared_ptr<fcl::CollisionGeometryd> geometry(CollisionShape::Kind kind, con
       return std::make_shared<fcl::Capsuled>(s[0], s[1]);
     case CollisionShape::Kind::kCylinder:
       return std::make_shared<fcl::Cylinderd>(s[0], s[1]);
+    case CollisionShape::Kind::kConvex:
+      break;
   }
   return nullptr;
+}
+
+// A robot shape as FCL's own geometry: a hull as an fcl::Convex of its vertices and triangles
+// (made once per hull: FCL checks a convex mesh's edges as it builds it).
+std::shared_ptr<fcl::CollisionGeometryd> geometry(const CollisionShape& shape) {
+  if (shape.kind != CollisionShape::Kind::kConvex) return geometry(shape.kind, shape.size);
+  static std::map<const TriangleMesh*, std::shared_ptr<fcl::CollisionGeometryd>> made;
+  auto& convex = made[shape.hull.get()];
+  if (!convex) {
+    auto vertices = std::make_shared<std::vector<Eigen::Vector3d>>(shape.hull->vertices);
+    auto faces = std::make_shared<std::vector<int>>();
+    for (const auto& t : shape.hull->triangles) faces->insert(faces->end(), {3, t[0], t[1], t[2]});
+    convex = std::make_shared<fcl::Convexd>(vertices, static_cast<int>(shape.hull->triangles.size()), faces);
+  }
+  return convex;
 }
 
 // Every robot link against every object, no broad phase.
@@ -313,7 +357,7 @@ std::set<std::string> brute_force(const std::vector<SceneObject>& objects, const
         geometry(kind, {object.dimensions[0], object.dimensions[1], object.dimensions[2]}), object.pose.to_isometry());
     for (std::size_t l = 0; l < links.size(); ++l) {
       for (const auto& shape : links[l].shapes) {
-        const fcl::CollisionObjectd mine(geometry(shape.kind, shape.size), poses[l] * shape.origin);
+        const fcl::CollisionObjectd mine(geometry(shape), poses[l] * shape.origin);
         fcl::CollisionResultd result;
         if (fcl::collide(&mine, &other, fcl::CollisionRequestd(), result) > 0)
           pairs.insert(links[l].name + "|" + object.name);
@@ -348,7 +392,7 @@ TEST(CollisionWorld, BroadPhaseAgreesWithBruteForceOnRandomScenes) {
   EXPECT_LT(colliding, checked * 9 / 10);
 }
 
-// The self pairs (capsule pairs in closed form, the others with FCL) against FCL on every link
+// The self pairs (bounding capsules in closed form, then FCL on the hulls) against FCL on every link
 // pair the self-collision model keeps, no broad phase.
 TEST(CollisionWorld, SelfCollisionsAgreeWithBruteForceOnRandomStates) {
   const CollisionWorld world(panda(), panda_self_collision());
@@ -370,8 +414,8 @@ TEST(CollisionWorld, SelfCollisionsAgreeWithBruteForceOnRandomStates) {
         if (pair != excluded.end()) continue;
         for (const auto& a : links[i].shapes) {
           for (const auto& b : links[j].shapes) {
-            const fcl::CollisionObjectd first(geometry(a.kind, a.size), poses[i] * a.origin);
-            const fcl::CollisionObjectd second(geometry(b.kind, b.size), poses[j] * b.origin);
+            const fcl::CollisionObjectd first(geometry(a), poses[i] * a.origin);
+            const fcl::CollisionObjectd second(geometry(b), poses[j] * b.origin);
             fcl::CollisionResultd result;
             if (fcl::collide(&first, &second, fcl::CollisionRequestd(), result) > 0)
               expected.insert(links[i].name + "|" + links[j].name);

@@ -51,7 +51,7 @@ TEST(MotionCertificate, ClearanceWithinAgreesWithFclsDistancesAndNeverExceedsThe
       if (!(exact > 2e-4 && exact < 0.03)) continue;
       const double bound = world.clearance_within(q, 0.05, 0.065);
       ++compared;
-      // Never above FCL's distance less the tolerance; below it only by the search's 1e-7 m.
+      // Never above FCL's distance less the tolerance, and below it by no more than the searches allow.
       ASSERT_LE(bound, exact - 1e-4 + 1e-9) << scenario;
       worst_below = std::max(worst_below, exact - 1e-4 - bound);
     }

@@ -40,7 +40,7 @@ double open_hand() { return panda().hand().max_opening(); }
 double finger_depth() {
   double depth = 0.0;
   for (const CollisionShape& shape : panda().links()[*panda().link_index("panda_leftfinger")].shapes)
-    depth = std::max(depth, shape.origin.translation().y() + 0.5 * shape.size.y());
+    for (const Eigen::Vector3d& v : shape.hull->vertices) depth = std::max(depth, (shape.origin * v).y());
   return depth;
 }
 
@@ -719,14 +719,24 @@ double hand_clearance(const SceneObject& object, const Eigen::VectorXd& q, doubl
 
 TEST(PrimitivePlanner, ReleaseOpensAsFarAsLettingGoNeedsAndKeepsClearOfWhatLiesBeside) {
   const HeldBar held = grasped_bar();
-  // Another bar beside it, parallel, a finger's depth and `gap` (m) between their faces, on the
-  // side a finger opens to.
-  const auto neighbour = [&](double gap) {
+  // Another bar beside it, parallel, on the side a finger opens to, `gap` (m) from the nearest
+  // point of the hand as it holds the bar (the finger's mesh narrows towards its tip, so the gap is
+  // measured, not taken from the finger's depth).
+  const auto beside = [&](double offset) {
     SceneObject other = held.bar;
     other.name = "neighbour";
     const Eigen::Vector3d across = Eigen::Vector3d(held.fingers.x(), held.fingers.y(), 0.0).normalized();
-    other.pose.position += (held.bar.dimensions[1] + finger_depth() + gap) * across;
+    other.pose.position += (held.bar.dimensions[1] + offset) * across;
     return other;
+  };
+  const auto neighbour = [&](double gap) {
+    double lo = 0.0;
+    double hi = 0.1;
+    for (int i = 0; i < 40; ++i) {
+      const double mid = 0.5 * (lo + hi);
+      (hand_clearance(beside(mid), held.state, held.width) < gap ? lo : hi) = mid;
+    }
+    return beside(hi);
   };
   const auto release = [&](std::vector<SceneObject> scene) {
     scene.insert(scene.begin(), {table(), held.bar});
@@ -737,7 +747,7 @@ TEST(PrimitivePlanner, ReleaseOpensAsFarAsLettingGoNeedsAndKeepsClearOfWhatLiesB
 
   // Alone, and with a neighbour far enough: the bar's width and kReleaseGap a side.
   for (const double gap : {-1.0, 0.013}) {
-    SCOPED_TRACE(gap < 0.0 ? "alone" : "neighbour 13 mm beyond a finger's depth");
+    SCOPED_TRACE(gap < 0.0 ? "alone" : "neighbour 13 mm from the hand");
     const PlanReply opened = release(gap < 0.0 ? std::vector<SceneObject>{} : std::vector{neighbour(gap)});
     ASSERT_EQ(opened.status, PlanStatus::kSuccess) << opened.message;
     EXPECT_NEAR(opened.gripper_width, across + 2.0 * kReleaseGap, 1e-3);

@@ -105,23 +105,26 @@ TEST_F(PandaModel, HasTheChainLimitsAndLinksOfThePanda) {
   EXPECT_EQ(model_.links().front().name, "panda_link0");
   for (const auto& name : names_) EXPECT_TRUE(model_.link_index(name).has_value()) << name;
   EXPECT_FALSE(model_.link_index("panda_link9").has_value());
-  // Every link with a body has shapes: capsules on the arm, boxes on the hand and fingers.
+  // Every link with a body has shapes: the hulls of its collision meshes.
   for (const auto& link : model_.links()) {
     const bool frame_only = link.name == "panda_link8" || link.name == "panda_hand_tcp";
     EXPECT_EQ(link.shapes.empty(), frame_only) << link.name;
+    for (const auto& shape : link.shapes) {
+      EXPECT_EQ(shape.kind, CollisionShape::Kind::kConvex) << link.name;
+      ASSERT_TRUE(shape.hull) << link.name;
+      EXPECT_GE(shape.hull->triangles.size(), 4U) << link.name;
+    }
   }
+  // Link 1's hull spans its mesh's box (link1.obj: 0.110 x 0.185 x 0.247 m), in the link frame.
   const auto& link1 = model_.links()[*model_.link_index("panda_link1")];
-  ASSERT_EQ(link1.shapes.size(), 2U);
-  EXPECT_EQ(link1.shapes[0].kind, CollisionShape::Kind::kCapsule);
-  EXPECT_DOUBLE_EQ(link1.shapes[0].size[0], 0.06);
-  EXPECT_DOUBLE_EQ(link1.shapes[0].size[1], 0.17);
-  EXPECT_NEAR(link1.shapes[0].origin.translation().z(), -0.085, 1e-12);
-  const auto& hand = model_.links()[*model_.link_index("panda_hand")];
-  // The hand's five boxes fitted to its mesh; the body box (the third) as the URDF gives it.
-  ASSERT_EQ(hand.shapes.size(), 5U);
-  for (const auto& shape : hand.shapes) EXPECT_EQ(shape.kind, CollisionShape::Kind::kBox);
-  EXPECT_TRUE(hand.shapes[2].size.isApprox(Eigen::Vector3d(0.0637, 0.1604, 0.0764)));
-  EXPECT_NEAR(hand.shapes[2].origin.translation().z(), 0.028, 1e-12);
+  ASSERT_EQ(link1.shapes.size(), 1U);
+  EXPECT_EQ(link1.shapes[0].mesh.filename(), "link1.obj");
+  Eigen::Vector3d lo = Eigen::Vector3d::Constant(1.0);
+  Eigen::Vector3d hi = -lo;
+  for (const auto& v : link1.shapes[0].hull->vertices) lo = lo.cwiseMin(v), hi = hi.cwiseMax(v);
+  EXPECT_TRUE((hi - lo).isApprox(Eigen::Vector3d(0.110, 0.185, 0.247), 0.01)) << (hi - lo).transpose();
+  // Every face of a hull turns outward: its vertices lie behind every face plane.
+  for (const auto& v : link1.shapes[0].hull->vertices) EXPECT_LE(hull_plane_distance(*link1.shapes[0].hull, v), 1e-9);
 }
 
 TEST_F(PandaModel, ReadyAndZeroPosesMatchTheDhTable) {
@@ -201,7 +204,8 @@ TEST_F(PandaModel, HandOpensAsFarAndAsFastAsItsFingerLimitsAllow) {
   EXPECT_DOUBLE_EQ(hand.max_force(), 70.0);
   // core's constant for the defaults of its messages is the same opening.
   EXPECT_EQ(hand.max_opening(), kHandFullOpening);
-  EXPECT_EQ(PlanRequest{}.start_gripper_width, hand.max_opening());
+  const PlanRequest defaults;
+  EXPECT_EQ(defaults.start_gripper_width, hand.max_opening());
   // Unset, a width means fully open.
   const auto open = model_.link_poses(ready());
   const auto explicit_open = model_.link_poses(ready(), hand.max_opening());
@@ -298,6 +302,41 @@ TEST_F(BadModelInput, UnreadableOrMalformedUrdfNamesTheFile) {
   EXPECT_NE(message.find(garbage.string()), std::string::npos) << message;
   const auto not_xml = write("not_xml.urdf", "this is not XML");
   EXPECT_NE(message_of([&] { RobotModel(not_xml, "a", "b", limits_); }).find(not_xml.string()), std::string::npos);
+}
+
+// A robot whose one link's collision is the given <mesh> element.
+std::string robot_with_mesh(const std::string& mesh) {
+  return "<robot name=\"r\"><link name=\"a\"><collision name=\"c\"><geometry>" + mesh +
+         "</geometry></collision></link><link name=\"b\"/><joint name=\"j\" type=\"revolute\"><parent link=\"a\"/>"
+         "<child link=\"b\"/><axis xyz=\"0 0 1\"/><limit lower=\"-1\" upper=\"1\" velocity=\"1\" effort=\"1\"/>"
+         "</joint></robot>";
+}
+
+TEST_F(BadModelInput, MissingMalformedOrFlatMeshesNameTheFile) {
+  const auto limits = write("limits.yaml", "joint_limits:\n  j: {max_acceleration: 1.0}\n");
+  const auto load = [&](const std::string& urdf) {
+    return message_of([&] { RobotModel(write("r.urdf", urdf), "a", "b", limits); });
+  };
+  std::string message = load(robot_with_mesh("<mesh filename=\"nowhere.obj\"/>"));
+  EXPECT_NE(message.find("cannot find the mesh 'nowhere.obj'"), std::string::npos) << message;
+  write("broken.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 7\n");
+  message = load(robot_with_mesh("<mesh filename=\"broken.obj\"/>"));
+  EXPECT_NE(message.find("broken.obj:4"), std::string::npos) << message;
+  write("flat.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\nf 1 2 3\nf 2 4 3\n");
+  message = load(robot_with_mesh("<mesh filename=\"flat.obj\"/>"));
+  EXPECT_NE(message.find("flat.obj"), std::string::npos) << message;
+  EXPECT_NE(message.find("span no volume"), std::string::npos) << message;
+  // A good mesh, relative to the URDF's folder and scaled, loads as its hull.
+  write("cube.obj",
+        "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\nv 0 0 1\nv 1 0 1\nv 0 1 1\nv 1 1 1\nv 0.5 0.5 0.5\n"
+        "f 1 2 4 3\nf 5 6 8 7\nf 1 2 6 5\nf 3 4 8 7\nf 1 3 7 5\nf 2 4 8 6\n");
+  const RobotModel cube(write("r.urdf", robot_with_mesh("<mesh filename=\"cube.obj\" scale=\"0.1 0.2 0.3\"/>")), "a",
+                        "b", limits);
+  const auto& shape = cube.links()[*cube.link_index("a")].shapes.at(0);
+  EXPECT_EQ(shape.kind, CollisionShape::Kind::kConvex);
+  EXPECT_EQ(shape.hull->vertices.size(), 8U);  // the centre point is not on the hull
+  EXPECT_EQ(shape.hull->triangles.size(), 12U);
+  EXPECT_NEAR(hull_plane_distance(*shape.hull, Eigen::Vector3d(0.05, 0.1, 0.15)), -0.05, 1e-12);
 }
 
 TEST_F(BadModelInput, UnknownLinksAndChainsNameTheFileAndTheLink) {

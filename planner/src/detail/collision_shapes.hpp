@@ -9,7 +9,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <memory>
+#include <optional>
+#include <vector>
 
 #include "showme/core/planning.hpp"
 #include "showme/planner/robot_model.hpp"
@@ -58,6 +61,10 @@ inline Box tight_box(const Eigen::Isometry3d& pose, Kind kind, const Eigen::Vect
       }
       break;
     }
+    case Kind::kConvex:
+      // size: the half extents of the hull's box about the shape frame's origin (see LocalBox).
+      half = r.cwiseAbs() * size;
+      break;
   }
   const Eigen::Vector3d centre = pose.translation();
   return {centre - half, centre + half};
@@ -77,7 +84,7 @@ class BoundedObject : public fcl::CollisionObjectd {
   }
 };
 
-// A lower bound, within 1e-7 m, of the distance between a capsule (radius, length along its z
+// A lower bound, within 1e-5 m, of the distance between a capsule (radius, length along its z
 // axis) and a box (full sizes): FCL takes this pair through GJK, the certificate's costliest
 // query. The distance from the box of a point moving along the capsule's segment is convex and
 // (segment length)-Lipschitz in the segment parameter, so a golden-section search brackets its
@@ -97,10 +104,67 @@ class BoundedObject : public fcl::CollisionObjectd {
 [[nodiscard]] bool capsule_box_apart(const Eigen::Isometry3d& capsule, double radius, double length,
                                      const Eigen::Isometry3d& box, const Eigen::Vector3d& size);
 
-// The largest distance of a point of the shape from its frame's origin.
+// The largest distance of a point of the shape from its frame's origin (not for kConvex: its
+// vertices tell, see RobotShape).
 [[nodiscard]] double bounding_radius(Kind kind, const Eigen::Vector3d& size);
 
 [[nodiscard]] std::shared_ptr<fcl::CollisionGeometryd> make_geometry(Kind kind, const Eigen::Vector3d& size);
+
+// A capsule (radius, length along its frame's z) placed in some frame.
+struct Capsule {
+  Eigen::Isometry3d origin{Eigen::Isometry3d::Identity()};
+  double radius{0.0};
+  double length{0.0};
+};
+
+// A capsule that contains every point: over the points' principal axes and the frame's axes, and
+// radii from the smallest enclosing one up, the one of least volume.
+[[nodiscard]] Capsule bounding_capsule(const std::vector<Eigen::Vector3d>& points);
+
+// Capsules around the convex hull: one around all of it, then, for a hull longer than kBoundSlab,
+// one around each slab of it cut across its longest principal axis (about kBoundSlab long, at
+// most four), whose union contains it too. Their distances bound the
+// hull's from below in closed form, where FCL's GJK on the hull costs several microseconds; one
+// capsule around a long link stands out too far to settle the pairs that are always near (the
+// forearm and the wrist).
+[[nodiscard]] std::vector<Capsule> bounding_capsules(const TriangleMesh& hull);
+inline constexpr double kBoundSlab = 0.08;  // m
+
+// A convex hull as the narrow phase's own tests read it: its vertices and its distinct face planes
+// (n . x <= offset inside), in the shape frame.
+struct ConvexPlanes {
+  Eigen::Matrix3Xd vertices;
+  Eigen::Matrix3Xd normals;
+  Eigen::VectorXd offsets;
+};
+
+// A lower bound of the distance between a hull and a box (full sizes), 0 when none shows: the
+// largest of the gap between the box and the hull's box in the box's frame and the gaps along the
+// hull's face normals (separating axes without the edge pairs). -1 when a vertex of the hull lies
+// inside the box: they intersect. A few hundred flops, where FCL's GJK costs several microseconds.
+// Returns as soon as a gap above `enough` shows (a collision check needs no more than some gap).
+[[nodiscard]] double convex_box_gap(const ConvexPlanes& hull, const Eigen::Isometry3d& pose,
+                                    const Eigen::Isometry3d& box, const Eigen::Vector3d& size,
+                                    double enough = std::numeric_limits<double>::infinity());
+
+// A robot shape as the world checks it: a primitive as the URDF gives it, or a mesh's convex hull,
+// with its FCL geometry, the capsule that bounds it (the shape itself for a capsule) and how far
+// its points reach from the link frame's origin (for the motion bound's levers).
+struct RobotShape {
+  Kind kind{Kind::kBox};
+  Eigen::Vector3d size{Eigen::Vector3d::Zero()};            // kConvex: the hull's half extents about the origin
+  Eigen::Isometry3d origin{Eigen::Isometry3d::Identity()};  // link frame -> shape frame
+  std::shared_ptr<fcl::CollisionGeometryd> geometry;
+  // Shape frame -> bounding capsule frames (a capsule: itself). With more than one, the first
+  // holds the whole shape and the others its slabs (see bounding_capsules).
+  std::vector<Capsule> bounds;
+  double extent{0.0};                          // m: the farthest point from the link frame's origin
+  std::shared_ptr<const ConvexPlanes> planes;  // kConvex: the hull's vertices and planes
+};
+
+// The world's form of a link's shape. A hull is recentred on its box's centre (the shape frame
+// moves there), so that its tight box is its box turned.
+[[nodiscard]] RobotShape robot_shape(const CollisionShape& shape);
 
 // Whether the two placed objects intersect (FCL's narrow phase).
 [[nodiscard]] bool touching(const fcl::CollisionObjectd& a, const fcl::CollisionObjectd& b);

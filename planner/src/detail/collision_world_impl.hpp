@@ -9,6 +9,7 @@
 #include <Eigen/Geometry>
 
 #include <cstddef>
+#include <limits>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -18,16 +19,13 @@
 #include <vector>
 
 #include "collision_shapes.hpp"
+#include "rigid_transform.hpp"
 #include "showme/planner/collision_world.hpp"
 
 namespace showme::planner::detail {
 
-struct LinkShape {
+struct LinkShape : RobotShape {
   std::size_t link{0};
-  Kind kind{Kind::kBox};
-  Eigen::Vector3d size{Eigen::Vector3d::Zero()};
-  Eigen::Isometry3d origin{Eigen::Isometry3d::Identity()};
-  std::shared_ptr<fcl::CollisionGeometryd> geometry;
 };
 
 struct ShapePair {
@@ -53,6 +51,8 @@ struct Scratch {
   std::unique_ptr<BoundedObject> attached;
   std::vector<Eigen::Isometry3d> poses;       // per link
   std::vector<Eigen::Isometry3d> transforms;  // per body: every shape, then the attached object
+  std::vector<Eigen::Isometry3d> bounds;      // every shape's bounding capsules' poses (see bound_offset)
+  std::vector<char> bounds_placed;            // per shape: its capsules are at their poses in bounds
   std::vector<Box> boxes;                     // per body
   std::vector<char> placed;                   // per body: its FCL object is at transforms[body]
   std::vector<const SceneEntry*> candidates;  // scene objects near the robot
@@ -69,6 +69,9 @@ inline constexpr double kDistanceTolerance = 1e-4;
 inline constexpr double kCertificateCap = 0.03;
 inline constexpr double kMinCertificateStep = 0.002;
 inline constexpr int kMaxBisections = 14;
+// The certificate's clearances may be this share of the exact ones (see clearance_within): shorter
+// steps, each without most of FCL's distance queries.
+inline constexpr double kCertificateBoundShare = 0.5;
 
 }  // namespace showme::planner::detail
 
@@ -104,6 +107,8 @@ struct CollisionWorld::Impl {
   Eigen::Vector3d attached_size{Eigen::Vector3d::Zero()};
   Eigen::Isometry3d attached_origin{Eigen::Isometry3d::Identity()};
 
+  std::vector<std::size_t> bound_offset;  // per shape and one past the last: its first capsule in Scratch::bounds
+
   std::vector<ShapePair> self_pairs;
   // Per self pair, per joint: the lever of the pair's relative motion (only the joints that move
   // one of its links and not the other move one shape relative to the other), at most levers[j].
@@ -120,9 +125,11 @@ struct CollisionWorld::Impl {
 
   Impl(RobotModel robot, CollisionWorldOptions world_options);
 
-  // Bound of the distance from a joint's axis of a shape's points, its link's origin `reach` from the axis.
+  // Bound of the distance from a joint's axis of a shape's points, its link's origin `reach` from
+  // the axis and its points `extent` from that origin.
+  static double lever(double reach, double extent) { return reach < 0.0 ? 0.0 : reach + extent; }
   static double lever(double reach, const Eigen::Isometry3d& origin, Kind kind, const Eigen::Vector3d& size) {
-    return reach < 0.0 ? 0.0 : reach + origin.translation().norm() + detail::bounding_radius(kind, size);
+    return lever(reach, origin.translation().norm() + detail::bounding_radius(kind, size));
   }
 
   void find_tip();
@@ -168,12 +175,64 @@ struct CollisionWorld::Impl {
   [[nodiscard]] bool both_capsules(const ShapePair& pair) const {
     return shapes[pair.a].kind == Kind::kCapsule && shapes[pair.b].kind == Kind::kCapsule;
   }
-  // The pair's distance when both_capsules(pair), in closed form (no FCL object placed).
-  [[nodiscard]] double capsule_distance(const Scratch& scratch, const ShapePair& pair) const {
-    const LinkShape& a = shapes[pair.a];
-    const LinkShape& b = shapes[pair.b];
-    return detail::capsule_capsule_distance(scratch.transforms[pair.a], a.size[0], a.size[1],
-                                            scratch.transforms[pair.b], b.size[0], b.size[1]);
+  [[nodiscard]] bool both_bounded(const ShapePair& pair) const {
+    return !shapes[pair.a].bounds.empty() && !shapes[pair.b].bounds.empty();
+  }
+  // Shape s's bounding capsules placed at the scratch's state (on first use: most states of a plan
+  // are settled by the boxes alone).
+  const Eigen::Isometry3d* bound_poses(Scratch& scratch, std::size_t s) const {
+    Eigen::Isometry3d* poses = scratch.bounds.data() + bound_offset[s];
+    if (scratch.bounds_placed[s] == 0) {
+      const auto& capsules = shapes[s].bounds;
+      for (std::size_t i = 0; i < capsules.size(); ++i)
+        poses[i] = detail::compose(scratch.transforms[s], capsules[i].origin);
+      scratch.bounds_placed[s] = 1;
+    }
+    return poses;
+  }
+  // A lower bound in closed form of the pair's distance when both_bounded(pair) (the pair's own
+  // when both_capsules(pair)): the whole capsules' distance, and once that is below `enough`, the
+  // slabs' too (the larger of the two bounds).
+  [[nodiscard]] double capsule_distance(Scratch& scratch, const ShapePair& pair,
+                                        double enough = std::numeric_limits<double>::infinity()) const {
+    const Eigen::Isometry3d* pa = bound_poses(scratch, pair.a);
+    const Eigen::Isometry3d* pb = bound_poses(scratch, pair.b);
+    const auto& ca = shapes[pair.a].bounds;
+    const auto& cb = shapes[pair.b].bounds;
+    const double whole =
+        detail::capsule_capsule_distance(pa[0], ca[0].radius, ca[0].length, pb[0], cb[0].radius, cb[0].length);
+    if (whole >= enough || (ca.size() == 1 && cb.size() == 1)) return whole;
+    double slabs = std::numeric_limits<double>::infinity();
+    for (std::size_t i = ca.size() > 1 ? 1 : 0; i < ca.size(); ++i)
+      for (std::size_t j = cb.size() > 1 ? 1 : 0; j < cb.size(); ++j)
+        slabs = std::min(slabs, detail::capsule_capsule_distance(pa[i], ca[i].radius, ca[i].length, pb[j], cb[j].radius,
+                                                                 cb[j].length));
+    return std::max(whole, slabs);
+  }
+  // The same from shape s's bounding capsules to a box scene object, and whether separating axes
+  // show the whole capsule, or every slab's, apart from it.
+  [[nodiscard]] double bound_box_distance(Scratch& scratch, std::size_t s, const SceneEntry& box,
+                                          double enough = std::numeric_limits<double>::infinity()) const {
+    const Eigen::Isometry3d* poses = bound_poses(scratch, s);
+    const auto& capsules = shapes[s].bounds;
+    const double whole =
+        detail::capsule_box_distance(poses[0], capsules[0].radius, capsules[0].length, box.pose, box.size);
+    if (whole >= enough || capsules.size() == 1) return whole;
+    double slabs = std::numeric_limits<double>::infinity();
+    for (std::size_t i = 1; i < capsules.size(); ++i)
+      slabs = std::min(
+          slabs, detail::capsule_box_distance(poses[i], capsules[i].radius, capsules[i].length, box.pose, box.size));
+    return std::max(whole, slabs);
+  }
+  [[nodiscard]] bool bound_box_apart(Scratch& scratch, std::size_t s, const SceneEntry& box) const {
+    const Eigen::Isometry3d* poses = bound_poses(scratch, s);
+    const auto& capsules = shapes[s].bounds;
+    if (detail::capsule_box_apart(poses[0], capsules[0].radius, capsules[0].length, box.pose, box.size)) return true;
+    if (capsules.size() == 1) return false;
+    for (std::size_t i = 1; i < capsules.size(); ++i)
+      if (!detail::capsule_box_apart(poses[i], capsules[i].radius, capsules[i].length, box.pose, box.size))
+        return false;
+    return true;
   }
 
   [[nodiscard]] CollidingPair shape_pair_names(const ShapePair& pair) const {
@@ -206,8 +265,13 @@ struct CollisionWorld::Impl {
   // segment the pair's shapes close in at that fraction of motion_bound, so a state whose
   // motion_bound from here stays below the result is free. `isotropic` then receives the plain
   // clearance, valid in every direction.
+  //
+  // With a `lower_bound_share` below 1, a pair's lower bound in closed form (its bounding capsules,
+  // a hull's separating planes against a box) stands for its distance when it leaves the result at
+  // least that share of what the exact distance would: FCL is asked only for the pairs whose bound
+  // is below it. The result is then at least that share of the exact one, and still never above it.
   double clearance_within(Scratch& scratch, double cap, const std::vector<double>* ratios = nullptr,
-                          double* isotropic = nullptr) const;
+                          double* isotropic = nullptr, double lower_bound_share = 1.0) const;
 
   // scratch.pair_ratios for the straight motion along `step`.
   void set_pair_ratios(Scratch& scratch, const Eigen::VectorXd& step) const;

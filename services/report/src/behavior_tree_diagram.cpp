@@ -110,7 +110,7 @@ struct PlacedNode {
   // like an action's, so nothing the tree says is hidden.
   for (const auto& port : node.ports) {
     placed.details.push_back(shortened(port.name + ": " + port.value, kMaxLineCharacters));
-    placed.tooltip += "\n" + printable(port.name) + ": " + printable(port.value);
+    placed.tooltip += fmt::format("\n{}: {}", printable(port.name), printable(port.value));
   }
   placed.height = 2.0 * kPadding + kHeadingLineHeight + static_cast<double>(placed.details.size()) * kDetailLineHeight;
   return placed;

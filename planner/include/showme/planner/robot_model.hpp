@@ -12,6 +12,8 @@
 #include <utility>
 #include <vector>
 
+#include "showme/planner/triangle_mesh.hpp"
+
 namespace showme::planner {
 
 struct JointLimits {
@@ -22,14 +24,17 @@ struct JointLimits {
   double jerk{0.0};          // rad/s^3, from the limits file when it gives one (0: not given)
 };
 
-// A collision primitive in its link's frame. A capsule is the URDF's <cylinder> whose
-// <collision name> ends in "_capsule": a cylinder of that radius and length with hemispheres on
-// both ends (URDF has no capsule element).
+// A collision shape in its link's frame. A capsule is the URDF's <cylinder> whose <collision name>
+// ends in "_capsule": a cylinder of that radius and length with hemispheres on both ends (URDF has
+// no capsule element). A <mesh> (OBJ) is checked as its convex hull, which contains it: give a
+// concave link as several convex meshes.
 struct CollisionShape {
-  enum class Kind { kBox, kCylinder, kSphere, kCapsule };
+  enum class Kind { kBox, kCylinder, kSphere, kCapsule, kConvex };
   Kind kind{Kind::kBox};
   Eigen::Vector3d size{Eigen::Vector3d::Zero()};  // box: dx dy dz; cylinder/capsule: radius, length; sphere: radius
   Eigen::Isometry3d origin{Eigen::Isometry3d::Identity()};  // link frame -> shape frame
+  std::shared_ptr<const TriangleMesh> hull;  // kConvex: the hull in the shape frame, the mesh's scale applied
+  std::filesystem::path mesh;                // kConvex: the mesh file it is the hull of
 };
 
 struct Link {
@@ -68,7 +73,7 @@ class RobotModel {
  public:
   // Throws InvalidInputError naming the file for a URDF urdfdom cannot parse, a base or tip link
   // it does not have, a chain with a joint of another type than revolute, prismatic or fixed
-  // (continuous is taken as revolute without limits), a collision mesh (primitives only), or
+  // (continuous is taken as revolute without limits), a collision mesh it cannot find or read, or
   // a limits file that does not give every moving joint its acceleration.
   // The limits file: `joint_limits: {<joint>: {max_acceleration: <rad/s^2>, max_jerk: <rad/s^3>}}`,
   // max_jerk optional.

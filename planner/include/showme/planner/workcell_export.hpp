@@ -11,7 +11,9 @@
 
 namespace showme::planner {
 
-// Throws InvalidInputError for a robot URDF urdfdom rejects or one with a mesh (primitives only).
+// A collision <mesh> is written with its file's absolute path as a file:// URL and its scale, so
+// the URDF loads from any folder (RobotModel, urdfdom, RViz). Throws InvalidInputError for a robot
+// URDF urdfdom rejects or a mesh of a link outside `robot` that cannot be read.
 [[nodiscard]] std::string workcell_urdf(const RobotModel& robot, const Workcell& workcell);
 struct MjcfOptions {
   // Off: a model to look at (fixed objects, masses from the geometry). On: the physics world's
@@ -30,8 +32,10 @@ struct MjcfOptions {
 };
 
 // The same in MJCF: hinge and slide joints with their limits, a mimic joint as an equality
-// constraint, capsules as MuJoCo capsules, masses from the geometry (or, with options.physics,
-// the physics world's model).
+// constraint, capsules as MuJoCo capsules, a collision mesh as a mesh geom of the hull the robot
+// model checks (its vertices inline in <asset>, so the model needs no file beside it), masses from
+// the geometry (or, with options.physics, the physics world's model, where a link's <inertial>
+// gives its mass and its geoms add none).
 [[nodiscard]] std::string workcell_mjcf(const RobotModel& robot, const Workcell& workcell,
                                         const MjcfOptions& options = {});
 
