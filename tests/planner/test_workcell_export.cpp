@@ -171,10 +171,10 @@ TEST(WorkcellExport, UrdfAndMjcfKeepCapsulesMeshScalesAndSeveralMeshesALink) {
           R"(<geometry><cylinder radius="0.06" length="0.17"/></geometry>)");
   replace(text, R"(<collision name="panda_link1_hull">)", R"(<collision name="panda_link1_capsule">)");
   replace(text, R"(<mesh filename="meshes/hand.obj"/>)", R"(<mesh filename="meshes/hand.obj" scale="1.5 1 2"/>)");
-  replace(text, R"(<collision name="panda_link6_hull">)",
-          R"(<collision name="panda_link6_piece"><origin xyz="0.05 0 0" rpy="0 0 0.5"/>)"
+  replace(text, R"(<collision name="panda_link7_hull">)",
+          R"(<collision name="panda_link7_piece"><origin xyz="0.05 0 0" rpy="0 0 0.5"/>)"
           R"(<geometry><mesh filename="meshes/finger.obj"/></geometry></collision>)"
-          R"(<collision name="panda_link6_hull">)");
+          R"(<collision name="panda_link7_hull">)");
   const std::string relative = R"(filename="meshes/)";
   const std::string absolute = R"(filename=")" + (source / "meshes").string() + "/";
   for (auto at = text.find(relative); at != std::string::npos; at = text.find(relative, at + absolute.size()))
@@ -200,10 +200,10 @@ TEST(WorkcellExport, UrdfAndMjcfKeepCapsulesMeshScalesAndSeveralMeshesALink) {
   char error[1000] = "";
   mjModel* loaded = mj_loadXML(mjcf.c_str(), nullptr, error, sizeof(error));
   ASSERT_NE(loaded, nullptr) << error;
-  const int link6 = mj_name2id(loaded, mjOBJ_BODY, "panda_link6");
-  ASSERT_GE(link6, 0);
-  EXPECT_EQ(loaded->body_geomnum[link6], 2);
-  for (const char* name : {"panda_link6_piece", "panda_link6_hull"})
+  const int link7 = mj_name2id(loaded, mjOBJ_BODY, "panda_link7");
+  ASSERT_GE(link7, 0);
+  EXPECT_EQ(loaded->body_geomnum[link7], 2);
+  for (const char* name : {"panda_link7_piece", "panda_link7_hull"})
     EXPECT_EQ(loaded->geom_type[mj_name2id(loaded, mjOBJ_GEOM, name)], mjGEOM_MESH) << name;
   EXPECT_EQ(loaded->geom_type[mj_name2id(loaded, mjOBJ_GEOM, "panda_link1_capsule")], mjGEOM_CAPSULE);
   mj_deleteModel(loaded);
@@ -286,10 +286,15 @@ TEST(WorkcellExport, MjcfLoadsInMujocoWithTheToolWhereTheModelPutsIt) {
   const auto poses = robot.link_poses(q, 0.0);  // the fingers closed, at MuJoCo's qpos 0
   for (std::size_t l = 0; l < robot.links().size(); ++l) {
     const auto& link = robot.links()[l];
-    for (const auto& shape : link.shapes) {
+    if (link.shapes.empty()) continue;
+    // The link's geoms in the URDF's order, as the model has its shapes.
+    const int body = mj_name2id(model, mjOBJ_BODY, link.name.c_str());
+    ASSERT_GE(body, 0) << link.name;
+    ASSERT_EQ(static_cast<std::size_t>(model->body_geomnum[body]), link.shapes.size()) << link.name;
+    for (std::size_t k = 0; k < link.shapes.size(); ++k) {
+      const auto& shape = link.shapes[k];
       ASSERT_TRUE(shape.hull) << link.name;
-      const int geom = mj_name2id(model, mjOBJ_GEOM, (link.name + "_hull").c_str());
-      ASSERT_GE(geom, 0) << link.name;
+      const int geom = model->body_geomadr[body] + static_cast<int>(k);
       ASSERT_EQ(model->geom_type[geom], mjGEOM_MESH) << link.name;
       const int mesh = model->geom_dataid[geom];
       ASSERT_EQ(static_cast<std::size_t>(model->mesh_vertnum[mesh]), shape.hull->vertices.size()) << link.name;
