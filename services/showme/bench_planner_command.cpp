@@ -47,6 +47,12 @@ struct BenchPlannerOptions {
   int limit{0};  // problems per scenario, 0: all
   std::string json;
   bool profile{false};
+  // Another robot model than the project's Panda, as the planner service takes one: the problems'
+  // own model, for example, with its joint limits.
+  std::string urdf;
+  std::string base_link{"panda_link0"};
+  std::string tip_link{"panda_hand_tcp"};
+  std::string limits;
 };
 
 // Where the project's planning time goes: the state checks (collision queries of the sampling
@@ -248,7 +254,9 @@ void print_runs(const std::string& name, const MethodRun& p, const MethodRun& b)
 }
 
 int run_bench_planner(const BenchPlannerOptions& options) {
-  const pl::RobotModel model = pl::RobotModel::panda();
+  const pl::RobotModel model = options.urdf.empty()
+                                   ? pl::RobotModel::panda()
+                                   : pl::RobotModel(options.urdf, options.base_link, options.tip_link, options.limits);
   const pl::SelfCollisionModel self_collision(model);
   pl::MotionPlanningOptions project;
   project.planner = options.planner;
@@ -391,6 +399,17 @@ void add_bench_planner_command(CLI::App& bench, Action& action) {
   command->add_option("--json", options->json, "Also write the figures to this JSON file");
   command->add_flag("--profile", options->profile,
                     "Also time the project's state checks and proofs (the clock adds to the times)");
+  auto* urdf = command->add_option("--urdf", options->urdf, "Another arm's URDF (default: the project's Panda)")
+                   ->check(CLI::ExistingFile);
+  command->add_option("--base-link", options->base_link, "With --urdf: the chain's base link")
+      ->needs(urdf)
+      ->capture_default_str();
+  command->add_option("--tip-link", options->tip_link, "With --urdf: the chain's tip link")
+      ->needs(urdf)
+      ->capture_default_str();
+  command->add_option("--limits", options->limits, "With --urdf: acceleration limits YAML")
+      ->needs(urdf)
+      ->check(CLI::ExistingFile);
   command->callback([&action, options] { action = [options] { return run_bench_planner(*options); }; });
 }
 

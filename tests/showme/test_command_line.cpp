@@ -170,6 +170,10 @@ TEST(CommandLine, AUsageErrorExits2AndPointsAtTheCommandsHelp) {
   EXPECT_EQ(missing.exit_status, 2);
   EXPECT_TRUE(contains(missing.standard_error, "--problems")) << missing.standard_error;
   EXPECT_TRUE(contains(missing.standard_error, "see `showme bench planner --help`")) << missing.standard_error;
+  // Another robot's links and limits only come with its URDF.
+  const CommandResult tip_alone = showme({"bench", "planner", "--problems", ".", "--tip-link", "panda_hand"});
+  EXPECT_EQ(tip_alone.exit_status, 2);
+  EXPECT_TRUE(contains(tip_alone.standard_error, "--tip-link requires --urdf")) << tip_alone.standard_error;
 
   const CommandResult no_file =
       showme({"analyze", "--poses", "/no/such/poses.csv", "--scene", "/no/scene.yaml", "--out", "/tmp/unused"});
